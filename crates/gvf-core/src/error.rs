@@ -1,0 +1,91 @@
+//! The core's one error type: bad parameters are reported, never panicked on.
+
+use core::fmt;
+
+/// What was wrong with a parameter given to a constructor of the core.
+///
+/// Every variant names the parameter (`"repulsive_radius"`, `"speed"`, ...), so that a front end
+/// can prefix it with its own context (`obstacles[1].repulsive_radius`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum GvfError {
+    /// The parameter is NaN or infinite.
+    NonFinite(&'static str),
+    /// The parameter must be strictly positive.
+    NotPositive(&'static str),
+    /// The parameter must be zero or positive.
+    Negative(&'static str),
+    /// The repulsive radius `R2` must be below the reactive radius `R1` (guidance-math.md,
+    /// "Obstacles": the reactive circle is the outer one).
+    RadiiOrder,
+    /// The vehicle is not faster than the target relative to the air, `u ≤ ‖w − v_T‖`, so the
+    /// path law's denominator in (19) can vanish (guidance-math.md, "Feasibility").
+    SlowerThanTarget,
+    /// The vehicle is not faster than an obstacle relative to the air, `u ≤ ‖w − v_i‖`, so the
+    /// avoidance law's denominator in (24) can vanish.
+    SlowerThanObstacle,
+    /// The path direction `s` must be `+1` or `−1`.
+    Direction,
+}
+
+impl GvfError {
+    /// The name of the offending parameter.
+    pub fn parameter(&self) -> &'static str {
+        match self {
+            Self::NonFinite(p) | Self::NotPositive(p) | Self::Negative(p) => p,
+            Self::RadiiOrder => "repulsive_radius",
+            Self::SlowerThanTarget | Self::SlowerThanObstacle => "speed",
+            Self::Direction => "direction",
+        }
+    }
+}
+
+impl fmt::Display for GvfError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NonFinite(p) => write!(f, "{p}: must be a finite number"),
+            Self::NotPositive(p) => write!(f, "{p}: must be greater than zero"),
+            Self::Negative(p) => write!(f, "{p}: must not be negative"),
+            Self::RadiiOrder => write!(
+                f,
+                "repulsive_radius: must be smaller than reactive_radius (R1 > R2 > 0)"
+            ),
+            Self::SlowerThanTarget => write!(
+                f,
+                "speed: the vehicle must be faster than the target relative to the air (u > |w - v_T|)"
+            ),
+            Self::SlowerThanObstacle => write!(
+                f,
+                "speed: the vehicle must be faster than every obstacle relative to the air (u > |w - v_i|)"
+            ),
+            Self::Direction => write!(f, "direction: must be +1 or -1"),
+        }
+    }
+}
+
+impl core::error::Error for GvfError {}
+
+/// Checks that `x` is finite.
+pub(crate) fn finite<T: crate::Real>(x: T, name: &'static str) -> Result<T, GvfError> {
+    if x.is_finite() { Ok(x) } else { Err(GvfError::NonFinite(name)) }
+}
+
+/// Checks that `x` is finite and `> 0`.
+pub(crate) fn positive<T: crate::Real>(x: T, name: &'static str) -> Result<T, GvfError> {
+    if finite(x, name)? > T::zero() { Ok(x) } else { Err(GvfError::NotPositive(name)) }
+}
+
+/// Checks that `x` is finite and `≥ 0`.
+pub(crate) fn non_negative<T: crate::Real>(x: T, name: &'static str) -> Result<T, GvfError> {
+    if finite(x, name)? >= T::zero() { Ok(x) } else { Err(GvfError::Negative(name)) }
+}
+
+/// Checks that both components of `v` are finite.
+pub(crate) fn finite_vec<T: crate::Real>(
+    v: crate::Vec2<T>,
+    name: &'static str,
+) -> Result<crate::Vec2<T>, GvfError> {
+    finite(v.x, name)?;
+    finite(v.y, name)?;
+    Ok(v)
+}

@@ -1,0 +1,386 @@
+//! The composite law: the path law and every obstacle's avoidance law blended by bump
+//! functions, (26)–(29) and guidance-math.md, "Blending".
+
+use crate::blend::Blend;
+use crate::error::{finite, finite_vec, non_negative, positive};
+use crate::frame::TargetMotion;
+use crate::law::path_law;
+use crate::level_set::LevelSet;
+use crate::math::{Real, Vec2, angle_between, heading_vector, lit, perp};
+use crate::obstacle::{Circulation, Latch, Obstacle, Region, avoidance_law};
+use crate::GvfError;
+
+/// The four gains of the law.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Gains<T> {
+    /// `k_p1`: convergence of the path field (14), 1/[φ]·s⁻¹-like scale (case 1: 1, case 2: 0.1).
+    pub k_p1: T,
+    /// `k_p2`: heading-error decay rate of the path law (19), 1/s.
+    pub k_p2: T,
+    /// `k_o1`: convergence of the avoidance field (21) to the reactive circle, 1/m².
+    pub k_o1: T,
+    /// `k_o2`: heading-error decay rate of the avoidance law (24), 1/s.
+    pub k_o2: T,
+}
+
+impl<T: Real> Gains<T> {
+    /// Validated gains: all finite and `≥ 0`, `k_p2 > 0` and `k_o2 > 0`.
+    pub fn new(k_p1: T, k_p2: T, k_o1: T, k_o2: T) -> Result<Self, GvfError> {
+        Ok(Self {
+            k_p1: non_negative(k_p1, "k_p1")?,
+            k_p2: positive(k_p2, "k_p2")?,
+            k_o1: non_negative(k_o1, "k_o1")?,
+            k_o2: positive(k_o2, "k_o2")?,
+        })
+    }
+}
+
+/// Flags raised by one evaluation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Flags {
+    /// A degenerate point (`‖∇φ‖`, `‖m_pd‖`, `‖m_pr‖`, `‖m_od‖` or `‖m_or‖` below `ε`): the
+    /// affected law held the course (rate 0) (guidance-math.md, "Degenerate points").
+    pub singular: bool,
+    /// The path law's denominator `u m_pr · Rᵀ m` fell below `ε u²` and was clamped.
+    pub infeasible: bool,
+    /// `|r_d| > r_max`: the commanded rate is the limit.
+    pub saturated: bool,
+}
+
+/// One obstacle's part of an evaluation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObstacleEval<T> {
+    /// `φ_o = ‖η − c_i‖² − R1²` (7), m².
+    pub phi_o: T,
+    /// The region `φ_o` falls in.
+    pub region: Region,
+    /// `S_p,i` (28): 1 when safe, 0 inside the repulsive circle.
+    pub s_p: T,
+    /// `r_od,i` (24), rad/s; 0 when the obstacle is not active (safe).
+    pub r_od: T,
+    /// The circulation sign `s_i` used (`±1`).
+    pub sign: T,
+    /// The field `m_od,i` (21) in `I`; zero when safe.
+    pub m_od: Vec2<T>,
+}
+
+impl<T: Real> Default for ObstacleEval<T> {
+    fn default() -> Self {
+        Self {
+            phi_o: T::zero(),
+            region: Region::Safe,
+            s_p: T::one(),
+            r_od: T::zero(),
+            sign: T::one(),
+            m_od: Vec2::zeros(),
+        }
+    }
+}
+
+/// Everything one evaluation of the composite law computed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Evaluation<T> {
+    /// The commanded turn rate `r`, rad/s: `r_d` after the optional turn-rate limit.
+    pub rate: T,
+    /// `r_d`, the composite rate before the limit, rad/s.
+    pub rate_unlimited: T,
+    /// `r_pd` (19), rad/s.
+    pub r_pd: T,
+    /// The dominant obstacle's `r_od` (24), rad/s; 0 when none is active.
+    pub r_od: T,
+    /// The active obstacle with the largest `S_o,i`, if any.
+    pub dominant: Option<usize>,
+    /// The path weight `W_p = Π_i S_p,i` (`S_p` of (28) with one obstacle).
+    pub s_p: T,
+    /// `φ(p)`, the path's level-set value at the vehicle.
+    pub phi: T,
+    /// The path field `R(ψ_T) m_pd` (14) in `I`.
+    pub m_pd: Vec2<T>,
+    /// The relative velocity `R(ψ_T) m_pr` (13) in `I`, m/s.
+    pub m_pr: Vec2<T>,
+    /// Degenerate / infeasible / saturated.
+    pub flags: Flags,
+}
+
+impl<T: Real> Evaluation<T> {
+    /// `θ_pr − ψ_pd`: the signed angle from the desired path field to the relative velocity,
+    /// rad, in `(−π, π]`. The path law drives it to 0 like `exp(−k_p2 t)`.
+    pub fn heading_error(&self) -> T {
+        angle_between(&self.m_pd, &self.m_pr)
+    }
+}
+
+/// The state of the vehicle: position `η` in `I` (m) and heading `ψ` (rad).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct VehicleState<T> {
+    /// `η`, m.
+    pub position: Vec2<T>,
+    /// `ψ`, rad.
+    pub heading: T,
+}
+
+impl<T: Real> VehicleState<T> {
+    /// A state; rejects non-finite values.
+    pub fn new(position: Vec2<T>, heading: T) -> Result<Self, GvfError> {
+        Ok(Self { position: finite_vec(position, "position")?, heading: finite(heading, "heading")? })
+    }
+}
+
+/// The composite guidance law for one vehicle: a path `L` (any [`LevelSet`]) in a moving target
+/// frame, obstacles `O` (any `AsRef<[Obstacle<T>]>`: a fixed array on firmware, a `Vec` in
+/// simulation), gains and bump constants, and what the law knows of the vehicle (airspeed `u`,
+/// wind `w`, turn-rate limit).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Guidance<T, L, O> {
+    path: L,
+    direction: T,
+    target: TargetMotion<T>,
+    obstacles: O,
+    gains: Gains<T>,
+    blend: Blend<T>,
+    speed: T,
+    wind: Vec2<T>,
+    max_turn_rate: Option<T>,
+    eps: T,
+}
+
+impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
+    /// The law for `path` in the frame of `target`, avoiding `obstacles`, for a vehicle of
+    /// airspeed `speed` (m/s) in wind `wind` (m/s; pass zero when the wind is unknown to the
+    /// guidance). Direction `s = +1`, no turn-rate limit, `ε = √(machine ε)`.
+    ///
+    /// Fails when `u ≤ ‖w − v_T‖` or `u ≤ ‖w − v_i‖` for an obstacle (the denominators of (19)
+    /// and (24) could vanish), or on a non-finite value.
+    pub fn new(
+        path: L,
+        target: TargetMotion<T>,
+        obstacles: O,
+        gains: Gains<T>,
+        blend: Blend<T>,
+        speed: T,
+        wind: Vec2<T>,
+    ) -> Result<Self, GvfError> {
+        let speed = positive(speed, "speed")?;
+        finite_vec(wind, "wind")?;
+        if (wind - target.velocity).norm() >= speed {
+            return Err(GvfError::SlowerThanTarget);
+        }
+        if obstacles.as_ref().iter().any(|o| (wind - o.velocity()).norm() >= speed) {
+            return Err(GvfError::SlowerThanObstacle);
+        }
+        Ok(Self {
+            path,
+            direction: T::one(),
+            target,
+            obstacles,
+            gains,
+            blend,
+            speed,
+            wind,
+            max_turn_rate: None,
+            eps: T::default_epsilon().sqrt(),
+        })
+    }
+
+    /// The same law travelling the path in direction `s` (`+1`, the paper's, or `−1`).
+    pub fn with_direction(mut self, s: i8) -> Result<Self, GvfError> {
+        self.direction = match s {
+            1 => T::one(),
+            -1 => -T::one(),
+            _ => return Err(GvfError::Direction),
+        };
+        Ok(self)
+    }
+
+    /// The same law with the turn-rate limit `|r| ≤ r_max` (rad/s, `> 0`).
+    pub fn with_max_turn_rate(mut self, r_max: T) -> Result<Self, GvfError> {
+        self.max_turn_rate = Some(positive(r_max, "max_turn_rate")?);
+        Ok(self)
+    }
+
+    /// The same law with singularity threshold `ε` (`> 0`).
+    pub fn with_epsilon(mut self, eps: T) -> Result<Self, GvfError> {
+        self.eps = positive(eps, "epsilon")?;
+        Ok(self)
+    }
+
+    /// The path.
+    pub fn path(&self) -> &L {
+        &self.path
+    }
+    /// The target motion.
+    pub fn target(&self) -> &TargetMotion<T> {
+        &self.target
+    }
+    /// The obstacles.
+    pub fn obstacles(&self) -> &[Obstacle<T>] {
+        self.obstacles.as_ref()
+    }
+    /// The gains.
+    pub fn gains(&self) -> &Gains<T> {
+        &self.gains
+    }
+    /// The bump constants.
+    pub fn blend(&self) -> &Blend<T> {
+        &self.blend
+    }
+    /// The airspeed `u`, m/s.
+    pub fn speed(&self) -> T {
+        self.speed
+    }
+    /// The wind the guidance assumes, m/s.
+    pub fn wind(&self) -> Vec2<T> {
+        self.wind
+    }
+    /// The direction `s = ±1`.
+    pub fn direction(&self) -> T {
+        self.direction
+    }
+    /// The turn-rate limit, rad/s.
+    pub fn max_turn_rate(&self) -> Option<T> {
+        self.max_turn_rate
+    }
+
+    /// The automatic circulation sign `sign((E n_o) · R(ψ_T) m_pd)`, ties → `+1`.
+    #[inline]
+    fn auto_sign(q: &Vec2<T>, m_pd_world: &Vec2<T>) -> T {
+        if perp(q).dot(m_pd_world) < T::zero() { -T::one() } else { T::one() }
+    }
+
+    #[inline]
+    fn obstacle_gains(&self, o: &Obstacle<T>) -> (T, T) {
+        o.gains().unwrap_or((self.gains.k_o1, self.gains.k_o2))
+    }
+
+    /// Evaluates the composite law at time `t` (s) and state `state`.
+    ///
+    /// `latches[i]` is obstacle `i`'s held circulation sign (see [`update_latches`]
+    /// (Self::update_latches)); a missing entry counts as [`Latch::Free`], for which an `auto`
+    /// obstacle uses the sign of this very state. `out[i]` receives obstacle `i`'s part (pass
+    /// `&mut []` when not needed). With `W_p = Π S_p,i` over all obstacles and the active ones
+    /// (`φ_o,i < 0`) sharing `1 − W_p` in proportion to `S_o,i`:
+    ///
+    /// `r_d = W_p r_pd + (1 − W_p) Σ S_o,i r_od,i / Σ S_o,i`,
+    ///
+    /// which is (26) exactly with one active obstacle; `r = clamp(r_d, ±r_max)`.
+    pub fn evaluate(
+        &self,
+        t: T,
+        state: &VehicleState<T>,
+        latches: &[Latch],
+        out: &mut [ObstacleEval<T>],
+    ) -> Evaluation<T> {
+        let eps = self.eps;
+        let frame = self.target.state_at(t);
+        let m = heading_vector(state.heading);
+        let eta = state.position;
+        let pt = path_law(
+            &self.path,
+            self.direction,
+            self.gains.k_p1,
+            self.gains.k_p2,
+            &frame,
+            &eta,
+            &m,
+            self.speed,
+            &self.wind,
+            eps,
+        );
+        let rot = frame.rotation();
+        let m_pd = rot.apply(&pt.m_pd);
+        let mut flags = Flags { singular: pt.singular, infeasible: pt.infeasible, saturated: false };
+
+        let mut w_p = T::one();
+        let mut sum_so = T::zero();
+        let mut sum_so_r = T::zero();
+        let mut dominant: Option<(usize, T, T)> = None;
+        for (i, o) in self.obstacles.as_ref().iter().enumerate() {
+            let q = eta - o.center_at(t);
+            let phi_o = q.norm_squared() - o.reactive_radius() * o.reactive_radius();
+            let region = o.region(phi_o);
+            let sign = match (o.circulation(), latches.get(i).copied().unwrap_or_default()) {
+                (Circulation::Ccw, _) => T::one(),
+                (Circulation::Cw, _) => -T::one(),
+                (Circulation::Auto, l) => match l.sign() {
+                    Some(s) => lit(f64::from(s)),
+                    None => Self::auto_sign(&q, &m_pd),
+                },
+            };
+            let mut ev = ObstacleEval { phi_o, region, s_p: T::one(), r_od: T::zero(), sign, m_od: Vec2::zeros() };
+            if region != Region::Safe {
+                let (k1, k2) = self.obstacle_gains(o);
+                let m_or = m * self.speed + self.wind - o.velocity();
+                let av = avoidance_law(&q, phi_o, &m_or, &m, self.speed, sign, k1, k2, eps);
+                flags.singular |= av.singular;
+                let s_p = self.blend.path_weight(phi_o, o.repulsive_level());
+                let s_o = T::one() - s_p;
+                w_p *= s_p;
+                sum_so += s_o;
+                sum_so_r += s_o * av.r_od;
+                if dominant.is_none_or(|(_, best, _)| s_o > best) {
+                    dominant = Some((i, s_o, av.r_od));
+                }
+                ev.s_p = s_p;
+                ev.r_od = av.r_od;
+                ev.m_od = av.m_od;
+            }
+            if let Some(slot) = out.get_mut(i) {
+                *slot = ev;
+            }
+        }
+        let r_d = if sum_so > T::zero() {
+            w_p * pt.r_pd + (T::one() - w_p) * (sum_so_r / sum_so)
+        } else {
+            pt.r_pd
+        };
+        let rate = match self.max_turn_rate {
+            Some(r_max) if r_d.abs() > r_max => {
+                flags.saturated = true;
+                if r_d > T::zero() { r_max } else { -r_max }
+            }
+            _ => r_d,
+        };
+        Evaluation {
+            rate,
+            rate_unlimited: r_d,
+            r_pd: pt.r_pd,
+            r_od: dominant.map_or(T::zero(), |(_, _, r)| r),
+            dominant: dominant.map(|(i, _, _)| i),
+            s_p: w_p,
+            phi: pt.phi,
+            m_pd,
+            m_pr: rot.apply(&pt.m_pr),
+            flags,
+        }
+    }
+
+    /// Updates the `auto` circulation latches at a step boundary (guidance-math.md, "Obstacles"):
+    /// inside the reactive area with no sign held, latch `sign((E n_o) · R(ψ_T) m_pd)`; outside
+    /// (`φ_o ≥ 0`), release. Obstacles with a fixed circulation keep [`Latch::Free`].
+    pub fn update_latches(&self, t: T, state: &VehicleState<T>, latches: &mut [Latch]) {
+        let mut m_pd: Option<Vec2<T>> = None;
+        for (o, latch) in self.obstacles.as_ref().iter().zip(latches.iter_mut()) {
+            if o.circulation() != Circulation::Auto {
+                *latch = Latch::Free;
+                continue;
+            }
+            let q = state.position - o.center_at(t);
+            if q.norm_squared() >= o.reactive_radius() * o.reactive_radius() {
+                *latch = Latch::Free;
+            } else if *latch == Latch::Free {
+                let field = *m_pd.get_or_insert_with(|| self.path_field(t, &state.position));
+                *latch = if Self::auto_sign(&q, &field) > T::zero() { Latch::Ccw } else { Latch::Cw };
+            }
+        }
+    }
+
+    /// The path field `R(ψ_T) m_pd` (14) in `I` at point `eta` (m) and time `t` (s).
+    pub fn path_field(&self, t: T, eta: &Vec2<T>) -> Vec2<T> {
+        let frame = self.target.state_at(t);
+        let ls = self.path.eval(&frame.to_frame(eta));
+        let n = ls.gradient;
+        frame.rotation().apply(&(perp(&n) * self.direction - n * (self.gains.k_p1 * ls.value)))
+    }
+}

@@ -1,0 +1,100 @@
+//! The moving-path law (13)–(19), generalised to a rotating target frame (guidance-math.md,
+//! "Moving path").
+
+use crate::frame::FrameState;
+use crate::level_set::LevelSet;
+use crate::math::{Real, Vec2, angle_rate, cross, perp, sin_between};
+
+/// What the path law gives at one state. Vectors are in target-frame coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PathTerms<T> {
+    /// `e = φ(p)`.
+    pub phi: T,
+    /// `p = R(ψ_T)ᵀ (η − η_T)` (5), m.
+    pub p: Vec2<T>,
+    /// `m_pr = R(ψ_T)ᵀ a − ω_T E p` (13), m/s.
+    pub m_pr: Vec2<T>,
+    /// `m_pd = s E n − k_p1 e n` (14).
+    pub m_pd: Vec2<T>,
+    /// `ψ̇_pd = (m_pd × ṁ_pd) / ‖m_pd‖²`, rad/s.
+    pub psi_dot_pd: T,
+    /// `sin(θ_pr − ψ_pd) = m̂_pd × m̂_pr`.
+    pub sin_error: T,
+    /// `r_pd` (19), rad/s.
+    pub r_pd: T,
+    /// `‖n‖`, `‖m_pd‖` or `‖m_pr‖` below `ε`: `r_pd` held at 0.
+    pub singular: bool,
+    /// The denominator `u m_pr · R(ψ_T)ᵀ m` fell below `ε u²` and was clamped to it.
+    pub infeasible: bool,
+}
+
+/// The path law for level set `path` travelled in direction `s = ±1`:
+///
+/// ```text
+/// a     = u m + w − v_T,   m_pr = Rᵀ a − ω_T E p                                   (13)
+/// m_pd  = s E n − k_p1 e n                                                         (14)
+/// ṁ_pd  = (s E − k_p1 e I) H m_pr − k_p1 (n · m_pr) n                               (17)
+/// d     = −Rᵀ v̇_T − ω_T E Rᵀ a − ω_T E m_pr
+/// r_pd  = [‖m_pr‖² (ψ̇_pd − k_p2 (m̂_pd × m̂_pr)) − m_pr × d] / (u m_pr · Rᵀ m)       (19)
+/// ```
+///
+/// `eta` and `heading` (the unit vector `m(ψ)`) are in `I`; `speed` is `u` (m/s), `wind` the
+/// wind the guidance knows (m/s). `k_p1` has units 1/[φ]², `k_p2` 1/s.
+#[inline]
+pub fn path_law<T: Real, L: LevelSet<T> + ?Sized>(
+    path: &L,
+    s: T,
+    k_p1: T,
+    k_p2: T,
+    frame: &FrameState<T>,
+    eta: &Vec2<T>,
+    heading: &Vec2<T>,
+    speed: T,
+    wind: &Vec2<T>,
+    eps: T,
+) -> PathTerms<T> {
+    let rot = frame.rotation();
+    let w_t = frame.turn_rate;
+    let p = rot.apply_inv(&(eta - frame.position));
+    let a = heading * speed + wind - frame.velocity;
+    let a_t = rot.apply_inv(&a);
+    let m_pr = a_t - perp(&p) * w_t;
+    let m_t = rot.apply_inv(heading);
+
+    let ls = path.eval(&p);
+    let (e, n, h) = (ls.value, ls.gradient, ls.hessian);
+    let m_pd = perp(&n) * s - n * (k_p1 * e);
+    let h_m = h * m_pr;
+    let m_pd_dot = perp(&h_m) * s - h_m * (k_p1 * e) - n * (k_p1 * n.dot(&m_pr));
+
+    let d = -rot.apply_inv(&frame.acceleration) - perp(&a_t) * w_t - perp(&m_pr) * w_t;
+    let den = speed * m_pr.dot(&m_t);
+    let den_min = eps * speed * speed;
+    let (den, infeasible) = if den < den_min { (den_min, true) } else { (den, false) };
+
+    let psi_dot = if n.norm_squared() < eps * eps { None } else { angle_rate(&m_pd, &m_pd_dot, eps) };
+    match (psi_dot, sin_between(&m_pd, &m_pr, eps)) {
+        (Some(psi_dot_pd), Some(sin_error)) => PathTerms {
+            phi: e,
+            p,
+            m_pr,
+            m_pd,
+            psi_dot_pd,
+            sin_error,
+            r_pd: (m_pr.norm_squared() * (psi_dot_pd - k_p2 * sin_error) - cross(&m_pr, &d)) / den,
+            singular: false,
+            infeasible,
+        },
+        (psi_dot, sin_error) => PathTerms {
+            phi: e,
+            p,
+            m_pr,
+            m_pd,
+            psi_dot_pd: psi_dot.unwrap_or(T::zero()),
+            sin_error: sin_error.unwrap_or(T::zero()),
+            r_pd: T::zero(),
+            singular: true,
+            infeasible,
+        },
+    }
+}

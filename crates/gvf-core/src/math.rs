@@ -1,0 +1,125 @@
+//! Scalar trait, 2-D aliases and the few planar operations every law uses.
+//!
+//! Conventions of `guidance-math.md`: angles from `+x` toward `+y`, `m(ψ) = [cos ψ, sin ψ]ᵀ`,
+//! `E = [[0, −1], [1, 0]]` (rotation by +90°), `R(θ)` the rotation by `θ`, and the scalar cross
+//! product `a × b = a_x b_y − a_y b_x`.
+
+use nalgebra::RealField;
+
+/// The scalar the core is generic over: `f32` on a flight controller, `f64` in simulation.
+pub trait Real: RealField + Copy {}
+impl<T: RealField + Copy> Real for T {}
+
+/// A 2-D column vector.
+pub type Vec2<T> = nalgebra::Vector2<T>;
+/// A 2×2 matrix.
+pub type Mat2<T> = nalgebra::Matrix2<T>;
+
+/// Converts an `f64` literal into the scalar `T` (exact for the constants the laws use).
+#[inline(always)]
+pub fn lit<T: Real>(x: f64) -> T {
+    nalgebra::convert(x)
+}
+
+/// The scalar 2-D cross product `a × b = a_x b_y − a_y b_x`.
+#[inline(always)]
+pub fn cross<T: Real>(a: &Vec2<T>, b: &Vec2<T>) -> T {
+    a.x * b.y - a.y * b.x
+}
+
+/// `E v`: `v` rotated by +90°, `E = [[0, −1], [1, 0]]`.
+#[inline(always)]
+pub fn perp<T: Real>(v: &Vec2<T>) -> Vec2<T> {
+    Vec2::new(-v.y, v.x)
+}
+
+/// The unit heading vector `m(ψ) = [cos ψ, sin ψ]ᵀ`.
+#[inline(always)]
+pub fn heading_vector<T: Real>(psi: T) -> Vec2<T> {
+    let (s, c) = psi.sin_cos();
+    Vec2::new(c, s)
+}
+
+/// A rotation `R(θ)` stored as `(cos θ, sin θ)`, applied without building a matrix.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rot2<T> {
+    /// `cos θ`.
+    pub cos: T,
+    /// `sin θ`.
+    pub sin: T,
+}
+
+impl<T: Real> Rot2<T> {
+    /// `R(θ)`.
+    #[inline(always)]
+    pub fn new(theta: T) -> Self {
+        if theta == T::zero() {
+            return Self::identity();
+        }
+        let (sin, cos) = theta.sin_cos();
+        Self { cos, sin }
+    }
+    /// The identity rotation.
+    #[inline(always)]
+    pub fn identity() -> Self {
+        Self { cos: T::one(), sin: T::zero() }
+    }
+    /// `R v`.
+    #[inline(always)]
+    pub fn apply(&self, v: &Vec2<T>) -> Vec2<T> {
+        Vec2::new(self.cos * v.x - self.sin * v.y, self.sin * v.x + self.cos * v.y)
+    }
+    /// `Rᵀ v` (the inverse rotation).
+    #[inline(always)]
+    pub fn apply_inv(&self, v: &Vec2<T>) -> Vec2<T> {
+        Vec2::new(self.cos * v.x + self.sin * v.y, -self.sin * v.x + self.cos * v.y)
+    }
+    /// `R M Rᵀ`: a symmetric tensor (a Hessian) expressed in the rotated frame.
+    #[inline(always)]
+    pub fn conjugate(&self, m: &Mat2<T>) -> Mat2<T> {
+        let r = Mat2::new(self.cos, -self.sin, self.sin, self.cos);
+        r * m * r.transpose()
+    }
+}
+
+/// The angular rate of a nonzero vector `v(t)`: `θ̇_v = (v × v̇) / ‖v‖²` (guidance-math.md,
+/// "Conventions"; it replaces the paper's normalised-derivative chains (15)–(17), (22), (25)).
+/// `None` when `‖v‖ < eps`.
+#[inline(always)]
+pub fn angle_rate<T: Real>(v: &Vec2<T>, v_dot: &Vec2<T>, eps: T) -> Option<T> {
+    let n2 = v.norm_squared();
+    if n2 < eps * eps {
+        None
+    } else {
+        Some(cross(v, v_dot) / n2)
+    }
+}
+
+/// `sin` of the angle from `a` to `b`, `â × b̂`; `None` when either is shorter than `eps`.
+#[inline(always)]
+pub fn sin_between<T: Real>(a: &Vec2<T>, b: &Vec2<T>, eps: T) -> Option<T> {
+    let na = a.norm();
+    let nb = b.norm();
+    if na < eps || nb < eps {
+        None
+    } else {
+        Some(cross(a, b) / (na * nb))
+    }
+}
+
+/// The signed angle from `a` to `b` in `(−π, π]`, rad.
+#[inline]
+pub fn angle_between<T: Real>(a: &Vec2<T>, b: &Vec2<T>) -> T {
+    cross(a, b).atan2(a.dot(b))
+}
+
+/// Wraps an angle into `[−π, π)`, rad.
+#[inline]
+pub fn wrap_angle<T: Real>(a: T) -> T {
+    let two_pi = T::two_pi();
+    let mut x = (a + T::pi()) % two_pi;
+    if x < T::zero() {
+        x += two_pi;
+    }
+    x - T::pi()
+}

@@ -1,0 +1,1 @@
+//! Zero-level-set extraction (marching squares).

@@ -1,0 +1,1 @@
+//! Foxglove MCAP writing.

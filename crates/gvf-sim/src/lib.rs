@@ -1,0 +1,4 @@
+//! Scenarios, the simulation runner, metrics and logs.
+
+pub mod contour;
+pub mod foxglove;

@@ -1,0 +1,172 @@
+//! # gvf-expr
+//!
+//! Formula paths for gvf: an implicit curve `φ(x, y) = 0` written as text, e.g.
+//! `"y - A*sin(2*pi*x/L)"`, with named parameters, usable wherever the core wants a
+//! [`gvf_core::LevelSet<f64>`]. `x`, `y` are target-frame coordinates in m (guidance-math.md,
+//! "Moving path": the path is the zero set of a C² function `φ(p)` given in the frame `T`).
+//!
+//! ```
+//! use approx::assert_relative_eq;
+//! use gvf_core::{LevelSet, Sinusoid, Vec2};
+//! use gvf_expr::ExprPath;
+//!
+//! let path = ExprPath::new("y - A*sin(k*x + phase)", &[("A", 20.0), ("k", 0.25), ("phase", 0.5)])?;
+//! let builtin = Sinusoid::new(20.0, 0.25, 0.5).unwrap();
+//! let p = Vec2::new(3.0, -1.0);
+//! let (f, g) = (path.eval(&p), builtin.eval(&p));
+//! assert_relative_eq!(f.value, g.value, epsilon = 1e-12);
+//! assert_relative_eq!(f.gradient, g.gradient, epsilon = 1e-12);
+//! assert_relative_eq!(f.hessian, g.hessian, epsilon = 1e-12);
+//! # Ok::<(), gvf_expr::ExprError>(())
+//! ```
+//!
+//! ## Syntax
+//!
+//! Numbers (`2`, `0.5`, `1e-3`), `x`, `y`, parameters, the constants `pi` and `e`; the operators
+//! `+ - * / ^` (`^` right-associative and tighter than unary minus: `-x^2 = -(x^2)`),
+//! parentheses; the functions `sin cos tan asin acos atan sinh cosh tanh exp ln sqrt` and
+//! `atan2(u, w) hypot(u, w) pow(u, w)`. `abs`, `min`, `max`, `floor` and the like are left out
+//! on purpose: they are not C², and the guidance law needs `∇²φ` (17). A parameter shadows
+//! nothing: `x`, `y`, `pi`, `e` and the function names are reserved.
+//!
+//! ## How the derivatives are computed, and why
+//!
+//! The guidance law needs `φ`, `∇φ` and `∇²φ` together, once per step, so this crate computes
+//! all three exactly (to rounding) in one pass by forward-mode automatic differentiation with
+//! second-order hyper-dual numbers `(v, ∂x, ∂y, ∂xx, ∂xy, ∂yy)`. The formula is parsed once, at
+//! construction, by a small recursive-descent parser; parameters and constants are substituted
+//! and constant sub-trees folded; the tree is compiled to a flat tape of register instructions
+//! with shared common sub-expressions, special opcodes for a constant operand (`a + c`, `c·a`,
+//! `c/a`, `a²`, integer powers) and registers reused after their last use. Evaluating is a
+//! loop over the tape on a small stack array: no recursion, no allocation, no finite
+//! differences. Existing expression crates (e.g. `exmex`) differentiate symbolically one partial
+//! at a time: `∇²φ` would then be six separately evaluated expressions, several times slower
+//! than one hyper-dual pass.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+mod error;
+mod parse;
+mod tape;
+
+use std::collections::BTreeMap;
+
+use gvf_core::{LevelSet, LevelSetEval, Mat2, Vec2};
+
+pub use error::ExprError;
+
+/// An implicit path `φ(x, y) = 0` given by a formula, with exact `φ`, `∇φ`, `∇²φ`
+/// (see the crate docs for the syntax and the method).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExprPath {
+    source: String,
+    parameters: BTreeMap<String, f64>,
+    tape: tape::Tape,
+}
+
+impl ExprPath {
+    /// Parses `source` with the named `parameters` (`&[("A", 20.0)]`, or `&[(String, f64)]`).
+    ///
+    /// Errors: [`ExprError::Syntax`], [`ExprError::UnknownName`], [`ExprError::Arity`] for the
+    /// text; [`ExprError::InvalidParameter`] for a reserved, duplicated, malformed or non-finite
+    /// parameter. Whether the formula is finite somewhere is checked separately, by
+    /// [`check_finite_at`](Self::check_finite_at).
+    pub fn new<K: AsRef<str>>(source: &str, parameters: &[(K, f64)]) -> Result<Self, ExprError> {
+        let mut map = BTreeMap::new();
+        for (k, v) in parameters {
+            let k = k.as_ref();
+            if map.insert(k.to_owned(), *v).is_some() {
+                return Err(ExprError::InvalidParameter {
+                    name: k.to_owned(),
+                    reason: "given more than once",
+                });
+            }
+        }
+        Self::with_parameters(source, map)
+    }
+
+    /// As [`new`](Self::new), with the parameters in a map.
+    pub fn with_parameters(
+        source: &str,
+        parameters: BTreeMap<String, f64>,
+    ) -> Result<Self, ExprError> {
+        for (name, v) in &parameters {
+            let reason = if !parse::is_identifier(name) {
+                "not a valid name (letters, digits and `_`, not starting with a digit)"
+            } else if parse::RESERVED.contains(&name.as_str()) {
+                "reserved (x, y, pi, e and the function names)"
+            } else if !v.is_finite() {
+                "must be a finite number"
+            } else {
+                continue;
+            };
+            return Err(ExprError::InvalidParameter {
+                name: name.clone(),
+                reason,
+            });
+        }
+        let tree = parse::parse(source, &parameters)?;
+        let tape = tape::Tape::compile(&tree).ok_or_else(|| ExprError::Syntax {
+            column: 1,
+            message: "formula too large".to_owned(),
+        })?;
+        Ok(Self {
+            source: source.to_owned(),
+            parameters,
+            tape,
+        })
+    }
+
+    /// The formula text, as given.
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// The parameters, by name.
+    pub fn parameters(&self) -> &BTreeMap<String, f64> {
+        &self.parameters
+    }
+
+    /// The number of instructions of the compiled tape (after folding and sharing).
+    pub fn instructions(&self) -> usize {
+        self.tape.len()
+    }
+
+    /// The number of hyper-dual registers an evaluation uses.
+    pub fn registers(&self) -> usize {
+        self.tape.registers()
+    }
+
+    /// `Ok` if `φ`, `∇φ` and `∇²φ` are all finite at `p` (m, target frame), else
+    /// [`ExprError::NonFinite`] naming the point and the first quantity that is not
+    /// (e.g. `ln(x)` at `x = −1`, `1/x` at `x = 0`).
+    pub fn check_finite_at(&self, p: &Vec2<f64>) -> Result<(), ExprError> {
+        let e = self.eval(p);
+        let quantity = if !e.value.is_finite() {
+            "value"
+        } else if !e.gradient.iter().all(|v| v.is_finite()) {
+            "gradient"
+        } else if !e.hessian.iter().all(|v| v.is_finite()) {
+            "Hessian"
+        } else {
+            return Ok(());
+        };
+        Err(ExprError::NonFinite {
+            x: p.x,
+            y: p.y,
+            quantity,
+        })
+    }
+}
+
+impl LevelSet<f64> for ExprPath {
+    #[inline]
+    fn eval(&self, p: &Vec2<f64>) -> LevelSetEval<f64> {
+        let h = self.tape.eval(p.x, p.y);
+        LevelSetEval {
+            value: h.v,
+            gradient: Vec2::new(h.dx, h.dy),
+            hessian: Mat2::new(h.xx, h.xy, h.xy, h.yy),
+        }
+    }
+}

@@ -16,25 +16,25 @@ pub type Vec2<T> = nalgebra::Vector2<T>;
 pub type Mat2<T> = nalgebra::Matrix2<T>;
 
 /// Converts an `f64` literal into the scalar `T` (exact for the constants the laws use).
-#[inline(always)]
+#[inline]
 pub fn lit<T: Real>(x: f64) -> T {
     nalgebra::convert(x)
 }
 
 /// The scalar 2-D cross product `a × b = a_x b_y − a_y b_x`.
-#[inline(always)]
+#[inline]
 pub fn cross<T: Real>(a: &Vec2<T>, b: &Vec2<T>) -> T {
     a.x * b.y - a.y * b.x
 }
 
 /// `E v`: `v` rotated by +90°, `E = [[0, −1], [1, 0]]`.
-#[inline(always)]
+#[inline]
 pub fn perp<T: Real>(v: &Vec2<T>) -> Vec2<T> {
     Vec2::new(-v.y, v.x)
 }
 
 /// The unit heading vector `m(ψ) = [cos ψ, sin ψ]ᵀ`.
-#[inline(always)]
+#[inline]
 pub fn heading_vector<T: Real>(psi: T) -> Vec2<T> {
     let (s, c) = psi.sin_cos();
     Vec2::new(c, s)
@@ -51,7 +51,7 @@ pub struct Rot2<T> {
 
 impl<T: Real> Rot2<T> {
     /// `R(θ)`.
-    #[inline(always)]
+    #[inline]
     pub fn new(theta: T) -> Self {
         if theta == T::zero() {
             return Self::identity();
@@ -60,22 +60,22 @@ impl<T: Real> Rot2<T> {
         Self { cos, sin }
     }
     /// The identity rotation.
-    #[inline(always)]
+    #[inline]
     pub fn identity() -> Self {
         Self { cos: T::one(), sin: T::zero() }
     }
     /// `R v`.
-    #[inline(always)]
+    #[inline]
     pub fn apply(&self, v: &Vec2<T>) -> Vec2<T> {
         Vec2::new(self.cos * v.x - self.sin * v.y, self.sin * v.x + self.cos * v.y)
     }
     /// `Rᵀ v` (the inverse rotation).
-    #[inline(always)]
+    #[inline]
     pub fn apply_inv(&self, v: &Vec2<T>) -> Vec2<T> {
         Vec2::new(self.cos * v.x + self.sin * v.y, -self.sin * v.x + self.cos * v.y)
     }
     /// `R M Rᵀ`: a symmetric tensor (a Hessian) expressed in the rotated frame.
-    #[inline(always)]
+    #[inline]
     pub fn conjugate(&self, m: &Mat2<T>) -> Mat2<T> {
         let r = Mat2::new(self.cos, -self.sin, self.sin, self.cos);
         r * m * r.transpose()
@@ -85,7 +85,7 @@ impl<T: Real> Rot2<T> {
 /// The angular rate of a nonzero vector `v(t)`: `θ̇_v = (v × v̇) / ‖v‖²` (guidance-math.md,
 /// "Conventions"; it replaces the paper's normalised-derivative chains (15)–(17), (22), (25)).
 /// `None` when `‖v‖ < eps`.
-#[inline(always)]
+#[inline]
 pub fn angle_rate<T: Real>(v: &Vec2<T>, v_dot: &Vec2<T>, eps: T) -> Option<T> {
     let n2 = v.norm_squared();
     if n2 < eps * eps {
@@ -96,7 +96,7 @@ pub fn angle_rate<T: Real>(v: &Vec2<T>, v_dot: &Vec2<T>, eps: T) -> Option<T> {
 }
 
 /// `sin` of the angle from `a` to `b`, `â × b̂`; `None` when either is shorter than `eps`.
-#[inline(always)]
+#[inline]
 pub fn sin_between<T: Real>(a: &Vec2<T>, b: &Vec2<T>, eps: T) -> Option<T> {
     let na = a.norm();
     let nb = b.norm();

@@ -1,4 +1,20 @@
-//! Scenarios, the simulation runner, metrics and logs.
+//! # gvf-sim
+//!
+//! The std side of gvf shared by the command line and the Python module: scenario files
+//! (TOML / JSON), validation with errors that name the key, the simulation runner, metrics and
+//! the paper's objectives, and Foxglove MCAP logs.
 
 pub mod contour;
+pub mod draw;
+mod error;
 pub mod foxglove;
+pub mod log;
+pub mod path;
+pub mod metrics;
+pub mod run;
+pub mod scenario;
+
+pub use error::ScenarioError;
+pub use path::SimPath;
+pub use scenario::{Scenario, ScenarioFile};
+pub use run::{Report, RunResult, run};

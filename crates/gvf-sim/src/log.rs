@@ -1,0 +1,238 @@
+//! The Foxglove MCAP log of a run: scene (path in the target frame, obstacles' two circles,
+//! vehicle trails), transforms, one state channel per vehicle and metadata (scenario, report).
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use serde_json::{Value, json};
+
+use crate::foxglove::{
+    Color, FoxgloveSchema, FrameTransform, LogError, McapLog, Pose, Quaternion, SceneEntity, SceneUpdate,
+    Timestamp, Vector3, circle_loop, line_strip,
+};
+use crate::run::RunResult;
+use crate::scenario::Scenario;
+
+/// Name of the fixed frame.
+pub const WORLD: &str = "world";
+/// Name of the target frame.
+pub const TARGET: &str = "target";
+/// Seconds between re-sends of the static scene (path, obstacle circles, vehicle markers).
+const SCENE_PERIOD_S: f64 = 10.0;
+/// Seconds between trail updates.
+const TRAIL_PERIOD_S: f64 = 1.0;
+
+/// The JSON Schema of the per-vehicle state channel (`gvf.VehicleState`).
+pub fn state_schema() -> Value {
+    let num = json!({"type": "number"});
+    let flag = json!({"type": "boolean"});
+    json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "gvf.VehicleState",
+        "description": "One evaluation of the composite guidance law (gvf-core Evaluation) and the vehicle state",
+        "type": "object",
+        "properties": {
+            "timestamp": {"type": "object", "properties": {"sec": {"type": "integer", "minimum": 0}, "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}}, "required": ["sec", "nsec"]},
+            "t": num, "x": num, "y": num, "psi": num,
+            "r": num, "r_d": num, "r_pd": num, "r_od": num,
+            "dominant": {"type": "integer", "minimum": -1},
+            "s_p": {"type": "number", "minimum": 0, "maximum": 1},
+            "phi": num,
+            "distance": {"type": ["number", "null"], "description": "|phi| / |grad phi|, m; null at a critical point"},
+            "heading_error": num,
+            "m_pd": {"type": "object", "properties": {"x": num, "y": num}, "required": ["x", "y"]},
+            "singular": flag, "infeasible": flag, "saturated": flag,
+            "obstacles": {"type": "array", "items": {
+                "type": "object",
+                "properties": {
+                    "name": {"type": "string"}, "phi_o": num,
+                    "region": {"enum": ["safe", "reactive", "repulsive"]},
+                    "s_p": {"type": "number", "minimum": 0, "maximum": 1},
+                    "r_od": num, "sign": {"enum": [-1.0, 1.0]}
+                },
+                "required": ["name", "phi_o", "region", "s_p", "r_od", "sign"]
+            }}
+        },
+        "required": ["timestamp", "t", "x", "y", "psi", "r", "r_d", "r_pd", "r_od", "dominant", "s_p", "phi",
+                     "distance", "heading_error", "m_pd", "singular", "infeasible", "saturated", "obstacles"]
+    })
+}
+
+fn nanos(t: f64) -> u64 {
+    (t * 1e9).round().max(0.0) as u64
+}
+
+fn transform(ts: Timestamp, child: &str, x: f64, y: f64, yaw: f64) -> FrameTransform {
+    FrameTransform {
+        timestamp: ts,
+        parent_frame_id: WORLD.to_string(),
+        child_frame_id: child.to_string(),
+        translation: Vector3::new(x, y, 0.0),
+        rotation: Quaternion::from_yaw(yaw),
+    }
+}
+
+const PATH_COLOR: Color = Color { r: 0.1, g: 0.6, b: 0.2, a: 1.0 };
+const REACTIVE_COLOR: Color = Color { r: 1.0, g: 0.6, b: 0.0, a: 1.0 };
+const REPULSIVE_COLOR: Color = Color { r: 0.9, g: 0.1, b: 0.1, a: 1.0 };
+const TRAIL_COLORS: [Color; 4] = [
+    Color { r: 0.1, g: 0.4, b: 0.9, a: 1.0 },
+    Color { r: 0.6, g: 0.2, b: 0.8, a: 1.0 },
+    Color { r: 0.0, g: 0.7, b: 0.7, a: 1.0 },
+    Color { r: 0.5, g: 0.5, b: 0.5, a: 1.0 },
+];
+
+fn obstacle_frame(name: &str) -> String {
+    format!("obstacle/{name}")
+}
+
+fn static_scene(scenario: &Scenario, ts: Timestamp, path_lines: &[crate::draw::Polyline]) -> SceneUpdate {
+    let mut entities = Vec::new();
+    let mut path = SceneEntity::new(ts, TARGET, "path");
+    path.frame_locked = true;
+    for pl in path_lines {
+        path.lines.push(line_strip(&pl.points, 0.0, PATH_COLOR, 0.15, pl.closed));
+    }
+    entities.push(path);
+    for (i, o) in scenario.obstacles().iter().enumerate() {
+        let name = scenario.obstacle_name(i);
+        let mut e = SceneEntity::new(ts, &obstacle_frame(&name), &format!("obstacle/{name}"));
+        e.frame_locked = true;
+        e.lines.push(circle_loop([0.0, 0.0], o.reactive_radius(), 96, REACTIVE_COLOR, 0.1));
+        e.lines.push(circle_loop([0.0, 0.0], o.repulsive_radius(), 64, REPULSIVE_COLOR, 0.15));
+        entities.push(e);
+    }
+    for (k, v) in scenario.file.vehicles.iter().enumerate() {
+        let mut e = SceneEntity::new(ts, &v.name, &format!("vehicle/{}", v.name));
+        e.frame_locked = true;
+        e.arrows.push(crate::foxglove::ArrowPrimitive {
+            pose: Pose::IDENTITY,
+            shaft_length: 1.2,
+            shaft_diameter: 0.3,
+            head_length: 0.8,
+            head_diameter: 0.8,
+            color: TRAIL_COLORS[k % TRAIL_COLORS.len()],
+        });
+        entities.push(e);
+    }
+    SceneUpdate { deletions: Vec::new(), entities }
+}
+
+/// Builds the MCAP log of `result` (a run of `scenario`) in memory. The same inputs give the
+/// same bytes.
+pub fn mcap_bytes(scenario: &Scenario, result: &RunResult) -> Result<Vec<u8>, LogError> {
+    let mut log = McapLog::new()?;
+    let tf = log.add_foxglove_channel("/tf", FoxgloveSchema::FrameTransform)?;
+    let scene = log.add_foxglove_channel("/scene", FoxgloveSchema::SceneUpdate)?;
+    let schema = state_schema();
+    let mut state_channels = Vec::new();
+    for v in &result.vehicles {
+        state_channels.push(log.add_json_channel(&format!("/vehicle/{}/state", v.name), "gvf.VehicleState", &schema)?);
+    }
+    let mut meta = BTreeMap::new();
+    meta.insert("name".to_string(), scenario.file.name.clone());
+    meta.insert("toml".to_string(), scenario.source.clone());
+    meta.insert("generator".to_string(), format!("gvf {}", env!("CARGO_PKG_VERSION")));
+    log.write_metadata("scenario", &meta)?;
+    let mut rep = BTreeMap::new();
+    rep.insert("json".to_string(), serde_json::to_string_pretty(&result.report)?);
+    log.write_metadata("report", &rep)?;
+
+    let path_lines = crate::draw::path_polylines(scenario);
+    let obstacle_names: Vec<String> = (0..scenario.obstacles().len()).map(|i| scenario.obstacle_name(i)).collect();
+    let n = result.target.t.len();
+    let mut next_scene = 0.0;
+    let mut next_trail = 0.0;
+    let mut trail_start = vec![0usize; result.vehicles.len()];
+    for k in 0..n {
+        let t = result.target.t[k];
+        let ns = nanos(t);
+        let ts = Timestamp::from_nanos(ns);
+        log.write(tf, ns, &transform(ts, TARGET, result.target.x[k], result.target.y[k], result.target.heading[k]))?;
+        for (i, o) in scenario.obstacles().iter().enumerate() {
+            let c = o.center_at(t);
+            log.write(tf, ns, &transform(ts, &obstacle_frame(&obstacle_names[i]), c.x, c.y, 0.0))?;
+        }
+        for v in &result.vehicles {
+            let s = &v.series;
+            log.write(tf, ns, &transform(ts, &v.name, s.x[k], s.y[k], s.psi[k]))?;
+        }
+        for (v, ch) in result.vehicles.iter().zip(&state_channels) {
+            log.write(*ch, ns, &state_message(ts, &v.series, k, &obstacle_names))?;
+        }
+        let last = k + 1 == n;
+        if t + 1e-9 >= next_scene {
+            log.write(scene, ns, &static_scene(scenario, ts, &path_lines))?;
+            next_scene += SCENE_PERIOD_S;
+        }
+        if t + 1e-9 >= next_trail || last {
+            let mut entities = Vec::new();
+            for (vi, v) in result.vehicles.iter().enumerate() {
+                let s = &v.series;
+                let chunk = (t / SCENE_PERIOD_S).floor() as usize;
+                let start = trail_start[vi];
+                let pts: Vec<[f64; 2]> = (start..=k).map(|j| [s.x[j], s.y[j]]).collect();
+                let mut e = SceneEntity::new(ts, WORLD, &format!("trail/{}/{chunk}", v.name));
+                e.lines.push(line_strip(&pts, 0.0, TRAIL_COLORS[vi % TRAIL_COLORS.len()], 0.1, false));
+                entities.push(e);
+                if ((t + TRAIL_PERIOD_S) / SCENE_PERIOD_S).floor() as usize > chunk {
+                    trail_start[vi] = k;
+                }
+            }
+            log.write(scene, ns, &SceneUpdate { deletions: Vec::new(), entities })?;
+            next_trail += TRAIL_PERIOD_S;
+        }
+    }
+    log.finish()
+}
+
+fn state_message(ts: Timestamp, s: &crate::run::Series, k: usize, names: &[String]) -> Value {
+    let obstacles: Vec<Value> = s
+        .obstacles
+        .iter()
+        .zip(names)
+        .map(|(o, name)| {
+            let region = ["safe", "reactive", "repulsive"][o.region[k] as usize];
+            json!({
+                "name": name,
+                "phi_o": o.phi_o[k],
+                "region": region,
+                "s_p": o.s_p[k],
+                "r_od": o.r_od[k],
+                "sign": o.sign[k],
+            })
+        })
+        .collect();
+    let d = s.distance[k];
+    json!({
+        "timestamp": ts,
+        "t": s.t[k], "x": s.x[k], "y": s.y[k], "psi": s.psi[k],
+        "r": s.r[k], "r_d": s.r_d[k], "r_pd": s.r_pd[k], "r_od": s.r_od[k],
+        "dominant": s.dominant[k], "s_p": s.s_p[k], "phi": s.phi[k],
+        "distance": if d.is_finite() { json!(d) } else { Value::Null },
+        "heading_error": s.heading_error[k],
+        "m_pd": {"x": s.m_pd_x[k], "y": s.m_pd_y[k]},
+        "singular": s.singular[k], "infeasible": s.infeasible[k], "saturated": s.saturated[k],
+        "obstacles": obstacles,
+    })
+}
+
+/// Writes `bytes` to `path` atomically: into a temporary file beside it, then renamed over it,
+/// so a failure never leaves a partial file and never clobbers an existing one.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().ok_or_else(|| std::io::Error::other("output path has no file name"))?;
+    let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
+    let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+/// Builds the log and writes it to `path` atomically.
+pub fn write_mcap(scenario: &Scenario, result: &RunResult, path: &Path) -> Result<u64, String> {
+    let bytes = mcap_bytes(scenario, result).map_err(|e| format!("building the log: {e}"))?;
+    write_atomic(path, &bytes).map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    Ok(bytes.len() as u64)
+}

@@ -1,0 +1,250 @@
+//! Metrics of a run and the paper's objectives O1 and O2 as pass/fail (definitions in
+//! `scenarios/README.md`, "Report").
+
+use gvf_core::{Evaluation, ObstacleEval, Region, Vec2};
+use serde::Serialize;
+
+/// The verdicts on the paper's objectives.
+#[derive(Clone, Debug, Serialize, PartialEq, Eq)]
+pub struct Objectives {
+    /// O1: `|φ|` stays finite, the vehicle converges to the path (distance `|φ|/‖∇φ‖` within the
+    /// tolerance from some time to the end) and ends outside every reactive area.
+    #[serde(rename = "O1")]
+    pub o1: bool,
+    /// O2: no entry into a repulsive area (a start inside one must be left for good), and every
+    /// reactive area entered (or started in) has been left by the end.
+    #[serde(rename = "O2")]
+    pub o2: bool,
+}
+
+/// Per-obstacle metrics.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct ObstacleMetrics {
+    /// The obstacle's name.
+    pub name: String,
+    /// Least `‖η − c_i‖ − R2` over the run, m (negative: inside the repulsive circle).
+    pub min_clearance_m: f64,
+    /// Safe → reactive-or-repulsive transitions.
+    pub reactive_entries: u32,
+    /// Reactive-or-repulsive → safe transitions.
+    pub reactive_exits: u32,
+    /// Transitions into the repulsive area.
+    pub repulsive_entries: u32,
+    /// Region at the end: `"safe"`, `"reactive"` or `"repulsive"`.
+    pub final_region: String,
+    /// Time spent inside the reactive circle, s.
+    pub time_in_reactive_s: f64,
+}
+
+/// The metrics of one vehicle's run. Field names are the report's JSON keys.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Metrics {
+    /// `|φ|` at the end.
+    pub final_abs_phi: f64,
+    /// The distance estimate `|φ| / ‖∇φ‖` at the end, m.
+    pub final_distance_m: f64,
+    /// Largest `|φ|` from the convergence time on; `null` if never converged.
+    pub max_abs_phi_after_convergence: Option<f64>,
+    /// First time from which the distance estimate stays within the tolerance to the end, s;
+    /// `null` if never.
+    pub convergence_time_s: Option<f64>,
+    /// Per obstacle, least distance to the centre minus the repulsive radius, m.
+    pub min_clearance_m: Vec<f64>,
+    /// Total reactive-area entries over all obstacles.
+    pub reactive_entries: u32,
+    /// Total reactive-area exits.
+    pub reactive_exits: u32,
+    /// Total repulsive-area entries.
+    pub repulsive_entries: u32,
+    /// Started inside some repulsive area.
+    pub started_in_repulsive: bool,
+    /// Obstacles whose reactive area the vehicle is still inside at the end (a deadlock when
+    /// it circles there).
+    pub ended_in_reactive: Vec<String>,
+    /// Largest `|r|` commanded, rad/s.
+    pub max_abs_turn_rate: f64,
+    /// `∫ r² dt`, rad²/s.
+    pub control_effort: f64,
+    /// Fraction of steps whose rate was limited by `max_turn_rate`.
+    pub saturated_fraction: f64,
+    /// Steps flagged singular.
+    pub singular_steps: u64,
+    /// Steps flagged infeasible.
+    pub infeasible_steps: u64,
+    /// Per-obstacle details.
+    pub obstacles: Vec<ObstacleMetrics>,
+}
+
+/// Accumulates metrics step by step.
+#[derive(Clone, Debug)]
+pub(crate) struct MetricsAcc {
+    tol: f64,
+    dt: f64,
+    steps: u64,
+    finite: bool,
+    last_far: Option<f64>,
+    first_t: f64,
+    samples: Vec<(f64, f64)>,
+    max_rate: f64,
+    effort: f64,
+    saturated: u64,
+    singular: u64,
+    infeasible: u64,
+    started_in_repulsive: bool,
+    obstacles: Vec<ObsAcc>,
+    last: Option<(f64, f64)>,
+}
+
+#[derive(Clone, Debug)]
+struct ObsAcc {
+    min_clearance: f64,
+    entries: u32,
+    exits: u32,
+    repulsive_entries: u32,
+    region: Option<Region>,
+    time_in: f64,
+}
+
+/// `‖∇φ‖` recovered from `m_pd = s E n − k_p1 φ n`: `‖m_pd‖ = ‖n‖ √(1 + (k_p1 φ)²)`.
+pub(crate) fn distance_estimate(ev: &Evaluation<f64>, k_p1: f64) -> f64 {
+    let grad = ev.m_pd.norm() / (k_p1 * ev.phi).hypot(1.0);
+    if grad > 0.0 { ev.phi.abs() / grad } else { f64::INFINITY }
+}
+
+impl MetricsAcc {
+    pub(crate) fn new(tol: f64, dt: f64, obstacles: usize) -> Self {
+        Self {
+            tol,
+            dt,
+            steps: 0,
+            finite: true,
+            last_far: None,
+            first_t: 0.0,
+            samples: Vec::new(),
+            max_rate: 0.0,
+            effort: 0.0,
+            saturated: 0,
+            singular: 0,
+            infeasible: 0,
+            started_in_repulsive: false,
+            obstacles: (0..obstacles)
+                .map(|_| ObsAcc { min_clearance: f64::INFINITY, entries: 0, exits: 0, repulsive_entries: 0, region: None, time_in: 0.0 })
+                .collect(),
+            last: None,
+        }
+    }
+
+    /// Records the evaluation at the start of a step (`stepped`) or the final state.
+    pub(crate) fn record(
+        &mut self,
+        t: f64,
+        eta: &Vec2<f64>,
+        ev: &Evaluation<f64>,
+        obs: &[ObstacleEval<f64>],
+        centers_r2: &[(Vec2<f64>, f64)],
+        k_p1: f64,
+        stepped: bool,
+    ) {
+        let d = distance_estimate(ev, k_p1);
+        self.finite &= ev.phi.is_finite() && ev.rate.is_finite();
+        if self.last.is_none() {
+            self.first_t = t;
+        }
+        if !(d <= self.tol) {
+            self.last_far = Some(t);
+        }
+        self.samples.push((t, ev.phi.abs()));
+        self.last = Some((ev.phi.abs(), d));
+        if stepped {
+            self.steps += 1;
+            self.max_rate = self.max_rate.max(ev.rate.abs());
+            self.effort += ev.rate * ev.rate * self.dt;
+            self.saturated += u64::from(ev.flags.saturated);
+            self.singular += u64::from(ev.flags.singular);
+            self.infeasible += u64::from(ev.flags.infeasible);
+        }
+        for (i, (acc, o)) in self.obstacles.iter_mut().zip(obs).enumerate() {
+            let (c, r2) = centers_r2[i];
+            acc.min_clearance = acc.min_clearance.min((eta - c).norm() - r2);
+            match acc.region {
+                None => {
+                    if o.region == Region::Repulsive {
+                        self.started_in_repulsive = true;
+                    }
+                }
+                Some(prev) => {
+                    if prev == Region::Safe && o.region != Region::Safe {
+                        acc.entries += 1;
+                    }
+                    if prev != Region::Safe && o.region == Region::Safe {
+                        acc.exits += 1;
+                    }
+                    if prev != Region::Repulsive && o.region == Region::Repulsive {
+                        acc.repulsive_entries += 1;
+                    }
+                }
+            }
+            if stepped && o.region != Region::Safe {
+                acc.time_in += self.dt;
+            }
+            acc.region = Some(o.region);
+        }
+    }
+
+    pub(crate) fn finish(self, names: &[String]) -> (Objectives, Metrics) {
+        let (final_abs_phi, final_distance) = self.last.unwrap_or((f64::NAN, f64::NAN));
+        let convergence_time = match self.last_far {
+            None => Some(self.first_t),
+            Some(t) if t < self.samples.last().map_or(f64::NEG_INFINITY, |s| s.0) => {
+                // Converged at the first sample after the last one that was too far.
+                self.samples.iter().find(|s| s.0 > t).map(|s| s.0)
+            }
+            Some(_) => None,
+        };
+        let max_after = convergence_time
+            .map(|tc| self.samples.iter().filter(|s| s.0 >= tc).map(|s| s.1).fold(0.0, f64::max));
+        let obstacles: Vec<ObstacleMetrics> = self
+            .obstacles
+            .iter()
+            .zip(names)
+            .map(|(a, n)| ObstacleMetrics {
+                name: n.clone(),
+                min_clearance_m: a.min_clearance,
+                reactive_entries: a.entries,
+                reactive_exits: a.exits,
+                repulsive_entries: a.repulsive_entries,
+                final_region: match a.region.unwrap_or_default() {
+                    Region::Safe => "safe",
+                    Region::Reactive => "reactive",
+                    Region::Repulsive => "repulsive",
+                }
+                .to_string(),
+                time_in_reactive_s: a.time_in,
+            })
+            .collect();
+        let ended_in: Vec<String> = obstacles.iter().filter(|o| o.final_region != "safe").map(|o| o.name.clone()).collect();
+        let repulsive_entries: u32 = obstacles.iter().map(|o| o.repulsive_entries).sum();
+        let ended_repulsive = obstacles.iter().any(|o| o.final_region == "repulsive");
+        let o1 = self.finite && convergence_time.is_some() && ended_in.is_empty();
+        let o2 = repulsive_entries == 0 && !ended_repulsive && ended_in.is_empty();
+        let metrics = Metrics {
+            final_abs_phi,
+            final_distance_m: final_distance,
+            max_abs_phi_after_convergence: max_after,
+            convergence_time_s: convergence_time,
+            min_clearance_m: obstacles.iter().map(|o| o.min_clearance_m).collect(),
+            reactive_entries: obstacles.iter().map(|o| o.reactive_entries).sum(),
+            reactive_exits: obstacles.iter().map(|o| o.reactive_exits).sum(),
+            repulsive_entries,
+            started_in_repulsive: self.started_in_repulsive,
+            ended_in_reactive: ended_in,
+            max_abs_turn_rate: self.max_rate,
+            control_effort: self.effort,
+            saturated_fraction: if self.steps > 0 { self.saturated as f64 / self.steps as f64 } else { 0.0 },
+            singular_steps: self.singular,
+            infeasible_steps: self.infeasible,
+            obstacles,
+        };
+        (Objectives { o1, o2 }, metrics)
+    }
+}

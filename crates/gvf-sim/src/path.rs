@@ -1,0 +1,39 @@
+//! The path a scenario names: a built-in shape or a formula, placed in the target frame.
+
+use gvf_core::{LevelSet, LevelSetEval, Placed, Shape, Vec2};
+
+use crate::error::ScenarioError;
+use crate::scenario::{PathKind, PathSpec, builtin_shape, place};
+
+/// A scenario's path: any built-in or a formula, with its placement.
+#[derive(Clone, Debug)]
+pub enum SimPath {
+    /// A built-in shape.
+    Builtin(Placed<Shape<f64>, f64>),
+}
+
+impl SimPath {
+    /// Builds the path of `[path]`.
+    pub fn from_spec(p: &PathSpec) -> Result<Self, ScenarioError> {
+        match p.kind {
+            PathKind::Expr => Err(ScenarioError::new("path.kind", "formula paths are not built yet")),
+            _ => Ok(Self::Builtin(place(p, builtin_shape(p)?)?)),
+        }
+    }
+
+    /// Checks `φ`, `∇φ`, `∇²φ` are finite at target-frame point `p`; the message says why not.
+    pub fn check_at(&self, p: &Vec2<f64>) -> Result<(), String> {
+        let e = self.eval(p);
+        let ok = e.value.is_finite() && e.gradient.iter().all(|x| x.is_finite()) && e.hessian.iter().all(|x| x.is_finite());
+        if ok { Ok(()) } else { Err(format!("not finite at target-frame point ({}, {})", p.x, p.y)) }
+    }
+}
+
+impl LevelSet<f64> for SimPath {
+    #[inline]
+    fn eval(&self, p: &Vec2<f64>) -> LevelSetEval<f64> {
+        match self {
+            Self::Builtin(b) => b.eval(p),
+        }
+    }
+}

@@ -1,0 +1,297 @@
+//! The simulation runner: every vehicle of a scenario in closed loop, sampled at the log rate,
+//! with metrics taken at every step.
+
+use gvf_core::{Latch, ObstacleEval, Region, Vec2, VehicleState};
+use serde::Serialize;
+
+use crate::metrics::{Metrics, MetricsAcc, Objectives, distance_estimate};
+use crate::scenario::Scenario;
+
+/// One obstacle's logged signals.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ObstacleSeries {
+    /// `φ_o`, m².
+    pub phi_o: Vec<f64>,
+    /// Region: 0 safe, 1 reactive, 2 repulsive.
+    pub region: Vec<u8>,
+    /// `S_p,i`.
+    pub s_p: Vec<f64>,
+    /// `r_od,i`, rad/s.
+    pub r_od: Vec<f64>,
+    /// Circulation sign `s_i` used.
+    pub sign: Vec<f64>,
+    /// Centre x, m.
+    pub center_x: Vec<f64>,
+    /// Centre y, m.
+    pub center_y: Vec<f64>,
+}
+
+/// One vehicle's logged signals, one entry per sample (at the log rate, from `t = 0` to the end).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Series {
+    /// Time, s.
+    pub t: Vec<f64>,
+    /// Position x, m.
+    pub x: Vec<f64>,
+    /// Position y, m.
+    pub y: Vec<f64>,
+    /// Heading `ψ`, rad.
+    pub psi: Vec<f64>,
+    /// Commanded rate `r`, rad/s.
+    pub r: Vec<f64>,
+    /// `r_d` before the limit, rad/s.
+    pub r_d: Vec<f64>,
+    /// `r_pd`, rad/s.
+    pub r_pd: Vec<f64>,
+    /// Dominant obstacle's `r_od`, rad/s.
+    pub r_od: Vec<f64>,
+    /// Dominant obstacle index, −1 when none.
+    pub dominant: Vec<i64>,
+    /// `S_p` (`W_p` with several obstacles).
+    pub s_p: Vec<f64>,
+    /// `φ`.
+    pub phi: Vec<f64>,
+    /// Distance estimate `|φ| / ‖∇φ‖`, m.
+    pub distance: Vec<f64>,
+    /// Angle from `m_pd` to `m_pr`, rad.
+    pub heading_error: Vec<f64>,
+    /// Path field `m_pd` (in `I`), x.
+    pub m_pd_x: Vec<f64>,
+    /// Path field `m_pd` (in `I`), y.
+    pub m_pd_y: Vec<f64>,
+    /// Singular flag.
+    pub singular: Vec<bool>,
+    /// Infeasible flag.
+    pub infeasible: Vec<bool>,
+    /// Saturated flag.
+    pub saturated: Vec<bool>,
+    /// Per obstacle.
+    pub obstacles: Vec<ObstacleSeries>,
+}
+
+/// The target frame at the sample times.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TargetSeries {
+    /// Time, s.
+    pub t: Vec<f64>,
+    /// `η_T` x, m.
+    pub x: Vec<f64>,
+    /// `η_T` y, m.
+    pub y: Vec<f64>,
+    /// `ψ_T`, rad.
+    pub heading: Vec<f64>,
+}
+
+/// One vehicle's report: the objectives and the metrics.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct VehicleReport {
+    /// Vehicle name.
+    pub name: String,
+    /// O1 / O2.
+    pub objectives: Objectives,
+    /// Metrics.
+    pub metrics: Metrics,
+}
+
+/// The report of a whole run (the CLI's `--report` JSON).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Report {
+    /// Scenario name.
+    pub scenario: String,
+    /// One per vehicle.
+    pub vehicles: Vec<VehicleReport>,
+    /// Validation warnings.
+    pub warnings: Vec<String>,
+}
+
+impl Report {
+    /// Whether every vehicle met O1 and O2.
+    pub fn all_objectives_met(&self) -> bool {
+        self.vehicles.iter().all(|v| v.objectives.o1 && v.objectives.o2)
+    }
+}
+
+/// One vehicle's run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VehicleRun {
+    /// Vehicle name.
+    pub name: String,
+    /// Logged signals.
+    pub series: Series,
+}
+
+/// The result of [`run`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunResult {
+    /// Per vehicle, in scenario order.
+    pub vehicles: Vec<VehicleRun>,
+    /// The target frame at the sample times.
+    pub target: TargetSeries,
+    /// The report.
+    pub report: Report,
+}
+
+fn region_code(r: Region) -> u8 {
+    match r {
+        Region::Safe => 0,
+        Region::Reactive => 1,
+        Region::Repulsive => 2,
+    }
+}
+
+/// Runs every vehicle of `scenario` (in parallel threads when there are several; the result
+/// does not depend on it).
+pub fn run(scenario: &Scenario) -> RunResult {
+    let n = scenario.file.vehicles.len();
+    let results: Vec<(VehicleRun, VehicleReport)> = if n == 1 {
+        vec![run_vehicle(scenario, 0)]
+    } else {
+        std::thread::scope(|s| {
+            let handles: Vec<_> = (0..n).map(|i| s.spawn(move || run_vehicle(scenario, i))).collect();
+            handles.into_iter().map(|h| h.join().expect("vehicle thread panicked")).collect()
+        })
+    };
+    let mut target = TargetSeries::default();
+    if let Some((v, _)) = results.first() {
+        for &t in &v.series.t {
+            let f = scenario.target().state_at(t);
+            target.t.push(t);
+            target.x.push(f.position.x);
+            target.y.push(f.position.y);
+            target.heading.push(f.heading);
+        }
+    }
+    let (vehicles, reports) = results.into_iter().unzip();
+    RunResult {
+        vehicles,
+        target,
+        report: Report { scenario: scenario.file.name.clone(), vehicles: reports, warnings: scenario.warnings().to_vec() },
+    }
+}
+
+fn run_vehicle(scenario: &Scenario, i: usize) -> (VehicleRun, VehicleReport) {
+    let spec = &scenario.file.vehicles[i];
+    let guidance = scenario.guidance(i);
+    let vehicle = scenario.unicycle(i);
+    let obstacles = scenario.obstacles();
+    let n_obs = obstacles.len();
+    let names: Vec<String> = (0..n_obs).map(|j| scenario.obstacle_name(j)).collect();
+    let dt = scenario.file.simulation.dt;
+    let steps = scenario.steps();
+    let every = scenario.log_every();
+    let k_p1 = scenario.file.gains.k_p1;
+    let mut latches = vec![Latch::Free; n_obs];
+    let mut out = vec![ObstacleEval::default(); n_obs];
+    let mut centers = vec![(Vec2::zeros(), 0.0); n_obs];
+    let mut acc = MetricsAcc::new(scenario.file.metrics.convergence_tolerance, dt, n_obs);
+    let mut series = Series { obstacles: vec![ObstacleSeries::default(); n_obs], ..Series::default() };
+    let mut state = VehicleState { position: Vec2::new(spec.position[0], spec.position[1]), heading: spec.heading };
+
+    let sample = |series: &mut Series, t: f64, s: &VehicleState<f64>, ev: &gvf_core::Evaluation<f64>, out: &[ObstacleEval<f64>]| {
+        series.t.push(t);
+        series.x.push(s.position.x);
+        series.y.push(s.position.y);
+        series.psi.push(s.heading);
+        series.r.push(ev.rate);
+        series.r_d.push(ev.rate_unlimited);
+        series.r_pd.push(ev.r_pd);
+        series.r_od.push(ev.r_od);
+        series.dominant.push(ev.dominant.map_or(-1, |d| d as i64));
+        series.s_p.push(ev.s_p);
+        series.phi.push(ev.phi);
+        series.distance.push(distance_estimate(ev, k_p1));
+        series.heading_error.push(ev.heading_error());
+        series.m_pd_x.push(ev.m_pd.x);
+        series.m_pd_y.push(ev.m_pd.y);
+        series.singular.push(ev.flags.singular);
+        series.infeasible.push(ev.flags.infeasible);
+        series.saturated.push(ev.flags.saturated);
+        for (j, (os, o)) in series.obstacles.iter_mut().zip(out).enumerate() {
+            let c = obstacles[j].center_at(t);
+            os.phi_o.push(o.phi_o);
+            os.region.push(region_code(o.region));
+            os.s_p.push(o.s_p);
+            os.r_od.push(o.r_od);
+            os.sign.push(o.sign);
+            os.center_x.push(c.x);
+            os.center_y.push(c.y);
+        }
+    };
+    let fill_centers = |centers: &mut [(Vec2<f64>, f64)], t: f64| {
+        for (c, o) in centers.iter_mut().zip(obstacles) {
+            *c = (o.center_at(t), o.repulsive_radius());
+        }
+    };
+
+    for k in 0..steps {
+        let t = k as f64 * dt;
+        let (next, ev) = vehicle.step(&guidance, t, dt, &state, &mut latches, &mut out);
+        fill_centers(&mut centers, t);
+        acc.record(t, &state.position, &ev, &out, &centers, k_p1, true);
+        if k % every == 0 {
+            sample(&mut series, t, &state, &ev, &out);
+        }
+        state = next;
+    }
+    let t_end = steps as f64 * dt;
+    guidance.update_latches(t_end, &state, &mut latches);
+    let ev = guidance.evaluate(t_end, &state, &latches, &mut out);
+    fill_centers(&mut centers, t_end);
+    acc.record(t_end, &state.position, &ev, &out, &centers, k_p1, false);
+    if steps % every == 0 {
+        sample(&mut series, t_end, &state, &ev, &out);
+    }
+    let (objectives, metrics) = acc.finish(&names);
+    (VehicleRun { name: spec.name.clone(), series }, VehicleReport { name: spec.name.clone(), objectives, metrics })
+}
+
+fn fmt_opt(x: Option<f64>, unit: &str) -> String {
+    x.map_or_else(|| "never".to_string(), |v| format!("{v:.2}{unit}"))
+}
+
+impl Report {
+    /// The report as people read it (the CLI prints this).
+    pub fn to_text(&self) -> String {
+        use std::fmt::Write as _;
+        let pf = |b: bool| if b { "PASS" } else { "FAIL" };
+        let mut s = String::new();
+        let _ = writeln!(s, "scenario {}", self.scenario);
+        for w in &self.warnings {
+            let _ = writeln!(s, "warning: {w}");
+        }
+        for v in &self.vehicles {
+            let m = &v.metrics;
+            let _ = writeln!(s, "vehicle {}", v.name);
+            let _ = writeln!(s, "  O1 path (bounded, converged, ends outside reactive areas): {}", pf(v.objectives.o1));
+            let _ = writeln!(s, "  O2 avoidance (no repulsive entry, every reactive area left): {}", pf(v.objectives.o2));
+            let _ = writeln!(
+                s,
+                "  final |phi| {:.3e} (distance {:.3e} m), converged at {}, max |phi| after {}",
+                m.final_abs_phi,
+                m.final_distance_m,
+                fmt_opt(m.convergence_time_s, " s"),
+                m.max_abs_phi_after_convergence.map_or_else(|| "-".to_string(), |x| format!("{x:.3e}"))
+            );
+            for o in &m.obstacles {
+                let _ = writeln!(
+                    s,
+                    "  obstacle {}: min clearance {:.2} m, reactive entries {} exits {}, repulsive entries {}, {:.1} s inside, ends {}",
+                    o.name, o.min_clearance_m, o.reactive_entries, o.reactive_exits, o.repulsive_entries, o.time_in_reactive_s, o.final_region
+                );
+            }
+            if !m.ended_in_reactive.is_empty() {
+                let _ = writeln!(s, "  still inside the reactive area of {} at the end (circling deadlock)", m.ended_in_reactive.join(", "));
+            }
+            let _ = writeln!(
+                s,
+                "  max |r| {:.3} rad/s, effort {:.3} rad^2/s, saturated {:.1}%, singular steps {}, infeasible steps {}",
+                m.max_abs_turn_rate,
+                m.control_effort,
+                100.0 * m.saturated_fraction,
+                m.singular_steps,
+                m.infeasible_steps
+            );
+        }
+        s
+    }
+}

@@ -1,0 +1,668 @@
+//! The scenario file: what a person writes (TOML, or the same structure as JSON / a Python
+//! dict), its validation, and the core objects built from it. Every key is documented in
+//! `scenarios/README.md`.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use gvf_core::{
+    Blend, Circle, Circulation, Ellipse, Gains, Guidance, Line, Obstacle, Placed, Shape, Sinusoid,
+    TargetMotion, Unicycle, Vec2,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{ScenarioError, core_error};
+use crate::path::SimPath;
+
+fn zero2() -> [f64; 2] {
+    [0.0, 0.0]
+}
+fn one_i8() -> i8 {
+    1
+}
+fn yes() -> bool {
+    true
+}
+
+/// The whole scenario file.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Scenario name (used in reports and logs).
+    pub name: String,
+    /// Free text: what the scenario shows.
+    #[serde(default)]
+    pub description: String,
+    /// Time settings.
+    pub simulation: SimulationSpec,
+    /// The desired path, in the target frame.
+    pub path: PathSpec,
+    /// The target frame's motion.
+    #[serde(default)]
+    pub target: TargetSpec,
+    /// Wind (or current).
+    #[serde(default)]
+    pub wind: WindSpec,
+    /// Gains `k_p1 k_p2 k_o1 k_o2`.
+    #[serde(default)]
+    pub gains: GainsSpec,
+    /// Bump constants `l_p l_o`.
+    #[serde(default)]
+    pub blend: BlendSpec,
+    /// One or more vehicles (each runs independently).
+    pub vehicles: Vec<VehicleSpec>,
+    /// Circular obstacles.
+    #[serde(default)]
+    pub obstacles: Vec<ObstacleSpec>,
+    /// Drawing settings.
+    #[serde(default)]
+    pub view: ViewSpec,
+    /// Metric settings.
+    #[serde(default)]
+    pub metrics: MetricsSpec,
+}
+
+/// `[simulation]`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSpec {
+    /// Simulated time, s.
+    pub duration: f64,
+    /// Integration step, s.
+    pub dt: f64,
+    /// Rate of logged samples, Hz (default 10).
+    #[serde(default = "default_log_rate")]
+    pub log_rate: f64,
+}
+fn default_log_rate() -> f64 {
+    10.0
+}
+
+/// The kinds of path.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum PathKind {
+    /// `φ = −sin θ (x − x₀) + cos θ (y − y₀)`: keys `point`, `angle`.
+    Line,
+    /// `φ = x² + y² − r²`: key `radius`.
+    Circle,
+    /// `φ = (b/a) x² + (a/b) y² − a b`: key `semi_axes = [a, b]`.
+    Ellipse,
+    /// `φ = y − A sin(k x + ϕ)`: keys `amplitude`, `wavelength` or `wavenumber`, `phase`.
+    Sinusoid,
+    /// A formula: keys `phi`, `params`.
+    Expr,
+}
+
+/// `[path]`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PathSpec {
+    /// Which shape.
+    pub kind: PathKind,
+    /// Circle radius, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius: Option<f64>,
+    /// Ellipse semi-axes `[a, b]` along the shape's x and y, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub semi_axes: Option<[f64; 2]>,
+    /// Sinusoid amplitude `A`, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub amplitude: Option<f64>,
+    /// Sinusoid wavelength `2π/k`, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wavelength: Option<f64>,
+    /// Sinusoid wavenumber `k`, rad/m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wavenumber: Option<f64>,
+    /// Sinusoid phase `ϕ`, rad.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub phase: Option<f64>,
+    /// Line: a point on it, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub point: Option<[f64; 2]>,
+    /// Line: direction angle, rad.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle: Option<f64>,
+    /// Formula `φ(x, y)`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub phi: Option<String>,
+    /// Formula parameters.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub params: Option<BTreeMap<String, f64>>,
+    /// Offset of the shape's origin in the target frame, m.
+    #[serde(default = "zero2")]
+    pub offset: [f64; 2],
+    /// Rotation of the shape in the target frame, rad.
+    #[serde(default)]
+    pub rotation: f64,
+    /// Direction of travel `s`: `1` (the paper's) or `-1`.
+    #[serde(default = "one_i8")]
+    pub direction: i8,
+}
+
+/// `[target]`: the target frame at `t = 0`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TargetSpec {
+    /// `η_T(0)`, m.
+    #[serde(default = "zero2")]
+    pub position: [f64; 2],
+    /// `v_T(0)`, m/s (turns with the frame when `turn_rate ≠ 0`).
+    #[serde(default = "zero2")]
+    pub velocity: [f64; 2],
+    /// `ψ_T(0)`, rad.
+    #[serde(default)]
+    pub heading: f64,
+    /// `ω_T`, rad/s.
+    #[serde(default)]
+    pub turn_rate: f64,
+}
+impl Default for TargetSpec {
+    fn default() -> Self {
+        Self { position: zero2(), velocity: zero2(), heading: 0.0, turn_rate: 0.0 }
+    }
+}
+
+/// `[wind]`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct WindSpec {
+    /// Constant wind (or current) `w`, m/s.
+    #[serde(default = "zero2")]
+    pub velocity: [f64; 2],
+    /// Whether the guidance knows `w` (else it uses `w = 0` while the vehicle drifts).
+    #[serde(default = "yes")]
+    pub known: bool,
+}
+impl Default for WindSpec {
+    fn default() -> Self {
+        Self { velocity: zero2(), known: true }
+    }
+}
+
+/// `[gains]`; defaults are the paper's case 2.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct GainsSpec {
+    /// `k_p1` (default 0.1).
+    pub k_p1: f64,
+    /// `k_p2`, 1/s (default 1).
+    pub k_p2: f64,
+    /// `k_o1`, 1/m² (default 0.1).
+    pub k_o1: f64,
+    /// `k_o2`, 1/s (default 1).
+    pub k_o2: f64,
+}
+impl Default for GainsSpec {
+    fn default() -> Self {
+        Self { k_p1: 0.1, k_p2: 1.0, k_o1: 0.1, k_o2: 1.0 }
+    }
+}
+
+/// `[blend]`; defaults are the paper's.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct BlendSpec {
+    /// `l_p`, m² (default 100).
+    pub l_p: f64,
+    /// `l_o`, m² (default 1).
+    pub l_o: f64,
+}
+impl Default for BlendSpec {
+    fn default() -> Self {
+        Self { l_p: 100.0, l_o: 1.0 }
+    }
+}
+
+/// `[[vehicles]]`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleSpec {
+    /// Unique name.
+    pub name: String,
+    /// `η(0)`, m.
+    pub position: [f64; 2],
+    /// `ψ(0)`, rad.
+    pub heading: f64,
+    /// Airspeed `u`, m/s.
+    pub speed: f64,
+    /// Turn-rate limit `r_max`, rad/s (none by default).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_turn_rate: Option<f64>,
+}
+
+/// `[[obstacles]]`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleSpec {
+    /// Name (default `O1`, `O2`, ... by position).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Centre at `t = 0`, m.
+    pub center: [f64; 2],
+    /// Constant velocity, m/s.
+    #[serde(default = "zero2")]
+    pub velocity: [f64; 2],
+    /// `R1`, m.
+    pub reactive_radius: f64,
+    /// `R2 < R1`, m.
+    pub repulsive_radius: f64,
+    /// `"ccw"` (default, the paper's), `"cw"` or `"auto"`.
+    #[serde(default)]
+    pub circulation: CirculationSpec,
+    /// Own `k_o1` (default: `gains.k_o1`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub k_o1: Option<f64>,
+    /// Own `k_o2` (default: `gains.k_o2`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub k_o2: Option<f64>,
+}
+
+/// `circulation = "ccw" | "cw" | "auto"`.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum CirculationSpec {
+    /// Counter-clockwise.
+    #[default]
+    Ccw,
+    /// Clockwise.
+    Cw,
+    /// Per encounter.
+    Auto,
+}
+
+/// `[view]`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct ViewSpec {
+    /// Box `[xmin, xmax, ymin, ymax]` (m, target frame) over which the path is drawn; default:
+    /// around the vehicles, target and obstacles.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bounds: Option<[f64; 4]>,
+}
+
+/// `[metrics]`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct MetricsSpec {
+    /// Distance to the path, `|φ| / ‖∇φ‖` (m), below which the vehicle counts as converged
+    /// (default 0.1).
+    pub convergence_tolerance: f64,
+}
+impl Default for MetricsSpec {
+    fn default() -> Self {
+        Self { convergence_tolerance: 0.1 }
+    }
+}
+
+/// A validated scenario, ready to run.
+#[derive(Clone, Debug)]
+pub struct Scenario {
+    /// The parsed file.
+    pub file: ScenarioFile,
+    /// The text it came from (TOML; for a dict, its TOML rendering).
+    pub source: String,
+    path: SimPath,
+    target: TargetMotion<f64>,
+    obstacles: Vec<Obstacle<f64>>,
+    gains: Gains<f64>,
+    blend: Blend<f64>,
+    warnings: Vec<String>,
+}
+
+fn v2(a: [f64; 2]) -> Vec2<f64> {
+    Vec2::new(a[0], a[1])
+}
+
+fn finite(key: &str, x: f64) -> Result<f64, ScenarioError> {
+    if x.is_finite() { Ok(x) } else { Err(ScenarioError::new(key, "must be a finite number")) }
+}
+fn finite2(key: &str, a: [f64; 2]) -> Result<Vec2<f64>, ScenarioError> {
+    finite(key, a[0])?;
+    finite(key, a[1])?;
+    Ok(v2(a))
+}
+fn positive(key: &str, x: f64) -> Result<f64, ScenarioError> {
+    if finite(key, x)? > 0.0 { Ok(x) } else { Err(ScenarioError::new(key, "must be greater than zero")) }
+}
+
+/// Turns a TOML deserialisation error into one line naming the key, found from the error's
+/// position: the table header above it and the key on its line.
+fn toml_error(text: &str, e: &toml::de::Error) -> ScenarioError {
+    let message = e.message().trim().replace('\n', " ");
+    let Some(span) = e.span() else { return ScenarioError::new("", message) };
+    let start = span.start.min(text.len());
+    let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line_no = text[..start].matches('\n').count() + 1;
+    let line = text[line_start..].lines().next().unwrap_or("");
+    let mut table = String::new();
+    let mut counts: BTreeMap<String, usize> = BTreeMap::new();
+    for l in text[..line_start].lines() {
+        let l = l.trim();
+        if let Some(name) = l.strip_prefix("[[").and_then(|r| r.split_once("]]")).map(|(n, _)| n.trim()) {
+            let n = counts.entry(name.to_string()).or_insert(0);
+            table = format!("{name}[{n}]");
+            *n += 1;
+        } else if let Some(name) = l.strip_prefix('[').and_then(|r| r.split_once(']')).map(|(n, _)| n.trim()) {
+            table = name.to_string();
+        }
+    }
+    let trimmed = line.trim();
+    let on_header = trimmed.starts_with('[');
+    if on_header {
+        // Errors about a whole table (a missing key) point at its header.
+        if let Some(name) = trimmed.strip_prefix("[[").and_then(|r| r.split_once("]]")).map(|(n, _)| n.trim()) {
+            table = format!("{name}[{}]", counts.get(name).copied().unwrap_or(0));
+        } else if let Some(name) = trimmed.strip_prefix('[').and_then(|r| r.split_once(']')).map(|(n, _)| n.trim()) {
+            table = name.to_string();
+        }
+    }
+    let key = if on_header {
+        table
+    } else {
+        let k = line.split_once('=').map_or("", |(k, _)| k.trim()).trim_matches('"');
+        match (table.is_empty(), k.is_empty()) {
+            (_, true) => table,
+            (true, false) => k.to_string(),
+            (false, false) => format!("{table}.{k}"),
+        }
+    };
+    let key = if key.is_empty() { format!("line {line_no}") } else { key };
+    ScenarioError::new(key, format!("{message} (line {line_no})"))
+}
+
+impl Scenario {
+    /// Parses and validates TOML text.
+    pub fn from_toml(text: &str) -> Result<Self, ScenarioError> {
+        let file: ScenarioFile = toml::from_str(text).map_err(|e| toml_error(text, &e))?;
+        Self::from_file_spec(file, text.to_string())
+    }
+
+    /// Reads, parses and validates a TOML file.
+    pub fn from_path(path: &Path) -> Result<Self, ScenarioError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| ScenarioError::new(path.display().to_string(), format!("cannot read: {e}")))?;
+        Self::from_toml(&text)
+    }
+
+    /// Parses and validates JSON text with the same structure as the TOML file.
+    pub fn from_json(text: &str) -> Result<Self, ScenarioError> {
+        let file: ScenarioFile = serde_json::from_str(text).map_err(|e| {
+            let msg = e.to_string();
+            ScenarioError::new("", msg)
+        })?;
+        let source = toml::to_string(&file).unwrap_or_default();
+        Self::from_file_spec(file, source)
+    }
+
+    /// Validates a parsed file.
+    pub fn from_file_spec(file: ScenarioFile, source: String) -> Result<Self, ScenarioError> {
+        if file.name.trim().is_empty() {
+            return Err(ScenarioError::new("name", "must not be empty"));
+        }
+        let sim = &file.simulation;
+        positive("simulation.duration", sim.duration)?;
+        positive("simulation.dt", sim.dt)?;
+        if sim.dt > sim.duration {
+            return Err(ScenarioError::new("simulation.dt", "must not exceed simulation.duration"));
+        }
+        positive("simulation.log_rate", sim.log_rate)?;
+        if sim.log_rate * sim.dt > 1.0 + 1e-9 {
+            return Err(ScenarioError::new("simulation.log_rate", "must not exceed 1 / simulation.dt"));
+        }
+        let path = SimPath::from_spec(&file.path)?;
+        let t = &file.target;
+        let target = TargetMotion::new(
+            finite2("target.position", t.position)?,
+            finite2("target.velocity", t.velocity)?,
+            finite("target.heading", t.heading)?,
+            finite("target.turn_rate", t.turn_rate)?,
+        )
+        .map_err(|e| core_error("", e))?;
+        let wind = finite2("wind.velocity", file.wind.velocity)?;
+        let g = &file.gains;
+        let gains = Gains::new(g.k_p1, g.k_p2, g.k_o1, g.k_o2).map_err(|e| core_error("gains", e))?;
+        let blend = Blend::new(file.blend.l_p, file.blend.l_o).map_err(|e| core_error("blend", e))?;
+        let mut obstacles = Vec::with_capacity(file.obstacles.len());
+        for (i, o) in file.obstacles.iter().enumerate() {
+            let pre = format!("obstacles[{i}]");
+            let mut ob = Obstacle::new(
+                finite2(&format!("{pre}.center"), o.center)?,
+                o.reactive_radius,
+                o.repulsive_radius,
+            )
+            .map_err(|e| core_error(&pre, e))?
+            .with_velocity(finite2(&format!("{pre}.velocity"), o.velocity)?)
+            .map_err(|e| core_error(&pre, e))?
+            .with_circulation(match o.circulation {
+                CirculationSpec::Ccw => Circulation::Ccw,
+                CirculationSpec::Cw => Circulation::Cw,
+                CirculationSpec::Auto => Circulation::Auto,
+            });
+            if o.k_o1.is_some() || o.k_o2.is_some() {
+                ob = ob
+                    .with_gains(o.k_o1.unwrap_or(g.k_o1), o.k_o2.unwrap_or(g.k_o2))
+                    .map_err(|e| core_error(&pre, e))?;
+            }
+            obstacles.push(ob);
+        }
+        if file.vehicles.is_empty() {
+            return Err(ScenarioError::new("vehicles", "at least one [[vehicles]] entry is needed"));
+        }
+        let mut names = std::collections::BTreeSet::new();
+        for (i, v) in file.vehicles.iter().enumerate() {
+            let pre = format!("vehicles[{i}]");
+            if v.name.trim().is_empty() {
+                return Err(ScenarioError::new(format!("{pre}.name"), "must not be empty"));
+            }
+            if !names.insert(v.name.as_str()) {
+                return Err(ScenarioError::new(format!("{pre}.name"), format!("duplicate vehicle name {:?}", v.name)));
+            }
+            finite2(&format!("{pre}.position"), v.position)?;
+            finite(&format!("{pre}.heading"), v.heading)?;
+            let u = positive(&format!("{pre}.speed"), v.speed)?;
+            if let Some(r) = v.max_turn_rate {
+                positive(&format!("{pre}.max_turn_rate"), r)?;
+            }
+            let rel = (wind - target.velocity).norm();
+            if u <= rel {
+                return Err(ScenarioError::new(
+                    format!("{pre}.speed"),
+                    format!(
+                        "{u} m/s is not faster than the target relative to the air (|wind - target.velocity| = {rel} m/s); the path law needs u > |w - v_T|"
+                    ),
+                ));
+            }
+            for (j, o) in obstacles.iter().enumerate() {
+                let rel = (wind - o.velocity()).norm();
+                if u <= rel {
+                    return Err(ScenarioError::new(
+                        format!("{pre}.speed"),
+                        format!(
+                            "{u} m/s is not faster than obstacles[{j}] relative to the air (|wind - velocity| = {rel} m/s); the avoidance law needs u > |w - v_i|"
+                        ),
+                    ));
+                }
+            }
+            let p = target.state_at(0.0).to_frame(&v2(v.position));
+            path.check_at(&p).map_err(|m| ScenarioError::new("path.phi", format!("{m} (at {pre}.position)")))?;
+        }
+        if let Some(b) = file.view.bounds {
+            for x in b {
+                finite("view.bounds", x)?;
+            }
+            if b[0] >= b[1] || b[2] >= b[3] {
+                return Err(ScenarioError::new("view.bounds", "must be [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax"));
+            }
+        }
+        positive("metrics.convergence_tolerance", file.metrics.convergence_tolerance)?;
+
+        let mut warnings = Vec::new();
+        let names: Vec<String> = (0..obstacles.len()).map(|i| obstacle_name(&file, i)).collect();
+        for i in 0..obstacles.len() {
+            for j in i + 1..obstacles.len() {
+                let (a, b) = (&obstacles[i], &obstacles[j]);
+                let d = closest_distance(a, b, sim.duration);
+                if d < a.reactive_radius() + b.reactive_radius() {
+                    warnings.push(format!(
+                        "obstacles {} and {} have overlapping reactive areas (centres {d:.2} m apart at closest); the overlap rule of guidance-math.md applies",
+                        names[i], names[j]
+                    ));
+                }
+            }
+        }
+        Ok(Self { file, source, path, target, obstacles, gains, blend, warnings })
+    }
+
+    /// Warnings found while validating (e.g. overlapping reactive areas).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+    /// The path.
+    pub fn path(&self) -> &SimPath {
+        &self.path
+    }
+    /// The target motion.
+    pub fn target(&self) -> &TargetMotion<f64> {
+        &self.target
+    }
+    /// The obstacles.
+    pub fn obstacles(&self) -> &[Obstacle<f64>] {
+        &self.obstacles
+    }
+    /// Obstacle `i`'s name (`O1`, `O2`, ... when unnamed).
+    pub fn obstacle_name(&self, i: usize) -> String {
+        obstacle_name(&self.file, i)
+    }
+    /// Number of integration steps, `round(duration / dt)`.
+    pub fn steps(&self) -> usize {
+        (self.file.simulation.duration / self.file.simulation.dt).round().max(1.0) as usize
+    }
+    /// Steps between logged samples, `max(1, round(1 / (log_rate dt)))`.
+    pub fn log_every(&self) -> usize {
+        let s = &self.file.simulation;
+        (1.0 / (s.log_rate * s.dt)).round().max(1.0) as usize
+    }
+
+    /// The guidance law for vehicle `i` (validated at load, so this cannot fail).
+    pub fn guidance(&self, i: usize) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
+        let v = &self.file.vehicles[i];
+        let w = if self.file.wind.known { v2(self.file.wind.velocity) } else { Vec2::zeros() };
+        let mut g = Guidance::new(&self.path, self.target, self.obstacles.as_slice(), self.gains, self.blend, v.speed, w)
+            .and_then(|g| g.with_direction(self.file.path.direction))
+            .expect("validated at load");
+        if let Some(r) = v.max_turn_rate {
+            g = g.with_max_turn_rate(r).expect("validated at load");
+        }
+        g
+    }
+
+    /// The true dynamics of vehicle `i`.
+    pub fn unicycle(&self, i: usize) -> Unicycle<f64> {
+        Unicycle::new(self.file.vehicles[i].speed, v2(self.file.wind.velocity)).expect("validated at load")
+    }
+
+    /// The box `[xmin, xmax, ymin, ymax]` (target frame, m) over which the path is drawn:
+    /// `view.bounds`, else a square about the target's start that covers the vehicles, the
+    /// obstacles and the target's whole motion, with a 20 % margin.
+    pub fn view_bounds(&self) -> [f64; 4] {
+        if let Some(b) = self.file.view.bounds {
+            return b;
+        }
+        let f0 = self.target.state_at(0.0);
+        let mut pts: Vec<Vec2<f64>> = self.file.vehicles.iter().map(|v| v2(v.position)).collect();
+        let dur = self.file.simulation.duration;
+        for o in &self.obstacles {
+            for t in [0.0, dur] {
+                let c = o.center_at(t);
+                let r = o.reactive_radius();
+                pts.push(c + Vec2::new(r, r));
+                pts.push(c - Vec2::new(r, r));
+            }
+        }
+        for k in 0..=16 {
+            pts.push(self.target.state_at(dur * f64::from(k) / 16.0).position);
+        }
+        let half = pts.iter().map(|p| (p - f0.position).amax()).fold(10.0_f64, f64::max) * 1.2;
+        [-half, half, -half, half]
+    }
+}
+
+fn obstacle_name(file: &ScenarioFile, i: usize) -> String {
+    file.obstacles[i].name.clone().unwrap_or_else(|| format!("O{}", i + 1))
+}
+
+/// Least distance between two constant-velocity centres over `[0, duration]`.
+fn closest_distance(a: &Obstacle<f64>, b: &Obstacle<f64>, duration: f64) -> f64 {
+    let d0 = a.center() - b.center();
+    let dv = a.velocity() - b.velocity();
+    let vv = dv.norm_squared();
+    let t = if vv > 0.0 { (-d0.dot(&dv) / vv).clamp(0.0, duration) } else { 0.0 };
+    (d0 + dv * t).norm()
+}
+
+/// Builds a built-in shape from `[path]` (keys checked against the kind).
+pub(crate) fn builtin_shape(p: &PathSpec) -> Result<Shape<f64>, ScenarioError> {
+    let used: &[&str] = match p.kind {
+        PathKind::Line => &["point", "angle"],
+        PathKind::Circle => &["radius"],
+        PathKind::Ellipse => &["semi_axes"],
+        PathKind::Sinusoid => &["amplitude", "wavelength", "wavenumber", "phase"],
+        PathKind::Expr => &["phi", "params"],
+    };
+    let present = [
+        ("radius", p.radius.is_some()),
+        ("semi_axes", p.semi_axes.is_some()),
+        ("amplitude", p.amplitude.is_some()),
+        ("wavelength", p.wavelength.is_some()),
+        ("wavenumber", p.wavenumber.is_some()),
+        ("phase", p.phase.is_some()),
+        ("point", p.point.is_some()),
+        ("angle", p.angle.is_some()),
+        ("phi", p.phi.is_some()),
+        ("params", p.params.is_some()),
+    ];
+    let kind = serde_json::to_value(p.kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
+    for (k, is) in present {
+        if is && !used.contains(&k) {
+            return Err(ScenarioError::new(format!("path.{k}"), format!("not a key of kind = \"{kind}\" (its keys: {})", used.join(", "))));
+        }
+    }
+    let need = |k: &str, v: Option<f64>| v.ok_or_else(|| ScenarioError::new(format!("path.{k}"), format!("required for kind = \"{kind}\"")));
+    let shape = match p.kind {
+        PathKind::Line => {
+            let point = p.point.unwrap_or([0.0, 0.0]);
+            Shape::Line(Line::new(finite2("path.point", point)?, finite("path.angle", p.angle.unwrap_or(0.0))?).map_err(|e| core_error("path", e))?)
+        }
+        PathKind::Circle => Shape::Circle(Circle::new(need("radius", p.radius)?).map_err(|e| core_error("path", e))?),
+        PathKind::Ellipse => {
+            let [a, b] = p.semi_axes.ok_or_else(|| ScenarioError::new("path.semi_axes", "required for kind = \"ellipse\""))?;
+            positive("path.semi_axes", a)?;
+            positive("path.semi_axes", b)?;
+            Shape::Ellipse(Ellipse::new(a, b).map_err(|e| core_error("path", e))?)
+        }
+        PathKind::Sinusoid => {
+            let k = match (p.wavelength, p.wavenumber) {
+                (Some(l), None) => std::f64::consts::TAU / positive("path.wavelength", l)?,
+                (None, Some(k)) => finite("path.wavenumber", k)?,
+                (Some(_), Some(_)) => return Err(ScenarioError::new("path.wavenumber", "give wavelength or wavenumber, not both")),
+                (None, None) => return Err(ScenarioError::new("path.wavelength", "required for kind = \"sinusoid\" (or wavenumber)")),
+            };
+            Shape::Sinusoid(
+                Sinusoid::new(finite("path.amplitude", need("amplitude", p.amplitude)?)?, k, finite("path.phase", p.phase.unwrap_or(0.0))?)
+                    .map_err(|e| core_error("path", e))?,
+            )
+        }
+        PathKind::Expr => unreachable!("formula paths are built by SimPath"),
+    };
+    Ok(shape)
+}
+
+/// Places a shape with `[path] offset, rotation`.
+pub(crate) fn place<L>(p: &PathSpec, shape: L) -> Result<Placed<L, f64>, ScenarioError> {
+    if !(p.direction == 1 || p.direction == -1) {
+        return Err(ScenarioError::new("path.direction", "must be 1 or -1"));
+    }
+    Placed::new(shape, finite2("path.offset", p.offset)?, finite("path.rotation", p.rotation)?).map_err(|e| core_error("path", e))
+}

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Runs every check and test of the project: formatting, lints, docs, the Rust tests, the
+# no_std build check (host and, when the target can be installed, Cortex-M4F), then builds the
+# Python wheel into a local virtualenv (.venv) and runs the Python and end-to-end tests.
+# Needs only the Rust toolchain (rustup) and Python 3.9+; installs everything else itself.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export CARGO_TERM_COLOR=never
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "cargo fmt --check"
+cargo fmt --all --check
+
+step "cargo clippy (all targets, warnings are errors)"
+cargo clippy --workspace --all-targets --release -- -D warnings
+
+step "cargo doc (warnings are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --release
+
+step "cargo test (workspace, release)"
+cargo test --workspace --release
+
+step "no_std check: gvf-core without std, linked into a #![no_std] staticlib (host)"
+cargo build --manifest-path crates/gvf-nostd-check/Cargo.toml --release
+if rustup target add thumbv7em-none-eabihf >/dev/null 2>&1; then
+  step "no_std check: thumbv7em-none-eabihf (Cortex-M4F)"
+  cargo build --manifest-path crates/gvf-nostd-check/Cargo.toml --release --target thumbv7em-none-eabihf
+else
+  echo "note: 'rustup target add thumbv7em-none-eabihf' was refused here; skipping the Cortex-M4F build"
+fi
+
+step "CLI binary (release) for the end-to-end tests"
+cargo build --release -p gvf-cli
+
+step "Python: fresh virtualenv .venv, wheel built from crates/gvf-py"
+python3 -m venv .venv
+.venv/bin/python -m pip install --quiet --upgrade pip
+.venv/bin/python -m pip install --quiet --force-reinstall ./crates/gvf-py
+.venv/bin/python -m pip install --quiet pytest mcap jsonschema numpy
+
+step "pytest: Python module and end-to-end tests"
+GVF_CLI="$PWD/target/release/gvf-cli" .venv/bin/python -m pytest -q crates/gvf-py/tests tests

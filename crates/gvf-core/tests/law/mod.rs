@@ -1,0 +1,5 @@
+//! The composite law as a whole: no NaN anywhere, constructor errors, closed-loop convergence.
+
+mod closed_loop;
+mod errors;
+mod finite;

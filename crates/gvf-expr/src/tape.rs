@@ -8,6 +8,10 @@
 //! Evaluation is one `match` per instruction over a fixed-size stack array: no recursion, no
 //! allocation.
 
+// The hyper-dual arithmetic is a handful of flops per function; it must inline into the
+// evaluation loop, which is the whole point of the tape.
+#![allow(clippy::inline_always)]
+
 use std::collections::HashMap;
 
 use crate::parse::{Bin, Node, Un};
@@ -17,6 +21,7 @@ use crate::parse::{Bin, Node, Un};
 /// evaluated on `x = (x, 1, 0, 0, 0, 0)`, `y = (y, 0, 1, 0, 0, 0)` gives `φ`, `∇φ` and `∇²φ`
 /// exactly (to rounding).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C, align(16))]
 pub(crate) struct Hd {
     pub(crate) v: f64,
     pub(crate) dx: f64,
@@ -36,13 +41,13 @@ impl Hd {
         yy: 0.0,
     };
 
-    #[inline]
+    #[inline(always)]
     fn constant(v: f64) -> Self {
         Self { v, ..Self::ZERO }
     }
 
     /// `f(a)` given `f(a.v)`, `f'(a.v)`, `f''(a.v)`.
-    #[inline]
+    #[inline(always)]
     fn chain(a: Self, f: f64, d1: f64, d2: f64) -> Self {
         Self {
             v: f,
@@ -55,7 +60,7 @@ impl Hd {
     }
 
     /// `f(a, b)` given `f` and its partials `fa, fb, faa, fab, fbb` at `(a.v, b.v)`.
-    #[inline]
+    #[inline(always)]
     fn chain2(a: Self, b: Self, f: f64, fa: f64, fb: f64, faa: f64, fab: f64, fbb: f64) -> Self {
         Self {
             v: f,
@@ -79,7 +84,7 @@ impl Hd {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn add(a: Self, b: Self) -> Self {
         Self {
             v: a.v + b.v,
@@ -91,7 +96,7 @@ impl Hd {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn sub(a: Self, b: Self) -> Self {
         Self {
             v: a.v - b.v,
@@ -103,7 +108,7 @@ impl Hd {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn scale(a: Self, c: f64) -> Self {
         Self {
             v: a.v * c,
@@ -115,7 +120,7 @@ impl Hd {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn mul(a: Self, b: Self) -> Self {
         Self {
             v: a.v * b.v,
@@ -127,18 +132,18 @@ impl Hd {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn sq(a: Self) -> Self {
         Self::chain(a, a.v * a.v, 2.0 * a.v, 2.0)
     }
 
-    #[inline]
+    #[inline(always)]
     fn recip(a: Self) -> Self {
         let r = 1.0 / a.v;
         Self::chain(a, r, -r * r, 2.0 * r * r * r)
     }
 
-    #[inline]
+    #[inline(always)]
     fn powi(a: Self, n: i32) -> Self {
         // aⁿ⁻² computed once; aⁿ⁻¹ and aⁿ from it, so a = 0 gives exact zeros for n ≥ 2.
         let p2 = a.v.powi(n - 2);
@@ -147,7 +152,7 @@ impl Hd {
         Self::chain(a, p1 * a.v, nf * p1, nf * (nf - 1.0) * p2)
     }
 
-    #[inline]
+    #[inline(always)]
     fn powf(a: Self, c: f64) -> Self {
         let p = a.v.powf(c);
         if a.v == 0.0 {
@@ -162,7 +167,7 @@ impl Hd {
         Self::chain(a, p, d1, (c - 1.0) * d1 / a.v)
     }
 
-    #[inline]
+    #[inline(always)]
     fn unary(a: Self, f: Un) -> Self {
         let v = a.v;
         match f {
@@ -217,7 +222,7 @@ impl Hd {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn binary(a: Self, b: Self, f: Bin) -> Self {
         let (u, w) = (a.v, b.v);
         match f {
@@ -264,108 +269,197 @@ impl Hd {
     }
 }
 
-/// An opcode. `imm` of [`Inst`] holds the constant operand where there is one.
+/// An opcode; `k` of [`Inst`] holds its constants.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 enum Op {
-    /// `imm`.
+    /// `k₀`.
     Const,
-    /// `f(a)`.
+    /// `k₀ a + k₁ b + k₂`: every linear part of a formula, fused.
+    Lin2,
+    /// `k₀ a + k₂`.
+    Aff,
+    /// `f(k₀ a + k₁)`: a function of an affine argument (`sin(k x + ϕ)`, `(x − x₀)²`).
     Un(Un),
+    /// `(k₀ a + k₁)²`.
+    Sq,
+    /// `(k₀ a + k₁)^k₂`, `k₂` an integer.
+    PowI,
+    /// `(k₀ a + k₁)^k₂`, `k₂` not an integer.
+    PowF,
+    /// `1 / (k₀ a + k₁)`.
+    Recip,
     /// `f(a, b)`.
     Bin(Bin),
-    /// `a + imm`.
-    AddC,
-    /// `imm · a`.
-    MulC,
-    /// `imm − a`.
-    RSubC,
-    /// `imm / a`.
-    RDivC,
-    /// `a²`.
-    Sq,
-    /// `a^imm`, `imm` an integer.
-    PowI,
-    /// `a^imm`, `imm` not an integer.
-    PowF,
 }
 
-/// One instruction: `r[dst] = op(r[a], r[b], imm)`.
+/// Where an operand comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Src {
+    /// The previous instruction's result, still in CPU registers.
+    Acc,
+    /// `x` (`(x, 1, 0, 0, 0, 0)`, never stored).
+    X,
+    /// `y` (`(y, 0, 1, 0, 0, 0)`, never stored).
+    Y,
+    /// A stored register.
+    Reg,
+}
+
+/// One instruction: `acc = op(a, b, k)`, where `a`, `b` come from `src_a`, `src_b`
+/// (register index `a`, `b` when [`Src::Reg`]); the result is also stored in `r[dst]` when
+/// `store` (that is, when a later instruction other than the next one needs it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Inst {
     op: Op,
+    src_a: Src,
+    src_b: Src,
+    store: bool,
+    /// The affine argument `k₀ a + k₁` of a one-argument function is not `a`.
+    affine: bool,
     dst: u16,
     a: u16,
     b: u16,
-    imm: f64,
+    k: [f64; 3],
+}
+
+/// Where the result is found after the last instruction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Out {
+    Acc,
+    X,
+    Y,
+    Reg(u16),
 }
 
 /// The compiled formula.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Tape {
     insts: Vec<Inst>,
-    /// Registers used (≥ 2: `x` and `y` are loaded into registers 0 and 1).
+    /// Stored registers used.
     regs: usize,
-    out: u16,
+    out: Out,
 }
 
-/// An SSA value: `0` is `x`, `1` is `y`, `k + 2` the result of instruction `k`.
+/// A value during compilation, kept symbolic while it is linear so that chains of `+ − ·c /c`
+/// become one instruction. Ids: `0` is `x`, `1` is `y`, `k + 2` the result of instruction `k`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Val {
-    Id(u32),
+    /// A constant.
     C(f64),
+    /// `m v + c`.
+    Aff(u32, f64, f64),
+    /// `m₁ v₁ + m₂ v₂ + c`, `v₁ ≠ v₂`.
+    Lin(u32, f64, u32, f64, f64),
 }
+
+type Key = (Op, u32, u32, [u64; 3]);
 
 #[derive(Default)]
 struct Builder {
-    /// `(op, a, b, imm bits)` per instruction, operands as SSA ids.
-    ssa: Vec<(Op, u32, u32, u64)>,
-    seen: HashMap<(Op, u32, u32, u64), u32>,
+    ssa: Vec<Key>,
+    seen: HashMap<Key, u32>,
 }
 
 /// Integer exponents up to this size become [`Op::PowI`].
 const MAX_POWI: f64 = 64.0;
 
 impl Builder {
-    fn push(&mut self, op: Op, a: u32, b: u32, imm: f64) -> Val {
+    fn push(&mut self, op: Op, a: u32, b: u32, k: [f64; 3]) -> u32 {
         // Commutative operations share one key whatever the operand order.
         let (a, b) = match op {
-            Op::Bin(Bin::Add | Bin::Mul | Bin::Hypot) if b < a => (b, a),
+            Op::Bin(Bin::Mul | Bin::Hypot) if b < a => (b, a),
             _ => (a, b),
         };
-        let key = (op, a, b, imm.to_bits());
+        let key = (op, a, b, k.map(f64::to_bits));
         if let Some(&id) = self.seen.get(&key) {
-            return Val::Id(id);
+            return id;
         }
         let id = self.ssa.len() as u32 + 2;
         self.ssa.push(key);
         self.seen.insert(key, id);
-        Val::Id(id)
+        id
     }
 
-    fn reg(&mut self, v: Val) -> u32 {
+    /// An id holding `v`, emitting an instruction if `v` is not already a plain value.
+    fn id(&mut self, v: Val) -> u32 {
         match v {
-            Val::Id(i) => i,
-            Val::C(c) => match self.push(Op::Const, 0, 0, c) {
-                Val::Id(i) => i,
-                Val::C(_) => unreachable!(),
-            },
+            Val::C(c) => self.push(Op::Const, 0, 0, [c, 0.0, 0.0]),
+            Val::Aff(a, m, c) if m == 1.0 && c == 0.0 => a,
+            Val::Aff(a, m, c) => self.push(Op::Aff, a, 0, [m, 0.0, c]),
+            Val::Lin(a, ma, b, mb, c) => {
+                // Canonical order, for sharing.
+                let (a, ma, b, mb) = if b < a {
+                    (b, mb, a, ma)
+                } else {
+                    (a, ma, b, mb)
+                };
+                self.push(Op::Lin2, a, b, [ma, mb, c])
+            }
         }
+    }
+
+    /// `v` as `m a + c` (materialising a two-term combination).
+    fn affine(&mut self, v: Val) -> (u32, f64, f64) {
+        match v {
+            Val::Aff(a, m, c) => (a, m, c),
+            v => (self.id(v), 1.0, 0.0),
+        }
+    }
+
+    fn plain(id: u32) -> Val {
+        Val::Aff(id, 1.0, 0.0)
+    }
+
+    fn scale(v: Val, s: f64) -> Val {
+        match v {
+            Val::C(c) => Val::C(c * s),
+            Val::Aff(a, m, c) => Val::Aff(a, m * s, c * s),
+            Val::Lin(a, ma, b, mb, c) => Val::Lin(a, ma * s, b, mb * s, c * s),
+        }
+    }
+
+    fn add(&mut self, u: Val, v: Val) -> Val {
+        match (u, v) {
+            (Val::C(a), Val::C(b)) => Val::C(a + b),
+            (Val::C(k), Val::Aff(a, m, c)) | (Val::Aff(a, m, c), Val::C(k)) => {
+                Val::Aff(a, m, c + k)
+            }
+            (Val::C(k), Val::Lin(a, ma, b, mb, c)) | (Val::Lin(a, ma, b, mb, c), Val::C(k)) => {
+                Val::Lin(a, ma, b, mb, c + k)
+            }
+            (Val::Aff(a, ma, ca), Val::Aff(b, mb, cb)) => {
+                if a == b {
+                    Val::Aff(a, ma + mb, ca + cb)
+                } else {
+                    Val::Lin(a, ma, b, mb, ca + cb)
+                }
+            }
+            (Val::Lin(..), _) => {
+                let (a, m, c) = self.affine(u);
+                self.add(Val::Aff(a, m, c), v)
+            }
+            (_, Val::Lin(..)) => {
+                let (b, m, c) = self.affine(v);
+                self.add(u, Val::Aff(b, m, c))
+            }
+        }
+    }
+
+    /// `f(v)` for a one-argument function, the affine part of `v` fused in.
+    fn unary(&mut self, op: Op, v: Val, k2: f64) -> Val {
+        let (a, m, c) = self.affine(v);
+        Self::plain(self.push(op, a, 0, [m, c, k2]))
     }
 
     fn emit(&mut self, n: &Node) -> Val {
         match n {
             Node::Const(c) => Val::C(*c),
-            Node::X => Val::Id(0),
-            Node::Y => Val::Id(1),
-            Node::Un(f, a) => match self.emit(a) {
-                Val::C(c) => Val::C(f.apply(c)),
-                Val::Id(a) => {
-                    if *f == Un::Neg {
-                        self.push(Op::MulC, a, 0, -1.0)
-                    } else {
-                        self.push(Op::Un(*f), a, 0, 0.0)
-                    }
-                }
+            Node::X => Self::plain(0),
+            Node::Y => Self::plain(1),
+            Node::Un(f, a) => match (f, self.emit(a)) {
+                (f, Val::C(c)) => Val::C(f.apply(c)),
+                (Un::Neg, v) => Self::scale(v, -1.0),
+                (f, v) => self.unary(Op::Un(*f), v, 0.0),
             },
             Node::Bin(f, a, b) => {
                 let (a, b) = (self.emit(a), self.emit(b));
@@ -375,68 +469,45 @@ impl Builder {
     }
 
     fn binary(&mut self, f: Bin, a: Val, b: Val) -> Val {
-        use Val::{C, Id};
+        use Val::C;
         match (f, a, b) {
             (_, C(a), C(b)) => C(f.apply(a, b)),
-            (Bin::Add, Id(a), C(c)) | (Bin::Add, C(c), Id(a)) => {
-                if c == 0.0 {
-                    Id(a)
-                } else {
-                    self.push(Op::AddC, a, 0, c)
-                }
+            (Bin::Add, a, b) => self.add(a, b),
+            (Bin::Sub, a, b) => self.add(a, Self::scale(b, -1.0)),
+            (Bin::Mul, v, C(c)) | (Bin::Mul, C(c), v) => Self::scale(v, c),
+            (Bin::Div, v, C(c)) => Self::scale(v, 1.0 / c),
+            (Bin::Div, C(c), v) => {
+                let r = self.unary(Op::Recip, v, 0.0);
+                Self::scale(r, c)
             }
-            (Bin::Sub, Id(a), C(c)) => {
-                if c == 0.0 {
-                    Id(a)
-                } else {
-                    self.push(Op::AddC, a, 0, -c)
-                }
-            }
-            (Bin::Sub, C(c), Id(a)) => self.push(Op::RSubC, a, 0, c),
-            (Bin::Mul, Id(a), C(c)) | (Bin::Mul, C(c), Id(a)) => {
-                if c == 1.0 {
-                    Id(a)
-                } else {
-                    self.push(Op::MulC, a, 0, c)
-                }
-            }
-            (Bin::Mul, Id(a), Id(b)) if a == b => self.push(Op::Sq, a, 0, 0.0),
-            (Bin::Div, Id(a), C(c)) => {
-                if c == 1.0 {
-                    Id(a)
-                } else {
-                    self.push(Op::MulC, a, 0, 1.0 / c)
-                }
-            }
-            (Bin::Div, C(c), Id(a)) => self.push(Op::RDivC, a, 0, c),
-            (Bin::Pow, Id(a), C(c)) => {
+            (Bin::Pow, v, C(c)) => {
                 if c == 0.0 {
                     C(1.0)
                 } else if c == 1.0 {
-                    Id(a)
+                    v
                 } else if c == 2.0 {
-                    self.push(Op::Sq, a, 0, 0.0)
+                    self.unary(Op::Sq, v, 0.0)
                 } else if c == 0.5 {
-                    self.push(Op::Un(Un::Sqrt), a, 0, 0.0)
+                    self.unary(Op::Un(Un::Sqrt), v, 0.0)
                 } else if c == -1.0 {
-                    self.push(Op::RDivC, a, 0, 1.0)
+                    self.unary(Op::Recip, v, 0.0)
                 } else if c.fract() == 0.0 && c.abs() <= MAX_POWI {
-                    self.push(Op::PowI, a, 0, c)
+                    self.unary(Op::PowI, v, c)
                 } else {
-                    self.push(Op::PowF, a, 0, c)
+                    self.unary(Op::PowF, v, c)
                 }
             }
             // cʷ = exp(w ln c) for c > 0.
-            (Bin::Pow, C(c), Id(b)) if c > 0.0 => {
-                let t = self.binary(Bin::Mul, C(c.ln()), Id(b));
-                match t {
-                    Id(t) => self.push(Op::Un(Un::Exp), t, 0, 0.0),
-                    C(t) => C(t.exp()),
-                }
+            (Bin::Pow, C(c), v) if c > 0.0 => {
+                let t = Self::scale(v, c.ln());
+                self.unary(Op::Un(Un::Exp), t, 0.0)
             }
             (f, a, b) => {
-                let (a, b) = (self.reg(a), self.reg(b));
-                self.push(Op::Bin(f), a, b, 0.0)
+                let (a, b) = (self.id(a), self.id(b));
+                if f == Bin::Mul && a == b {
+                    return Self::plain(self.push(Op::Sq, a, 0, [1.0, 0.0, 0.0]));
+                }
+                Self::plain(self.push(Op::Bin(f), a, b, [0.0; 3]))
             }
         }
     }
@@ -444,68 +515,101 @@ impl Builder {
 
 impl Tape {
     /// Compiles a folded tree (`None` if it needs more than `u16::MAX` values).
+    ///
+    /// The tree is emitted in post-order, so an operand is most often the result of the
+    /// instruction just before: that one is taken from the accumulator, which stays in CPU
+    /// registers, and only values needed later are stored (a round trip through memory costs
+    /// more than the arithmetic of a hyper-dual operation).
     pub(crate) fn compile(node: &Node) -> Option<Tape> {
         let mut b = Builder::default();
         let out = b.emit(node);
-        let out = b.reg(out);
+        let out = b.id(out);
         if b.ssa.len() + 2 > usize::from(u16::MAX) {
             return None;
         }
-        // Last use of every SSA id (the output lives to the end).
-        let n = b.ssa.len() + 2;
-        let mut last = vec![None::<usize>; n];
-        for (k, &(op, a, bb, _)) in b.ssa.iter().enumerate() {
+        let operands = |op: Op, a: u32, bb: u32| -> (Option<u32>, Option<u32>) {
             match op {
-                Op::Const => {}
-                Op::Bin(_) => {
-                    last[a as usize] = Some(k);
-                    last[bb as usize] = Some(k);
+                Op::Const => (None, None),
+                Op::Bin(_) | Op::Lin2 => (Some(a), Some(bb)),
+                _ => (Some(a), None),
+            }
+        };
+        let n = b.ssa.len() + 2;
+        let id_of = |k: usize| (k + 2) as u32;
+        // Whether each value is read from memory, and its last such read.
+        let mut stored = vec![false; n];
+        let mut last = vec![0usize; n];
+        for (k, &(op, a, bb, _)) in b.ssa.iter().enumerate() {
+            let (oa, ob) = operands(op, a, bb);
+            for o in [oa, ob].into_iter().flatten() {
+                // x, y are rebuilt, the previous result is in the accumulator.
+                if o >= 2 && (k == 0 || o != id_of(k - 1)) {
+                    stored[o as usize] = true;
+                    last[o as usize] = k;
                 }
-                _ => last[a as usize] = Some(k),
             }
         }
-        last[out as usize] = Some(usize::MAX);
-        // Linear-scan register allocation: registers 0, 1 hold x, y until their last use.
+        // The output is normally the root, emitted last, so it is in the accumulator.
+        let out_in_acc = out >= 2 && out == id_of(b.ssa.len().wrapping_sub(1));
+        if out >= 2 && !out_in_acc {
+            stored[out as usize] = true;
+            last[out as usize] = usize::MAX;
+        }
         let mut reg = vec![0u16; n];
-        reg[1] = 1;
         let mut free: Vec<u16> = Vec::new();
-        for id in [1usize, 0] {
-            if last[id].is_none() {
-                free.push(id as u16);
-            }
-        }
-        let mut regs = 2usize;
+        let mut regs = 0usize;
         let mut insts = Vec::with_capacity(b.ssa.len());
-        for (k, &(op, a, bb, imm)) in b.ssa.iter().enumerate() {
-            let (ra, rb) = (reg[a as usize], reg[bb as usize]);
-            let operands: &[u32] = match op {
-                Op::Const => &[],
-                Op::Bin(_) if a != bb => &[a, bb],
-                _ => &[a],
+        for (k, &(op, a, bb, kb)) in b.ssa.iter().enumerate() {
+            let src = |o: u32| match o {
+                0 => Src::X,
+                1 => Src::Y,
+                o if k > 0 && o == id_of(k - 1) => Src::Acc,
+                _ => Src::Reg,
             };
-            for &o in operands {
-                if last[o as usize] == Some(k) {
+            let (oa, ob) = operands(op, a, bb);
+            let (src_a, src_b) = (oa.map_or(Src::X, src), ob.map_or(Src::X, src));
+            let (ra, rb) = (reg[a as usize], reg[bb as usize]);
+            // Free the registers read for the last time here (before allocating the
+            // destination: operands are read before the result is written).
+            let mut read = [oa, ob];
+            if oa == ob {
+                read[1] = None;
+            }
+            for o in read.into_iter().flatten() {
+                if src(o) == Src::Reg && last[o as usize] == k {
                     free.push(reg[o as usize]);
                 }
             }
-            let dst = free.pop().unwrap_or_else(|| {
-                regs += 1;
-                (regs - 1) as u16
-            });
-            reg[k + 2] = dst;
+            let id = id_of(k) as usize;
+            let store = stored[id];
+            let dst = if store {
+                free.pop().unwrap_or_else(|| {
+                    regs += 1;
+                    (regs - 1) as u16
+                })
+            } else {
+                0
+            };
+            reg[id] = dst;
             insts.push(Inst {
                 op,
+                src_a,
+                src_b,
+                store,
+                affine: kb[0] != 1f64.to_bits() || kb[1] != 0f64.to_bits(),
                 dst,
                 a: ra,
                 b: rb,
-                imm: f64::from_bits(imm),
+                k: kb.map(f64::from_bits),
             });
         }
-        Some(Tape {
-            insts,
-            regs,
-            out: reg[out as usize],
-        })
+        let out = match out {
+            0 => Out::X,
+            1 => Out::Y,
+            _ if out_in_acc => Out::Acc,
+            o => Out::Reg(reg[o as usize]),
+        };
+        Some(Tape { insts, regs, out })
     }
 
     /// Number of instructions (for tests and docs).
@@ -513,7 +617,7 @@ impl Tape {
         self.insts.len()
     }
 
-    /// Number of registers the evaluation needs.
+    /// Number of stored registers the evaluation needs.
     pub(crate) fn registers(&self) -> usize {
         self.regs
     }
@@ -522,57 +626,86 @@ impl Tape {
     #[inline]
     pub(crate) fn eval(&self, x: f64, y: f64) -> Hd {
         match self.regs {
-            0..=4 => self.run::<4>(x, y),
-            5..=8 => self.run::<8>(x, y),
-            9..=16 => self.run::<16>(x, y),
-            17..=64 => self.run::<64>(x, y),
+            0 => self.run_on(&mut [], 0, x, y),
+            1..=4 => self.run::<4>(x, y),
+            5..=32 => self.run::<32>(x, y),
             _ => self.run_heap(x, y),
         }
     }
 
-    #[inline]
+    /// The tape on `N` registers (`N` a power of two ≥ `self.regs`).
+    #[inline(always)]
     fn run<const N: usize>(&self, x: f64, y: f64) -> Hd {
         let mut r = [Hd::ZERO; N];
-        self.run_on(&mut r, x, y)
+        self.run_on(&mut r, N - 1, x, y)
     }
 
     #[cold]
     fn run_heap(&self, x: f64, y: f64) -> Hd {
-        let mut r = vec![Hd::ZERO; self.regs];
-        self.run_on(&mut r, x, y)
+        let n = self.regs.next_power_of_two();
+        let mut r = vec![Hd::ZERO; n];
+        self.run_on(&mut r, n - 1, x, y)
     }
 
-    #[inline]
-    fn run_on(&self, r: &mut [Hd], x: f64, y: f64) -> Hd {
-        r[0] = Hd {
+    /// `mask = r.len() − 1` with `r.len()` a power of two: indices are masked, which lets the
+    /// compiler drop the bounds checks (the indices are in range anyway) without `unsafe`.
+    #[inline(always)]
+    fn run_on(&self, r: &mut [Hd], mask: usize, x: f64, y: f64) -> Hd {
+        let hx = Hd {
             v: x,
             dx: 1.0,
             ..Hd::ZERO
         };
-        r[1] = Hd {
+        let hy = Hd {
             v: y,
             dy: 1.0,
             ..Hd::ZERO
         };
+        let mut acc = Hd::ZERO;
         for i in &self.insts {
-            let a = r[usize::from(i.a)];
-            let v = match i.op {
-                Op::Const => Hd::constant(i.imm),
-                Op::Un(f) => Hd::unary(a, f),
-                Op::Bin(f) => Hd::binary(a, r[usize::from(i.b)], f),
-                Op::AddC => Hd {
-                    v: a.v + i.imm,
-                    ..a
-                },
-                Op::MulC => Hd::scale(a, i.imm),
-                Op::RSubC => Hd::sub(Hd::constant(i.imm), a),
-                Op::RDivC => Hd::scale(Hd::recip(a), i.imm),
-                Op::Sq => Hd::sq(a),
-                Op::PowI => Hd::powi(a, i.imm as i32),
-                Op::PowF => Hd::powf(a, i.imm),
+            let fetch = |s: Src, k: u16| match s {
+                Src::Acc => acc,
+                Src::X => hx,
+                Src::Y => hy,
+                Src::Reg => r[usize::from(k) & mask],
             };
-            r[usize::from(i.dst)] = v;
+            let a = fetch(i.src_a, i.a);
+            let [k0, k1, k2] = i.k;
+            // The affine argument of the one-argument functions.
+            let arg = || Hd {
+                v: k0 * a.v + k1,
+                ..Hd::scale(a, k0)
+            };
+            let v = match i.op {
+                Op::Const => Hd::constant(k0),
+                Op::Lin2 => {
+                    let b = fetch(i.src_b, i.b);
+                    Hd {
+                        v: k0 * a.v + k1 * b.v + k2,
+                        ..Hd::add(Hd::scale(a, k0), Hd::scale(b, k1))
+                    }
+                }
+                Op::Aff => Hd {
+                    v: k0 * a.v + k2,
+                    ..Hd::scale(a, k0)
+                },
+                Op::Un(f) => Hd::unary(arg(), f),
+                Op::Sq => Hd::sq(arg()),
+                Op::PowI => Hd::powi(arg(), k2 as i32),
+                Op::PowF => Hd::powf(arg(), k2),
+                Op::Recip => Hd::recip(arg()),
+                Op::Bin(f) => Hd::binary(a, fetch(i.src_b, i.b), f),
+            };
+            if i.store {
+                r[usize::from(i.dst) & mask] = v;
+            }
+            acc = v;
         }
-        r[usize::from(self.out)]
+        match self.out {
+            Out::Acc => acc,
+            Out::X => hx,
+            Out::Y => hy,
+            Out::Reg(k) => r[usize::from(k) & mask],
+        }
     }
 }

@@ -386,9 +386,9 @@ mod api {
 
     #[test]
     fn compiles_small() {
-        // x², y², +, −r²: four instructions, constants folded.
+        // x², y², then x² + y² − r² fused: three instructions, constants folded.
         let f = ExprPath::new("x^2 + y^2 - r^2", &[("r", 6.0)]).unwrap();
-        assert_eq!(f.instructions(), 4);
+        assert_eq!(f.instructions(), 3);
         assert!(f.registers() <= 3, "{}", f.registers());
         // sin(x) computed once.
         let g = ExprPath::new::<&str>("sin(x)^2 + sin(x) + sin(x)*y", &[]).unwrap();

@@ -602,8 +602,8 @@ fn closest_distance(a: &Obstacle<f64>, b: &Obstacle<f64>, duration: f64) -> f64 
     (d0 + dv * t).norm()
 }
 
-/// Builds a built-in shape from `[path]` (keys checked against the kind).
-pub(crate) fn builtin_shape(p: &PathSpec) -> Result<Shape<f64>, ScenarioError> {
+/// Checks that `[path]` has only the keys of its kind.
+pub(crate) fn builtin_keys_absent(p: &PathSpec) -> Result<(), ScenarioError> {
     let used: &[&str] = match p.kind {
         PathKind::Line => &["point", "angle"],
         PathKind::Circle => &["radius"],
@@ -629,6 +629,13 @@ pub(crate) fn builtin_shape(p: &PathSpec) -> Result<Shape<f64>, ScenarioError> {
             return Err(ScenarioError::new(format!("path.{k}"), format!("not a key of kind = \"{kind}\" (its keys: {})", used.join(", "))));
         }
     }
+    Ok(())
+}
+
+/// Builds a built-in shape from `[path]` (keys checked against the kind).
+pub(crate) fn builtin_shape(p: &PathSpec) -> Result<Shape<f64>, ScenarioError> {
+    builtin_keys_absent(p)?;
+    let kind = serde_json::to_value(p.kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
     let need = |k: &str, v: Option<f64>| v.ok_or_else(|| ScenarioError::new(format!("path.{k}"), format!("required for kind = \"{kind}\"")));
     let shape = match p.kind {
         PathKind::Line => {

@@ -1,1 +1,502 @@
-//! Zero-level-set extraction (marching squares).
+//! Zero-level-set extraction (marching squares): the path `φ = 0` of any
+//! [`LevelSet<f64>`] as polylines, for plots and logs.
+//!
+//! The box is sampled on a regular grid; on every grid edge whose end values have opposite
+//! signs the crossing is placed by linear interpolation and, optionally, refined by one Newton
+//! step (see [`zero_level_set`]). The crossings of a cell are joined pairwise (saddle cells,
+//! where the signs alternate around the cell, are decided by the sign of `φ` at the cell
+//! centre), and the segments are chained into polylines through the grid edges they share.
+//!
+//! Conventions of the result:
+//! - A closed curve comes out with `closed == true` **and** its first point repeated as its
+//!   last, so it can be drawn as is.
+//! - An open curve is clipped to the box: its two ends lie on the box boundary.
+//! - Every polyline is oriented with `φ < 0` on its left, i.e. along `E ∇φ`, the direction the
+//!   path field (14) travels with `s = +1` (counter-clockwise around a circle).
+
+use gvf_core::{LevelSet, Vec2};
+use std::collections::HashMap;
+use std::fmt;
+
+/// The most cells accepted along the longer side of the box.
+pub const MAX_CELLS: usize = 20_000;
+
+/// A piece of the zero level set, in target-frame coordinates (m).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Polyline {
+    /// The vertices `[x, y]`, m. For a closed curve the first point is repeated at the end.
+    pub points: Vec<[f64; 2]>,
+    /// Whether the curve closes on itself inside the box.
+    pub closed: bool,
+}
+
+impl Polyline {
+    /// The length of the polyline, m (for a closed one, the whole loop).
+    pub fn length(&self) -> f64 {
+        self.points
+            .windows(2)
+            .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+            .sum()
+    }
+}
+
+/// What was wrong with the arguments of [`zero_level_set`].
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum ContourError {
+    /// A bound is not finite, or `min ≥ max` on an axis.
+    Bounds,
+    /// `cells` is zero or above [`MAX_CELLS`].
+    Cells(usize),
+}
+
+impl fmt::Display for ContourError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Bounds => write!(f, "contour box: bounds must be finite with min < max"),
+            Self::Cells(n) => {
+                write!(f, "contour cells: {n} (must be between 1 and {MAX_CELLS})")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ContourError {}
+
+/// A grid edge: horizontal from node `(i, j)` to `(i + 1, j)`, or vertical from `(i, j)` to
+/// `(i, j + 1)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Edge {
+    H(usize, usize),
+    V(usize, usize),
+}
+
+/// The zero level set of `phi` inside the box `[x_min, x_max] × [y_min, y_max]` (m), on a grid
+/// of `cells` cells along the longer side (square-ish cells, at least one along the shorter).
+///
+/// With `refine`, each crossing is moved by one Newton step toward `φ = 0`:
+/// `p ← p − φ ∇φ / ‖∇φ‖²` inside the box, and along the box edge for the ends of open curves
+/// (so they stay on the boundary); a step longer than a cell, or not finite, is not taken.
+/// Marching squares misses features smaller than a cell (a circle that fits between grid
+/// nodes) and merges curves closer than a cell.
+///
+/// Cells with a non-finite corner value are skipped.
+pub fn zero_level_set<L: LevelSet<f64> + ?Sized>(
+    phi: &L,
+    x: [f64; 2],
+    y: [f64; 2],
+    cells: usize,
+    refine: bool,
+) -> Result<Vec<Polyline>, ContourError> {
+    let ([x0, x1], [y0, y1]) = (x, y);
+    if !(x0.is_finite() && x1.is_finite() && y0.is_finite() && y1.is_finite())
+        || x0 >= x1
+        || y0 >= y1
+    {
+        return Err(ContourError::Bounds);
+    }
+    if cells == 0 || cells > MAX_CELLS {
+        return Err(ContourError::Cells(cells));
+    }
+    let (w, h) = (x1 - x0, y1 - y0);
+    let (nx, ny) = if w >= h {
+        (cells, ((cells as f64 * h / w).round() as usize).max(1))
+    } else {
+        (((cells as f64 * w / h).round() as usize).max(1), cells)
+    };
+    let (hx, hy) = (w / nx as f64, h / ny as f64);
+    // Nodes: the last row and column are placed exactly on the bounds.
+    let node = |i: usize, j: usize| {
+        let px = if i == nx { x1 } else { x0 + i as f64 * hx };
+        let py = if j == ny { y1 } else { y0 + j as f64 * hy };
+        Vec2::new(px, py)
+    };
+    let mut val = vec![0.0; (nx + 1) * (ny + 1)];
+    for j in 0..=ny {
+        for i in 0..=nx {
+            val[j * (nx + 1) + i] = phi.value(&node(i, j));
+        }
+    }
+    let v = |i: usize, j: usize| val[j * (nx + 1) + i];
+    let inside = |f: f64| f < 0.0;
+
+    // Segments between edge crossings, and for each crossed edge the segments touching it.
+    let mut segments: Vec<[Edge; 2]> = Vec::new();
+    let mut touching: HashMap<Edge, Vec<usize>> = HashMap::new();
+    for j in 0..ny {
+        for i in 0..nx {
+            let c = [v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)];
+            if c.iter().any(|f| !f.is_finite()) {
+                continue;
+            }
+            let s = c.map(inside);
+            // Edges in order: bottom (c0–c1), right (c1–c2), top (c3–c2), left (c0–c3).
+            let e = [
+                Edge::H(i, j),
+                Edge::V(i + 1, j),
+                Edge::H(i, j + 1),
+                Edge::V(i, j),
+            ];
+            let crossed = [s[0] != s[1], s[1] != s[2], s[2] != s[3], s[3] != s[0]];
+            let k: Vec<usize> = (0..4).filter(|&k| crossed[k]).collect();
+            let pairs: Vec<[usize; 2]> = match k.len() {
+                2 => vec![[k[0], k[1]]],
+                4 => {
+                    // Saddle: c0, c2 on one side, c1, c3 on the other. If the centre is on
+                    // c0's side, c0 and c2 are connected through it and the crossings cut off
+                    // c1 (edges 0, 1) and c3 (edges 2, 3); otherwise c0 (3, 0) and c2 (1, 2).
+                    let centre = phi.value(&Vec2::new(
+                        x0 + (i as f64 + 0.5) * hx,
+                        y0 + (j as f64 + 0.5) * hy,
+                    ));
+                    if inside(centre) == s[0] {
+                        vec![[0, 1], [2, 3]]
+                    } else {
+                        vec![[3, 0], [1, 2]]
+                    }
+                }
+                _ => vec![],
+            };
+            for [a, b] in pairs {
+                let id = segments.len();
+                segments.push([e[a], e[b]]);
+                touching.entry(e[a]).or_default().push(id);
+                touching.entry(e[b]).or_default().push(id);
+            }
+        }
+    }
+
+    // The crossing point of each edge.
+    let mut points: HashMap<Edge, [f64; 2]> = HashMap::with_capacity(touching.len());
+    let max_step = hx.hypot(hy);
+    for &edge in touching.keys() {
+        let (a, b, fa, fb, on_boundary) = match edge {
+            Edge::H(i, j) => (
+                node(i, j),
+                node(i + 1, j),
+                v(i, j),
+                v(i + 1, j),
+                j == 0 || j == ny,
+            ),
+            Edge::V(i, j) => (
+                node(i, j),
+                node(i, j + 1),
+                v(i, j),
+                v(i, j + 1),
+                i == 0 || i == nx,
+            ),
+        };
+        let t = fa / (fa - fb);
+        let mut p = a + (b - a) * t;
+        if refine {
+            let e = phi.eval(&p);
+            let step = if on_boundary {
+                // Newton along the edge: keeps the end of an open curve on the boundary.
+                let d = (b - a).normalize();
+                let slope = e.gradient.dot(&d);
+                d * (-e.value / slope)
+            } else {
+                e.gradient * (-e.value / e.gradient.norm_squared())
+            };
+            let q = p + step;
+            let in_box = q.x >= x0 && q.x <= x1 && q.y >= y0 && q.y <= y1;
+            if step.iter().all(|s| s.is_finite()) && step.norm() <= max_step && in_box {
+                p = q;
+            }
+        }
+        points.insert(edge, [p.x, p.y]);
+    }
+
+    // Chain the segments: first from the open ends (edges touched once), then the loops.
+    let mut used = vec![false; segments.len()];
+    let mut out = Vec::new();
+    let trace = |start_seg: usize, start_edge: Edge, used: &mut Vec<bool>| {
+        let mut edges = vec![start_edge];
+        let (mut seg, mut at) = (start_seg, start_edge);
+        loop {
+            used[seg] = true;
+            let [a, b] = segments[seg];
+            at = if a == at { b } else { a };
+            edges.push(at);
+            match touching[&at].iter().find(|&&s| !used[s]) {
+                Some(&s) => seg = s,
+                None => break,
+            }
+        }
+        edges
+    };
+    let mut ends: Vec<Edge> = touching
+        .iter()
+        .filter(|(_, s)| s.len() == 1)
+        .map(|(e, _)| *e)
+        .collect();
+    ends.sort_by_key(|e| match *e {
+        Edge::H(i, j) => (0, j, i),
+        Edge::V(i, j) => (1, j, i),
+    });
+    for e in ends {
+        let s = touching[&e][0];
+        if !used[s] {
+            let edges = trace(s, e, &mut used);
+            out.push((edges, false));
+        }
+    }
+    for s in 0..segments.len() {
+        if !used[s] {
+            let start = segments[s][0];
+            let edges = trace(s, start, &mut used);
+            let closed = edges.last() == Some(&start);
+            out.push((edges, closed));
+        }
+    }
+
+    Ok(out
+        .into_iter()
+        .map(|(edges, closed)| {
+            let mut pts: Vec<[f64; 2]> = Vec::with_capacity(edges.len());
+            for e in &edges {
+                let p = points[e];
+                if pts.last() != Some(&p) {
+                    pts.push(p);
+                }
+            }
+            if closed && pts.first() != pts.last() {
+                pts.push(pts[0]);
+            }
+            orient(phi, &mut pts);
+            Polyline {
+                points: pts,
+                closed,
+            }
+        })
+        .filter(|p| p.points.len() >= 2)
+        .collect())
+}
+
+/// Reverses `pts` unless it runs along `E ∇φ` (with `φ < 0` on its left), by the sum over
+/// its segments of `t · E∇φ` at their midpoints.
+fn orient<L: LevelSet<f64> + ?Sized>(phi: &L, pts: &mut [[f64; 2]]) {
+    let along: f64 = pts
+        .windows(2)
+        .map(|w| {
+            let m = Vec2::new(0.5 * (w[0][0] + w[1][0]), 0.5 * (w[0][1] + w[1][1]));
+            let n = phi.gradient(&m);
+            let t = Vec2::new(w[1][0] - w[0][0], w[1][1] - w[0][1]);
+            let r = t.x * -n.y + t.y * n.x;
+            if r.is_finite() { r } else { 0.0 }
+        })
+        .sum();
+    if along < 0.0 {
+        pts.reverse();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gvf_core::{Circle, Ellipse, LevelSetEval, Mat2, Sinusoid};
+
+    /// `φ = φ₁ φ₂` for two circles: zero on both circles, a formula-free custom level set.
+    struct TwoCircles {
+        a: Vec2<f64>,
+        b: Vec2<f64>,
+        r: f64,
+    }
+
+    impl LevelSet<f64> for TwoCircles {
+        fn eval(&self, p: &Vec2<f64>) -> LevelSetEval<f64> {
+            let (da, db) = (p - self.a, p - self.b);
+            let (f1, f2) = (
+                da.norm_squared() - self.r * self.r,
+                db.norm_squared() - self.r * self.r,
+            );
+            let (g1, g2) = (da * 2.0, db * 2.0);
+            let h = Mat2::identity() * 2.0;
+            LevelSetEval {
+                value: f1 * f2,
+                gradient: g1 * f2 + g2 * f1,
+                hessian: h * f2 + h * f1 + g1 * g2.transpose() + g2 * g1.transpose(),
+            }
+        }
+    }
+
+    #[test]
+    fn circle_is_one_closed_ccw_polyline_on_the_radius() {
+        let c = Circle::new(6.0).unwrap();
+        let lines = zero_level_set(&c, [-10.0, 10.0], [-10.0, 10.0], 80, true).unwrap();
+        assert_eq!(lines.len(), 1);
+        let l = &lines[0];
+        assert!(l.closed);
+        assert_eq!(l.points.first(), l.points.last());
+        for p in &l.points {
+            let r = p[0].hypot(p[1]);
+            assert!((r - 6.0).abs() < 1e-3, "r = {r}");
+        }
+        let len = l.length();
+        assert!(
+            (len - 2.0 * std::f64::consts::PI * 6.0).abs() < 0.01 * len,
+            "length {len}"
+        );
+        // Counter-clockwise: positive signed area.
+        let area: f64 = l
+            .points
+            .windows(2)
+            .map(|w| w[0][0] * w[1][1] - w[1][0] * w[0][1])
+            .sum::<f64>()
+            / 2.0;
+        assert!(area > 0.0);
+    }
+
+    #[test]
+    fn refinement_beats_interpolation() {
+        let c = Circle::new(6.0).unwrap();
+        let err = |refine| {
+            let l = &zero_level_set(&c, [-10.0, 10.0], [-10.0, 10.0], 40, refine).unwrap()[0];
+            l.points
+                .iter()
+                .map(|p| (p[0].hypot(p[1]) - 6.0).abs())
+                .fold(0.0, f64::max)
+        };
+        assert!(
+            err(true) < 0.1 * err(false),
+            "{} vs {}",
+            err(true),
+            err(false)
+        );
+    }
+
+    #[test]
+    fn sinusoid_is_one_open_polyline_across_the_box() {
+        let s = Sinusoid::new(20.0, 2.0 * std::f64::consts::PI / 25.0, 0.0).unwrap();
+        let lines = zero_level_set(&s, [-50.0, 50.0], [-30.0, 30.0], 200, true).unwrap();
+        assert_eq!(lines.len(), 1);
+        let l = &lines[0];
+        assert!(!l.closed);
+        let (a, b) = (l.points[0], *l.points.last().unwrap());
+        let (lo, hi) = if a[0] < b[0] { (a, b) } else { (b, a) };
+        assert!(
+            (lo[0] + 50.0).abs() < 1e-9 && (hi[0] - 50.0).abs() < 1e-9,
+            "{lo:?} {hi:?}"
+        );
+        for p in &l.points {
+            assert!(s.value(&Vec2::new(p[0], p[1])).abs() < 1e-3, "{p:?}");
+        }
+        // With s = +1 the field travels along E∇φ = [−1, −A k cos]: toward −x.
+        assert!(a[0] > b[0]);
+    }
+
+    #[test]
+    fn ellipse() {
+        let e = Ellipse::new(8.0, 3.0).unwrap();
+        let lines = zero_level_set(&e, [-10.0, 10.0], [-5.0, 5.0], 100, true).unwrap();
+        assert_eq!(lines.len(), 1);
+        assert!(lines[0].closed);
+        for p in &lines[0].points {
+            let q = (p[0] / 8.0).powi(2) + (p[1] / 3.0).powi(2);
+            assert!((q - 1.0).abs() < 1e-4, "{p:?}");
+        }
+    }
+
+    #[test]
+    fn two_disjoint_circles() {
+        let f = TwoCircles {
+            a: Vec2::new(-5.0, 0.0),
+            b: Vec2::new(5.0, 1.0),
+            r: 3.0,
+        };
+        let lines = zero_level_set(&f, [-10.0, 10.0], [-6.0, 6.0], 120, true).unwrap();
+        assert_eq!(lines.len(), 2);
+        for l in &lines {
+            assert!(l.closed);
+            let len = l.length();
+            assert!(
+                (len - 2.0 * std::f64::consts::PI * 3.0).abs() < 0.05,
+                "{len}"
+            );
+        }
+    }
+
+    #[test]
+    fn clipped_circle_is_open() {
+        let c = Circle::new(6.0).unwrap();
+        let lines = zero_level_set(&c, [0.0, 10.0], [-10.0, 10.0], 50, true).unwrap();
+        assert_eq!(lines.len(), 1);
+        let l = &lines[0];
+        assert!(!l.closed);
+        for p in [l.points[0], *l.points.last().unwrap()] {
+            assert!(
+                p[0].abs() < 1e-9 && (p[1].abs() - 6.0).abs() < 1e-6,
+                "{p:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn curve_outside_the_box_gives_nothing() {
+        let c = Circle::new(6.0).unwrap();
+        assert!(
+            zero_level_set(&c, [20.0, 30.0], [20.0, 30.0], 50, true)
+                .unwrap()
+                .is_empty()
+        );
+        // Entirely inside the curve, too.
+        assert!(
+            zero_level_set(&c, [-1.0, 1.0], [-1.0, 1.0], 50, true)
+                .unwrap()
+                .is_empty()
+        );
+    }
+
+    #[test]
+    fn works_through_dyn() {
+        let c: &dyn LevelSet<f64> = &Circle::new(2.0).unwrap();
+        assert_eq!(
+            zero_level_set(c, [-3.0, 3.0], [-3.0, 3.0], 30, false)
+                .unwrap()
+                .len(),
+            1
+        );
+    }
+
+    #[test]
+    fn bad_arguments() {
+        let c = Circle::new(6.0).unwrap();
+        assert_eq!(
+            zero_level_set(&c, [1.0, 0.0], [0.0, 1.0], 10, true),
+            Err(ContourError::Bounds)
+        );
+        assert_eq!(
+            zero_level_set(&c, [0.0, f64::NAN], [0.0, 1.0], 10, true),
+            Err(ContourError::Bounds)
+        );
+        assert_eq!(
+            zero_level_set(&c, [0.0, 1.0], [0.0, 1.0], 0, true),
+            Err(ContourError::Cells(0))
+        );
+    }
+
+    #[test]
+    fn saddle_is_resolved_by_the_centre() {
+        // φ = x y − ε: a hyperbola near the origin; the cell around (0, 0) is a saddle.
+        struct Saddle(f64);
+        impl LevelSet<f64> for Saddle {
+            fn eval(&self, p: &Vec2<f64>) -> LevelSetEval<f64> {
+                LevelSetEval {
+                    value: p.x * p.y - self.0,
+                    gradient: Vec2::new(p.y, p.x),
+                    hessian: Mat2::new(0.0, 1.0, 1.0, 0.0),
+                }
+            }
+        }
+        for eps in [0.01, -0.01] {
+            let lines = zero_level_set(&Saddle(eps), [-1.0, 1.0], [-1.0, 1.0], 1, false).unwrap();
+            assert_eq!(lines.len(), 2, "eps {eps}");
+            for l in &lines {
+                // Each branch stays in one quadrant pair: x y has the sign of eps throughout.
+                for p in &l.points {
+                    assert!(p[0] * p[1] * eps >= 0.0, "eps {eps}: {p:?}");
+                }
+            }
+        }
+    }
+}

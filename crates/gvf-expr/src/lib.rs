@@ -35,9 +35,11 @@
 //! all three exactly (to rounding) in one pass by forward-mode automatic differentiation with
 //! second-order hyper-dual numbers `(v, ∂x, ∂y, ∂xx, ∂xy, ∂yy)`. The formula is parsed once, at
 //! construction, by a small recursive-descent parser; parameters and constants are substituted
-//! and constant sub-trees folded; the tree is compiled to a flat tape of register instructions
-//! with shared common sub-expressions, special opcodes for a constant operand (`a + c`, `c·a`,
-//! `c/a`, `a²`, integer powers) and registers reused after their last use. Evaluating is a
+//! and constant sub-trees folded; the tree is compiled to a flat tape of instructions with
+//! shared common sub-expressions, every linear part fused into one instruction
+//! (`k₀ a + k₁ b + k₂`), one-argument functions of an affine argument fused (`sin(k x + ϕ)`,
+//! `(x − x₀)²`, integer powers), and the operand that the previous instruction just produced
+//! kept in an accumulator in CPU registers (only values needed later are stored). Evaluating is a
 //! loop over the tape on a small stack array: no recursion, no allocation, no finite
 //! differences. Existing expression crates (e.g. `exmex`) differentiate symbolically one partial
 //! at a time: `∇²φ` would then be six separately evaluated expressions, several times slower

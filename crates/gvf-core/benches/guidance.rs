@@ -1,2 +1,172 @@
-//! Placeholder replaced below.
-fn main() {}
+//! Benchmarks of the composite law in the paper's case-2 configuration (guidance-math.md,
+//! "Paper scenarios"): one evaluation (f64 and f32, over 1024 seeded states of which a quarter
+//! lie inside a reactive area), one RK4 step, and the whole 450 s run.
+//!
+//! `cargo bench -p gvf-core -- --warm-up-time 1 --measurement-time 3`; the per-evaluation time is
+//! the reported time divided by 1024 (criterion also prints it as throughput).
+
+// `criterion_group!` generates an undocumented function.
+#![allow(missing_docs)]
+
+use std::f64::consts::PI;
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use gvf_core::math::lit;
+use gvf_core::{
+    Blend, Circle, Gains, Guidance, Latch, Obstacle, ObstacleEval, Placed, Real, Shape,
+    TargetMotion, Unicycle, Vec2, VehicleState,
+};
+
+const STATES: usize = 1024;
+
+/// xorshift64*: a fixed, dependency-free sequence.
+struct Rng(u64);
+
+impl Rng {
+    /// Uniform in `[0, 1)`.
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+fn v2<T: Real>(x: f64, y: f64) -> Vec2<T> {
+    Vec2::new(lit(x), lit(y))
+}
+
+fn target<T: Real>() -> TargetMotion<T> {
+    TargetMotion::new(v2(0.0, 0.0), v2(0.3, 0.0), T::zero(), T::zero()).unwrap()
+}
+
+fn obstacles<T: Real>() -> [Obstacle<T>; 2] {
+    [
+        Obstacle::new(v2(30.0, 20.0), lit(8.0), lit(3.0)).unwrap(),
+        Obstacle::new(v2(40.0, 50.0), lit(6.0), lit(2.0)).unwrap(),
+    ]
+}
+
+/// Case 2: circle r = 6 around a target moving at 0.3 m/s, two static obstacles,
+/// k_p1 0.1, k_p2 1, k_o1 0.1, k_o2 1, l_p 100, l_o 1, u = 1.
+fn case_2<T: Real, L: gvf_core::LevelSet<T>>(path: L) -> Guidance<T, L, [Obstacle<T>; 2]> {
+    Guidance::new(
+        path,
+        target(),
+        obstacles(),
+        Gains::new(lit(0.1), lit(1.0), lit(0.1), lit(1.0)).unwrap(),
+        Blend::new(lit(100.0), lit(1.0)).unwrap(),
+        T::one(),
+        Vec2::zeros(),
+    )
+    .unwrap()
+}
+
+/// 1024 `(t, state)` pairs: every fourth inside one obstacle's reactive annulus, the rest
+/// anywhere over the scenario's area.
+fn states<T: Real>() -> Vec<(T, VehicleState<T>)> {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let obs = obstacles::<f64>();
+    (0..STATES)
+        .map(|i| {
+            let t = rng.range(0.0, 450.0);
+            let psi = rng.range(-PI, PI);
+            let eta = if i % 4 == 0 {
+                let o = &obs[(i / 4) % 2];
+                let rad = rng.range(o.repulsive_radius() + 0.05, o.reactive_radius() - 0.05);
+                let a = rng.range(-PI, PI);
+                o.center_at(t) + Vec2::new(a.cos(), a.sin()) * rad
+            } else {
+                Vec2::new(rng.range(-10.0, 150.0), rng.range(-10.0, 70.0))
+            };
+            (
+                lit(t),
+                VehicleState::new(v2(eta.x, eta.y), lit(psi)).unwrap(),
+            )
+        })
+        .collect()
+}
+
+fn evaluate_all<T: Real, L: gvf_core::LevelSet<T>>(
+    g: &Guidance<T, L, [Obstacle<T>; 2]>,
+    states: &[(T, VehicleState<T>)],
+) -> T {
+    let mut out = [ObstacleEval::default(); 2];
+    let latches = [Latch::Free; 2];
+    let mut acc = T::zero();
+    for (t, s) in states {
+        acc += black_box(g.evaluate(black_box(*t), black_box(s), &latches, &mut out)).rate;
+    }
+    acc
+}
+
+fn bench_evaluate(c: &mut Criterion) {
+    let mut group = c.benchmark_group("evaluate_case2");
+    group.throughput(Throughput::Elements(STATES as u64));
+
+    let g64 = case_2::<f64, _>(Circle::new(6.0).unwrap());
+    let s64 = states::<f64>();
+    let reactive = s64
+        .iter()
+        .filter(|(t, s)| g64.obstacles().iter().any(|o| o.phi(*t, &s.position) < 0.0))
+        .count();
+    eprintln!("{reactive} of {STATES} states inside a reactive area");
+    group.bench_function("f64", |b| b.iter(|| evaluate_all(&g64, &s64)));
+
+    let g32 = case_2::<f32, _>(Circle::new(6.0).unwrap());
+    let s32 = states::<f32>();
+    group.bench_function("f32", |b| b.iter(|| evaluate_all(&g32, &s32)));
+
+    let placed = Placed::new(Shape::Circle(Circle::new(6.0).unwrap()), Vec2::zeros(), 0.0).unwrap();
+    let g_shape = case_2::<f64, _>(placed);
+    group.bench_function("f64_placed_shape", |b| {
+        b.iter(|| evaluate_all(&g_shape, &s64));
+    });
+    group.finish();
+}
+
+fn bench_step(c: &mut Criterion) {
+    let g = case_2::<f64, _>(Circle::new(6.0).unwrap());
+    let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
+    let state = VehicleState::new(Vec2::new(25.0, 22.0), -1.5).unwrap();
+    let (mut latches, mut out) = ([Latch::Free; 2], [ObstacleEval::default(); 2]);
+    c.bench_function("rk4_step_case2_f64", |b| {
+        b.iter(|| {
+            vehicle.step(
+                &g,
+                black_box(10.0),
+                0.02,
+                black_box(&state),
+                &mut latches,
+                &mut out,
+            )
+        });
+    });
+}
+
+fn bench_run(c: &mut Criterion) {
+    let g = case_2::<f64, _>(Circle::new(6.0).unwrap());
+    let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
+    let mut group = c.benchmark_group("run_case2");
+    group.sample_size(10);
+    group.bench_function("f64_450s_dt0.02", |b| {
+        b.iter(|| {
+            let mut state = VehicleState::new(Vec2::new(20.0, 60.0), -1.5).unwrap();
+            let (mut latches, mut out) = ([Latch::Free; 2], [ObstacleEval::default(); 2]);
+            let dt = 0.02;
+            for k in 0..22_500 {
+                (state, _) =
+                    vehicle.step(&g, f64::from(k) * dt, dt, &state, &mut latches, &mut out);
+            }
+            state
+        });
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_evaluate, bench_step, bench_run);
+criterion_main!(benches);

@@ -164,6 +164,11 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     ) -> Result<Self, GvfError> {
         let speed = positive(speed, "speed")?;
         finite_vec(wind, "wind")?;
+        // The fields are public (and deserialisable), so check them again: a NaN target
+        // velocity would otherwise pass the speed test below (`NaN >= u` is false).
+        let target = TargetMotion::new(target.position, target.velocity, target.heading, target.turn_rate)?;
+        let gains = Gains::new(gains.k_p1, gains.k_p2, gains.k_o1, gains.k_o2)?;
+        let blend = Blend::new(blend.l_p, blend.l_o)?;
         if (wind - target.velocity).norm() >= speed {
             return Err(GvfError::SlowerThanTarget);
         }

@@ -116,6 +116,31 @@ macro_rules! error_tests {
                 assert_eq!(GvfError::RadiiOrder.parameter(), "repulsive_radius");
             }
 
+            /// `TargetMotion`, `Gains` and `Blend` have public fields (and serde derives), so
+            /// they can be built without their constructors; `Guidance::new` checks them again.
+            /// Before the fix a NaN target velocity passed the speed check (`NaN >= u` is false)
+            /// and every evaluation returned NaN.
+            #[test]
+            fn guidance_rechecks_fields_set_without_constructors() {
+                use GvfError::*;
+                let nan = x(f64::NAN);
+                let build = |target: TargetMotion<T>, gains: Gains<T>, blend: Blend<T>| {
+                    Guidance::new(Circle::new(x(6.0)).unwrap(), target, [] as [Obstacle<T>; 0], gains, blend, x(1.0), Vec2::zeros())
+                        .map(|_| ())
+                };
+                let gains = Gains::new(x(0.1), x(1.0), x(0.1), x(1.0)).unwrap();
+                let blend = Blend::new(x(100.0), x(1.0)).unwrap();
+                let fixed = TargetMotion::<T>::fixed();
+                assert_eq!(build(fixed, gains, blend), Ok(()));
+                let t = TargetMotion { velocity: Vec2::new(nan, x(0.0)), ..fixed };
+                assert_eq!(build(t, gains, blend), Err(NonFinite("target.velocity")));
+                let t = TargetMotion { turn_rate: x(f64::INFINITY), ..fixed };
+                assert_eq!(build(t, gains, blend), Err(NonFinite("target.turn_rate")));
+                assert_eq!(build(fixed, Gains { k_p2: x(-1.0), ..gains }, blend), Err(NotPositive("k_p2")));
+                assert_eq!(build(fixed, Gains { k_o1: nan, ..gains }, blend), Err(NonFinite("k_o1")));
+                assert_eq!(build(fixed, gains, Blend { l_p: nan, ..blend }), Err(NonFinite("l_p")));
+            }
+
             proptest! {
                 #![proptest_config(config())]
 

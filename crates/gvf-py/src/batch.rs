@@ -1,0 +1,121 @@
+//! The law on many states at once, without the GIL, split over threads for large batches.
+
+use gvf_core::{Guidance, LevelSet, Obstacle, Vec2, VehicleState};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::arrays::{at, to_array};
+
+/// Below this many states a batch runs on the calling thread.
+const PARALLEL_MIN: usize = 20_000;
+
+/// Broadcast inputs: each slice has the batch length or one element.
+pub(crate) struct Inputs<'a> {
+    pub(crate) t: &'a [f64],
+    pub(crate) x: &'a [f64],
+    pub(crate) y: &'a [f64],
+    pub(crate) psi: &'a [f64],
+}
+
+macro_rules! columns {
+    ($($name:ident: $ty:ty),* $(,)?) => {
+        /// The output columns, one entry per state.
+        pub(crate) struct Columns {
+            $($name: Vec<$ty>,)*
+        }
+        /// Mutable views of a range of the columns.
+        struct ColumnsMut<'a> {
+            $($name: &'a mut [$ty],)*
+        }
+        impl Columns {
+            fn zeroed(n: usize) -> Self {
+                Self { $($name: vec![<$ty>::default(); n],)* }
+            }
+            fn view(&mut self) -> ColumnsMut<'_> {
+                ColumnsMut { $($name: &mut self.$name,)* }
+            }
+            /// The columns as a dict of arrays of `shape`.
+            pub(crate) fn into_dict<'py>(self, py: Python<'py>, shape: &[usize]) -> PyResult<Bound<'py, PyDict>> {
+                let d = PyDict::new(py);
+                $(d.set_item(stringify!($name), to_array(py, self.$name, shape)?)?;)*
+                Ok(d)
+            }
+        }
+        impl<'a> ColumnsMut<'a> {
+            fn split_at(self, mid: usize) -> (Self, Self) {
+                $(let $name = self.$name.split_at_mut(mid);)*
+                (ColumnsMut { $($name: $name.0,)* }, ColumnsMut { $($name: $name.1,)* })
+            }
+        }
+    };
+}
+
+columns! {
+    rate: f64,
+    rate_unlimited: f64,
+    r_pd: f64,
+    r_od: f64,
+    dominant: i64,
+    s_p: f64,
+    phi: f64,
+    heading_error: f64,
+    m_pd_x: f64,
+    m_pd_y: f64,
+    m_pr_x: f64,
+    m_pr_y: f64,
+    singular: bool,
+    infeasible: bool,
+    saturated: bool,
+}
+
+fn fill<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(g: &Guidance<f64, L, O>, inp: &Inputs<'_>, start: usize, out: ColumnsMut<'_>) {
+    for k in 0..out.rate.len() {
+        let i = start + k;
+        let s = VehicleState { position: Vec2::new(at(inp.x, i), at(inp.y, i)), heading: at(inp.psi, i) };
+        let ev = g.evaluate(at(inp.t, i), &s, &[], &mut []);
+        out.rate[k] = ev.rate;
+        out.rate_unlimited[k] = ev.rate_unlimited;
+        out.r_pd[k] = ev.r_pd;
+        out.r_od[k] = ev.r_od;
+        out.dominant[k] = ev.dominant.map_or(-1, |d| d as i64);
+        out.s_p[k] = ev.s_p;
+        out.phi[k] = ev.phi;
+        out.heading_error[k] = ev.heading_error();
+        out.m_pd_x[k] = ev.m_pd.x;
+        out.m_pd_y[k] = ev.m_pd.y;
+        out.m_pr_x[k] = ev.m_pr.x;
+        out.m_pr_y[k] = ev.m_pr.y;
+        out.singular[k] = ev.flags.singular;
+        out.infeasible[k] = ev.flags.infeasible;
+        out.saturated[k] = ev.flags.saturated;
+    }
+}
+
+/// Evaluates `n` states, on up to `threads` threads when `n` is large. Every state is
+/// independent (latches free), so the result does not depend on the split.
+pub(crate) fn evaluate<L, O>(g: &Guidance<f64, L, O>, inp: &Inputs<'_>, n: usize, threads: usize) -> Columns
+where
+    L: LevelSet<f64> + Sync,
+    O: AsRef<[Obstacle<f64>]> + Sync,
+{
+    let mut cols = Columns::zeroed(n);
+    let threads = if n < PARALLEL_MIN { 1 } else { threads.clamp(1, n.div_ceil(PARALLEL_MIN / 2)) };
+    if threads == 1 {
+        fill(g, inp, 0, cols.view());
+        return cols;
+    }
+    let chunk = n.div_ceil(threads);
+    std::thread::scope(|scope| {
+        let mut rest = cols.view();
+        let mut start = 0;
+        while start < n {
+            let len = chunk.min(n - start);
+            let (head, tail) = rest.split_at(len);
+            rest = tail;
+            let s = start;
+            scope.spawn(move || fill(g, inp, s, head));
+            start += len;
+        }
+    });
+    cols
+}

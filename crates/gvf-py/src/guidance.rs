@@ -1,0 +1,665 @@
+//! The law's parameter classes, `gvf.Guidance` and its `Evaluation`.
+
+use std::sync::Arc;
+
+use gvf_core::{
+    Blend, Circulation, Evaluation, Gains, Guidance, LevelSet, Obstacle, ObstacleEval, Region, TargetMotion, Vec2,
+    VehicleState,
+};
+use gvf_core::obstacle::Latch;
+use gvf_sim::Scenario;
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyInt, PySequence, PyString};
+
+use numpy::PyUntypedArrayMethods;
+
+use crate::arrays::{broadcast_data, broadcast_shape, check_finite, float_array};
+use crate::batch;
+use crate::errors::{core_error, finite, finite2, value_error};
+use crate::paths::{AnyPath, PyPath};
+
+fn tuple(v: &Vec2<f64>) -> (f64, f64) {
+    (v.x, v.y)
+}
+
+/// How the target frame moves: position `η_T(0)` (m), velocity `v_T(0)` (m/s), frame heading
+/// `ψ_T(0)` (rad) and constant turn rate `ω_T` (rad/s); the velocity turns with the frame.
+#[pyclass(name = "Target", module = "gvf", frozen, from_py_object)]
+#[derive(Clone)]
+pub(crate) struct PyTarget {
+    pub(crate) inner: TargetMotion<f64>,
+}
+
+#[pymethods]
+impl PyTarget {
+    #[new]
+    #[pyo3(signature = (position = (0.0, 0.0), velocity = (0.0, 0.0), heading = 0.0, turn_rate = 0.0))]
+    fn new(position: (f64, f64), velocity: (f64, f64), heading: f64, turn_rate: f64) -> PyResult<Self> {
+        let inner = TargetMotion::new(
+            finite2("position", position)?,
+            finite2("velocity", velocity)?,
+            finite("heading", heading)?,
+            finite("turn_rate", turn_rate)?,
+        )
+        .map_err(|e| core_error(e, &[]))?;
+        Ok(Self { inner })
+    }
+    /// The exact state of the frame at time `t` (s).
+    fn state_at(&self, t: f64) -> PyResult<PyFrameState> {
+        let f = self.inner.state_at(finite("t", t)?);
+        Ok(PyFrameState {
+            position: tuple(&f.position),
+            velocity: tuple(&f.velocity),
+            acceleration: tuple(&f.acceleration),
+            heading: f.heading,
+            turn_rate: f.turn_rate,
+        })
+    }
+    /// `η_T(0)`, m.
+    #[getter]
+    fn position(&self) -> (f64, f64) {
+        tuple(&self.inner.position)
+    }
+    /// `v_T(0)`, m/s.
+    #[getter]
+    fn velocity(&self) -> (f64, f64) {
+        tuple(&self.inner.velocity)
+    }
+    /// `ψ_T(0)`, rad.
+    #[getter]
+    fn heading(&self) -> f64 {
+        self.inner.heading
+    }
+    /// `ω_T`, rad/s.
+    #[getter]
+    fn turn_rate(&self) -> f64 {
+        self.inner.turn_rate
+    }
+    fn __repr__(&self) -> String {
+        let t = &self.inner;
+        format!(
+            "Target(position=({:?}, {:?}), velocity=({:?}, {:?}), heading={:?}, turn_rate={:?})",
+            t.position.x, t.position.y, t.velocity.x, t.velocity.y, t.heading, t.turn_rate
+        )
+    }
+}
+
+/// The target frame at one instant (from `Target.state_at`).
+#[pyclass(name = "FrameState", module = "gvf", frozen, get_all)]
+pub(crate) struct PyFrameState {
+    /// `η_T`, m.
+    position: (f64, f64),
+    /// `v_T`, m/s.
+    velocity: (f64, f64),
+    /// `v̇_T`, m/s².
+    acceleration: (f64, f64),
+    /// `ψ_T`, rad.
+    heading: f64,
+    /// `ω_T`, rad/s.
+    turn_rate: f64,
+}
+
+#[pymethods]
+impl PyFrameState {
+    fn __repr__(&self) -> String {
+        format!(
+            "FrameState(position={:?}, velocity={:?}, acceleration={:?}, heading={:?}, turn_rate={:?})",
+            self.position, self.velocity, self.acceleration, self.heading, self.turn_rate
+        )
+    }
+}
+
+fn circulation_name(c: Circulation) -> &'static str {
+    match c {
+        Circulation::Ccw => "ccw",
+        Circulation::Cw => "cw",
+        Circulation::Auto => "auto",
+    }
+}
+
+/// A circular obstacle: centre `c(0)` (m) moving at constant `velocity` (m/s), reactive radius
+/// `R1` > repulsive radius `R2` > 0 (m), circulation `"ccw"` (the paper's), `"cw"` or `"auto"`
+/// (chosen per encounter), and optionally its own `k_o1`, `k_o2` (else the guidance's).
+#[pyclass(name = "Obstacle", module = "gvf", frozen, from_py_object)]
+#[derive(Clone)]
+pub(crate) struct PyObstacle {
+    /// Without its own gains: they are resolved against the guidance's gains.
+    inner: Obstacle<f64>,
+    k_o1: Option<f64>,
+    k_o2: Option<f64>,
+}
+
+impl PyObstacle {
+    /// The core obstacle, missing gains taken from `gains`.
+    pub(crate) fn resolve(&self, gains: &Gains<f64>) -> PyResult<Obstacle<f64>> {
+        if self.k_o1.is_none() && self.k_o2.is_none() {
+            return Ok(self.inner);
+        }
+        self.inner.with_gains(self.k_o1.unwrap_or(gains.k_o1), self.k_o2.unwrap_or(gains.k_o2)).map_err(|e| core_error(e, &[]))
+    }
+    pub(crate) fn from_core(o: &Obstacle<f64>) -> Self {
+        let g = o.gains();
+        let mut inner = Obstacle::new(o.center(), o.reactive_radius(), o.repulsive_radius()).unwrap_or(*o);
+        inner = inner.with_velocity(o.velocity()).unwrap_or(inner).with_circulation(o.circulation());
+        Self { inner, k_o1: g.map(|g| g.0), k_o2: g.map(|g| g.1) }
+    }
+}
+
+#[pymethods]
+impl PyObstacle {
+    #[new]
+    #[pyo3(signature = (center, reactive_radius, repulsive_radius, velocity = (0.0, 0.0), circulation = "ccw", k_o1 = None, k_o2 = None))]
+    fn new(
+        center: (f64, f64),
+        reactive_radius: f64,
+        repulsive_radius: f64,
+        velocity: (f64, f64),
+        circulation: &str,
+        k_o1: Option<f64>,
+        k_o2: Option<f64>,
+    ) -> PyResult<Self> {
+        let circ = match circulation {
+            "ccw" => Circulation::Ccw,
+            "cw" => Circulation::Cw,
+            "auto" => Circulation::Auto,
+            other => return Err(value_error("circulation", format!("must be \"ccw\", \"cw\" or \"auto\", got {other:?}"))),
+        };
+        let inner = Obstacle::new(finite2("center", center)?, reactive_radius, repulsive_radius)
+            .and_then(|o| o.with_velocity(Vec2::new(velocity.0, velocity.1)))
+            .map_err(|e| core_error(e, &[]))?
+            .with_circulation(circ);
+        // Validate the gains now (the missing one with a harmless value).
+        if k_o1.is_some() || k_o2.is_some() {
+            inner.with_gains(k_o1.unwrap_or(0.0), k_o2.unwrap_or(1.0)).map_err(|e| core_error(e, &[]))?;
+        }
+        Ok(Self { inner, k_o1, k_o2 })
+    }
+    /// `c(0)`, m.
+    #[getter]
+    fn center(&self) -> (f64, f64) {
+        tuple(&self.inner.center())
+    }
+    /// `c(t) = c(0) + v t`, m.
+    fn center_at(&self, t: f64) -> PyResult<(f64, f64)> {
+        Ok(tuple(&self.inner.center_at(finite("t", t)?)))
+    }
+    /// `v`, m/s.
+    #[getter]
+    fn velocity(&self) -> (f64, f64) {
+        tuple(&self.inner.velocity())
+    }
+    /// `R1`, m.
+    #[getter]
+    fn reactive_radius(&self) -> f64 {
+        self.inner.reactive_radius()
+    }
+    /// `R2`, m.
+    #[getter]
+    fn repulsive_radius(&self) -> f64 {
+        self.inner.repulsive_radius()
+    }
+    /// `"ccw"`, `"cw"` or `"auto"`.
+    #[getter]
+    fn circulation(&self) -> &'static str {
+        circulation_name(self.inner.circulation())
+    }
+    /// Own `k_o1`, if given.
+    #[getter]
+    fn k_o1(&self) -> Option<f64> {
+        self.k_o1
+    }
+    /// Own `k_o2`, if given.
+    #[getter]
+    fn k_o2(&self) -> Option<f64> {
+        self.k_o2
+    }
+    fn __repr__(&self) -> String {
+        let o = &self.inner;
+        let mut s = format!(
+            "Obstacle(center=({:?}, {:?}), reactive_radius={:?}, repulsive_radius={:?}",
+            o.center().x,
+            o.center().y,
+            o.reactive_radius(),
+            o.repulsive_radius()
+        );
+        if o.velocity() != Vec2::zeros() {
+            s.push_str(&format!(", velocity=({:?}, {:?})", o.velocity().x, o.velocity().y));
+        }
+        if o.circulation() != Circulation::Ccw {
+            s.push_str(&format!(", circulation={:?}", circulation_name(o.circulation())));
+        }
+        if let Some(k) = self.k_o1 {
+            s.push_str(&format!(", k_o1={k:?}"));
+        }
+        if let Some(k) = self.k_o2 {
+            s.push_str(&format!(", k_o2={k:?}"));
+        }
+        s + ")"
+    }
+}
+
+/// The gains: `k_p1` (path field convergence, ≥ 0), `k_p2` (heading-error decay, 1/s, > 0),
+/// `k_o1` (avoidance field convergence, 1/m², ≥ 0), `k_o2` (1/s, > 0). Defaults: the paper's
+/// case 2.
+#[pyclass(name = "Gains", module = "gvf", frozen, from_py_object)]
+#[derive(Clone)]
+pub(crate) struct PyGains {
+    pub(crate) inner: Gains<f64>,
+}
+
+#[pymethods]
+impl PyGains {
+    #[new]
+    #[pyo3(signature = (k_p1 = 0.1, k_p2 = 1.0, k_o1 = 0.1, k_o2 = 1.0))]
+    fn new(k_p1: f64, k_p2: f64, k_o1: f64, k_o2: f64) -> PyResult<Self> {
+        Ok(Self { inner: Gains::new(k_p1, k_p2, k_o1, k_o2).map_err(|e| core_error(e, &[]))? })
+    }
+    /// `k_p1`.
+    #[getter]
+    fn k_p1(&self) -> f64 {
+        self.inner.k_p1
+    }
+    /// `k_p2`, 1/s.
+    #[getter]
+    fn k_p2(&self) -> f64 {
+        self.inner.k_p2
+    }
+    /// `k_o1`, 1/m².
+    #[getter]
+    fn k_o1(&self) -> f64 {
+        self.inner.k_o1
+    }
+    /// `k_o2`, 1/s.
+    #[getter]
+    fn k_o2(&self) -> f64 {
+        self.inner.k_o2
+    }
+    fn __repr__(&self) -> String {
+        let g = &self.inner;
+        format!("Gains(k_p1={:?}, k_p2={:?}, k_o1={:?}, k_o2={:?})", g.k_p1, g.k_p2, g.k_o1, g.k_o2)
+    }
+}
+
+/// The bump constants `l_p`, `l_o` (m², > 0) of the blending (27)–(29). Defaults: the paper's.
+#[pyclass(name = "Blend", module = "gvf", frozen, from_py_object)]
+#[derive(Clone)]
+pub(crate) struct PyBlend {
+    pub(crate) inner: Blend<f64>,
+}
+
+#[pymethods]
+impl PyBlend {
+    #[new]
+    #[pyo3(signature = (l_p = 100.0, l_o = 1.0))]
+    fn new(l_p: f64, l_o: f64) -> PyResult<Self> {
+        Ok(Self { inner: Blend::new(l_p, l_o).map_err(|e| core_error(e, &[]))? })
+    }
+    /// `l_p`, m².
+    #[getter]
+    fn l_p(&self) -> f64 {
+        self.inner.l_p
+    }
+    /// `l_o`, m².
+    #[getter]
+    fn l_o(&self) -> f64 {
+        self.inner.l_o
+    }
+    /// The path weight `S_p` (28) for `phi_o` and the repulsive level `c = R2² − R1²`.
+    fn path_weight(&self, phi_o: f64, c: f64) -> PyResult<f64> {
+        Ok(self.inner.path_weight(finite("phi_o", phi_o)?, finite("c", c)?))
+    }
+    fn __repr__(&self) -> String {
+        format!("Blend(l_p={:?}, l_o={:?})", self.inner.l_p, self.inner.l_o)
+    }
+}
+
+fn region_name(r: Region) -> &'static str {
+    match r {
+        Region::Safe => "safe",
+        Region::Reactive => "reactive",
+        Region::Repulsive => "repulsive",
+    }
+}
+
+/// One obstacle's part of an evaluation.
+#[pyclass(name = "ObstacleEvaluation", module = "gvf", frozen, get_all)]
+#[derive(Clone)]
+pub(crate) struct PyObstacleEvaluation {
+    /// `φ_o = ‖η − c‖² − R1²`, m².
+    phi_o: f64,
+    /// `"safe"`, `"reactive"` or `"repulsive"`.
+    region: &'static str,
+    /// `S_p,i`: 1 when safe, 0 inside the repulsive circle.
+    s_p: f64,
+    /// `r_od,i`, rad/s (0 when safe).
+    r_od: f64,
+    /// The circulation sign `s_i` used, ±1.
+    sign: f64,
+    /// The avoidance field `m_od,i` (zero when safe).
+    m_od: (f64, f64),
+}
+
+#[pymethods]
+impl PyObstacleEvaluation {
+    fn __repr__(&self) -> String {
+        format!(
+            "ObstacleEvaluation(phi_o={:?}, region={:?}, s_p={:?}, r_od={:?}, sign={:?})",
+            self.phi_o, self.region, self.s_p, self.r_od, self.sign
+        )
+    }
+}
+
+/// Everything one evaluation of the composite law computed.
+#[pyclass(name = "Evaluation", module = "gvf", frozen, get_all)]
+pub(crate) struct PyEvaluation {
+    /// The commanded turn rate `r`, rad/s (after the turn-rate limit).
+    rate: f64,
+    /// `r_d` before the limit, rad/s.
+    rate_unlimited: f64,
+    /// `r_pd` (19), rad/s.
+    r_pd: f64,
+    /// The dominant obstacle's `r_od` (24), rad/s; 0 when none is active.
+    r_od: f64,
+    /// Index of the active obstacle with the largest `S_o,i`, or `None`.
+    dominant: Option<usize>,
+    /// The path weight `W_p = Π S_p,i`.
+    s_p: f64,
+    /// `φ` at the vehicle.
+    phi: f64,
+    /// Angle from `m_pd` to `m_pr`, rad, in (−π, π].
+    heading_error: f64,
+    /// The path field `m_pd` (14) in the world frame.
+    m_pd: (f64, f64),
+    /// The relative velocity `m_pr` (13) in the world frame, m/s.
+    m_pr: (f64, f64),
+    /// A degenerate point: the affected law held the course.
+    singular: bool,
+    /// The path law's denominator was clamped.
+    infeasible: bool,
+    /// The rate was limited by `max_turn_rate`.
+    saturated: bool,
+    /// Per obstacle, in order.
+    obstacles: Vec<PyObstacleEvaluation>,
+}
+
+#[pymethods]
+impl PyEvaluation {
+    fn __repr__(&self) -> String {
+        format!(
+            "Evaluation(rate={:?}, r_pd={:?}, r_od={:?}, dominant={}, s_p={:?}, phi={:?}, singular={}, infeasible={}, saturated={})",
+            self.rate,
+            self.r_pd,
+            self.r_od,
+            self.dominant.map_or("None".to_string(), |d| d.to_string()),
+            self.s_p,
+            self.phi,
+            if self.singular { "True" } else { "False" },
+            if self.infeasible { "True" } else { "False" },
+            if self.saturated { "True" } else { "False" }
+        )
+    }
+}
+
+fn evaluation(ev: &Evaluation<f64>, out: &[ObstacleEval<f64>]) -> PyEvaluation {
+    PyEvaluation {
+        rate: ev.rate,
+        rate_unlimited: ev.rate_unlimited,
+        r_pd: ev.r_pd,
+        r_od: ev.r_od,
+        dominant: ev.dominant,
+        s_p: ev.s_p,
+        phi: ev.phi,
+        heading_error: ev.heading_error(),
+        m_pd: tuple(&ev.m_pd),
+        m_pr: tuple(&ev.m_pr),
+        singular: ev.flags.singular,
+        infeasible: ev.flags.infeasible,
+        saturated: ev.flags.saturated,
+        obstacles: out
+            .iter()
+            .map(|o| PyObstacleEvaluation {
+                phi_o: o.phi_o,
+                region: region_name(o.region),
+                s_p: o.s_p,
+                r_od: o.r_od,
+                sign: o.sign,
+                m_od: tuple(&o.m_od),
+            })
+            .collect(),
+    }
+}
+
+/// A law built from Python objects, or vehicle `i` of a scenario.
+pub(crate) enum Law {
+    Own(Guidance<f64, AnyPath, Vec<Obstacle<f64>>>),
+    Scenario(Arc<Scenario>, usize),
+}
+
+/// Runs `$body` with `$g` bound to the law's `Guidance` (whatever its type parameters).
+macro_rules! with_law {
+    ($law:expr, |$g:ident| $body:expr) => {
+        match $law {
+            Law::Own(own) => {
+                let $g = own;
+                $body
+            }
+            Law::Scenario(s, i) => {
+                let $g = &s.guidance(*i);
+                $body
+            }
+        }
+    };
+}
+
+/// The composite guidance law for one vehicle: `path` in the frame of `target`, avoiding
+/// `obstacles`, for airspeed `speed` (m/s) in the wind `wind` (m/s) the guidance assumes,
+/// direction `+1` (the paper's) or `−1`, and an optional turn-rate limit (rad/s).
+#[pyclass(name = "Guidance", module = "gvf", frozen)]
+pub(crate) struct PyGuidance {
+    law: Law,
+    path: Option<Py<PyPath>>,
+}
+
+fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>> {
+    let Some(obj) = obj.filter(|o| !o.is_none()) else { return Ok(vec![Latch::Free; n]) };
+    if obj.is_instance_of::<PyString>() {
+        return Err(PyTypeError::new_err("latches: expected a sequence of -1, 0, 1 or None, got str"));
+    }
+    let seq = obj.cast::<PySequence>().map_err(|_| PyTypeError::new_err(format!("latches: expected a sequence of -1, 0, 1 or None, got {}", obj.get_type().name().map_or_else(|_| "?".into(), |s| s.to_string()))))?;
+    let len = seq.len()?;
+    if len != n {
+        return Err(value_error("latches", format!("expected {n} entries (one per obstacle), got {len}")));
+    }
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let item = seq.get_item(i)?;
+        let latch = if item.is_none() {
+            Latch::Free
+        } else if item.is_instance_of::<PyInt>() {
+            match item.extract::<i64>()? {
+                0 => Latch::Free,
+                1 => Latch::Ccw,
+                -1 => Latch::Cw,
+                v => return Err(value_error(&format!("latches[{i}]"), format!("must be -1, 0 or 1 (or None), got {v}"))),
+            }
+        } else {
+            return Err(PyTypeError::new_err(format!("latches[{i}]: expected -1, 0, 1 or None, got {}", item.get_type().name()?)));
+        };
+        out.push(latch);
+    }
+    Ok(out)
+}
+
+fn state(x: f64, y: f64, psi: f64) -> PyResult<VehicleState<f64>> {
+    Ok(VehicleState { position: Vec2::new(finite("x", x)?, finite("y", y)?), heading: finite("psi", psi)? })
+}
+
+impl PyGuidance {
+    pub(crate) fn from_scenario(s: Arc<Scenario>, i: usize) -> Self {
+        Self { law: Law::Scenario(s, i), path: None }
+    }
+}
+
+#[pymethods]
+impl PyGuidance {
+    #[new]
+    #[pyo3(signature = (path, target = None, obstacles = Vec::new(), gains = None, blend = None, speed = 1.0, wind = (0.0, 0.0), direction = 1, max_turn_rate = None))]
+    fn new(
+        path: &Bound<'_, PyPath>,
+        target: Option<PyTarget>,
+        obstacles: Vec<PyObstacle>,
+        gains: Option<PyGains>,
+        blend: Option<PyBlend>,
+        speed: f64,
+        wind: (f64, f64),
+        direction: i64,
+        max_turn_rate: Option<f64>,
+    ) -> PyResult<Self> {
+        let gains = gains.map_or_else(|| Gains::new(0.1, 1.0, 0.1, 1.0).map_err(|e| core_error(e, &[])), |g| Ok(g.inner))?;
+        let blend = blend.map_or_else(|| Blend::new(100.0, 1.0).map_err(|e| core_error(e, &[])), |b| Ok(b.inner))?;
+        let target = target.map_or_else(TargetMotion::fixed, |t| t.inner);
+        let obs = obstacles.iter().map(|o| o.resolve(&gains)).collect::<PyResult<Vec<_>>>()?;
+        let direction = i8::try_from(direction).map_err(|_| value_error("direction", "must be +1 or -1"))?;
+        let mut g = Guidance::new(path.get().path.clone(), target, obs, gains, blend, speed, finite2("wind", wind)?)
+            .and_then(|g| g.with_direction(direction))
+            .map_err(|e| core_error(e, &[]))?;
+        if let Some(r) = max_turn_rate {
+            g = g.with_max_turn_rate(r).map_err(|e| core_error(e, &[]))?;
+        }
+        Ok(Self { law: Law::Own(g), path: Some(path.clone().unbind()) })
+    }
+
+    /// The composite law at time `t` (s) for position `(x, y)` (m) and heading `psi` (rad).
+    ///
+    /// `latches` (one per obstacle: `1` ccw held, `-1` cw held, `0` or `None` free) are the
+    /// held signs of `"auto"` obstacles, as `update_latches` returns them; by default all
+    /// free (an `"auto"` obstacle then uses the sign of this very state).
+    #[pyo3(signature = (t, x, y, psi, latches = None))]
+    fn course_rate(&self, t: f64, x: f64, y: f64, psi: f64, latches: Option<&Bound<'_, PyAny>>) -> PyResult<PyEvaluation> {
+        let t = finite("t", t)?;
+        let s = state(x, y, psi)?;
+        with_law!(&self.law, |g| {
+            let n = g.obstacles().len();
+            let latches = latches_from(latches, n)?;
+            let frame = g.target().state_at(t);
+            let p = frame.to_frame(&s.position);
+            let e = g.path().eval(&p);
+            if !(e.value.is_finite() && e.gradient.iter().all(|v| v.is_finite()) && e.hessian.iter().all(|v| v.is_finite())) {
+                return Err(value_error("path", format!("not finite at target-frame point ({}, {})", p.x, p.y)));
+            }
+            let mut out = vec![ObstacleEval::default(); n];
+            let ev = g.evaluate(t, &s, &latches, &mut out);
+            Ok(evaluation(&ev, &out))
+        })
+    }
+
+    /// The `"auto"` circulation latches after a step boundary at `(t, x, y, psi)`: inside a
+    /// reactive area with no sign held, the sign is latched; outside, released. Returns the
+    /// new latches (`1`, `-1` or `0` per obstacle).
+    #[pyo3(signature = (t, x, y, psi, latches = None))]
+    fn update_latches(&self, t: f64, x: f64, y: f64, psi: f64, latches: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<i8>> {
+        let t = finite("t", t)?;
+        let s = state(x, y, psi)?;
+        with_law!(&self.law, |g| {
+            let mut l = latches_from(latches, g.obstacles().len())?;
+            g.update_latches(t, &s, &mut l);
+            Ok(l.iter().map(|l| l.sign().unwrap_or(0)).collect())
+        })
+    }
+
+    /// The law for many states at once: `x`, `y`, `psi` (and `t`, a scalar or an array)
+    /// broadcast together to a shape `S`; returns a dict of arrays of shape `S`: `rate`,
+    /// `rate_unlimited`, `r_pd`, `r_od`, `dominant` (int64, -1 for none), `s_p`, `phi`,
+    /// `heading_error`, `m_pd_x`, `m_pd_y`, `m_pr_x`, `m_pr_y`, `singular`, `infeasible`,
+    /// `saturated` (bool). Every state is evaluated with all latches free, exactly as
+    /// `course_rate` with `latches=None`.
+    ///
+    /// The GIL is released; batches above 20 000 states are split over `threads` threads
+    /// (default: the available cores; results do not depend on it). Non-finite inputs raise
+    /// `ValueError`; a formula path that is not finite somewhere gives NaN there.
+    #[pyo3(signature = (t, x, y, psi, *, threads = None))]
+    fn course_rates<'py>(
+        &self,
+        py: Python<'py>,
+        t: &Bound<'py, PyAny>,
+        x: &Bound<'py, PyAny>,
+        y: &Bound<'py, PyAny>,
+        psi: &Bound<'py, PyAny>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let arrays = [float_array("t", t)?, float_array("x", x)?, float_array("y", y)?, float_array("psi", psi)?];
+        let names = ["t", "x", "y", "psi"];
+        let shapes: Vec<&[usize]> = arrays.iter().map(|a| a.shape()).collect();
+        let shape = broadcast_shape(&names, &shapes)?;
+        let data: Vec<_> = arrays.iter().map(|a| broadcast_data(a, &shape)).collect();
+        for (n, d) in names.iter().zip(&data) {
+            check_finite(n, d, &shape)?;
+        }
+        if threads == Some(0) {
+            return Err(value_error("threads", "must be at least 1"));
+        }
+        let n: usize = shape.iter().product();
+        let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZero::get));
+        let inputs = batch::Inputs { t: &data[0], x: &data[1], y: &data[2], psi: &data[3] };
+        let cols = py.detach(|| with_law!(&self.law, |g| batch::evaluate(g, &inputs, n, threads)));
+        cols.into_dict(py, &shape)
+    }
+
+    /// The path (`None` for a guidance taken from a scenario).
+    #[getter]
+    fn path(&self, py: Python<'_>) -> Option<Py<PyPath>> {
+        self.path.as_ref().map(|p| p.clone_ref(py))
+    }
+    /// The target motion.
+    #[getter]
+    fn target(&self) -> PyTarget {
+        with_law!(&self.law, |g| PyTarget { inner: *g.target() })
+    }
+    /// The obstacles (their gains resolved against the guidance's).
+    #[getter]
+    fn obstacles(&self) -> Vec<PyObstacle> {
+        with_law!(&self.law, |g| g.obstacles().iter().map(PyObstacle::from_core).collect())
+    }
+    /// The gains.
+    #[getter]
+    fn gains(&self) -> PyGains {
+        with_law!(&self.law, |g| PyGains { inner: *g.gains() })
+    }
+    /// The bump constants.
+    #[getter]
+    fn blend(&self) -> PyBlend {
+        with_law!(&self.law, |g| PyBlend { inner: *g.blend() })
+    }
+    /// Airspeed `u`, m/s.
+    #[getter]
+    fn speed(&self) -> f64 {
+        with_law!(&self.law, |g| g.speed())
+    }
+    /// The wind the guidance assumes, m/s.
+    #[getter]
+    fn wind(&self) -> (f64, f64) {
+        with_law!(&self.law, |g| tuple(&g.wind()))
+    }
+    /// Direction of travel `s`, `1` or `-1`.
+    #[getter]
+    fn direction(&self) -> i8 {
+        with_law!(&self.law, |g| if g.direction() < 0.0 { -1 } else { 1 })
+    }
+    /// Turn-rate limit, rad/s, or `None`.
+    #[getter]
+    fn max_turn_rate(&self) -> Option<f64> {
+        with_law!(&self.law, |g| g.max_turn_rate())
+    }
+    fn __repr__(&self) -> String {
+        with_law!(&self.law, |g| format!(
+            "Guidance(obstacles={}, speed={:?}, wind=({:?}, {:?}), direction={}, max_turn_rate={:?})",
+            g.obstacles().len(),
+            g.speed(),
+            g.wind().x,
+            g.wind().y,
+            if g.direction() < 0.0 { -1 } else { 1 },
+            g.max_turn_rate()
+        ))
+    }
+}

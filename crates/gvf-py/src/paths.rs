@@ -1,0 +1,318 @@
+//! The path classes: `gvf.Path` (the base, with `eval`) and its built-in and formula kinds.
+
+use std::collections::BTreeMap;
+use std::f64::consts::TAU;
+
+use gvf_core::{Circle, Ellipse, LevelSet, LevelSetEval, Line, Placed, Shape, Sinusoid, Vec2};
+use gvf_expr::{ExprError, ExprPath};
+use numpy::PyArray1;
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+
+use crate::arrays::{at, broadcast_data, broadcast_shape, float_array, to_array};
+use crate::errors::{core_error, finite, finite2, value_error};
+
+/// Any path the module can build, placed in the target frame.
+#[derive(Clone, Debug)]
+pub(crate) enum AnyPath {
+    /// A built-in shape.
+    Builtin(Placed<Shape<f64>, f64>),
+    /// A formula.
+    Expr(Placed<ExprPath, f64>),
+}
+
+impl LevelSet<f64> for AnyPath {
+    #[inline]
+    fn eval(&self, p: &Vec2<f64>) -> LevelSetEval<f64> {
+        match self {
+            Self::Builtin(b) => b.eval(p),
+            Self::Expr(e) => e.eval(p),
+        }
+    }
+}
+
+fn placed<L>(shape: L, offset: (f64, f64), rotation: f64) -> PyResult<Placed<L, f64>> {
+    Placed::new(shape, finite2("offset", offset)?, finite("rotation", rotation)?).map_err(|e| core_error(e, &[]))
+}
+
+/// The base class of every path: a C² level-set function `φ(p)` (target-frame coordinates, m)
+/// whose zero set is the path, placed by `offset` (m) and `rotation` (rad).
+#[pyclass(name = "Path", module = "gvf", subclass, frozen)]
+pub(crate) struct PyPath {
+    pub(crate) path: AnyPath,
+    offset: (f64, f64),
+    rotation: f64,
+}
+
+impl PyPath {
+    fn new(path: AnyPath, offset: (f64, f64), rotation: f64) -> Self {
+        Self { path, offset, rotation }
+    }
+}
+
+#[pymethods]
+impl PyPath {
+    /// `(φ, ∇φ, ∇²φ)` at target-frame point(s) `(x, y)` (m).
+    ///
+    /// Scalars give `(float, ndarray (2,), ndarray (2, 2))`; arrays (broadcast together) give
+    /// `φ` of their shape `S`, `∇φ` of shape `S + (2,)` and `∇²φ` of shape `S + (2, 2)`.
+    fn eval<'py>(&self, py: Python<'py>, x: &Bound<'py, PyAny>, y: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
+        let (xa, ya) = (float_array("x", x)?, float_array("y", y)?);
+        let scalar = xa.as_array().ndim() == 0 && ya.as_array().ndim() == 0;
+        let shape = broadcast_shape(&["x", "y"], &[xa.as_array().shape(), ya.as_array().shape()])?;
+        let (xs, ys) = (broadcast_data(&xa, &shape), broadcast_data(&ya, &shape));
+        let n: usize = shape.iter().product();
+        if scalar {
+            let e = self.path.eval(&Vec2::new(xs[0], ys[0]));
+            let grad = PyArray1::from_vec(py, vec![e.gradient.x, e.gradient.y]);
+            let h = to_array(py, vec![e.hessian[(0, 0)], e.hessian[(0, 1)], e.hessian[(1, 0)], e.hessian[(1, 1)]], &[2, 2])?;
+            return PyTuple::new(py, [e.value.into_pyobject(py)?.into_any(), grad.into_any(), h.into_any()]);
+        }
+        let path = &self.path;
+        let (phi, grad, hess) = py.detach(|| {
+            let mut phi = Vec::with_capacity(n);
+            let mut grad = Vec::with_capacity(2 * n);
+            let mut hess = Vec::with_capacity(4 * n);
+            for i in 0..n {
+                let e = path.eval(&Vec2::new(at(&xs, i), at(&ys, i)));
+                phi.push(e.value);
+                grad.extend_from_slice(&[e.gradient.x, e.gradient.y]);
+                hess.extend_from_slice(&[e.hessian[(0, 0)], e.hessian[(0, 1)], e.hessian[(1, 0)], e.hessian[(1, 1)]]);
+            }
+            (phi, grad, hess)
+        });
+        let mut gs = shape.clone();
+        gs.push(2);
+        let mut hs = gs.clone();
+        hs.push(2);
+        PyTuple::new(py, [to_array(py, phi, &shape)?.into_any(), to_array(py, grad, &gs)?.into_any(), to_array(py, hess, &hs)?.into_any()])
+    }
+
+    /// Offset of the shape's origin in the target frame, m.
+    #[getter]
+    fn offset(&self) -> (f64, f64) {
+        self.offset
+    }
+
+    /// Rotation of the shape's axes in the target frame, rad.
+    #[getter]
+    fn rotation(&self) -> f64 {
+        self.rotation
+    }
+}
+
+fn placement_repr(offset: (f64, f64), rotation: f64) -> String {
+    let mut s = String::new();
+    if offset != (0.0, 0.0) {
+        s.push_str(&format!(", offset=({:?}, {:?})", offset.0, offset.1));
+    }
+    if rotation != 0.0 {
+        s.push_str(&format!(", rotation={rotation:?}"));
+    }
+    s
+}
+
+/// A straight line through `point` (m) with direction angle `angle` (rad):
+/// `φ = −sin θ (x − x₀) + cos θ (y − y₀)`, the signed distance (m). With direction `+1` the
+/// field travels it against its angle.
+#[pyclass(name = "Line", module = "gvf", extends = PyPath, frozen)]
+pub(crate) struct PyLine {
+    point: (f64, f64),
+    angle: f64,
+}
+
+#[pymethods]
+impl PyLine {
+    #[new]
+    #[pyo3(signature = (point = (0.0, 0.0), angle = 0.0, *, offset = (0.0, 0.0), rotation = 0.0))]
+    fn new(point: (f64, f64), angle: f64, offset: (f64, f64), rotation: f64) -> PyResult<PyClassInitializer<Self>> {
+        let line = Line::new(finite2("point", point)?, finite("angle", angle)?).map_err(|e| core_error(e, &[]))?;
+        let path = AnyPath::Builtin(placed(Shape::Line(line), offset, rotation)?);
+        Ok(PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self { point, angle }))
+    }
+    /// A point on the line, m.
+    #[getter]
+    fn point(&self) -> (f64, f64) {
+        self.point
+    }
+    /// Direction angle, rad.
+    #[getter]
+    fn angle(&self) -> f64 {
+        self.angle
+    }
+    fn __repr__(slf: &Bound<'_, Self>) -> String {
+        let (me, base) = (slf.get(), slf.as_super().get());
+        format!("Line(point=({:?}, {:?}), angle={:?}{})", me.point.0, me.point.1, me.angle, placement_repr(base.offset, base.rotation))
+    }
+}
+
+/// A circle of radius `radius` (m) about the shape origin: `φ = x² + y² − r²` (m²), the paper's
+/// case-2 path. Direction `+1` circulates counter-clockwise.
+#[pyclass(name = "Circle", module = "gvf", extends = PyPath, frozen)]
+pub(crate) struct PyCircle {
+    radius: f64,
+}
+
+#[pymethods]
+impl PyCircle {
+    #[new]
+    #[pyo3(signature = (radius, *, offset = (0.0, 0.0), rotation = 0.0))]
+    fn new(radius: f64, offset: (f64, f64), rotation: f64) -> PyResult<PyClassInitializer<Self>> {
+        let c = Circle::new(radius).map_err(|e| core_error(e, &[]))?;
+        let path = AnyPath::Builtin(placed(Shape::Circle(c), offset, rotation)?);
+        Ok(PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self { radius }))
+    }
+    /// Radius, m.
+    #[getter]
+    fn radius(&self) -> f64 {
+        self.radius
+    }
+    fn __repr__(slf: &Bound<'_, Self>) -> String {
+        let (me, base) = (slf.get(), slf.as_super().get());
+        format!("Circle({:?}{})", me.radius, placement_repr(base.offset, base.rotation))
+    }
+}
+
+/// An ellipse with semi-axes `a` (along x) and `b` (along y), m:
+/// `φ = (b/a) x² + (a/b) y² − a b` (m²; equals the circle's `φ` when `a = b`).
+#[pyclass(name = "Ellipse", module = "gvf", extends = PyPath, frozen)]
+pub(crate) struct PyEllipse {
+    a: f64,
+    b: f64,
+}
+
+#[pymethods]
+impl PyEllipse {
+    #[new]
+    #[pyo3(signature = (a, b, *, offset = (0.0, 0.0), rotation = 0.0))]
+    fn new(a: f64, b: f64, offset: (f64, f64), rotation: f64) -> PyResult<PyClassInitializer<Self>> {
+        let e = Ellipse::new(a, b).map_err(|e| core_error(e, &[("semi_major", "a"), ("semi_minor", "b")]))?;
+        let path = AnyPath::Builtin(placed(Shape::Ellipse(e), offset, rotation)?);
+        Ok(PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self { a, b }))
+    }
+    /// Semi-axis along x, m.
+    #[getter]
+    fn a(&self) -> f64 {
+        self.a
+    }
+    /// Semi-axis along y, m.
+    #[getter]
+    fn b(&self) -> f64 {
+        self.b
+    }
+    fn __repr__(slf: &Bound<'_, Self>) -> String {
+        let (me, base) = (slf.get(), slf.as_super().get());
+        format!("Ellipse({:?}, {:?}{})", me.a, me.b, placement_repr(base.offset, base.rotation))
+    }
+}
+
+/// A sinusoid along x: `φ = y − A sin(k x + ϕ)` (m), the paper's case-1 path (`A = 20`,
+/// wavelength 25 m). Give exactly one of `wavenumber` (rad/m) and `wavelength` (m, `k = 2π/λ`).
+#[pyclass(name = "Sinusoid", module = "gvf", extends = PyPath, frozen)]
+pub(crate) struct PySinusoid {
+    amplitude: f64,
+    wavenumber: f64,
+    phase: f64,
+}
+
+#[pymethods]
+impl PySinusoid {
+    #[new]
+    #[pyo3(signature = (amplitude, wavenumber = None, wavelength = None, phase = 0.0, *, offset = (0.0, 0.0), rotation = 0.0))]
+    fn new(
+        amplitude: f64,
+        wavenumber: Option<f64>,
+        wavelength: Option<f64>,
+        phase: f64,
+        offset: (f64, f64),
+        rotation: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let k = match (wavenumber, wavelength) {
+            (Some(k), None) => finite("wavenumber", k)?,
+            (None, Some(l)) => {
+                if !(finite("wavelength", l)? > 0.0) {
+                    return Err(value_error("wavelength", "must be greater than zero"));
+                }
+                TAU / l
+            }
+            (Some(_), Some(_)) => return Err(value_error("wavelength", "give wavelength or wavenumber, not both")),
+            (None, None) => return Err(value_error("wavelength", "give wavelength or wavenumber")),
+        };
+        let s = Sinusoid::new(amplitude, k, phase).map_err(|e| core_error(e, &[]))?;
+        let path = AnyPath::Builtin(placed(Shape::Sinusoid(s), offset, rotation)?);
+        Ok(PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self { amplitude, wavenumber: k, phase }))
+    }
+    /// Amplitude `A`, m.
+    #[getter]
+    fn amplitude(&self) -> f64 {
+        self.amplitude
+    }
+    /// Wavenumber `k`, rad/m.
+    #[getter]
+    fn wavenumber(&self) -> f64 {
+        self.wavenumber
+    }
+    /// Wavelength `2π/k`, m (infinite when `k = 0`).
+    #[getter]
+    fn wavelength(&self) -> f64 {
+        TAU / self.wavenumber
+    }
+    /// Phase `ϕ`, rad.
+    #[getter]
+    fn phase(&self) -> f64 {
+        self.phase
+    }
+    fn __repr__(slf: &Bound<'_, Self>) -> String {
+        let (me, base) = (slf.get(), slf.as_super().get());
+        format!(
+            "Sinusoid({:?}, wavenumber={:?}, phase={:?}{})",
+            me.amplitude,
+            me.wavenumber,
+            me.phase,
+            placement_repr(base.offset, base.rotation)
+        )
+    }
+}
+
+/// A formula path `φ(x, y) = 0`, e.g. `Expr("y - A*sin(2*pi*x/L)", {"A": 20, "L": 25})`, with
+/// exact gradient and Hessian (gvf-expr: `+ - * / ^`, `sin cos tan asin acos atan sinh cosh
+/// tanh exp ln sqrt atan2 hypot pow`, constants `pi`, `e`).
+#[pyclass(name = "Expr", module = "gvf", extends = PyPath, frozen)]
+pub(crate) struct PyExpr {
+    phi: String,
+    params: BTreeMap<String, f64>,
+}
+
+fn expr_error(e: &ExprError) -> PyErr {
+    match e {
+        ExprError::InvalidParameter { .. } => value_error("params", e),
+        _ => value_error("phi", e),
+    }
+}
+
+#[pymethods]
+impl PyExpr {
+    #[new]
+    #[pyo3(signature = (phi, params = None, *, offset = (0.0, 0.0), rotation = 0.0))]
+    fn new(phi: String, params: Option<BTreeMap<String, f64>>, offset: (f64, f64), rotation: f64) -> PyResult<PyClassInitializer<Self>> {
+        let params = params.unwrap_or_default();
+        let expr = ExprPath::with_parameters(&phi, params.clone()).map_err(|e| expr_error(&e))?;
+        let path = AnyPath::Expr(placed(expr, offset, rotation)?);
+        Ok(PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self { phi, params }))
+    }
+    /// The formula, as given.
+    #[getter]
+    fn phi(&self) -> String {
+        self.phi.clone()
+    }
+    /// The parameters, by name.
+    #[getter]
+    fn params(&self) -> BTreeMap<String, f64> {
+        self.params.clone()
+    }
+    fn __repr__(slf: &Bound<'_, Self>) -> String {
+        let (me, base) = (slf.get(), slf.as_super().get());
+        let params: Vec<String> = me.params.iter().map(|(k, v)| format!("{k:?}: {v:?}")).collect();
+        format!("Expr({:?}, {{{}}}{})", me.phi, params.join(", "), placement_repr(base.offset, base.rotation))
+    }
+}

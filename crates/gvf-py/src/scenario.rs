@@ -1,0 +1,334 @@
+//! `gvf.Scenario`, `gvf.RunResult` and `gvf.VehicleResult`: the scenarios, runs, reports and
+//! logs of `gvf-sim`, exactly as the command line produces them.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use gvf_sim::run::Series;
+use gvf_sim::{RunResult, Scenario, ScenarioError, ScenarioFile};
+use numpy::PyArray1;
+use pyo3::exceptions::{PyFileNotFoundError, PyIndexError, PyKeyError, PyOSError, PyTypeError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyDict, PyInt, PyList, PyString};
+
+use crate::arrays::to_array;
+use crate::errors::{scenario_error, value_error};
+use crate::guidance::PyGuidance;
+
+fn json_loads<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+fn to_json<T: serde::Serialize>(v: &T) -> PyResult<String> {
+    serde_json::to_string(v).map_err(|e| value_error("report", e))
+}
+
+/// A validated scenario (the TOML schema of `scenarios/README.md`), ready to run.
+#[pyclass(name = "Scenario", module = "gvf", frozen)]
+pub(crate) struct PyScenario {
+    inner: Arc<Scenario>,
+}
+
+fn from_path(py: Python<'_>, path: PathBuf) -> PyResult<PyScenario> {
+    if !path.is_file() {
+        return Err(PyFileNotFoundError::new_err(format!("{}: no such scenario file", path.display())));
+    }
+    let s = py.detach(|| Scenario::from_path(&path)).map_err(|e| scenario_error(&e))?;
+    Ok(PyScenario { inner: Arc::new(s) })
+}
+
+#[pymethods]
+impl PyScenario {
+    /// Reads a scenario: `source` is a path (str or `os.PathLike`) of an existing TOML file,
+    /// or else TOML text. Errors are `gvf.ScenarioError` (a `ValueError`) naming the key.
+    #[staticmethod]
+    fn from_toml(py: Python<'_>, source: &Bound<'_, PyAny>) -> PyResult<Self> {
+        if let Ok(text) = source.cast::<PyString>() {
+            let text = text.to_cow()?;
+            let text: &str = &text;
+            let as_path = PathBuf::from(text);
+            if !text.is_empty() && !text.contains('\n') && as_path.is_file() {
+                return from_path(py, as_path);
+            }
+            if !text.contains('\n') && !text.contains('=') && !text.trim().is_empty() {
+                return Err(PyFileNotFoundError::new_err(format!("{text}: no such scenario file (nor TOML text)")));
+            }
+            let s = Scenario::from_toml(text).map_err(|e| scenario_error(&e))?;
+            return Ok(Self { inner: Arc::new(s) });
+        }
+        if source.is_instance_of::<PyBytes>() {
+            return Err(PyTypeError::new_err("source: expected a path or TOML text (str), got bytes"));
+        }
+        let path: PathBuf = source.extract().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "source: expected a path or TOML text (str), got {}",
+                source.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+            ))
+        })?;
+        from_path(py, path)
+    }
+
+    /// A scenario from a dict with the structure of the TOML file (as `to_dict` returns it).
+    /// Errors name the key (`obstacles[1].repulsive_radius: ...`).
+    #[staticmethod]
+    fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Self> {
+        if !d.is_instance_of::<PyDict>() {
+            return Err(PyTypeError::new_err(format!(
+                "d: expected a dict, got {}",
+                d.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+            )));
+        }
+        let json = py.import("json")?;
+        let kwargs = PyDict::new(py);
+        kwargs.set_item("allow_nan", false)?;
+        let text: String = match json.call_method("dumps", (d,), Some(&kwargs)) {
+            Ok(t) => t.extract()?,
+            Err(e) if e.is_instance_of::<pyo3::exceptions::PyValueError>(py) => {
+                return Err(scenario_error(&ScenarioError::new("", format!("every number must be finite ({})", e.value(py)))));
+            }
+            Err(e) => return Err(PyTypeError::new_err(format!("d: not representable as a scenario ({})", e.value(py)))),
+        };
+        let s = py.detach(|| from_json(&text)).map_err(|e| scenario_error(&e))?;
+        Ok(Self { inner: Arc::new(s) })
+    }
+
+    /// The scenario as a dict (the structure of the TOML file, defaults filled in).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_loads(py, &to_json(&self.inner.file)?)
+    }
+
+    /// Its name.
+    #[getter]
+    fn name(&self) -> String {
+        self.inner.file.name.clone()
+    }
+    /// Its description.
+    #[getter]
+    fn description(&self) -> String {
+        self.inner.file.description.clone()
+    }
+    /// Validation warnings (e.g. overlapping reactive areas).
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.inner.warnings().to_vec()
+    }
+    /// The TOML text it came from (for a dict, its TOML rendering).
+    #[getter]
+    fn source(&self) -> String {
+        self.inner.source.clone()
+    }
+    /// The vehicles' names, in order.
+    #[getter]
+    fn vehicle_names(&self) -> Vec<String> {
+        self.inner.file.vehicles.iter().map(|v| v.name.clone()).collect()
+    }
+    /// The obstacles' names, in order (`O1`, `O2`, ... when unnamed).
+    #[getter]
+    fn obstacle_names(&self) -> Vec<String> {
+        (0..self.inner.obstacles().len()).map(|i| self.inner.obstacle_name(i)).collect()
+    }
+
+    /// The guidance law of one vehicle (by index or name), for `course_rate(s)`.
+    #[pyo3(signature = (vehicle = None))]
+    fn guidance(&self, vehicle: Option<&Bound<'_, PyAny>>) -> PyResult<PyGuidance> {
+        let i = match vehicle {
+            None => 0,
+            Some(v) => vehicle_index(&self.inner, v)?,
+        };
+        Ok(PyGuidance::from_scenario(Arc::clone(&self.inner), i))
+    }
+
+    /// Runs every vehicle in closed loop (the GIL released) and returns the logged signals
+    /// and the report, the same as `gvf-cli run`.
+    fn run(&self, py: Python<'_>) -> PyResult<PyRunResult> {
+        let s = Arc::clone(&self.inner);
+        let result = py.detach(|| gvf_sim::run(&s));
+        PyRunResult::new(py, Arc::clone(&self.inner), result)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Scenario(name={:?}, vehicles={}, obstacles={})", self.inner.file.name, self.inner.file.vehicles.len(), self.inner.obstacles().len())
+    }
+}
+
+/// Parses JSON as the scenario file, naming the key path of a structural error
+/// (`simulation.dt: invalid type ...`), then validates as `Scenario::from_json` does.
+fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    let file: ScenarioFile = serde_path_to_error::deserialize(de).map_err(|e| {
+        let key = e.path().to_string();
+        let message = e.inner().to_string();
+        // serde_json appends "at line 1 column N" of the dumped text: meaningless to the caller.
+        let message = message.split(" at line ").next().unwrap_or(&message).to_string();
+        ScenarioError::new(if key == "." { String::new() } else { key }, message)
+    })?;
+    let source = toml::to_string(&file).unwrap_or_default();
+    Scenario::from_file_spec(file, source)
+}
+
+fn vehicle_index(s: &Scenario, v: &Bound<'_, PyAny>) -> PyResult<usize> {
+    let n = s.file.vehicles.len();
+    if let Ok(name) = v.cast::<PyString>() {
+        let name = name.to_cow()?;
+        let name: &str = &name;
+        return s.file.vehicles.iter().position(|x| x.name == name).ok_or_else(|| PyKeyError::new_err(format!("vehicle: no vehicle named {name:?}")));
+    }
+    if v.is_instance_of::<PyInt>() {
+        let i: i64 = v.extract()?;
+        let j = if i < 0 { i + n as i64 } else { i };
+        return usize::try_from(j).ok().filter(|&j| j < n).ok_or_else(|| PyIndexError::new_err(format!("vehicle: index {i} out of range ({n} vehicles)")));
+    }
+    Err(PyTypeError::new_err("vehicle: expected an index (int) or a name (str)"))
+}
+
+/// One vehicle's run: its name, its logged signals and its part of the report.
+#[pyclass(name = "VehicleResult", module = "gvf", frozen)]
+pub(crate) struct PyVehicleResult {
+    name: String,
+    signals: Py<PyDict>,
+    report_json: String,
+}
+
+#[pymethods]
+impl PyVehicleResult {
+    /// The vehicle's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.name.clone()
+    }
+    /// Every logged signal as a NumPy array, one entry per sample (see the stubs for the keys).
+    #[getter]
+    fn signals(&self, py: Python<'_>) -> Py<PyDict> {
+        self.signals.clone_ref(py)
+    }
+    /// This vehicle's part of the report (`objectives`, `metrics`).
+    #[getter]
+    fn report<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_loads(py, &self.report_json)
+    }
+    /// `signals[key]`.
+    fn __getitem__<'py>(&self, py: Python<'py>, key: &str) -> PyResult<Bound<'py, PyAny>> {
+        self.signals.bind(py).get_item(key)?.ok_or_else(|| PyKeyError::new_err(format!("no signal {key:?}")))
+    }
+    fn __repr__(&self, py: Python<'_>) -> String {
+        let n = self.signals.bind(py).get_item("t").ok().flatten().and_then(|t| t.len().ok()).unwrap_or(0);
+        format!("VehicleResult(name={:?}, samples={n})", self.name)
+    }
+}
+
+fn signals<'py>(py: Python<'py>, s: &Series) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    macro_rules! col {
+        ($($f:ident),*) => { $(d.set_item(stringify!($f), PyArray1::from_slice(py, &s.$f))?;)* };
+    }
+    col!(t, x, y, psi, r, r_d, r_pd, r_od, dominant, s_p, phi, distance, heading_error, m_pd_x, m_pd_y, singular, infeasible, saturated);
+    let n = s.t.len();
+    let m = s.obstacles.len();
+    macro_rules! per_obstacle {
+        ($($key:literal => $f:ident),*) => {$(
+            let mut v = Vec::with_capacity(n * m);
+            for k in 0..n {
+                for o in &s.obstacles {
+                    v.push(o.$f[k]);
+                }
+            }
+            d.set_item($key, to_array(py, v, &[n, m])?)?;
+        )*};
+    }
+    per_obstacle!("phi_o" => phi_o, "region" => region, "obstacle_s_p" => s_p, "obstacle_r_od" => r_od, "sign" => sign, "center_x" => center_x, "center_y" => center_y);
+    Ok(d)
+}
+
+/// The result of `Scenario.run()`.
+#[pyclass(name = "RunResult", module = "gvf", frozen)]
+pub(crate) struct PyRunResult {
+    scenario: Arc<Scenario>,
+    result: Arc<RunResult>,
+    vehicles: Vec<Py<PyVehicleResult>>,
+    target: Py<PyDict>,
+    report_json: String,
+}
+
+impl PyRunResult {
+    fn new(py: Python<'_>, scenario: Arc<Scenario>, result: RunResult) -> PyResult<Self> {
+        let mut vehicles = Vec::with_capacity(result.vehicles.len());
+        for (v, rep) in result.vehicles.iter().zip(&result.report.vehicles) {
+            vehicles.push(Py::new(
+                py,
+                PyVehicleResult { name: v.name.clone(), signals: signals(py, &v.series)?.unbind(), report_json: to_json(rep)? },
+            )?);
+        }
+        let target = PyDict::new(py);
+        target.set_item("t", PyArray1::from_slice(py, &result.target.t))?;
+        target.set_item("x", PyArray1::from_slice(py, &result.target.x))?;
+        target.set_item("y", PyArray1::from_slice(py, &result.target.y))?;
+        target.set_item("heading", PyArray1::from_slice(py, &result.target.heading))?;
+        let report_json = serde_json::to_string_pretty(&result.report).map_err(|e| value_error("report", e))?;
+        Ok(Self { scenario, result: Arc::new(result), vehicles, target: target.unbind(), report_json })
+    }
+}
+
+#[pymethods]
+impl PyRunResult {
+    /// The report as a dict: the same as the JSON of `gvf-cli run --report`.
+    #[getter]
+    fn report<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_loads(py, &self.report_json)
+    }
+    /// The report as JSON text, exactly as `gvf-cli run --report` writes it.
+    #[getter]
+    fn report_json(&self) -> String {
+        self.report_json.clone()
+    }
+    /// The report as people read it (what the CLI prints).
+    #[getter]
+    fn report_text(&self) -> String {
+        self.result.report.to_text()
+    }
+    /// Whether every vehicle met the paper's objectives O1 and O2.
+    #[getter]
+    fn objectives_met(&self) -> bool {
+        self.result.report.all_objectives_met()
+    }
+    /// Per vehicle, in scenario order.
+    #[getter]
+    fn vehicles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        PyList::new(py, self.vehicles.iter().map(|v| v.clone_ref(py)))
+    }
+    /// The target frame at the sample times: arrays `t`, `x`, `y`, `heading`.
+    #[getter]
+    fn target(&self, py: Python<'_>) -> Py<PyDict> {
+        self.target.clone_ref(py)
+    }
+    /// The scenario that was run.
+    #[getter]
+    fn scenario(&self) -> PyScenario {
+        PyScenario { inner: Arc::clone(&self.scenario) }
+    }
+    /// A vehicle by name (or index).
+    fn __getitem__(&self, py: Python<'_>, key: &Bound<'_, PyAny>) -> PyResult<Py<PyVehicleResult>> {
+        let i = vehicle_index(&self.scenario, key)?;
+        Ok(self.vehicles[i].clone_ref(py))
+    }
+    fn __len__(&self) -> usize {
+        self.vehicles.len()
+    }
+    fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        Ok(self.vehicles(py)?.try_iter()?.into_any())
+    }
+    /// Writes the Foxglove MCAP log to `path` (atomically), byte for byte what `gvf-cli run`
+    /// writes; returns its size in bytes.
+    fn write_mcap(&self, py: Python<'_>, path: PathBuf) -> PyResult<u64> {
+        let (s, r) = (Arc::clone(&self.scenario), Arc::clone(&self.result));
+        py.detach(|| gvf_sim::log::write_mcap(&s, &r, &path)).map_err(PyOSError::new_err)
+    }
+    /// The MCAP log as bytes.
+    fn mcap_bytes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
+        let (s, r) = (Arc::clone(&self.scenario), Arc::clone(&self.result));
+        let bytes = py.detach(|| gvf_sim::log::mcap_bytes(&s, &r)).map_err(|e| PyOSError::new_err(format!("building the log: {e}")))?;
+        Ok(PyBytes::new(py, &bytes))
+    }
+    fn __repr__(&self) -> String {
+        format!("RunResult(scenario={:?}, vehicles={:?})", self.scenario.file.name, self.result.vehicles.iter().map(|v| v.name.as_str()).collect::<Vec<_>>())
+    }
+}

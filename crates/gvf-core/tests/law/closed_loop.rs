@@ -247,7 +247,8 @@ fn unknown_wind_leaves_an_error() {
 }
 
 /// The paper's case 2 (guidance-math.md, "Paper scenarios") approached from the north, as in the
-/// crate example: it stays out of both repulsive circles and encloses the target.
+/// known-behaviour list: heading south from (40, 70) it crosses O2's reactive area, then O1's,
+/// stays out of both repulsive circles and encloses the target (`|φ| < 1e-8`).
 #[test]
 fn case_2_from_the_north() {
     let target = TargetMotion::new(Vec2::zeros(), Vec2::new(0.3, 0.0), 0.0, 0.0).unwrap();
@@ -266,7 +267,8 @@ fn case_2_from_the_north() {
     )
     .unwrap();
     let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
-    let mut state = VehicleState::new(Vec2::new(20.0, 60.0), -1.5).unwrap();
+    let mut state =
+        VehicleState::new(Vec2::new(40.0, 70.0), -core::f64::consts::FRAC_PI_2).unwrap();
     let (mut latches, mut out) = (
         [gvf_core::Latch::default(); 2],
         [ObstacleEval::default(); 2],
@@ -287,7 +289,7 @@ fn case_2_from_the_north() {
     }
     let last = g.evaluate(450.0, &state, &latches, &mut out);
     eprintln!(
-        "case 2 from (20, 60): repulsive clearance {clearance:?} m, reactive entered {entered_reactive:?}, final φ {:.3e}",
+        "case 2 from (40, 70) heading south: repulsive clearance {clearance:?} m, reactive entered {entered_reactive:?}, final φ {:.3e}",
         last.phi
     );
     assert!(

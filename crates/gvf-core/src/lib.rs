@@ -61,3 +61,8 @@ pub use math::{Mat2, Real, Vec2};
 pub use obstacle::{Circulation, Latch, Obstacle, Region};
 pub use path::{Circle, Ellipse, Line, Shape, Sinusoid};
 pub use vehicle::Unicycle;
+
+/// The README's Rust example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeDoctests;

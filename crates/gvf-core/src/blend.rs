@@ -1,9 +1,9 @@
 //! Smooth bump functions that blend the path law and the avoidance law, (27)–(29) as corrected
 //! in guidance-math.md, "Blending".
 
+use crate::GvfError;
 use crate::error::positive;
 use crate::math::Real;
-use crate::GvfError;
 
 /// The bump constants `l_p` and `l_o` (dimension of `φ_o`, m²). Larger `l_p` gives avoidance
 /// priority over a wider band.
@@ -19,7 +19,10 @@ pub struct Blend<T> {
 impl<T: Real> Blend<T> {
     /// Validated constants: both finite and `> 0`.
     pub fn new(l_p: T, l_o: T) -> Result<Self, GvfError> {
-        Ok(Self { l_p: positive(l_p, "l_p")?, l_o: positive(l_o, "l_o")? })
+        Ok(Self {
+            l_p: positive(l_p, "l_p")?,
+            l_o: positive(l_o, "l_o")?,
+        })
     }
 
     /// The path weight `S_p = f_p / (f_p + f_o)` for one obstacle (28), given `φ_o` and the
@@ -47,12 +50,20 @@ impl<T: Real> Blend<T> {
     /// `f_p = exp(−l_p / (φ_o − c))` for `φ_o > c`, else `0` (27): vanishes at the repulsive circle.
     #[inline]
     pub fn f_p(&self, phi_o: T, c: T) -> T {
-        if phi_o > c { (-self.l_p / (phi_o - c)).exp() } else { T::zero() }
+        if phi_o > c {
+            (-self.l_p / (phi_o - c)).exp()
+        } else {
+            T::zero()
+        }
     }
 
     /// `f_o = exp(−l_o / (−φ_o))` for `φ_o < 0`, else `0` (27): vanishes at the reactive circle.
     #[inline]
     pub fn f_o(&self, phi_o: T) -> T {
-        if phi_o < T::zero() { (-self.l_o / (-phi_o)).exp() } else { T::zero() }
+        if phi_o < T::zero() {
+            (-self.l_o / (-phi_o)).exp()
+        } else {
+            T::zero()
+        }
     }
 }

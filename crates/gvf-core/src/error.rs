@@ -67,17 +67,29 @@ impl core::error::Error for GvfError {}
 
 /// Checks that `x` is finite.
 pub(crate) fn finite<T: crate::Real>(x: T, name: &'static str) -> Result<T, GvfError> {
-    if x.is_finite() { Ok(x) } else { Err(GvfError::NonFinite(name)) }
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(GvfError::NonFinite(name))
+    }
 }
 
 /// Checks that `x` is finite and `> 0`.
 pub(crate) fn positive<T: crate::Real>(x: T, name: &'static str) -> Result<T, GvfError> {
-    if finite(x, name)? > T::zero() { Ok(x) } else { Err(GvfError::NotPositive(name)) }
+    if finite(x, name)? > T::zero() {
+        Ok(x)
+    } else {
+        Err(GvfError::NotPositive(name))
+    }
 }
 
 /// Checks that `x` is finite and `≥ 0`.
 pub(crate) fn non_negative<T: crate::Real>(x: T, name: &'static str) -> Result<T, GvfError> {
-    if finite(x, name)? >= T::zero() { Ok(x) } else { Err(GvfError::Negative(name)) }
+    if finite(x, name)? >= T::zero() {
+        Ok(x)
+    } else {
+        Err(GvfError::Negative(name))
+    }
 }
 
 /// Checks that both components of `v` are finite.

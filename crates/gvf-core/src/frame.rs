@@ -1,9 +1,9 @@
 //! The moving target frame `T`: position `η_T`, velocity `v_T`, heading `ψ_T` and turn rate
 //! `ω_T`, advanced in closed form.
 
+use crate::GvfError;
 use crate::error::{finite, finite_vec};
 use crate::math::{Real, Rot2, Vec2, lit, perp};
-use crate::GvfError;
 
 /// The state of the target frame at one instant (guidance-math.md, "Moving path").
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,7 +60,12 @@ pub struct TargetMotion<T> {
 impl<T: Real> TargetMotion<T> {
     /// A target at `position` (m) with velocity `velocity` (m/s), frame heading `heading` (rad)
     /// and turn rate `turn_rate` (rad/s), all at `t = 0`.
-    pub fn new(position: Vec2<T>, velocity: Vec2<T>, heading: T, turn_rate: T) -> Result<Self, GvfError> {
+    pub fn new(
+        position: Vec2<T>,
+        velocity: Vec2<T>,
+        heading: T,
+        turn_rate: T,
+    ) -> Result<Self, GvfError> {
         Ok(Self {
             position: finite_vec(position, "target.position")?,
             velocity: finite_vec(velocity, "target.velocity")?,
@@ -71,7 +76,12 @@ impl<T: Real> TargetMotion<T> {
 
     /// A target fixed at the origin with axes along `I`'s (the paper's case 1).
     pub fn fixed() -> Self {
-        Self { position: Vec2::zeros(), velocity: Vec2::zeros(), heading: T::zero(), turn_rate: T::zero() }
+        Self {
+            position: Vec2::zeros(),
+            velocity: Vec2::zeros(),
+            heading: T::zero(),
+            turn_rate: T::zero(),
+        }
     }
 
     /// The exact state at time `t` (s):
@@ -94,7 +104,10 @@ impl<T: Real> TargetMotion<T> {
         // sin(ωt)/ω and (1 − cos ωt)/ω, by series where ωt is tiny to avoid cancellation.
         let (a, b) = if wt.abs() < lit(1e-4) {
             let t2 = t * t;
-            (t * (T::one() - wt * wt / lit(6.0)), w * t2 / lit(2.0) * (T::one() - wt * wt / lit(12.0)))
+            (
+                t * (T::one() - wt * wt / lit(6.0)),
+                w * t2 / lit(2.0) * (T::one() - wt * wt / lit(12.0)),
+            )
         } else {
             (s / w, (T::one() - c) / w)
         };

@@ -1,6 +1,7 @@
 //! The composite law: the path law and every obstacle's avoidance law blended by bump
 //! functions, (26)–(29) and guidance-math.md, "Blending".
 
+use crate::GvfError;
 use crate::blend::Blend;
 use crate::error::{finite, finite_vec, non_negative, positive};
 use crate::frame::TargetMotion;
@@ -8,13 +9,13 @@ use crate::law::path_law;
 use crate::level_set::LevelSet;
 use crate::math::{Real, Vec2, angle_between, heading_vector, lit, perp};
 use crate::obstacle::{Circulation, Latch, Obstacle, Region, avoidance_law};
-use crate::GvfError;
 
 /// The four gains of the law.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Gains<T> {
-    /// `k_p1`: convergence of the path field (14), 1/[φ]·s⁻¹-like scale (case 1: 1, case 2: 0.1).
+    /// `k_p1`: convergence of the path field (14), units 1/\[φ\] so that `k_p1 φ` is a pure
+    /// number (case 1: 1, case 2: 0.1).
     pub k_p1: T,
     /// `k_p2`: heading-error decay rate of the path law (19), 1/s.
     pub k_p2: T,
@@ -124,7 +125,10 @@ pub struct VehicleState<T> {
 impl<T: Real> VehicleState<T> {
     /// A state; rejects non-finite values.
     pub fn new(position: Vec2<T>, heading: T) -> Result<Self, GvfError> {
-        Ok(Self { position: finite_vec(position, "position")?, heading: finite(heading, "heading")? })
+        Ok(Self {
+            position: finite_vec(position, "position")?,
+            heading: finite(heading, "heading")?,
+        })
     }
 }
 
@@ -166,13 +170,22 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         finite_vec(wind, "wind")?;
         // The fields are public (and deserialisable), so check them again: a NaN target
         // velocity would otherwise pass the speed test below (`NaN >= u` is false).
-        let target = TargetMotion::new(target.position, target.velocity, target.heading, target.turn_rate)?;
+        let target = TargetMotion::new(
+            target.position,
+            target.velocity,
+            target.heading,
+            target.turn_rate,
+        )?;
         let gains = Gains::new(gains.k_p1, gains.k_p2, gains.k_o1, gains.k_o2)?;
         let blend = Blend::new(blend.l_p, blend.l_o)?;
         if (wind - target.velocity).norm() >= speed {
             return Err(GvfError::SlowerThanTarget);
         }
-        if obstacles.as_ref().iter().any(|o| (wind - o.velocity()).norm() >= speed) {
+        if obstacles
+            .as_ref()
+            .iter()
+            .any(|o| (wind - o.velocity()).norm() >= speed)
+        {
             return Err(GvfError::SlowerThanObstacle);
         }
         Ok(Self {
@@ -251,7 +264,11 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// The automatic circulation sign `sign((E n_o) · R(ψ_T) m_pd)`, ties → `+1`.
     #[inline]
     fn auto_sign(q: &Vec2<T>, m_pd_world: &Vec2<T>) -> T {
-        if perp(q).dot(m_pd_world) < T::zero() { -T::one() } else { T::one() }
+        if perp(q).dot(m_pd_world) < T::zero() {
+            -T::one()
+        } else {
+            T::one()
+        }
     }
 
     #[inline]
@@ -261,8 +278,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
 
     /// Evaluates the composite law at time `t` (s) and state `state`.
     ///
-    /// `latches[i]` is obstacle `i`'s held circulation sign (see [`update_latches`]
-    /// (Self::update_latches)); a missing entry counts as [`Latch::Free`], for which an `auto`
+    /// `latches[i]` is obstacle `i`'s held circulation sign (see
+    /// [`update_latches`](Self::update_latches)); a missing entry counts as [`Latch::Free`], for which an `auto`
     /// obstacle uses the sign of this very state. `out[i]` receives obstacle `i`'s part (pass
     /// `&mut []` when not needed). With `W_p = Π S_p,i` over all obstacles and the active ones
     /// (`φ_o,i < 0`) sharing `1 − W_p` in proportion to `S_o,i`:
@@ -295,7 +312,11 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         );
         let rot = frame.rotation();
         let m_pd = rot.apply(&pt.m_pd);
-        let mut flags = Flags { singular: pt.singular, infeasible: pt.infeasible, saturated: false };
+        let mut flags = Flags {
+            singular: pt.singular,
+            infeasible: pt.infeasible,
+            saturated: false,
+        };
 
         let mut w_p = T::one();
         let mut sum_so = T::zero();
@@ -313,7 +334,14 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                     None => Self::auto_sign(&q, &m_pd),
                 },
             };
-            let mut ev = ObstacleEval { phi_o, region, s_p: T::one(), r_od: T::zero(), sign, m_od: Vec2::zeros() };
+            let mut ev = ObstacleEval {
+                phi_o,
+                region,
+                s_p: T::one(),
+                r_od: T::zero(),
+                sign,
+                m_od: Vec2::zeros(),
+            };
             if region != Region::Safe {
                 let (k1, k2) = self.obstacle_gains(o);
                 let m_or = m * self.speed + self.wind - o.velocity();
@@ -376,7 +404,11 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                 *latch = Latch::Free;
             } else if *latch == Latch::Free {
                 let field = *m_pd.get_or_insert_with(|| self.path_field(t, &state.position));
-                *latch = if Self::auto_sign(&q, &field) > T::zero() { Latch::Ccw } else { Latch::Cw };
+                *latch = if Self::auto_sign(&q, &field) > T::zero() {
+                    Latch::Ccw
+                } else {
+                    Latch::Cw
+                };
             }
         }
     }
@@ -386,6 +418,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         let frame = self.target.state_at(t);
         let ls = self.path.eval(&frame.to_frame(eta));
         let n = ls.gradient;
-        frame.rotation().apply(&(perp(&n) * self.direction - n * (self.gains.k_p1 * ls.value)))
+        frame
+            .rotation()
+            .apply(&(perp(&n) * self.direction - n * (self.gains.k_p1 * ls.value)))
     }
 }

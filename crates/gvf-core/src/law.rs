@@ -39,7 +39,7 @@ pub struct PathTerms<T> {
 /// ```
 ///
 /// `eta` and `heading` (the unit vector `m(ψ)`) are in `I`; `speed` is `u` (m/s), `wind` the
-/// wind the guidance knows (m/s). `k_p1` has units 1/[φ]², `k_p2` 1/s.
+/// wind the guidance knows (m/s). `k_p1` has units 1/\[φ\], `k_p2` 1/s.
 #[inline]
 pub fn path_law<T: Real, L: LevelSet<T> + ?Sized>(
     path: &L,
@@ -70,9 +70,17 @@ pub fn path_law<T: Real, L: LevelSet<T> + ?Sized>(
     let d = -rot.apply_inv(&frame.acceleration) - perp(&a_t) * w_t - perp(&m_pr) * w_t;
     let den = speed * m_pr.dot(&m_t);
     let den_min = eps * speed * speed;
-    let (den, infeasible) = if den < den_min { (den_min, true) } else { (den, false) };
+    let (den, infeasible) = if den < den_min {
+        (den_min, true)
+    } else {
+        (den, false)
+    };
 
-    let psi_dot = if n.norm_squared() < eps * eps { None } else { angle_rate(&m_pd, &m_pd_dot, eps) };
+    let psi_dot = if n.norm_squared() < eps * eps {
+        None
+    } else {
+        angle_rate(&m_pd, &m_pd_dot, eps)
+    };
     match (psi_dot, sin_between(&m_pd, &m_pr, eps)) {
         (Some(psi_dot_pd), Some(sin_error)) => PathTerms {
             phi: e,

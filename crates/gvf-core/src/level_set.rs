@@ -58,7 +58,11 @@ impl<L, T: Real> Placed<L, T> {
     pub fn new(shape: L, offset: Vec2<T>, rotation: T) -> Result<Self, crate::GvfError> {
         crate::error::finite_vec(offset, "offset")?;
         crate::error::finite(rotation, "rotation")?;
-        Ok(Self { shape, offset, rotation })
+        Ok(Self {
+            shape,
+            offset,
+            rotation,
+        })
     }
 }
 

@@ -62,17 +62,26 @@ impl<T: Real> Rot2<T> {
     /// The identity rotation.
     #[inline]
     pub fn identity() -> Self {
-        Self { cos: T::one(), sin: T::zero() }
+        Self {
+            cos: T::one(),
+            sin: T::zero(),
+        }
     }
     /// `R v`.
     #[inline]
     pub fn apply(&self, v: &Vec2<T>) -> Vec2<T> {
-        Vec2::new(self.cos * v.x - self.sin * v.y, self.sin * v.x + self.cos * v.y)
+        Vec2::new(
+            self.cos * v.x - self.sin * v.y,
+            self.sin * v.x + self.cos * v.y,
+        )
     }
     /// `Rᵀ v` (the inverse rotation).
     #[inline]
     pub fn apply_inv(&self, v: &Vec2<T>) -> Vec2<T> {
-        Vec2::new(self.cos * v.x + self.sin * v.y, -self.sin * v.x + self.cos * v.y)
+        Vec2::new(
+            self.cos * v.x + self.sin * v.y,
+            -self.sin * v.x + self.cos * v.y,
+        )
     }
     /// `R M Rᵀ`: a symmetric tensor (a Hessian) expressed in the rotated frame.
     #[inline]

@@ -1,9 +1,9 @@
 //! Circular obstacles, static or moving at constant velocity, and their avoidance field
 //! (7)–(8), (20)–(25) of the paper as corrected in guidance-math.md, "Obstacles".
 
+use crate::GvfError;
 use crate::error::{finite_vec, non_negative, positive};
 use crate::math::{Real, Vec2, angle_rate, lit, perp, sin_between};
-use crate::GvfError;
 
 /// Which way the avoidance field (21) circulates around an obstacle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -101,10 +101,10 @@ impl<T: Real> Obstacle<T> {
         self
     }
 
-    /// The same obstacle with its own gains `k_o1` (1/m², `≥ 0`) and `k_o2` (1/s, `≥ 0`),
-    /// overriding the guidance's.
+    /// The same obstacle with its own gains `k_o1` (1/m², `≥ 0`) and `k_o2` (1/s, `> 0`, as in
+    /// [`Gains`](crate::Gains)), overriding the guidance's.
     pub fn with_gains(mut self, k_o1: T, k_o2: T) -> Result<Self, GvfError> {
-        self.gains = Some((non_negative(k_o1, "k_o1")?, non_negative(k_o2, "k_o2")?));
+        self.gains = Some((non_negative(k_o1, "k_o1")?, positive(k_o2, "k_o2")?));
         Ok(self)
     }
 
@@ -203,7 +203,10 @@ pub fn avoidance_law<T: Real>(
     let h_m = m_or * two;
     let m_od_dot = perp(&h_m) * sign - h_m * (k_o1 * phi_o) - n_o * (k_o1 * n_o.dot(m_or));
     let den = speed * m_or.dot(heading);
-    match (angle_rate(&m_od, &m_od_dot, eps), sin_between(&m_od, m_or, eps)) {
+    match (
+        angle_rate(&m_od, &m_od_dot, eps),
+        sin_between(&m_od, m_or, eps),
+    ) {
         (Some(psi_dot_od), Some(sin_err)) if den > eps * speed * speed => AvoidanceTerms {
             m_od,
             psi_dot_od,

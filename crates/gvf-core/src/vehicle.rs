@@ -1,11 +1,11 @@
 //! The unicycle with wind (3) and a fixed-step RK4 integrator with continuous feedback.
 
+use crate::GvfError;
 use crate::error::{finite_vec, positive};
 use crate::guidance::{Evaluation, Guidance, ObstacleEval, VehicleState};
 use crate::level_set::LevelSet;
 use crate::math::{Real, Vec2, heading_vector, lit, wrap_angle};
 use crate::obstacle::{Latch, Obstacle};
-use crate::GvfError;
 
 /// The vehicle as it really moves: airspeed `u` (m/s) and the true wind `w` (m/s).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,7 +20,10 @@ pub struct Unicycle<T> {
 impl<T: Real> Unicycle<T> {
     /// A vehicle of airspeed `speed` (m/s, `> 0`) in wind `wind` (m/s).
     pub fn new(speed: T, wind: Vec2<T>) -> Result<Self, GvfError> {
-        Ok(Self { speed: positive(speed, "speed")?, wind: finite_vec(wind, "wind")? })
+        Ok(Self {
+            speed: positive(speed, "speed")?,
+            wind: finite_vec(wind, "wind")?,
+        })
     }
 
     /// The model (3): `η̇ = u m(ψ) + w`, `ψ̇ = r`.

@@ -1,5 +1,8 @@
 //! Geometry for drawing a scenario (shared by the MCAP scene and the plots).
 
+pub use crate::contour::Polyline;
+use crate::contour::zero_level_set;
+
 use crate::scenario::Scenario;
 
 /// Grid cells along the longer side of the drawing box.
@@ -7,18 +10,10 @@ const CELLS: usize = 400;
 
 /// The path's zero level set over [`Scenario::view_bounds`], in target-frame coordinates (m).
 pub fn path_polylines(scenario: &Scenario) -> Vec<Polyline> {
-    // TEMP until contour lands.
-    let _ = (scenario.path(), scenario.view_bounds(), CELLS);
-    Vec::new()
-}
-
-/// TEMP until contour lands.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Polyline {
-    /// Points.
-    pub points: Vec<[f64; 2]>,
-    /// Closed.
-    pub closed: bool,
+    let [x0, x1, y0, y1] = scenario.view_bounds();
+    // The bounds are validated (finite, ordered) and CELLS is within the limit, so this only
+    // fails on a degenerate box, which then draws nothing.
+    zero_level_set(scenario.path(), [x0, x1], [y0, y1], CELLS, true).unwrap_or_default()
 }
 
 /// The path's polylines moved into the world frame at time `t` (s).

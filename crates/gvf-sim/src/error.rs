@@ -16,7 +16,10 @@ pub struct ScenarioError {
 impl ScenarioError {
     /// An error about `key`.
     pub fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
-        Self { key: key.into(), message: message.into() }
+        Self {
+            key: key.into(),
+            message: message.into(),
+        }
     }
 }
 
@@ -34,8 +37,14 @@ impl std::error::Error for ScenarioError {}
 
 /// Maps a core error to a scenario error under the table `prefix` (`obstacles[1]`).
 pub(crate) fn core_error(prefix: &str, e: gvf_core::GvfError) -> ScenarioError {
-    let key = if prefix.is_empty() { e.parameter().to_string() } else { format!("{prefix}.{}", e.parameter()) };
+    let key = if prefix.is_empty() {
+        e.parameter().to_string()
+    } else {
+        format!("{prefix}.{}", e.parameter())
+    };
     let text = e.to_string();
-    let message = text.split_once(": ").map_or(text.clone(), |(_, m)| m.to_string());
+    let message = text
+        .split_once(": ")
+        .map_or(text.clone(), |(_, m)| m.to_string());
     ScenarioError::new(key, message)
 }

@@ -9,12 +9,12 @@ pub mod draw;
 mod error;
 pub mod foxglove;
 pub mod log;
-pub mod path;
 pub mod metrics;
+pub mod path;
 pub mod run;
 pub mod scenario;
 
 pub use error::ScenarioError;
 pub use path::SimPath;
-pub use scenario::{Scenario, ScenarioFile};
 pub use run::{Report, RunResult, run};
+pub use scenario::{Scenario, ScenarioFile};

@@ -7,8 +7,8 @@ use std::path::Path;
 use serde_json::{Value, json};
 
 use crate::foxglove::{
-    Color, FoxgloveSchema, FrameTransform, LogError, McapLog, Pose, Quaternion, SceneEntity, SceneUpdate,
-    Timestamp, Vector3, circle_loop, line_strip,
+    Color, FoxgloveSchema, FrameTransform, LogError, McapLog, Pose, Quaternion, SceneEntity,
+    SceneUpdate, Timestamp, Vector3, circle_loop, line_strip,
 };
 use crate::run::RunResult;
 use crate::scenario::Scenario;
@@ -72,34 +72,86 @@ fn transform(ts: Timestamp, child: &str, x: f64, y: f64, yaw: f64) -> FrameTrans
     }
 }
 
-const PATH_COLOR: Color = Color { r: 0.1, g: 0.6, b: 0.2, a: 1.0 };
-const REACTIVE_COLOR: Color = Color { r: 1.0, g: 0.6, b: 0.0, a: 1.0 };
-const REPULSIVE_COLOR: Color = Color { r: 0.9, g: 0.1, b: 0.1, a: 1.0 };
+const PATH_COLOR: Color = Color {
+    r: 0.1,
+    g: 0.6,
+    b: 0.2,
+    a: 1.0,
+};
+const REACTIVE_COLOR: Color = Color {
+    r: 1.0,
+    g: 0.6,
+    b: 0.0,
+    a: 1.0,
+};
+const REPULSIVE_COLOR: Color = Color {
+    r: 0.9,
+    g: 0.1,
+    b: 0.1,
+    a: 1.0,
+};
 const TRAIL_COLORS: [Color; 4] = [
-    Color { r: 0.1, g: 0.4, b: 0.9, a: 1.0 },
-    Color { r: 0.6, g: 0.2, b: 0.8, a: 1.0 },
-    Color { r: 0.0, g: 0.7, b: 0.7, a: 1.0 },
-    Color { r: 0.5, g: 0.5, b: 0.5, a: 1.0 },
+    Color {
+        r: 0.1,
+        g: 0.4,
+        b: 0.9,
+        a: 1.0,
+    },
+    Color {
+        r: 0.6,
+        g: 0.2,
+        b: 0.8,
+        a: 1.0,
+    },
+    Color {
+        r: 0.0,
+        g: 0.7,
+        b: 0.7,
+        a: 1.0,
+    },
+    Color {
+        r: 0.5,
+        g: 0.5,
+        b: 0.5,
+        a: 1.0,
+    },
 ];
 
 fn obstacle_frame(name: &str) -> String {
     format!("obstacle/{name}")
 }
 
-fn static_scene(scenario: &Scenario, ts: Timestamp, path_lines: &[crate::draw::Polyline]) -> SceneUpdate {
+fn static_scene(
+    scenario: &Scenario,
+    ts: Timestamp,
+    path_lines: &[crate::draw::Polyline],
+) -> SceneUpdate {
     let mut entities = Vec::new();
     let mut path = SceneEntity::new(ts, TARGET, "path");
     path.frame_locked = true;
     for pl in path_lines {
-        path.lines.push(line_strip(&pl.points, 0.0, PATH_COLOR, 0.15, pl.closed));
+        path.lines
+            .push(line_strip(&pl.points, 0.0, PATH_COLOR, 0.15, pl.closed));
     }
     entities.push(path);
     for (i, o) in scenario.obstacles().iter().enumerate() {
         let name = scenario.obstacle_name(i);
         let mut e = SceneEntity::new(ts, &obstacle_frame(&name), &format!("obstacle/{name}"));
         e.frame_locked = true;
-        e.lines.push(circle_loop([0.0, 0.0], o.reactive_radius(), 96, REACTIVE_COLOR, 0.1));
-        e.lines.push(circle_loop([0.0, 0.0], o.repulsive_radius(), 64, REPULSIVE_COLOR, 0.15));
+        e.lines.push(circle_loop(
+            [0.0, 0.0],
+            o.reactive_radius(),
+            96,
+            REACTIVE_COLOR,
+            0.1,
+        ));
+        e.lines.push(circle_loop(
+            [0.0, 0.0],
+            o.repulsive_radius(),
+            64,
+            REPULSIVE_COLOR,
+            0.15,
+        ));
         entities.push(e);
     }
     for (k, v) in scenario.file.vehicles.iter().enumerate() {
@@ -115,7 +167,10 @@ fn static_scene(scenario: &Scenario, ts: Timestamp, path_lines: &[crate::draw::P
         });
         entities.push(e);
     }
-    SceneUpdate { deletions: Vec::new(), entities }
+    SceneUpdate {
+        deletions: Vec::new(),
+        entities,
+    }
 }
 
 /// Builds the MCAP log of `result` (a run of `scenario`) in memory. The same inputs give the
@@ -127,19 +182,31 @@ pub fn mcap_bytes(scenario: &Scenario, result: &RunResult) -> Result<Vec<u8>, Lo
     let schema = state_schema();
     let mut state_channels = Vec::new();
     for v in &result.vehicles {
-        state_channels.push(log.add_json_channel(&format!("/vehicle/{}/state", v.name), "gvf.VehicleState", &schema)?);
+        state_channels.push(log.add_json_channel(
+            &format!("/vehicle/{}/state", v.name),
+            "gvf.VehicleState",
+            &schema,
+        )?);
     }
     let mut meta = BTreeMap::new();
     meta.insert("name".to_string(), scenario.file.name.clone());
     meta.insert("toml".to_string(), scenario.source.clone());
-    meta.insert("generator".to_string(), format!("gvf {}", env!("CARGO_PKG_VERSION")));
+    meta.insert(
+        "generator".to_string(),
+        format!("gvf {}", env!("CARGO_PKG_VERSION")),
+    );
     log.write_metadata("scenario", &meta)?;
     let mut rep = BTreeMap::new();
-    rep.insert("json".to_string(), serde_json::to_string_pretty(&result.report)?);
+    rep.insert(
+        "json".to_string(),
+        serde_json::to_string_pretty(&result.report)?,
+    );
     log.write_metadata("report", &rep)?;
 
     let path_lines = crate::draw::path_polylines(scenario);
-    let obstacle_names: Vec<String> = (0..scenario.obstacles().len()).map(|i| scenario.obstacle_name(i)).collect();
+    let obstacle_names: Vec<String> = (0..scenario.obstacles().len())
+        .map(|i| scenario.obstacle_name(i))
+        .collect();
     let n = result.target.t.len();
     let mut next_scene = 0.0;
     let mut next_trail = 0.0;
@@ -148,10 +215,24 @@ pub fn mcap_bytes(scenario: &Scenario, result: &RunResult) -> Result<Vec<u8>, Lo
         let t = result.target.t[k];
         let ns = nanos(t);
         let ts = Timestamp::from_nanos(ns);
-        log.write(tf, ns, &transform(ts, TARGET, result.target.x[k], result.target.y[k], result.target.heading[k]))?;
+        log.write(
+            tf,
+            ns,
+            &transform(
+                ts,
+                TARGET,
+                result.target.x[k],
+                result.target.y[k],
+                result.target.heading[k],
+            ),
+        )?;
         for (i, o) in scenario.obstacles().iter().enumerate() {
             let c = o.center_at(t);
-            log.write(tf, ns, &transform(ts, &obstacle_frame(&obstacle_names[i]), c.x, c.y, 0.0))?;
+            log.write(
+                tf,
+                ns,
+                &transform(ts, &obstacle_frame(&obstacle_names[i]), c.x, c.y, 0.0),
+            )?;
         }
         for v in &result.vehicles {
             let s = &v.series;
@@ -173,13 +254,26 @@ pub fn mcap_bytes(scenario: &Scenario, result: &RunResult) -> Result<Vec<u8>, Lo
                 let start = trail_start[vi];
                 let pts: Vec<[f64; 2]> = (start..=k).map(|j| [s.x[j], s.y[j]]).collect();
                 let mut e = SceneEntity::new(ts, WORLD, &format!("trail/{}/{chunk}", v.name));
-                e.lines.push(line_strip(&pts, 0.0, TRAIL_COLORS[vi % TRAIL_COLORS.len()], 0.1, false));
+                e.lines.push(line_strip(
+                    &pts,
+                    0.0,
+                    TRAIL_COLORS[vi % TRAIL_COLORS.len()],
+                    0.1,
+                    false,
+                ));
                 entities.push(e);
                 if ((t + TRAIL_PERIOD_S) / SCENE_PERIOD_S).floor() as usize > chunk {
                     trail_start[vi] = k;
                 }
             }
-            log.write(scene, ns, &SceneUpdate { deletions: Vec::new(), entities })?;
+            log.write(
+                scene,
+                ns,
+                &SceneUpdate {
+                    deletions: Vec::new(),
+                    entities,
+                },
+            )?;
             next_trail += TRAIL_PERIOD_S;
         }
     }
@@ -220,9 +314,18 @@ fn state_message(ts: Timestamp, s: &crate::run::Series, k: usize, names: &[Strin
 /// Writes `bytes` to `path` atomically: into a temporary file beside it, then renamed over it,
 /// so a failure never leaves a partial file and never clobbers an existing one.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().ok_or_else(|| std::io::Error::other("output path has no file name"))?;
-    let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .ok_or_else(|| std::io::Error::other("output path has no file name"))?;
+    let tmp = dir.join(format!(
+        ".{}.tmp-{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
     let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);

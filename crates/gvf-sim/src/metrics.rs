@@ -108,7 +108,11 @@ struct ObsAcc {
 /// `‖∇φ‖` recovered from `m_pd = s E n − k_p1 φ n`: `‖m_pd‖ = ‖n‖ √(1 + (k_p1 φ)²)`.
 pub(crate) fn distance_estimate(ev: &Evaluation<f64>, k_p1: f64) -> f64 {
     let grad = ev.m_pd.norm() / (k_p1 * ev.phi).hypot(1.0);
-    if grad > 0.0 { ev.phi.abs() / grad } else { f64::INFINITY }
+    if grad > 0.0 {
+        ev.phi.abs() / grad
+    } else {
+        f64::INFINITY
+    }
 }
 
 impl MetricsAcc {
@@ -128,7 +132,14 @@ impl MetricsAcc {
             infeasible: 0,
             started_in_repulsive: false,
             obstacles: (0..obstacles)
-                .map(|_| ObsAcc { min_clearance: f64::INFINITY, entries: 0, exits: 0, repulsive_entries: 0, region: None, time_in: 0.0 })
+                .map(|_| ObsAcc {
+                    min_clearance: f64::INFINITY,
+                    entries: 0,
+                    exits: 0,
+                    repulsive_entries: 0,
+                    region: None,
+                    time_in: 0.0,
+                })
                 .collect(),
             last: None,
         }
@@ -150,7 +161,7 @@ impl MetricsAcc {
         if self.last.is_none() {
             self.first_t = t;
         }
-        if !(d <= self.tol) {
+        if d.is_nan() || d > self.tol {
             self.last_far = Some(t);
         }
         self.samples.push((t, ev.phi.abs()));
@@ -201,8 +212,13 @@ impl MetricsAcc {
             }
             Some(_) => None,
         };
-        let max_after = convergence_time
-            .map(|tc| self.samples.iter().filter(|s| s.0 >= tc).map(|s| s.1).fold(0.0, f64::max));
+        let max_after = convergence_time.map(|tc| {
+            self.samples
+                .iter()
+                .filter(|s| s.0 >= tc)
+                .map(|s| s.1)
+                .fold(0.0, f64::max)
+        });
         let obstacles: Vec<ObstacleMetrics> = self
             .obstacles
             .iter()
@@ -222,7 +238,11 @@ impl MetricsAcc {
                 time_in_reactive_s: a.time_in,
             })
             .collect();
-        let ended_in: Vec<String> = obstacles.iter().filter(|o| o.final_region != "safe").map(|o| o.name.clone()).collect();
+        let ended_in: Vec<String> = obstacles
+            .iter()
+            .filter(|o| o.final_region != "safe")
+            .map(|o| o.name.clone())
+            .collect();
         let repulsive_entries: u32 = obstacles.iter().map(|o| o.repulsive_entries).sum();
         let ended_repulsive = obstacles.iter().any(|o| o.final_region == "repulsive");
         let o1 = self.finite && convergence_time.is_some() && ended_in.is_empty();
@@ -240,7 +260,11 @@ impl MetricsAcc {
             ended_in_reactive: ended_in,
             max_abs_turn_rate: self.max_rate,
             control_effort: self.effort,
-            saturated_fraction: if self.steps > 0 { self.saturated as f64 / self.steps as f64 } else { 0.0 },
+            saturated_fraction: if self.steps > 0 {
+                self.saturated as f64 / self.steps as f64
+            } else {
+                0.0
+            },
             singular_steps: self.singular,
             infeasible_steps: self.infeasible,
             obstacles,

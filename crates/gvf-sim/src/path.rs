@@ -21,7 +21,9 @@ impl SimPath {
         match p.kind {
             PathKind::Expr => {
                 builtin_keys_absent(p)?;
-                let phi = p.phi.as_deref().ok_or_else(|| ScenarioError::new("path.phi", "required for kind = \"expr\""))?;
+                let phi = p.phi.as_deref().ok_or_else(|| {
+                    ScenarioError::new("path.phi", "required for kind = \"expr\"")
+                })?;
                 let params = p.params.clone().unwrap_or_default();
                 let expr = ExprPath::with_parameters(phi, params).map_err(|e| match e {
                     gvf_expr::ExprError::InvalidParameter { name, reason } => {
@@ -38,8 +40,17 @@ impl SimPath {
     /// Checks `φ`, `∇φ`, `∇²φ` are finite at target-frame point `p`; the message says why not.
     pub fn check_at(&self, p: &Vec2<f64>) -> Result<(), String> {
         let e = self.eval(p);
-        let ok = e.value.is_finite() && e.gradient.iter().all(|x| x.is_finite()) && e.hessian.iter().all(|x| x.is_finite());
-        if ok { Ok(()) } else { Err(format!("not finite at target-frame point ({}, {})", p.x, p.y)) }
+        let ok = e.value.is_finite()
+            && e.gradient.iter().all(|x| x.is_finite())
+            && e.hessian.iter().all(|x| x.is_finite());
+        if ok {
+            Ok(())
+        } else {
+            Err(format!(
+                "not finite at target-frame point ({}, {})",
+                p.x, p.y
+            ))
+        }
     }
 }
 

@@ -107,7 +107,9 @@ pub struct Report {
 impl Report {
     /// Whether every vehicle met O1 and O2.
     pub fn all_objectives_met(&self) -> bool {
-        self.vehicles.iter().all(|v| v.objectives.o1 && v.objectives.o2)
+        self.vehicles
+            .iter()
+            .all(|v| v.objectives.o1 && v.objectives.o2)
     }
 }
 
@@ -147,8 +149,13 @@ pub fn run(scenario: &Scenario) -> RunResult {
         vec![run_vehicle(scenario, 0)]
     } else {
         std::thread::scope(|s| {
-            let handles: Vec<_> = (0..n).map(|i| s.spawn(move || run_vehicle(scenario, i))).collect();
-            handles.into_iter().map(|h| h.join().expect("vehicle thread panicked")).collect()
+            let handles: Vec<_> = (0..n)
+                .map(|i| s.spawn(move || run_vehicle(scenario, i)))
+                .collect();
+            handles
+                .into_iter()
+                .map(|h| h.join().expect("vehicle thread panicked"))
+                .collect()
         })
     };
     let mut target = TargetSeries::default();
@@ -165,7 +172,11 @@ pub fn run(scenario: &Scenario) -> RunResult {
     RunResult {
         vehicles,
         target,
-        report: Report { scenario: scenario.file.name.clone(), vehicles: reports, warnings: scenario.warnings().to_vec() },
+        report: Report {
+            scenario: scenario.file.name.clone(),
+            vehicles: reports,
+            warnings: scenario.warnings().to_vec(),
+        },
     }
 }
 
@@ -184,10 +195,20 @@ fn run_vehicle(scenario: &Scenario, i: usize) -> (VehicleRun, VehicleReport) {
     let mut out = vec![ObstacleEval::default(); n_obs];
     let mut centers = vec![(Vec2::zeros(), 0.0); n_obs];
     let mut acc = MetricsAcc::new(scenario.file.metrics.convergence_tolerance, dt, n_obs);
-    let mut series = Series { obstacles: vec![ObstacleSeries::default(); n_obs], ..Series::default() };
-    let mut state = VehicleState { position: Vec2::new(spec.position[0], spec.position[1]), heading: spec.heading };
+    let mut series = Series {
+        obstacles: vec![ObstacleSeries::default(); n_obs],
+        ..Series::default()
+    };
+    let mut state = VehicleState {
+        position: Vec2::new(spec.position[0], spec.position[1]),
+        heading: spec.heading,
+    };
 
-    let sample = |series: &mut Series, t: f64, s: &VehicleState<f64>, ev: &gvf_core::Evaluation<f64>, out: &[ObstacleEval<f64>]| {
+    let sample = |series: &mut Series,
+                  t: f64,
+                  s: &VehicleState<f64>,
+                  ev: &gvf_core::Evaluation<f64>,
+                  out: &[ObstacleEval<f64>]| {
         series.t.push(t);
         series.x.push(s.position.x);
         series.y.push(s.position.y);
@@ -242,7 +263,17 @@ fn run_vehicle(scenario: &Scenario, i: usize) -> (VehicleRun, VehicleReport) {
         sample(&mut series, t_end, &state, &ev, &out);
     }
     let (objectives, metrics) = acc.finish(&names);
-    (VehicleRun { name: spec.name.clone(), series }, VehicleReport { name: spec.name.clone(), objectives, metrics })
+    (
+        VehicleRun {
+            name: spec.name.clone(),
+            series,
+        },
+        VehicleReport {
+            name: spec.name.clone(),
+            objectives,
+            metrics,
+        },
+    )
 }
 
 fn fmt_opt(x: Option<f64>, unit: &str) -> String {
@@ -262,25 +293,44 @@ impl Report {
         for v in &self.vehicles {
             let m = &v.metrics;
             let _ = writeln!(s, "vehicle {}", v.name);
-            let _ = writeln!(s, "  O1 path (bounded, converged, ends outside reactive areas): {}", pf(v.objectives.o1));
-            let _ = writeln!(s, "  O2 avoidance (no repulsive entry, every reactive area left): {}", pf(v.objectives.o2));
+            let _ = writeln!(
+                s,
+                "  O1 path (bounded, converged, ends outside reactive areas): {}",
+                pf(v.objectives.o1)
+            );
+            let _ = writeln!(
+                s,
+                "  O2 avoidance (no repulsive entry, every reactive area left): {}",
+                pf(v.objectives.o2)
+            );
             let _ = writeln!(
                 s,
                 "  final |phi| {:.3e} (distance {:.3e} m), converged at {}, max |phi| after {}",
                 m.final_abs_phi,
                 m.final_distance_m,
                 fmt_opt(m.convergence_time_s, " s"),
-                m.max_abs_phi_after_convergence.map_or_else(|| "-".to_string(), |x| format!("{x:.3e}"))
+                m.max_abs_phi_after_convergence
+                    .map_or_else(|| "-".to_string(), |x| format!("{x:.3e}"))
             );
             for o in &m.obstacles {
                 let _ = writeln!(
                     s,
                     "  obstacle {}: min clearance {:.2} m, reactive entries {} exits {}, repulsive entries {}, {:.1} s inside, ends {}",
-                    o.name, o.min_clearance_m, o.reactive_entries, o.reactive_exits, o.repulsive_entries, o.time_in_reactive_s, o.final_region
+                    o.name,
+                    o.min_clearance_m,
+                    o.reactive_entries,
+                    o.reactive_exits,
+                    o.repulsive_entries,
+                    o.time_in_reactive_s,
+                    o.final_region
                 );
             }
             if !m.ended_in_reactive.is_empty() {
-                let _ = writeln!(s, "  still inside the reactive area of {} at the end (circling deadlock)", m.ended_in_reactive.join(", "));
+                let _ = writeln!(
+                    s,
+                    "  still inside the reactive area of {} at the end (circling deadlock)",
+                    m.ended_in_reactive.join(", ")
+                );
             }
             let _ = writeln!(
                 s,

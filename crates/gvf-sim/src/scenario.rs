@@ -160,7 +160,12 @@ pub struct TargetSpec {
 }
 impl Default for TargetSpec {
     fn default() -> Self {
-        Self { position: zero2(), velocity: zero2(), heading: 0.0, turn_rate: 0.0 }
+        Self {
+            position: zero2(),
+            velocity: zero2(),
+            heading: 0.0,
+            turn_rate: 0.0,
+        }
     }
 }
 
@@ -177,7 +182,10 @@ pub struct WindSpec {
 }
 impl Default for WindSpec {
     fn default() -> Self {
-        Self { velocity: zero2(), known: true }
+        Self {
+            velocity: zero2(),
+            known: true,
+        }
     }
 }
 
@@ -196,7 +204,12 @@ pub struct GainsSpec {
 }
 impl Default for GainsSpec {
     fn default() -> Self {
-        Self { k_p1: 0.1, k_p2: 1.0, k_o1: 0.1, k_o2: 1.0 }
+        Self {
+            k_p1: 0.1,
+            k_p2: 1.0,
+            k_o1: 0.1,
+            k_o2: 1.0,
+        }
     }
 }
 
@@ -211,7 +224,10 @@ pub struct BlendSpec {
 }
 impl Default for BlendSpec {
     fn default() -> Self {
-        Self { l_p: 100.0, l_o: 1.0 }
+        Self {
+            l_p: 100.0,
+            l_o: 1.0,
+        }
     }
 }
 
@@ -292,7 +308,9 @@ pub struct MetricsSpec {
 }
 impl Default for MetricsSpec {
     fn default() -> Self {
-        Self { convergence_tolerance: 0.1 }
+        Self {
+            convergence_tolerance: 0.1,
+        }
     }
 }
 
@@ -316,7 +334,11 @@ fn v2(a: [f64; 2]) -> Vec2<f64> {
 }
 
 fn finite(key: &str, x: f64) -> Result<f64, ScenarioError> {
-    if x.is_finite() { Ok(x) } else { Err(ScenarioError::new(key, "must be a finite number")) }
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(ScenarioError::new(key, "must be a finite number"))
+    }
 }
 fn finite2(key: &str, a: [f64; 2]) -> Result<Vec2<f64>, ScenarioError> {
     finite(key, a[0])?;
@@ -324,14 +346,20 @@ fn finite2(key: &str, a: [f64; 2]) -> Result<Vec2<f64>, ScenarioError> {
     Ok(v2(a))
 }
 fn positive(key: &str, x: f64) -> Result<f64, ScenarioError> {
-    if finite(key, x)? > 0.0 { Ok(x) } else { Err(ScenarioError::new(key, "must be greater than zero")) }
+    if finite(key, x)? > 0.0 {
+        Ok(x)
+    } else {
+        Err(ScenarioError::new(key, "must be greater than zero"))
+    }
 }
 
 /// Turns a TOML deserialisation error into one line naming the key, found from the error's
 /// position: the table header above it and the key on its line.
 fn toml_error(text: &str, e: &toml::de::Error) -> ScenarioError {
     let message = e.message().trim().replace('\n', " ");
-    let Some(span) = e.span() else { return ScenarioError::new("", message) };
+    let Some(span) = e.span() else {
+        return ScenarioError::new("", message);
+    };
     let start = span.start.min(text.len());
     let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
     let line_no = text[..start].matches('\n').count() + 1;
@@ -340,11 +368,19 @@ fn toml_error(text: &str, e: &toml::de::Error) -> ScenarioError {
     let mut counts: BTreeMap<String, usize> = BTreeMap::new();
     for l in text[..line_start].lines() {
         let l = l.trim();
-        if let Some(name) = l.strip_prefix("[[").and_then(|r| r.split_once("]]")).map(|(n, _)| n.trim()) {
+        if let Some(name) = l
+            .strip_prefix("[[")
+            .and_then(|r| r.split_once("]]"))
+            .map(|(n, _)| n.trim())
+        {
             let n = counts.entry(name.to_string()).or_insert(0);
             table = format!("{name}[{n}]");
             *n += 1;
-        } else if let Some(name) = l.strip_prefix('[').and_then(|r| r.split_once(']')).map(|(n, _)| n.trim()) {
+        } else if let Some(name) = l
+            .strip_prefix('[')
+            .and_then(|r| r.split_once(']'))
+            .map(|(n, _)| n.trim())
+        {
             table = name.to_string();
         }
     }
@@ -352,23 +388,38 @@ fn toml_error(text: &str, e: &toml::de::Error) -> ScenarioError {
     let on_header = trimmed.starts_with('[');
     if on_header {
         // Errors about a whole table (a missing key) point at its header.
-        if let Some(name) = trimmed.strip_prefix("[[").and_then(|r| r.split_once("]]")).map(|(n, _)| n.trim()) {
+        if let Some(name) = trimmed
+            .strip_prefix("[[")
+            .and_then(|r| r.split_once("]]"))
+            .map(|(n, _)| n.trim())
+        {
             table = format!("{name}[{}]", counts.get(name).copied().unwrap_or(0));
-        } else if let Some(name) = trimmed.strip_prefix('[').and_then(|r| r.split_once(']')).map(|(n, _)| n.trim()) {
+        } else if let Some(name) = trimmed
+            .strip_prefix('[')
+            .and_then(|r| r.split_once(']'))
+            .map(|(n, _)| n.trim())
+        {
             table = name.to_string();
         }
     }
     let key = if on_header {
         table
     } else {
-        let k = line.split_once('=').map_or("", |(k, _)| k.trim()).trim_matches('"');
+        let k = line
+            .split_once('=')
+            .map_or("", |(k, _)| k.trim())
+            .trim_matches('"');
         match (table.is_empty(), k.is_empty()) {
             (_, true) => table,
             (true, false) => k.to_string(),
             (false, false) => format!("{table}.{k}"),
         }
     };
-    let key = if key.is_empty() { format!("line {line_no}") } else { key };
+    let key = if key.is_empty() {
+        format!("line {line_no}")
+    } else {
+        key
+    };
     ScenarioError::new(key, format!("{message} (line {line_no})"))
 }
 
@@ -381,8 +432,9 @@ impl Scenario {
 
     /// Reads, parses and validates a TOML file.
     pub fn from_path(path: &Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| ScenarioError::new(path.display().to_string(), format!("cannot read: {e}")))?;
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            ScenarioError::new(path.display().to_string(), format!("cannot read: {e}"))
+        })?;
         Self::from_toml(&text)
     }
 
@@ -405,11 +457,17 @@ impl Scenario {
         positive("simulation.duration", sim.duration)?;
         positive("simulation.dt", sim.dt)?;
         if sim.dt > sim.duration {
-            return Err(ScenarioError::new("simulation.dt", "must not exceed simulation.duration"));
+            return Err(ScenarioError::new(
+                "simulation.dt",
+                "must not exceed simulation.duration",
+            ));
         }
         positive("simulation.log_rate", sim.log_rate)?;
         if sim.log_rate * sim.dt > 1.0 + 1e-9 {
-            return Err(ScenarioError::new("simulation.log_rate", "must not exceed 1 / simulation.dt"));
+            return Err(ScenarioError::new(
+                "simulation.log_rate",
+                "must not exceed 1 / simulation.dt",
+            ));
         }
         let path = SimPath::from_spec(&file.path)?;
         let t = &file.target;
@@ -422,8 +480,10 @@ impl Scenario {
         .map_err(|e| core_error("", e))?;
         let wind = finite2("wind.velocity", file.wind.velocity)?;
         let g = &file.gains;
-        let gains = Gains::new(g.k_p1, g.k_p2, g.k_o1, g.k_o2).map_err(|e| core_error("gains", e))?;
-        let blend = Blend::new(file.blend.l_p, file.blend.l_o).map_err(|e| core_error("blend", e))?;
+        let gains =
+            Gains::new(g.k_p1, g.k_p2, g.k_o1, g.k_o2).map_err(|e| core_error("gains", e))?;
+        let blend =
+            Blend::new(file.blend.l_p, file.blend.l_o).map_err(|e| core_error("blend", e))?;
         let mut obstacles = Vec::with_capacity(file.obstacles.len());
         for (i, o) in file.obstacles.iter().enumerate() {
             let pre = format!("obstacles[{i}]");
@@ -448,16 +508,25 @@ impl Scenario {
             obstacles.push(ob);
         }
         if file.vehicles.is_empty() {
-            return Err(ScenarioError::new("vehicles", "at least one [[vehicles]] entry is needed"));
+            return Err(ScenarioError::new(
+                "vehicles",
+                "at least one [[vehicles]] entry is needed",
+            ));
         }
         let mut names = std::collections::BTreeSet::new();
         for (i, v) in file.vehicles.iter().enumerate() {
             let pre = format!("vehicles[{i}]");
             if v.name.trim().is_empty() {
-                return Err(ScenarioError::new(format!("{pre}.name"), "must not be empty"));
+                return Err(ScenarioError::new(
+                    format!("{pre}.name"),
+                    "must not be empty",
+                ));
             }
             if !names.insert(v.name.as_str()) {
-                return Err(ScenarioError::new(format!("{pre}.name"), format!("duplicate vehicle name {:?}", v.name)));
+                return Err(ScenarioError::new(
+                    format!("{pre}.name"),
+                    format!("duplicate vehicle name {:?}", v.name),
+                ));
             }
             finite2(&format!("{pre}.position"), v.position)?;
             finite(&format!("{pre}.heading"), v.heading)?;
@@ -486,20 +555,29 @@ impl Scenario {
                 }
             }
             let p = target.state_at(0.0).to_frame(&v2(v.position));
-            path.check_at(&p).map_err(|m| ScenarioError::new("path.phi", format!("{m} (at {pre}.position)")))?;
+            path.check_at(&p)
+                .map_err(|m| ScenarioError::new("path.phi", format!("{m} (at {pre}.position)")))?;
         }
         if let Some(b) = file.view.bounds {
             for x in b {
                 finite("view.bounds", x)?;
             }
             if b[0] >= b[1] || b[2] >= b[3] {
-                return Err(ScenarioError::new("view.bounds", "must be [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax"));
+                return Err(ScenarioError::new(
+                    "view.bounds",
+                    "must be [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax",
+                ));
             }
         }
-        positive("metrics.convergence_tolerance", file.metrics.convergence_tolerance)?;
+        positive(
+            "metrics.convergence_tolerance",
+            file.metrics.convergence_tolerance,
+        )?;
 
         let mut warnings = Vec::new();
-        let names: Vec<String> = (0..obstacles.len()).map(|i| obstacle_name(&file, i)).collect();
+        let names: Vec<String> = (0..obstacles.len())
+            .map(|i| obstacle_name(&file, i))
+            .collect();
         for i in 0..obstacles.len() {
             for j in i + 1..obstacles.len() {
                 let (a, b) = (&obstacles[i], &obstacles[j]);
@@ -512,7 +590,16 @@ impl Scenario {
                 }
             }
         }
-        Ok(Self { file, source, path, target, obstacles, gains, blend, warnings })
+        Ok(Self {
+            file,
+            source,
+            path,
+            target,
+            obstacles,
+            gains,
+            blend,
+            warnings,
+        })
     }
 
     /// Warnings found while validating (e.g. overlapping reactive areas).
@@ -537,7 +624,9 @@ impl Scenario {
     }
     /// Number of integration steps, `round(duration / dt)`.
     pub fn steps(&self) -> usize {
-        (self.file.simulation.duration / self.file.simulation.dt).round().max(1.0) as usize
+        (self.file.simulation.duration / self.file.simulation.dt)
+            .round()
+            .max(1.0) as usize
     }
     /// Steps between logged samples, `max(1, round(1 / (log_rate dt)))`.
     pub fn log_every(&self) -> usize {
@@ -548,10 +637,22 @@ impl Scenario {
     /// The guidance law for vehicle `i` (validated at load, so this cannot fail).
     pub fn guidance(&self, i: usize) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
         let v = &self.file.vehicles[i];
-        let w = if self.file.wind.known { v2(self.file.wind.velocity) } else { Vec2::zeros() };
-        let mut g = Guidance::new(&self.path, self.target, self.obstacles.as_slice(), self.gains, self.blend, v.speed, w)
-            .and_then(|g| g.with_direction(self.file.path.direction))
-            .expect("validated at load");
+        let w = if self.file.wind.known {
+            v2(self.file.wind.velocity)
+        } else {
+            Vec2::zeros()
+        };
+        let mut g = Guidance::new(
+            &self.path,
+            self.target,
+            self.obstacles.as_slice(),
+            self.gains,
+            self.blend,
+            v.speed,
+            w,
+        )
+        .and_then(|g| g.with_direction(self.file.path.direction))
+        .expect("validated at load");
         if let Some(r) = v.max_turn_rate {
             g = g.with_max_turn_rate(r).expect("validated at load");
         }
@@ -560,7 +661,8 @@ impl Scenario {
 
     /// The true dynamics of vehicle `i`.
     pub fn unicycle(&self, i: usize) -> Unicycle<f64> {
-        Unicycle::new(self.file.vehicles[i].speed, v2(self.file.wind.velocity)).expect("validated at load")
+        Unicycle::new(self.file.vehicles[i].speed, v2(self.file.wind.velocity))
+            .expect("validated at load")
     }
 
     /// The box `[xmin, xmax, ymin, ymax]` (target frame, m) over which the path is drawn:
@@ -584,13 +686,20 @@ impl Scenario {
         for k in 0..=16 {
             pts.push(self.target.state_at(dur * f64::from(k) / 16.0).position);
         }
-        let half = pts.iter().map(|p| (p - f0.position).amax()).fold(10.0_f64, f64::max) * 1.2;
+        let half = pts
+            .iter()
+            .map(|p| (p - f0.position).amax())
+            .fold(10.0_f64, f64::max)
+            * 1.2;
         [-half, half, -half, half]
     }
 }
 
 fn obstacle_name(file: &ScenarioFile, i: usize) -> String {
-    file.obstacles[i].name.clone().unwrap_or_else(|| format!("O{}", i + 1))
+    file.obstacles[i]
+        .name
+        .clone()
+        .unwrap_or_else(|| format!("O{}", i + 1))
 }
 
 /// Least distance between two constant-velocity centres over `[0, duration]`.
@@ -598,7 +707,11 @@ fn closest_distance(a: &Obstacle<f64>, b: &Obstacle<f64>, duration: f64) -> f64 
     let d0 = a.center() - b.center();
     let dv = a.velocity() - b.velocity();
     let vv = dv.norm_squared();
-    let t = if vv > 0.0 { (-d0.dot(&dv) / vv).clamp(0.0, duration) } else { 0.0 };
+    let t = if vv > 0.0 {
+        (-d0.dot(&dv) / vv).clamp(0.0, duration)
+    } else {
+        0.0
+    };
     (d0 + dv * t).norm()
 }
 
@@ -623,10 +736,19 @@ pub(crate) fn builtin_keys_absent(p: &PathSpec) -> Result<(), ScenarioError> {
         ("phi", p.phi.is_some()),
         ("params", p.params.is_some()),
     ];
-    let kind = serde_json::to_value(p.kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
+    let kind = serde_json::to_value(p.kind)
+        .ok()
+        .and_then(|v| v.as_str().map(String::from))
+        .unwrap_or_default();
     for (k, is) in present {
         if is && !used.contains(&k) {
-            return Err(ScenarioError::new(format!("path.{k}"), format!("not a key of kind = \"{kind}\" (its keys: {})", used.join(", "))));
+            return Err(ScenarioError::new(
+                format!("path.{k}"),
+                format!(
+                    "not a key of kind = \"{kind}\" (its keys: {})",
+                    used.join(", ")
+                ),
+            ));
         }
     }
     Ok(())
@@ -635,16 +757,36 @@ pub(crate) fn builtin_keys_absent(p: &PathSpec) -> Result<(), ScenarioError> {
 /// Builds a built-in shape from `[path]` (keys checked against the kind).
 pub(crate) fn builtin_shape(p: &PathSpec) -> Result<Shape<f64>, ScenarioError> {
     builtin_keys_absent(p)?;
-    let kind = serde_json::to_value(p.kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
-    let need = |k: &str, v: Option<f64>| v.ok_or_else(|| ScenarioError::new(format!("path.{k}"), format!("required for kind = \"{kind}\"")));
+    let kind = serde_json::to_value(p.kind)
+        .ok()
+        .and_then(|v| v.as_str().map(String::from))
+        .unwrap_or_default();
+    let need = |k: &str, v: Option<f64>| {
+        v.ok_or_else(|| {
+            ScenarioError::new(
+                format!("path.{k}"),
+                format!("required for kind = \"{kind}\""),
+            )
+        })
+    };
     let shape = match p.kind {
         PathKind::Line => {
             let point = p.point.unwrap_or([0.0, 0.0]);
-            Shape::Line(Line::new(finite2("path.point", point)?, finite("path.angle", p.angle.unwrap_or(0.0))?).map_err(|e| core_error("path", e))?)
+            Shape::Line(
+                Line::new(
+                    finite2("path.point", point)?,
+                    finite("path.angle", p.angle.unwrap_or(0.0))?,
+                )
+                .map_err(|e| core_error("path", e))?,
+            )
         }
-        PathKind::Circle => Shape::Circle(Circle::new(need("radius", p.radius)?).map_err(|e| core_error("path", e))?),
+        PathKind::Circle => Shape::Circle(
+            Circle::new(need("radius", p.radius)?).map_err(|e| core_error("path", e))?,
+        ),
         PathKind::Ellipse => {
-            let [a, b] = p.semi_axes.ok_or_else(|| ScenarioError::new("path.semi_axes", "required for kind = \"ellipse\""))?;
+            let [a, b] = p.semi_axes.ok_or_else(|| {
+                ScenarioError::new("path.semi_axes", "required for kind = \"ellipse\"")
+            })?;
             positive("path.semi_axes", a)?;
             positive("path.semi_axes", b)?;
             Shape::Ellipse(Ellipse::new(a, b).map_err(|e| core_error("path", e))?)
@@ -653,12 +795,26 @@ pub(crate) fn builtin_shape(p: &PathSpec) -> Result<Shape<f64>, ScenarioError> {
             let k = match (p.wavelength, p.wavenumber) {
                 (Some(l), None) => std::f64::consts::TAU / positive("path.wavelength", l)?,
                 (None, Some(k)) => finite("path.wavenumber", k)?,
-                (Some(_), Some(_)) => return Err(ScenarioError::new("path.wavenumber", "give wavelength or wavenumber, not both")),
-                (None, None) => return Err(ScenarioError::new("path.wavelength", "required for kind = \"sinusoid\" (or wavenumber)")),
+                (Some(_), Some(_)) => {
+                    return Err(ScenarioError::new(
+                        "path.wavenumber",
+                        "give wavelength or wavenumber, not both",
+                    ));
+                }
+                (None, None) => {
+                    return Err(ScenarioError::new(
+                        "path.wavelength",
+                        "required for kind = \"sinusoid\" (or wavenumber)",
+                    ));
+                }
             };
             Shape::Sinusoid(
-                Sinusoid::new(finite("path.amplitude", need("amplitude", p.amplitude)?)?, k, finite("path.phase", p.phase.unwrap_or(0.0))?)
-                    .map_err(|e| core_error("path", e))?,
+                Sinusoid::new(
+                    finite("path.amplitude", need("amplitude", p.amplitude)?)?,
+                    k,
+                    finite("path.phase", p.phase.unwrap_or(0.0))?,
+                )
+                .map_err(|e| core_error("path", e))?,
             )
         }
         PathKind::Expr => unreachable!("formula paths are built by SimPath"),
@@ -671,5 +827,10 @@ pub(crate) fn place<L>(p: &PathSpec, shape: L) -> Result<Placed<L, f64>, Scenari
     if !(p.direction == 1 || p.direction == -1) {
         return Err(ScenarioError::new("path.direction", "must be 1 or -1"));
     }
-    Placed::new(shape, finite2("path.offset", p.offset)?, finite("path.rotation", p.rotation)?).map_err(|e| core_error("path", e))
+    Placed::new(
+        shape,
+        finite2("path.offset", p.offset)?,
+        finite("path.rotation", p.rotation)?,
+    )
+    .map_err(|e| core_error("path", e))
 }

@@ -6,7 +6,9 @@ use std::path::{Path, PathBuf};
 use gvf_sim::{RunResult, Scenario, run};
 
 fn scenario_path(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios").join(format!("{name}.toml"))
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios")
+        .join(format!("{name}.toml"))
 }
 
 fn load(name: &str) -> Scenario {
@@ -30,11 +32,25 @@ fn paper_cases_meet_o1_and_o2() {
         let r = run(&load(name));
         let v = only_vehicle(&r);
         let m = &v.metrics;
-        println!("{name}: clearances {:?} m, converged at {:?} s, final |phi| {:e}", m.min_clearance_m, m.convergence_time_s, m.final_abs_phi);
-        assert!(v.objectives.o1 && v.objectives.o2, "{name}: {:?}", v.objectives);
+        println!(
+            "{name}: clearances {:?} m, converged at {:?} s, final |phi| {:e}",
+            m.min_clearance_m, m.convergence_time_s, m.final_abs_phi
+        );
+        assert!(
+            v.objectives.o1 && v.objectives.o2,
+            "{name}: {:?}",
+            v.objectives
+        );
         assert_eq!(m.repulsive_entries, 0);
-        assert!(m.obstacles.iter().all(|o| o.reactive_entries >= 1), "{name}: the approach must cross every reactive area");
-        assert!(m.min_clearance_m.iter().all(|&c| c > 0.5), "{name}: {:?}", m.min_clearance_m);
+        assert!(
+            m.obstacles.iter().all(|o| o.reactive_entries >= 1),
+            "{name}: the approach must cross every reactive area"
+        );
+        assert!(
+            m.min_clearance_m.iter().all(|&c| c > 0.5),
+            "{name}: {:?}",
+            m.min_clearance_m
+        );
         assert!(m.final_abs_phi < 1e-6, "{name}: {}", m.final_abs_phi);
     }
 }
@@ -47,7 +63,10 @@ fn ccw_enters_repulsive_circle_where_auto_stays_out() {
     let ccw = run(&load("avoidance-ccw"));
     let auto = run(&load("avoidance-auto"));
     let (c, a) = (only_vehicle(&ccw), only_vehicle(&auto));
-    println!("ccw clearance {:?}, auto clearance {:?}", c.metrics.min_clearance_m, a.metrics.min_clearance_m);
+    println!(
+        "ccw clearance {:?}, auto clearance {:?}",
+        c.metrics.min_clearance_m, a.metrics.min_clearance_m
+    );
     assert!(c.metrics.repulsive_entries >= 1);
     assert!(c.metrics.min_clearance_m[0] < 0.0);
     assert!(!c.objectives.o2, "an entry into a repulsive area fails O2");
@@ -67,7 +86,11 @@ fn every_scenario_runs() {
             let s = Scenario::from_path(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
             let r = run(&s);
             for v in &r.vehicles {
-                assert!(v.series.phi.iter().all(|x| x.is_finite()), "{}", p.display());
+                assert!(
+                    v.series.phi.iter().all(|x| x.is_finite()),
+                    "{}",
+                    p.display()
+                );
                 assert!(v.series.r.iter().all(|x| x.is_finite()), "{}", p.display());
             }
             n += 1;
@@ -78,7 +101,10 @@ fn every_scenario_runs() {
 
 fn max_diff(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 /// The paper's scenarios written with formula paths give the built-ins' trajectories to 1e-9.
@@ -90,7 +116,11 @@ fn formula_paths_reproduce_builtin_trajectories() {
             "kind = \"sinusoid\"\namplitude = 20.0\nwavelength = 25.0",
             "kind = \"expr\"\nphi = \"y - A*sin(2*pi*x/L)\"\nparams = { A = 20.0, L = 25.0 }",
         ),
-        ("paper-case2-moving-circle", "kind = \"circle\"\nradius = 6.0", "kind = \"expr\"\nphi = \"x^2 + y^2 - r^2\"\nparams = { r = 6.0 }"),
+        (
+            "paper-case2-moving-circle",
+            "kind = \"circle\"\nradius = 6.0",
+            "kind = \"expr\"\nphi = \"x^2 + y^2 - r^2\"\nparams = { r = 6.0 }",
+        ),
     ];
     for (name, builtin, formula) in cases {
         let t = text(name);
@@ -98,14 +128,18 @@ fn formula_paths_reproduce_builtin_trajectories() {
         let a = run(&Scenario::from_toml(&t).unwrap());
         let b = run(&Scenario::from_toml(&t.replace(builtin, formula)).unwrap());
         let (sa, sb) = (&a.vehicles[0].series, &b.vehicles[0].series);
-        let d = max_diff(&sa.x, &sb.x).max(max_diff(&sa.y, &sb.y)).max(max_diff(&sa.psi, &sb.psi));
+        let d = max_diff(&sa.x, &sb.x)
+            .max(max_diff(&sa.y, &sb.y))
+            .max(max_diff(&sa.psi, &sb.psi));
         println!("{name}: max trajectory difference formula vs built-in {d:e}");
         assert!(d < 1e-9, "{name}: {d}");
     }
 }
 
 fn err(toml: &str) -> String {
-    Scenario::from_toml(toml).expect_err("must be rejected").to_string()
+    Scenario::from_toml(toml)
+        .expect_err("must be rejected")
+        .to_string()
 }
 
 /// Each class of bad input names its key.
@@ -113,21 +147,53 @@ fn err(toml: &str) -> String {
 fn validation_errors_name_the_key() {
     let base = text("paper-case2-moving-circle");
     let cases: &[(&str, &str, &str)] = &[
-        ("repulsive_radius = 2.0", "repulsive_radius = 7.0", "obstacles[1].repulsive_radius"),
-        ("reactive_radius = 8.0", "reactive_radius = -8.0", "obstacles[0].reactive_radius"),
-        ("velocity = [0.3, 0.0]", "velocity = [1.5, 0.0]", "vehicles[0].speed"),
+        (
+            "repulsive_radius = 2.0",
+            "repulsive_radius = 7.0",
+            "obstacles[1].repulsive_radius",
+        ),
+        (
+            "reactive_radius = 8.0",
+            "reactive_radius = -8.0",
+            "obstacles[0].reactive_radius",
+        ),
+        (
+            "velocity = [0.3, 0.0]",
+            "velocity = [1.5, 0.0]",
+            "vehicles[0].speed",
+        ),
         ("speed = 1.0", "speed = 0.0", "vehicles[0].speed"),
         ("dt = 0.02", "dt = 0.0", "simulation.dt"),
         ("dt = 0.02", "dt = 1000.0", "simulation.dt"),
         ("duration = 450.0", "duration = nan", "simulation.duration"),
         ("k_p2 = 1.0", "k_p2 = -1.0", "gains.k_p2"),
         ("l_p = 100.0", "l_p = 0.0", "blend.l_p"),
-        ("radius = 6.0", "radius = 6.0\nsemi_axes = [1.0, 2.0]", "path.semi_axes"),
-        ("radius = 6.0", "radius = 6.0\nradious = 1.0", "path.radious"),
-        ("name = \"uav1\"", "name = \"uav1\"\ncolour = \"red\"", "vehicles[0].colour"),
+        (
+            "radius = 6.0",
+            "radius = 6.0\nsemi_axes = [1.0, 2.0]",
+            "path.semi_axes",
+        ),
+        (
+            "radius = 6.0",
+            "radius = 6.0\nradious = 1.0",
+            "path.radious",
+        ),
+        (
+            "name = \"uav1\"",
+            "name = \"uav1\"\ncolour = \"red\"",
+            "vehicles[0].colour",
+        ),
         ("radius = 6.0\n", "", "path.radius"),
-        ("duration = 450.0", "duration = \"long\"", "simulation.duration"),
-        ("[[obstacles]]\nname = \"O2\"", "[[obstacles]]\nname = \"O2\"\ncirculation = \"sideways\"", "obstacles[1].circulation"),
+        (
+            "duration = 450.0",
+            "duration = \"long\"",
+            "simulation.duration",
+        ),
+        (
+            "[[obstacles]]\nname = \"O2\"",
+            "[[obstacles]]\nname = \"O2\"\ncirculation = \"sideways\"",
+            "obstacles[1].circulation",
+        ),
     ];
     for (from, to, key) in cases {
         assert!(base.contains(from), "{from}");
@@ -141,15 +207,23 @@ fn validation_errors_name_the_key() {
 /// a vehicle's initial position, all under `path.phi`.
 #[test]
 fn formula_errors_name_path_phi() {
-    let base = text("paper-case2-moving-circle").replace("kind = \"circle\"\nradius = 6.0", "kind = \"expr\"\nphi = \"PHI\"");
+    let base = text("paper-case2-moving-circle").replace(
+        "kind = \"circle\"\nradius = 6.0",
+        "kind = \"expr\"\nphi = \"PHI\"",
+    );
     let e = err(&base.replace("PHI", "x^2 + * y"));
     assert!(e.starts_with("path.phi") && e.contains("column 7"), "{e}");
     let e = err(&base.replace("PHI", "x^2 + z^2 - 36"));
     assert!(e.starts_with("path.phi") && e.contains("`z`"), "{e}");
     // The vehicle starts at (45, 65): ln(x - 50) is not finite there.
     let e = err(&base.replace("PHI", "ln(x - 50) - y"));
-    assert!(e.starts_with("path.phi") && e.contains("vehicles[0].position"), "{e}");
-    let e = err(&base.replace("PHI", "x - y").replace("kind = \"expr\"", "kind = \"expr\"\nradius = 2.0"));
+    assert!(
+        e.starts_with("path.phi") && e.contains("vehicles[0].position"),
+        "{e}"
+    );
+    let e = err(&base
+        .replace("PHI", "x - y")
+        .replace("kind = \"expr\"", "kind = \"expr\"\nradius = 2.0"));
     assert!(e.starts_with("path.radius"), "{e}");
 }
 
@@ -167,7 +241,8 @@ fn log_is_deterministic() {
 #[test]
 fn vehicles_are_independent() {
     let t = text("paper-case2-moving-circle");
-    let two = t.clone() + "\n[[vehicles]]\nname = \"uav2\"\nposition = [-30.0, -20.0]\nheading = 0.0\nspeed = 1.2\n";
+    let two = t.clone()
+        + "\n[[vehicles]]\nname = \"uav2\"\nposition = [-30.0, -20.0]\nheading = 0.0\nspeed = 1.2\n";
     let r2 = run(&Scenario::from_toml(&two).unwrap());
     let r1 = run(&Scenario::from_toml(&t).unwrap());
     assert_eq!(r2.vehicles.len(), 2);

@@ -14,7 +14,9 @@ pub struct Circle<T> {
 impl<T: Real> Circle<T> {
     /// A circle of radius `radius` (m, `> 0`) centred at the origin.
     pub fn new(radius: T) -> Result<Self, GvfError> {
-        Ok(Self { radius: positive(radius, "radius")? })
+        Ok(Self {
+            radius: positive(radius, "radius")?,
+        })
     }
     /// The radius, m.
     pub fn radius(&self) -> T {

@@ -16,7 +16,10 @@ pub struct Ellipse<T> {
 impl<T: Real> Ellipse<T> {
     /// An ellipse with semi-axes `a` along `x` and `b` along `y` (m, both `> 0`).
     pub fn new(a: T, b: T) -> Result<Self, GvfError> {
-        Ok(Self { a: positive(a, "semi_major")?, b: positive(b, "semi_minor")? })
+        Ok(Self {
+            a: positive(a, "semi_major")?,
+            b: positive(b, "semi_minor")?,
+        })
     }
     /// The semi-axes `(a, b)`, m.
     pub fn axes(&self) -> (T, T) {

@@ -19,7 +19,10 @@ impl<T: Real> Line<T> {
         finite_vec(point, "point")?;
         finite(angle, "angle")?;
         let (s, c) = angle.sin_cos();
-        Ok(Self { point, normal: Vec2::new(-s, c) })
+        Ok(Self {
+            point,
+            normal: Vec2::new(-s, c),
+        })
     }
     /// The unit normal `n = ∇φ`.
     pub fn normal(&self) -> Vec2<T> {

@@ -13,7 +13,11 @@ use clap::{Parser, Subcommand};
 use gvf_sim::{Scenario, log};
 
 #[derive(Parser)]
-#[command(name = "gvf-cli", version, about = "Guiding-vector-field guidance scenarios: run, log, report")]
+#[command(
+    name = "gvf-cli",
+    version,
+    about = "Guiding-vector-field guidance scenarios: run, log, report"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -72,7 +76,11 @@ fn summary(s: &Scenario) -> String {
         s.log_every(),
         f.path.kind,
         f.vehicles.len(),
-        f.vehicles.iter().map(|v| v.name.as_str()).collect::<Vec<_>>().join(", "),
+        f.vehicles
+            .iter()
+            .map(|v| v.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", "),
         f.obstacles.len()
     )
 }
@@ -88,20 +96,32 @@ fn main() -> ExitCode {
             }
             Err(code) => code,
         },
-        Command::Run { scenario, output, report, plot, strict, quiet } => {
+        Command::Run {
+            scenario,
+            output,
+            report,
+            plot,
+            strict,
+            quiet,
+        } => {
             let s = match load(&scenario) {
                 Ok(s) => s,
                 Err(code) => return code,
             };
             if let Some(p) = &plot {
                 if plot::Format::of(p).is_none() {
-                    eprintln!("error: --plot {}: the file must end in .svg or .png", p.display());
+                    eprintln!(
+                        "error: --plot {}: the file must end in .svg or .png",
+                        p.display()
+                    );
                     return ExitCode::from(2);
                 }
             }
             warn(&s);
             let output = output.unwrap_or_else(|| {
-                let stem = scenario.file_stem().map_or_else(|| "run".into(), |s| s.to_string_lossy().into_owned());
+                let stem = scenario
+                    .file_stem()
+                    .map_or_else(|| "run".into(), |s| s.to_string_lossy().into_owned());
                 PathBuf::from(format!("{stem}.mcap"))
             });
             let result = gvf_sim::run(&s);
@@ -135,7 +155,11 @@ fn main() -> ExitCode {
                     println!("plot: {}", p.display());
                 }
             }
-            if strict && !result.report.all_objectives_met() { ExitCode::from(3) } else { ExitCode::SUCCESS }
+            if strict && !result.report.all_objectives_met() {
+                ExitCode::from(3)
+            } else {
+                ExitCode::SUCCESS
+            }
         }
     }
 }

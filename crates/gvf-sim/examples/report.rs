@@ -1,13 +1,24 @@
-//! Runs a scenario file and prints its report: `cargo run --release -p gvf-sim --example report -- FILE`.
+//! Runs a scenario file, prints its report and optionally writes its log:
+//! `cargo run --release -p gvf-sim --example report -- FILE.toml [LOG.mcap]`.
 fn main() {
-    let path = std::env::args()
-        .nth(1)
-        .expect("usage: report SCENARIO.toml");
-    match gvf_sim::Scenario::from_path(std::path::Path::new(&path)) {
-        Ok(s) => print!("{}", gvf_sim::run(&s).report.to_text()),
+    let mut args = std::env::args().skip(1);
+    let path = args.next().expect("usage: report SCENARIO.toml [LOG.mcap]");
+    let s = match gvf_sim::Scenario::from_path(std::path::Path::new(&path)) {
+        Ok(s) => s,
         Err(e) => {
             eprintln!("error: {e}");
             std::process::exit(2);
+        }
+    };
+    let result = gvf_sim::run(&s);
+    print!("{}", result.report.to_text());
+    if let Some(log) = args.next() {
+        match gvf_sim::log::write_mcap(&s, &result, std::path::Path::new(&log)) {
+            Ok(n) => println!("log: {log} ({n} bytes)"),
+            Err(e) => {
+                eprintln!("error: {e}");
+                std::process::exit(1);
+            }
         }
     }
 }

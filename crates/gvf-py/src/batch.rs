@@ -68,10 +68,18 @@ columns! {
     saturated: bool,
 }
 
-fn fill<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(g: &Guidance<f64, L, O>, inp: &Inputs<'_>, start: usize, out: ColumnsMut<'_>) {
+fn fill<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(
+    g: &Guidance<f64, L, O>,
+    inp: &Inputs<'_>,
+    start: usize,
+    out: ColumnsMut<'_>,
+) {
     for k in 0..out.rate.len() {
         let i = start + k;
-        let s = VehicleState { position: Vec2::new(at(inp.x, i), at(inp.y, i)), heading: at(inp.psi, i) };
+        let s = VehicleState {
+            position: Vec2::new(at(inp.x, i), at(inp.y, i)),
+            heading: at(inp.psi, i),
+        };
         let ev = g.evaluate(at(inp.t, i), &s, &[], &mut []);
         out.rate[k] = ev.rate;
         out.rate_unlimited[k] = ev.rate_unlimited;
@@ -93,13 +101,22 @@ fn fill<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(g: &Guidance<f64, L, O>, in
 
 /// Evaluates `n` states, on up to `threads` threads when `n` is large. Every state is
 /// independent (latches free), so the result does not depend on the split.
-pub(crate) fn evaluate<L, O>(g: &Guidance<f64, L, O>, inp: &Inputs<'_>, n: usize, threads: usize) -> Columns
+pub(crate) fn evaluate<L, O>(
+    g: &Guidance<f64, L, O>,
+    inp: &Inputs<'_>,
+    n: usize,
+    threads: usize,
+) -> Columns
 where
     L: LevelSet<f64> + Sync,
     O: AsRef<[Obstacle<f64>]> + Sync,
 {
     let mut cols = Columns::zeroed(n);
-    let threads = if n < PARALLEL_MIN { 1 } else { threads.clamp(1, n.div_ceil(PARALLEL_MIN / 2)) };
+    let threads = if n < PARALLEL_MIN {
+        1
+    } else {
+        threads.clamp(1, n.div_ceil(PARALLEL_MIN / 2))
+    };
     if threads == 1 {
         fill(g, inp, 0, cols.view());
         return cols;

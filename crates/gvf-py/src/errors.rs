@@ -17,7 +17,10 @@ pub(crate) fn core_error(e: gvf_core::GvfError, renames: &[(&str, &str)]) -> PyE
     let text = e.to_string();
     let (param, problem) = text.split_once(": ").unwrap_or(("", text.as_str()));
     let param = param.rsplit('.').next().unwrap_or(param);
-    let param = renames.iter().find(|(c, _)| *c == param).map_or(param, |(_, p)| p);
+    let param = renames
+        .iter()
+        .find(|(c, _)| *c == param)
+        .map_or(param, |(_, p)| p);
     PyValueError::new_err(format!("{param}: {problem}"))
 }
 
@@ -28,7 +31,11 @@ pub(crate) fn value_error(name: &str, message: impl std::fmt::Display) -> PyErr 
 
 /// Checks that `x` is finite, naming `name` if not.
 pub(crate) fn finite(name: &str, x: f64) -> Result<f64, PyErr> {
-    if x.is_finite() { Ok(x) } else { Err(value_error(name, "must be a finite number")) }
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(value_error(name, "must be a finite number"))
+    }
 }
 
 /// Checks that both components of `v` are finite.
@@ -41,4 +48,80 @@ pub(crate) fn finite2(name: &str, v: (f64, f64)) -> Result<gvf_core::Vec2<f64>, 
 /// A scenario error as `gvf.ScenarioError` (a `ValueError`).
 pub(crate) fn scenario_error(e: &gvf_sim::ScenarioError) -> PyErr {
     ScenarioError::new_err(e.to_string())
+}
+
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyBytes, PyInt, PyString};
+
+fn type_name(o: &Bound<'_, PyAny>) -> String {
+    o.get_type().name().map_or_else(|_| "?".to_string(), |n| n.to_string())
+}
+
+/// A real number (int, float, NumPy scalar, anything with `__float__` but str, bytes and bool):
+/// `TypeError("name: ...")` otherwise. Not checked for finiteness.
+pub(crate) fn real(o: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
+    if o.is_instance_of::<PyString>() || o.is_instance_of::<PyBytes>() || o.is_instance_of::<PyBool>() || o.is_none() {
+        return Err(PyTypeError::new_err(format!("{name}: expected a real number, got {}", type_name(o))));
+    }
+    o.extract::<f64>().map_err(|_| PyTypeError::new_err(format!("{name}: expected a real number, got {}", type_name(o))))
+}
+
+/// `real` or `default` when absent (`None` counts as absent).
+pub(crate) fn real_or(o: Option<&Bound<'_, PyAny>>, name: &str, default: f64) -> PyResult<f64> {
+    match o {
+        Some(o) if !o.is_none() => real(o, name),
+        _ => Ok(default),
+    }
+}
+
+/// An optional real number (`None` is `None`).
+pub(crate) fn real_opt(o: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Option<f64>> {
+    match o {
+        Some(o) if !o.is_none() => real(o, name).map(Some),
+        _ => Ok(None),
+    }
+}
+
+/// A pair of real numbers `(x, y)` from any sequence of two (tuple, list, array).
+pub(crate) fn pair(o: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
+    let bad = || PyTypeError::new_err(format!("{name}: expected a pair of real numbers (x, y), got {}", type_name(o)));
+    if o.is_instance_of::<PyString>() || o.is_instance_of::<PyBytes>() {
+        return Err(bad());
+    }
+    let seq = o.cast::<pyo3::types::PySequence>().map_err(|_| bad())?;
+    let n = seq.len().map_err(|_| bad())?;
+    if n != 2 {
+        return Err(value_error(name, format!("expected a pair of real numbers (x, y), got {n} values")));
+    }
+    Ok((real(&seq.get_item(0)?, &format!("{name}[0]"))?, real(&seq.get_item(1)?, &format!("{name}[1]"))?))
+}
+
+/// `pair` or `default` when absent.
+pub(crate) fn pair_or(o: Option<&Bound<'_, PyAny>>, name: &str, default: (f64, f64)) -> PyResult<(f64, f64)> {
+    match o {
+        Some(o) if !o.is_none() => pair(o, name),
+        _ => Ok(default),
+    }
+}
+
+/// An int (not bool), range-checked into `i64`.
+pub(crate) fn int(o: &Bound<'_, PyAny>, name: &str) -> PyResult<i64> {
+    if !o.is_instance_of::<PyInt>() || o.is_instance_of::<PyBool>() {
+        return Err(PyTypeError::new_err(format!("{name}: expected an int, got {}", type_name(o))));
+    }
+    o.extract::<i64>().map_err(|_| value_error(name, "out of range"))
+}
+
+/// `o` as a `T` pyclass instance, or `TypeError("name: expected gvf.What, got ...")`.
+pub(crate) fn instance<'a, 'py, T: pyo3::PyTypeInfo>(o: &'a Bound<'py, PyAny>, name: &str, what: &str) -> PyResult<&'a Bound<'py, T>> {
+    o.cast::<T>().map_err(|_| PyTypeError::new_err(format!("{name}: expected {what}, got {}", type_name(o))))
+}
+
+/// A `str`.
+pub(crate) fn string(o: &Bound<'_, PyAny>, name: &str) -> PyResult<String> {
+    o.cast::<PyString>()
+        .map_err(|_| PyTypeError::new_err(format!("{name}: expected a str, got {}", type_name(o))))?
+        .to_cow()
+        .map(|s| s.into_owned())
 }

@@ -2,11 +2,11 @@
 
 use std::sync::Arc;
 
-use gvf_core::{
-    Blend, Circulation, Evaluation, Gains, Guidance, LevelSet, Obstacle, ObstacleEval, Region, TargetMotion, Vec2,
-    VehicleState,
-};
 use gvf_core::obstacle::Latch;
+use gvf_core::{
+    Blend, Circulation, Evaluation, Gains, Guidance, LevelSet, Obstacle, ObstacleEval, Region,
+    TargetMotion, Vec2, VehicleState,
+};
 use gvf_sim::Scenario;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -16,7 +16,9 @@ use numpy::PyUntypedArrayMethods;
 
 use crate::arrays::{broadcast_data, broadcast_shape, check_finite, float_array};
 use crate::batch;
-use crate::errors::{core_error, finite, finite2, value_error};
+use crate::errors::{
+    core_error, finite, finite2, instance, int, pair, pair_or, real, real_opt, real_or, string, value_error,
+};
 use crate::paths::{AnyPath, PyPath};
 
 fn tuple(v: &Vec2<f64>) -> (f64, f64) {
@@ -34,8 +36,12 @@ pub(crate) struct PyTarget {
 #[pymethods]
 impl PyTarget {
     #[new]
-    #[pyo3(signature = (position = (0.0, 0.0), velocity = (0.0, 0.0), heading = 0.0, turn_rate = 0.0))]
-    fn new(position: (f64, f64), velocity: (f64, f64), heading: f64, turn_rate: f64) -> PyResult<Self> {
+    #[pyo3(signature = (position = None, velocity = None, heading = None, turn_rate = None), text_signature = "(position=(0.0, 0.0), velocity=(0.0, 0.0), heading=0.0, turn_rate=0.0)")]
+    fn new(position: Option<&Bound<'_, PyAny>>, velocity: Option<&Bound<'_, PyAny>>, heading: Option<&Bound<'_, PyAny>>, turn_rate: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let position = pair_or(position, "position", (0.0, 0.0))?;
+        let velocity = pair_or(velocity, "velocity", (0.0, 0.0))?;
+        let heading = real_or(heading, "heading", 0.0)?;
+        let turn_rate = real_or(turn_rate, "turn_rate", 0.0)?;
         let inner = TargetMotion::new(
             finite2("position", position)?,
             finite2("velocity", velocity)?,
@@ -46,8 +52,8 @@ impl PyTarget {
         Ok(Self { inner })
     }
     /// The exact state of the frame at time `t` (s).
-    fn state_at(&self, t: f64) -> PyResult<PyFrameState> {
-        let f = self.inner.state_at(finite("t", t)?);
+    fn state_at(&self, t: &Bound<'_, PyAny>) -> PyResult<PyFrameState> {
+        let f = self.inner.state_at(finite("t", real(t, "t")?)?);
         Ok(PyFrameState {
             position: tuple(&f.position),
             velocity: tuple(&f.velocity),
@@ -136,42 +142,66 @@ impl PyObstacle {
         if self.k_o1.is_none() && self.k_o2.is_none() {
             return Ok(self.inner);
         }
-        self.inner.with_gains(self.k_o1.unwrap_or(gains.k_o1), self.k_o2.unwrap_or(gains.k_o2)).map_err(|e| core_error(e, &[]))
+        self.inner
+            .with_gains(
+                self.k_o1.unwrap_or(gains.k_o1),
+                self.k_o2.unwrap_or(gains.k_o2),
+            )
+            .map_err(|e| core_error(e, &[]))
     }
     pub(crate) fn from_core(o: &Obstacle<f64>) -> Self {
         let g = o.gains();
-        let mut inner = Obstacle::new(o.center(), o.reactive_radius(), o.repulsive_radius()).unwrap_or(*o);
-        inner = inner.with_velocity(o.velocity()).unwrap_or(inner).with_circulation(o.circulation());
-        Self { inner, k_o1: g.map(|g| g.0), k_o2: g.map(|g| g.1) }
+        let mut inner =
+            Obstacle::new(o.center(), o.reactive_radius(), o.repulsive_radius()).unwrap_or(*o);
+        inner = inner
+            .with_velocity(o.velocity())
+            .unwrap_or(inner)
+            .with_circulation(o.circulation());
+        Self {
+            inner,
+            k_o1: g.map(|g| g.0),
+            k_o2: g.map(|g| g.1),
+        }
     }
 }
 
 #[pymethods]
 impl PyObstacle {
     #[new]
-    #[pyo3(signature = (center, reactive_radius, repulsive_radius, velocity = (0.0, 0.0), circulation = "ccw", k_o1 = None, k_o2 = None))]
-    fn new(
-        center: (f64, f64),
-        reactive_radius: f64,
-        repulsive_radius: f64,
-        velocity: (f64, f64),
-        circulation: &str,
-        k_o1: Option<f64>,
-        k_o2: Option<f64>,
-    ) -> PyResult<Self> {
+    #[pyo3(signature = (center, reactive_radius, repulsive_radius, velocity = None, circulation = None, k_o1 = None, k_o2 = None), text_signature = "(center, reactive_radius, repulsive_radius, velocity=(0.0, 0.0), circulation='ccw', k_o1=None, k_o2=None)")]
+    fn new(center: &Bound<'_, PyAny>, reactive_radius: &Bound<'_, PyAny>, repulsive_radius: &Bound<'_, PyAny>, velocity: Option<&Bound<'_, PyAny>>, circulation: Option<&Bound<'_, PyAny>>, k_o1: Option<&Bound<'_, PyAny>>, k_o2: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let center = pair(center, "center")?;
+        let reactive_radius = real(reactive_radius, "reactive_radius")?;
+        let repulsive_radius = real(repulsive_radius, "repulsive_radius")?;
+        let velocity = pair_or(velocity, "velocity", (0.0, 0.0))?;
+        let circulation = match circulation { Some(c) if !c.is_none() => string(c, "circulation")?, _ => "ccw".to_string() };
+        let circulation: &str = &circulation;
+        let k_o1 = real_opt(k_o1, "k_o1")?;
+        let k_o2 = real_opt(k_o2, "k_o2")?;
         let circ = match circulation {
             "ccw" => Circulation::Ccw,
             "cw" => Circulation::Cw,
             "auto" => Circulation::Auto,
-            other => return Err(value_error("circulation", format!("must be \"ccw\", \"cw\" or \"auto\", got {other:?}"))),
+            other => {
+                return Err(value_error(
+                    "circulation",
+                    format!("must be \"ccw\", \"cw\" or \"auto\", got {other:?}"),
+                ));
+            }
         };
-        let inner = Obstacle::new(finite2("center", center)?, reactive_radius, repulsive_radius)
-            .and_then(|o| o.with_velocity(Vec2::new(velocity.0, velocity.1)))
-            .map_err(|e| core_error(e, &[]))?
-            .with_circulation(circ);
+        let inner = Obstacle::new(
+            finite2("center", center)?,
+            reactive_radius,
+            repulsive_radius,
+        )
+        .and_then(|o| o.with_velocity(Vec2::new(velocity.0, velocity.1)))
+        .map_err(|e| core_error(e, &[]))?
+        .with_circulation(circ);
         // Validate the gains now (the missing one with a harmless value).
         if k_o1.is_some() || k_o2.is_some() {
-            inner.with_gains(k_o1.unwrap_or(0.0), k_o2.unwrap_or(1.0)).map_err(|e| core_error(e, &[]))?;
+            inner
+                .with_gains(k_o1.unwrap_or(0.0), k_o2.unwrap_or(1.0))
+                .map_err(|e| core_error(e, &[]))?;
         }
         Ok(Self { inner, k_o1, k_o2 })
     }
@@ -181,7 +211,8 @@ impl PyObstacle {
         tuple(&self.inner.center())
     }
     /// `c(t) = c(0) + v t`, m.
-    fn center_at(&self, t: f64) -> PyResult<(f64, f64)> {
+    fn center_at(&self, t: &Bound<'_, PyAny>) -> PyResult<(f64, f64)> {
+        let t = real(t, "t")?;
         Ok(tuple(&self.inner.center_at(finite("t", t)?)))
     }
     /// `v`, m/s.
@@ -224,10 +255,17 @@ impl PyObstacle {
             o.repulsive_radius()
         );
         if o.velocity() != Vec2::zeros() {
-            s.push_str(&format!(", velocity=({:?}, {:?})", o.velocity().x, o.velocity().y));
+            s.push_str(&format!(
+                ", velocity=({:?}, {:?})",
+                o.velocity().x,
+                o.velocity().y
+            ));
         }
         if o.circulation() != Circulation::Ccw {
-            s.push_str(&format!(", circulation={:?}", circulation_name(o.circulation())));
+            s.push_str(&format!(
+                ", circulation={:?}",
+                circulation_name(o.circulation())
+            ));
         }
         if let Some(k) = self.k_o1 {
             s.push_str(&format!(", k_o1={k:?}"));
@@ -251,9 +289,13 @@ pub(crate) struct PyGains {
 #[pymethods]
 impl PyGains {
     #[new]
-    #[pyo3(signature = (k_p1 = 0.1, k_p2 = 1.0, k_o1 = 0.1, k_o2 = 1.0))]
-    fn new(k_p1: f64, k_p2: f64, k_o1: f64, k_o2: f64) -> PyResult<Self> {
-        Ok(Self { inner: Gains::new(k_p1, k_p2, k_o1, k_o2).map_err(|e| core_error(e, &[]))? })
+    #[pyo3(signature = (k_p1 = None, k_p2 = None, k_o1 = None, k_o2 = None), text_signature = "(k_p1=0.1, k_p2=1.0, k_o1=0.1, k_o2=1.0)")]
+    fn new(k_p1: Option<&Bound<'_, PyAny>>, k_p2: Option<&Bound<'_, PyAny>>, k_o1: Option<&Bound<'_, PyAny>>, k_o2: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let (k_p1, k_p2) = (real_or(k_p1, "k_p1", 0.1)?, real_or(k_p2, "k_p2", 1.0)?);
+        let (k_o1, k_o2) = (real_or(k_o1, "k_o1", 0.1)?, real_or(k_o2, "k_o2", 1.0)?);
+        Ok(Self {
+            inner: Gains::new(k_p1, k_p2, k_o1, k_o2).map_err(|e| core_error(e, &[]))?,
+        })
     }
     /// `k_p1`.
     #[getter]
@@ -277,7 +319,10 @@ impl PyGains {
     }
     fn __repr__(&self) -> String {
         let g = &self.inner;
-        format!("Gains(k_p1={:?}, k_p2={:?}, k_o1={:?}, k_o2={:?})", g.k_p1, g.k_p2, g.k_o1, g.k_o2)
+        format!(
+            "Gains(k_p1={:?}, k_p2={:?}, k_o1={:?}, k_o2={:?})",
+            g.k_p1, g.k_p2, g.k_o1, g.k_o2
+        )
     }
 }
 
@@ -291,9 +336,12 @@ pub(crate) struct PyBlend {
 #[pymethods]
 impl PyBlend {
     #[new]
-    #[pyo3(signature = (l_p = 100.0, l_o = 1.0))]
-    fn new(l_p: f64, l_o: f64) -> PyResult<Self> {
-        Ok(Self { inner: Blend::new(l_p, l_o).map_err(|e| core_error(e, &[]))? })
+    #[pyo3(signature = (l_p = None, l_o = None), text_signature = "(l_p=100.0, l_o=1.0)")]
+    fn new(l_p: Option<&Bound<'_, PyAny>>, l_o: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let (l_p, l_o) = (real_or(l_p, "l_p", 100.0)?, real_or(l_o, "l_o", 1.0)?);
+        Ok(Self {
+            inner: Blend::new(l_p, l_o).map_err(|e| core_error(e, &[]))?,
+        })
     }
     /// `l_p`, m².
     #[getter]
@@ -306,8 +354,11 @@ impl PyBlend {
         self.inner.l_o
     }
     /// The path weight `S_p` (28) for `phi_o` and the repulsive level `c = R2² − R1²`.
-    fn path_weight(&self, phi_o: f64, c: f64) -> PyResult<f64> {
-        Ok(self.inner.path_weight(finite("phi_o", phi_o)?, finite("c", c)?))
+    fn path_weight(&self, phi_o: &Bound<'_, PyAny>, c: &Bound<'_, PyAny>) -> PyResult<f64> {
+        let (phi_o, c) = (real(phi_o, "phi_o")?, real(c, "c")?);
+        Ok(self
+            .inner
+            .path_weight(finite("phi_o", phi_o)?, finite("c", c)?))
     }
     fn __repr__(&self) -> String {
         format!("Blend(l_p={:?}, l_o={:?})", self.inner.l_p, self.inner.l_o)
@@ -462,14 +513,28 @@ pub(crate) struct PyGuidance {
 }
 
 fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>> {
-    let Some(obj) = obj.filter(|o| !o.is_none()) else { return Ok(vec![Latch::Free; n]) };
+    let Some(obj) = obj.filter(|o| !o.is_none()) else {
+        return Ok(vec![Latch::Free; n]);
+    };
     if obj.is_instance_of::<PyString>() {
-        return Err(PyTypeError::new_err("latches: expected a sequence of -1, 0, 1 or None, got str"));
+        return Err(PyTypeError::new_err(
+            "latches: expected a sequence of -1, 0, 1 or None, got str",
+        ));
     }
-    let seq = obj.cast::<PySequence>().map_err(|_| PyTypeError::new_err(format!("latches: expected a sequence of -1, 0, 1 or None, got {}", obj.get_type().name().map_or_else(|_| "?".into(), |s| s.to_string()))))?;
+    let seq = obj.cast::<PySequence>().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "latches: expected a sequence of -1, 0, 1 or None, got {}",
+            obj.get_type()
+                .name()
+                .map_or_else(|_| "?".into(), |s| s.to_string())
+        ))
+    })?;
     let len = seq.len()?;
     if len != n {
-        return Err(value_error("latches", format!("expected {n} entries (one per obstacle), got {len}")));
+        return Err(value_error(
+            "latches",
+            format!("expected {n} entries (one per obstacle), got {len}"),
+        ));
     }
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
@@ -481,53 +546,106 @@ fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>
                 0 => Latch::Free,
                 1 => Latch::Ccw,
                 -1 => Latch::Cw,
-                v => return Err(value_error(&format!("latches[{i}]"), format!("must be -1, 0 or 1 (or None), got {v}"))),
+                v => {
+                    return Err(value_error(
+                        &format!("latches[{i}]"),
+                        format!("must be -1, 0 or 1 (or None), got {v}"),
+                    ));
+                }
             }
         } else {
-            return Err(PyTypeError::new_err(format!("latches[{i}]: expected -1, 0, 1 or None, got {}", item.get_type().name()?)));
+            return Err(PyTypeError::new_err(format!(
+                "latches[{i}]: expected -1, 0, 1 or None, got {}",
+                item.get_type().name()?
+            )));
         };
         out.push(latch);
     }
     Ok(out)
 }
 
+fn optional<T: pyo3::PyClass + pyo3::PyTypeInfo + Clone + Sync>(o: Option<&Bound<'_, PyAny>>, name: &str, what: &str) -> PyResult<Option<T>> {
+    match o {
+        Some(o) if !o.is_none() => Ok(Some(instance::<T>(o, name, what)?.borrow().clone())),
+        _ => Ok(None),
+    }
+}
+
+fn obstacle_list(o: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<PyObstacle>> {
+    let Some(o) = o.filter(|o| !o.is_none()) else { return Ok(Vec::new()) };
+    let what = "a sequence of gvf.Obstacle";
+    if o.is_instance_of::<PyString>() {
+        return Err(PyTypeError::new_err(format!("obstacles: expected {what}, got str")));
+    }
+    let seq = o.cast::<PySequence>().map_err(|_| PyTypeError::new_err(format!("obstacles: expected {what}, got {}", o.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string()))))?;
+    (0..seq.len()?)
+        .map(|i| Ok(instance::<PyObstacle>(&seq.get_item(i)?, &format!("obstacles[{i}]"), "a gvf.Obstacle")?.borrow().clone()))
+        .collect()
+}
+
 fn state(x: f64, y: f64, psi: f64) -> PyResult<VehicleState<f64>> {
-    Ok(VehicleState { position: Vec2::new(finite("x", x)?, finite("y", y)?), heading: finite("psi", psi)? })
+    Ok(VehicleState {
+        position: Vec2::new(finite("x", x)?, finite("y", y)?),
+        heading: finite("psi", psi)?,
+    })
 }
 
 impl PyGuidance {
     pub(crate) fn from_scenario(s: Arc<Scenario>, i: usize) -> Self {
-        Self { law: Law::Scenario(s, i), path: None }
+        Self {
+            law: Law::Scenario(s, i),
+            path: None,
+        }
     }
 }
 
 #[pymethods]
 impl PyGuidance {
     #[new]
-    #[pyo3(signature = (path, target = None, obstacles = Vec::new(), gains = None, blend = None, speed = 1.0, wind = (0.0, 0.0), direction = 1, max_turn_rate = None))]
-    fn new(
-        path: &Bound<'_, PyPath>,
-        target: Option<PyTarget>,
-        obstacles: Vec<PyObstacle>,
-        gains: Option<PyGains>,
-        blend: Option<PyBlend>,
-        speed: f64,
-        wind: (f64, f64),
-        direction: i64,
-        max_turn_rate: Option<f64>,
-    ) -> PyResult<Self> {
-        let gains = gains.map_or_else(|| Gains::new(0.1, 1.0, 0.1, 1.0).map_err(|e| core_error(e, &[])), |g| Ok(g.inner))?;
-        let blend = blend.map_or_else(|| Blend::new(100.0, 1.0).map_err(|e| core_error(e, &[])), |b| Ok(b.inner))?;
+    #[pyo3(signature = (path, target = None, obstacles = None, gains = None, blend = None, speed = None, wind = None, direction = None, max_turn_rate = None), text_signature = "(path, target=None, obstacles=(), gains=None, blend=None, speed=1.0, wind=(0.0, 0.0), direction=1, max_turn_rate=None)")]
+    fn new(path: &Bound<'_, PyAny>, target: Option<&Bound<'_, PyAny>>, obstacles: Option<&Bound<'_, PyAny>>, gains: Option<&Bound<'_, PyAny>>, blend: Option<&Bound<'_, PyAny>>, speed: Option<&Bound<'_, PyAny>>, wind: Option<&Bound<'_, PyAny>>, direction: Option<&Bound<'_, PyAny>>, max_turn_rate: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let path = instance::<PyPath>(path, "path", "a gvf.Path (Line, Circle, Ellipse, Sinusoid or Expr)")?;
+        let target = optional::<PyTarget>(target, "target", "a gvf.Target or None")?;
+        let gains = optional::<PyGains>(gains, "gains", "a gvf.Gains or None")?;
+        let blend = optional::<PyBlend>(blend, "blend", "a gvf.Blend or None")?;
+        let obstacles = obstacle_list(obstacles)?;
+        let speed = real_or(speed, "speed", 1.0)?;
+        let wind = pair_or(wind, "wind", (0.0, 0.0))?;
+        let direction = match direction { Some(d) if !d.is_none() => int(d, "direction")?, _ => 1 };
+        let max_turn_rate = real_opt(max_turn_rate, "max_turn_rate")?;
+        let gains = gains.map_or_else(
+            || Gains::new(0.1, 1.0, 0.1, 1.0).map_err(|e| core_error(e, &[])),
+            |g| Ok(g.inner),
+        )?;
+        let blend = blend.map_or_else(
+            || Blend::new(100.0, 1.0).map_err(|e| core_error(e, &[])),
+            |b| Ok(b.inner),
+        )?;
         let target = target.map_or_else(TargetMotion::fixed, |t| t.inner);
-        let obs = obstacles.iter().map(|o| o.resolve(&gains)).collect::<PyResult<Vec<_>>>()?;
-        let direction = i8::try_from(direction).map_err(|_| value_error("direction", "must be +1 or -1"))?;
-        let mut g = Guidance::new(path.get().path.clone(), target, obs, gains, blend, speed, finite2("wind", wind)?)
-            .and_then(|g| g.with_direction(direction))
-            .map_err(|e| core_error(e, &[]))?;
+        let obs = obstacles
+            .iter()
+            .map(|o| o.resolve(&gains))
+            .collect::<PyResult<Vec<_>>>()?;
+        let direction =
+            i8::try_from(direction).map_err(|_| value_error("direction", "must be +1 or -1"))?;
+        let mut g = Guidance::new(
+            path.get().path.clone(),
+            target,
+            obs,
+            gains,
+            blend,
+            speed,
+            finite2("wind", wind)?,
+        )
+        .and_then(|g| g.with_direction(direction))
+        .map_err(|e| core_error(e, &[]))?;
         if let Some(r) = max_turn_rate {
             g = g.with_max_turn_rate(r).map_err(|e| core_error(e, &[]))?;
         }
-        Ok(Self { law: Law::Own(g), path: Some(path.clone().unbind()) })
+        Ok(Self {
+            law: Law::Own(g),
+            path: Some(path.clone().unbind()),
+        })
     }
 
     /// The composite law at time `t` (s) for position `(x, y)` (m) and heading `psi` (rad).
@@ -536,17 +654,30 @@ impl PyGuidance {
     /// held signs of `"auto"` obstacles, as `update_latches` returns them; by default all
     /// free (an `"auto"` obstacle then uses the sign of this very state).
     #[pyo3(signature = (t, x, y, psi, latches = None))]
-    fn course_rate(&self, t: f64, x: f64, y: f64, psi: f64, latches: Option<&Bound<'_, PyAny>>) -> PyResult<PyEvaluation> {
-        let t = finite("t", t)?;
-        let s = state(x, y, psi)?;
+    fn course_rate(
+        &self,
+        t: &Bound<'_, PyAny>,
+        x: &Bound<'_, PyAny>,
+        y: &Bound<'_, PyAny>,
+        psi: &Bound<'_, PyAny>,
+        latches: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyEvaluation> {
+        let t = finite("t", real(t, "t")?)?;
+        let s = state(real(x, "x")?, real(y, "y")?, real(psi, "psi")?)?;
         with_law!(&self.law, |g| {
             let n = g.obstacles().len();
             let latches = latches_from(latches, n)?;
             let frame = g.target().state_at(t);
             let p = frame.to_frame(&s.position);
             let e = g.path().eval(&p);
-            if !(e.value.is_finite() && e.gradient.iter().all(|v| v.is_finite()) && e.hessian.iter().all(|v| v.is_finite())) {
-                return Err(value_error("path", format!("not finite at target-frame point ({}, {})", p.x, p.y)));
+            if !(e.value.is_finite()
+                && e.gradient.iter().all(|v| v.is_finite())
+                && e.hessian.iter().all(|v| v.is_finite()))
+            {
+                return Err(value_error(
+                    "path",
+                    format!("not finite at target-frame point ({}, {})", p.x, p.y),
+                ));
             }
             let mut out = vec![ObstacleEval::default(); n];
             let ev = g.evaluate(t, &s, &latches, &mut out);
@@ -558,9 +689,16 @@ impl PyGuidance {
     /// reactive area with no sign held, the sign is latched; outside, released. Returns the
     /// new latches (`1`, `-1` or `0` per obstacle).
     #[pyo3(signature = (t, x, y, psi, latches = None))]
-    fn update_latches(&self, t: f64, x: f64, y: f64, psi: f64, latches: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<i8>> {
-        let t = finite("t", t)?;
-        let s = state(x, y, psi)?;
+    fn update_latches(
+        &self,
+        t: &Bound<'_, PyAny>,
+        x: &Bound<'_, PyAny>,
+        y: &Bound<'_, PyAny>,
+        psi: &Bound<'_, PyAny>,
+        latches: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Vec<i8>> {
+        let t = finite("t", real(t, "t")?)?;
+        let s = state(real(x, "x")?, real(y, "y")?, real(psi, "psi")?)?;
         with_law!(&self.law, |g| {
             let mut l = latches_from(latches, g.obstacles().len())?;
             g.update_latches(t, &s, &mut l);
@@ -586,9 +724,14 @@ impl PyGuidance {
         x: &Bound<'py, PyAny>,
         y: &Bound<'py, PyAny>,
         psi: &Bound<'py, PyAny>,
-        threads: Option<usize>,
+        threads: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let arrays = [float_array("t", t)?, float_array("x", x)?, float_array("y", y)?, float_array("psi", psi)?];
+        let arrays = [
+            float_array("t", t)?,
+            float_array("x", x)?,
+            float_array("y", y)?,
+            float_array("psi", psi)?,
+        ];
         let names = ["t", "x", "y", "psi"];
         let shapes: Vec<&[usize]> = arrays.iter().map(|a| a.shape()).collect();
         let shape = broadcast_shape(&names, &shapes)?;
@@ -596,12 +739,23 @@ impl PyGuidance {
         for (n, d) in names.iter().zip(&data) {
             check_finite(n, d, &shape)?;
         }
+        let threads = match threads {
+            Some(t) if !t.is_none() => Some(usize::try_from(int(t, "threads")?).map_err(|_| value_error("threads", "must be at least 1"))?),
+            _ => None,
+        };
         if threads == Some(0) {
             return Err(value_error("threads", "must be at least 1"));
         }
         let n: usize = shape.iter().product();
-        let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZero::get));
-        let inputs = batch::Inputs { t: &data[0], x: &data[1], y: &data[2], psi: &data[3] };
+        let threads = threads.unwrap_or_else(|| {
+            std::thread::available_parallelism().map_or(1, std::num::NonZero::get)
+        });
+        let inputs = batch::Inputs {
+            t: &data[0],
+            x: &data[1],
+            y: &data[2],
+            psi: &data[3],
+        };
         let cols = py.detach(|| with_law!(&self.law, |g| batch::evaluate(g, &inputs, n, threads)));
         cols.into_dict(py, &shape)
     }
@@ -619,7 +773,11 @@ impl PyGuidance {
     /// The obstacles (their gains resolved against the guidance's).
     #[getter]
     fn obstacles(&self) -> Vec<PyObstacle> {
-        with_law!(&self.law, |g| g.obstacles().iter().map(PyObstacle::from_core).collect())
+        with_law!(&self.law, |g| g
+            .obstacles()
+            .iter()
+            .map(PyObstacle::from_core)
+            .collect())
     }
     /// The gains.
     #[getter]

@@ -9,7 +9,11 @@
 //! (`ValueError` for bad values, `TypeError` for wrong types); nothing panics across the FFI.
 #![forbid(unsafe_code)]
 // pyo3's signatures take arguments by value and `&self` on methods that Python calls.
-#![allow(clippy::needless_pass_by_value, clippy::unused_self, clippy::trivially_copy_pass_by_ref)]
+#![allow(
+    clippy::needless_pass_by_value,
+    clippy::unused_self,
+    clippy::trivially_copy_pass_by_ref
+)]
 
 use pyo3::prelude::*;
 

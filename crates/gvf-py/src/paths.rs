@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::arrays::{at, broadcast_data, broadcast_shape, float_array, to_array};
-use crate::errors::{core_error, finite, finite2, value_error};
+use crate::errors::{core_error, finite, finite2, pair_or, real, real_opt, real_or, string, value_error};
 
 /// Any path the module can build, placed in the target frame.
 #[derive(Clone, Debug)]
@@ -31,8 +31,34 @@ impl LevelSet<f64> for AnyPath {
     }
 }
 
+fn placement(offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<((f64, f64), f64)> {
+    Ok((pair_or(offset, "offset", (0.0, 0.0))?, real_or(rotation, "rotation", 0.0)?))
+}
+
+fn expr_params(params: Option<&Bound<'_, PyAny>>) -> PyResult<BTreeMap<String, f64>> {
+    let mut out = BTreeMap::new();
+    let Some(params) = params.filter(|p| !p.is_none()) else { return Ok(out) };
+    let d = params.cast::<pyo3::types::PyDict>().map_err(|_| {
+        pyo3::exceptions::PyTypeError::new_err(format!(
+            "params: expected a dict of name: number, got {}",
+            params.get_type().name().map_or_else(|_| "?".to_string(), |n| n.to_string())
+        ))
+    })?;
+    for (k, v) in d.iter() {
+        let k = string(&k, "params (a key)")?;
+        let v = real(&v, &format!("params[{k:?}]"))?;
+        out.insert(k, v);
+    }
+    Ok(out)
+}
+
 fn placed<L>(shape: L, offset: (f64, f64), rotation: f64) -> PyResult<Placed<L, f64>> {
-    Placed::new(shape, finite2("offset", offset)?, finite("rotation", rotation)?).map_err(|e| core_error(e, &[]))
+    Placed::new(
+        shape,
+        finite2("offset", offset)?,
+        finite("rotation", rotation)?,
+    )
+    .map_err(|e| core_error(e, &[]))
 }
 
 /// The base class of every path: a C² level-set function `φ(p)` (target-frame coordinates, m)
@@ -46,7 +72,11 @@ pub(crate) struct PyPath {
 
 impl PyPath {
     fn new(path: AnyPath, offset: (f64, f64), rotation: f64) -> Self {
-        Self { path, offset, rotation }
+        Self {
+            path,
+            offset,
+            rotation,
+        }
     }
 }
 
@@ -56,7 +86,12 @@ impl PyPath {
     ///
     /// Scalars give `(float, ndarray (2,), ndarray (2, 2))`; arrays (broadcast together) give
     /// `φ` of their shape `S`, `∇φ` of shape `S + (2,)` and `∇²φ` of shape `S + (2, 2)`.
-    fn eval<'py>(&self, py: Python<'py>, x: &Bound<'py, PyAny>, y: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
+    fn eval<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        y: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyTuple>> {
         let (xa, ya) = (float_array("x", x)?, float_array("y", y)?);
         let scalar = xa.as_array().ndim() == 0 && ya.as_array().ndim() == 0;
         let shape = broadcast_shape(&["x", "y"], &[xa.as_array().shape(), ya.as_array().shape()])?;
@@ -65,8 +100,24 @@ impl PyPath {
         if scalar {
             let e = self.path.eval(&Vec2::new(xs[0], ys[0]));
             let grad = PyArray1::from_vec(py, vec![e.gradient.x, e.gradient.y]);
-            let h = to_array(py, vec![e.hessian[(0, 0)], e.hessian[(0, 1)], e.hessian[(1, 0)], e.hessian[(1, 1)]], &[2, 2])?;
-            return PyTuple::new(py, [e.value.into_pyobject(py)?.into_any(), grad.into_any(), h.into_any()]);
+            let h = to_array(
+                py,
+                vec![
+                    e.hessian[(0, 0)],
+                    e.hessian[(0, 1)],
+                    e.hessian[(1, 0)],
+                    e.hessian[(1, 1)],
+                ],
+                &[2, 2],
+            )?;
+            return PyTuple::new(
+                py,
+                [
+                    e.value.into_pyobject(py)?.into_any(),
+                    grad.into_any(),
+                    h.into_any(),
+                ],
+            );
         }
         let path = &self.path;
         let (phi, grad, hess) = py.detach(|| {
@@ -77,7 +128,12 @@ impl PyPath {
                 let e = path.eval(&Vec2::new(at(&xs, i), at(&ys, i)));
                 phi.push(e.value);
                 grad.extend_from_slice(&[e.gradient.x, e.gradient.y]);
-                hess.extend_from_slice(&[e.hessian[(0, 0)], e.hessian[(0, 1)], e.hessian[(1, 0)], e.hessian[(1, 1)]]);
+                hess.extend_from_slice(&[
+                    e.hessian[(0, 0)],
+                    e.hessian[(0, 1)],
+                    e.hessian[(1, 0)],
+                    e.hessian[(1, 1)],
+                ]);
             }
             (phi, grad, hess)
         });
@@ -85,7 +141,14 @@ impl PyPath {
         gs.push(2);
         let mut hs = gs.clone();
         hs.push(2);
-        PyTuple::new(py, [to_array(py, phi, &shape)?.into_any(), to_array(py, grad, &gs)?.into_any(), to_array(py, hess, &hs)?.into_any()])
+        PyTuple::new(
+            py,
+            [
+                to_array(py, phi, &shape)?.into_any(),
+                to_array(py, grad, &gs)?.into_any(),
+                to_array(py, hess, &hs)?.into_any(),
+            ],
+        )
     }
 
     /// Offset of the shape's origin in the target frame, m.
@@ -124,11 +187,18 @@ pub(crate) struct PyLine {
 #[pymethods]
 impl PyLine {
     #[new]
-    #[pyo3(signature = (point = (0.0, 0.0), angle = 0.0, *, offset = (0.0, 0.0), rotation = 0.0))]
-    fn new(point: (f64, f64), angle: f64, offset: (f64, f64), rotation: f64) -> PyResult<PyClassInitializer<Self>> {
-        let line = Line::new(finite2("point", point)?, finite("angle", angle)?).map_err(|e| core_error(e, &[]))?;
+    #[pyo3(signature = (point = None, angle = None, *, offset = None, rotation = None), text_signature = "(point=(0.0, 0.0), angle=0.0, *, offset=(0.0, 0.0), rotation=0.0)")]
+    fn new(point: Option<&Bound<'_, PyAny>>, angle: Option<&Bound<'_, PyAny>>, offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+        let point = pair_or(point, "point", (0.0, 0.0))?;
+        let angle = real_or(angle, "angle", 0.0)?;
+        let (offset, rotation) = placement(offset, rotation)?;
+        let line = Line::new(finite2("point", point)?, finite("angle", angle)?)
+            .map_err(|e| core_error(e, &[]))?;
         let path = AnyPath::Builtin(placed(Shape::Line(line), offset, rotation)?);
-        Ok(PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self { point, angle }))
+        Ok(
+            PyClassInitializer::from(PyPath::new(path, offset, rotation))
+                .add_subclass(Self { point, angle }),
+        )
     }
     /// A point on the line, m.
     #[getter]
@@ -142,7 +212,13 @@ impl PyLine {
     }
     fn __repr__(slf: &Bound<'_, Self>) -> String {
         let (me, base) = (slf.get(), slf.as_super().get());
-        format!("Line(point=({:?}, {:?}), angle={:?}{})", me.point.0, me.point.1, me.angle, placement_repr(base.offset, base.rotation))
+        format!(
+            "Line(point=({:?}, {:?}), angle={:?}{})",
+            me.point.0,
+            me.point.1,
+            me.angle,
+            placement_repr(base.offset, base.rotation)
+        )
     }
 }
 
@@ -156,11 +232,16 @@ pub(crate) struct PyCircle {
 #[pymethods]
 impl PyCircle {
     #[new]
-    #[pyo3(signature = (radius, *, offset = (0.0, 0.0), rotation = 0.0))]
-    fn new(radius: f64, offset: (f64, f64), rotation: f64) -> PyResult<PyClassInitializer<Self>> {
+    #[pyo3(signature = (radius, *, offset = None, rotation = None), text_signature = "(radius, *, offset=(0.0, 0.0), rotation=0.0)")]
+    fn new(radius: &Bound<'_, PyAny>, offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+        let radius = real(radius, "radius")?;
+        let (offset, rotation) = placement(offset, rotation)?;
         let c = Circle::new(radius).map_err(|e| core_error(e, &[]))?;
         let path = AnyPath::Builtin(placed(Shape::Circle(c), offset, rotation)?);
-        Ok(PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self { radius }))
+        Ok(
+            PyClassInitializer::from(PyPath::new(path, offset, rotation))
+                .add_subclass(Self { radius }),
+        )
     }
     /// Radius, m.
     #[getter]
@@ -169,7 +250,11 @@ impl PyCircle {
     }
     fn __repr__(slf: &Bound<'_, Self>) -> String {
         let (me, base) = (slf.get(), slf.as_super().get());
-        format!("Circle({:?}{})", me.radius, placement_repr(base.offset, base.rotation))
+        format!(
+            "Circle({:?}{})",
+            me.radius,
+            placement_repr(base.offset, base.rotation)
+        )
     }
 }
 
@@ -184,11 +269,17 @@ pub(crate) struct PyEllipse {
 #[pymethods]
 impl PyEllipse {
     #[new]
-    #[pyo3(signature = (a, b, *, offset = (0.0, 0.0), rotation = 0.0))]
-    fn new(a: f64, b: f64, offset: (f64, f64), rotation: f64) -> PyResult<PyClassInitializer<Self>> {
-        let e = Ellipse::new(a, b).map_err(|e| core_error(e, &[("semi_major", "a"), ("semi_minor", "b")]))?;
+    #[pyo3(signature = (a, b, *, offset = None, rotation = None), text_signature = "(a, b, *, offset=(0.0, 0.0), rotation=0.0)")]
+    fn new(a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>, offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+        let (a, b) = (real(a, "a")?, real(b, "b")?);
+        let (offset, rotation) = placement(offset, rotation)?;
+        let e = Ellipse::new(a, b)
+            .map_err(|e| core_error(e, &[("semi_major", "a"), ("semi_minor", "b")]))?;
         let path = AnyPath::Builtin(placed(Shape::Ellipse(e), offset, rotation)?);
-        Ok(PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self { a, b }))
+        Ok(
+            PyClassInitializer::from(PyPath::new(path, offset, rotation))
+                .add_subclass(Self { a, b }),
+        )
     }
     /// Semi-axis along x, m.
     #[getter]
@@ -202,7 +293,12 @@ impl PyEllipse {
     }
     fn __repr__(slf: &Bound<'_, Self>) -> String {
         let (me, base) = (slf.get(), slf.as_super().get());
-        format!("Ellipse({:?}, {:?}{})", me.a, me.b, placement_repr(base.offset, base.rotation))
+        format!(
+            "Ellipse({:?}, {:?}{})",
+            me.a,
+            me.b,
+            placement_repr(base.offset, base.rotation)
+        )
     }
 }
 
@@ -218,15 +314,13 @@ pub(crate) struct PySinusoid {
 #[pymethods]
 impl PySinusoid {
     #[new]
-    #[pyo3(signature = (amplitude, wavenumber = None, wavelength = None, phase = 0.0, *, offset = (0.0, 0.0), rotation = 0.0))]
-    fn new(
-        amplitude: f64,
-        wavenumber: Option<f64>,
-        wavelength: Option<f64>,
-        phase: f64,
-        offset: (f64, f64),
-        rotation: f64,
-    ) -> PyResult<PyClassInitializer<Self>> {
+    #[pyo3(signature = (amplitude, wavenumber = None, wavelength = None, phase = None, *, offset = None, rotation = None), text_signature = "(amplitude, wavenumber=None, wavelength=None, phase=0.0, *, offset=(0.0, 0.0), rotation=0.0)")]
+    fn new(amplitude: &Bound<'_, PyAny>, wavenumber: Option<&Bound<'_, PyAny>>, wavelength: Option<&Bound<'_, PyAny>>, phase: Option<&Bound<'_, PyAny>>, offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+        let amplitude = real(amplitude, "amplitude")?;
+        let wavenumber = real_opt(wavenumber, "wavenumber")?;
+        let wavelength = real_opt(wavelength, "wavelength")?;
+        let phase = real_or(phase, "phase", 0.0)?;
+        let (offset, rotation) = placement(offset, rotation)?;
         let k = match (wavenumber, wavelength) {
             (Some(k), None) => finite("wavenumber", k)?,
             (None, Some(l)) => {
@@ -235,12 +329,23 @@ impl PySinusoid {
                 }
                 TAU / l
             }
-            (Some(_), Some(_)) => return Err(value_error("wavelength", "give wavelength or wavenumber, not both")),
+            (Some(_), Some(_)) => {
+                return Err(value_error(
+                    "wavelength",
+                    "give wavelength or wavenumber, not both",
+                ));
+            }
             (None, None) => return Err(value_error("wavelength", "give wavelength or wavenumber")),
         };
         let s = Sinusoid::new(amplitude, k, phase).map_err(|e| core_error(e, &[]))?;
         let path = AnyPath::Builtin(placed(Shape::Sinusoid(s), offset, rotation)?);
-        Ok(PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self { amplitude, wavenumber: k, phase }))
+        Ok(
+            PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self {
+                amplitude,
+                wavenumber: k,
+                phase,
+            }),
+        )
     }
     /// Amplitude `A`, m.
     #[getter]
@@ -293,12 +398,17 @@ fn expr_error(e: &ExprError) -> PyErr {
 #[pymethods]
 impl PyExpr {
     #[new]
-    #[pyo3(signature = (phi, params = None, *, offset = (0.0, 0.0), rotation = 0.0))]
-    fn new(phi: String, params: Option<BTreeMap<String, f64>>, offset: (f64, f64), rotation: f64) -> PyResult<PyClassInitializer<Self>> {
-        let params = params.unwrap_or_default();
+    #[pyo3(signature = (phi, params = None, *, offset = None, rotation = None), text_signature = "(phi, params=None, *, offset=(0.0, 0.0), rotation=0.0)")]
+    fn new(phi: &Bound<'_, PyAny>, params: Option<&Bound<'_, PyAny>>, offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+        let phi = string(phi, "phi")?;
+        let params = expr_params(params)?;
+        let (offset, rotation) = placement(offset, rotation)?;
         let expr = ExprPath::with_parameters(&phi, params.clone()).map_err(|e| expr_error(&e))?;
         let path = AnyPath::Expr(placed(expr, offset, rotation)?);
-        Ok(PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self { phi, params }))
+        Ok(
+            PyClassInitializer::from(PyPath::new(path, offset, rotation))
+                .add_subclass(Self { phi, params }),
+        )
     }
     /// The formula, as given.
     #[getter]
@@ -312,7 +422,16 @@ impl PyExpr {
     }
     fn __repr__(slf: &Bound<'_, Self>) -> String {
         let (me, base) = (slf.get(), slf.as_super().get());
-        let params: Vec<String> = me.params.iter().map(|(k, v)| format!("{k:?}: {v:?}")).collect();
-        format!("Expr({:?}, {{{}}}{})", me.phi, params.join(", "), placement_repr(base.offset, base.rotation))
+        let params: Vec<String> = me
+            .params
+            .iter()
+            .map(|(k, v)| format!("{k:?}: {v:?}"))
+            .collect();
+        format!(
+            "Expr({:?}, {{{}}}{})",
+            me.phi,
+            params.join(", "),
+            placement_repr(base.offset, base.rotation)
+        )
     }
 }

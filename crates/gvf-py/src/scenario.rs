@@ -31,9 +31,14 @@ pub(crate) struct PyScenario {
 
 fn from_path(py: Python<'_>, path: PathBuf) -> PyResult<PyScenario> {
     if !path.is_file() {
-        return Err(PyFileNotFoundError::new_err(format!("{}: no such scenario file", path.display())));
+        return Err(PyFileNotFoundError::new_err(format!(
+            "{}: no such scenario file",
+            path.display()
+        )));
     }
-    let s = py.detach(|| Scenario::from_path(&path)).map_err(|e| scenario_error(&e))?;
+    let s = py
+        .detach(|| Scenario::from_path(&path))
+        .map_err(|e| scenario_error(&e))?;
     Ok(PyScenario { inner: Arc::new(s) })
 }
 
@@ -51,18 +56,25 @@ impl PyScenario {
                 return from_path(py, as_path);
             }
             if !text.contains('\n') && !text.contains('=') && !text.trim().is_empty() {
-                return Err(PyFileNotFoundError::new_err(format!("{text}: no such scenario file (nor TOML text)")));
+                return Err(PyFileNotFoundError::new_err(format!(
+                    "{text}: no such scenario file (nor TOML text)"
+                )));
             }
             let s = Scenario::from_toml(text).map_err(|e| scenario_error(&e))?;
             return Ok(Self { inner: Arc::new(s) });
         }
         if source.is_instance_of::<PyBytes>() {
-            return Err(PyTypeError::new_err("source: expected a path or TOML text (str), got bytes"));
+            return Err(PyTypeError::new_err(
+                "source: expected a path or TOML text (str), got bytes",
+            ));
         }
         let path: PathBuf = source.extract().map_err(|_| {
             PyTypeError::new_err(format!(
                 "source: expected a path or TOML text (str), got {}",
-                source.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+                source
+                    .get_type()
+                    .name()
+                    .map_or_else(|_| "?".into(), |n| n.to_string())
             ))
         })?;
         from_path(py, path)
@@ -75,7 +87,9 @@ impl PyScenario {
         if !d.is_instance_of::<PyDict>() {
             return Err(PyTypeError::new_err(format!(
                 "d: expected a dict, got {}",
-                d.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+                d.get_type()
+                    .name()
+                    .map_or_else(|_| "?".into(), |n| n.to_string())
             )));
         }
         let json = py.import("json")?;
@@ -84,11 +98,21 @@ impl PyScenario {
         let text: String = match json.call_method("dumps", (d,), Some(&kwargs)) {
             Ok(t) => t.extract()?,
             Err(e) if e.is_instance_of::<pyo3::exceptions::PyValueError>(py) => {
-                return Err(scenario_error(&ScenarioError::new("", format!("every number must be finite ({})", e.value(py)))));
+                return Err(scenario_error(&ScenarioError::new(
+                    "",
+                    format!("every number must be finite ({})", e.value(py)),
+                )));
             }
-            Err(e) => return Err(PyTypeError::new_err(format!("d: not representable as a scenario ({})", e.value(py)))),
+            Err(e) => {
+                return Err(PyTypeError::new_err(format!(
+                    "d: not representable as a scenario ({})",
+                    e.value(py)
+                )));
+            }
         };
-        let s = py.detach(|| from_json(&text)).map_err(|e| scenario_error(&e))?;
+        let s = py
+            .detach(|| from_json(&text))
+            .map_err(|e| scenario_error(&e))?;
         Ok(Self { inner: Arc::new(s) })
     }
 
@@ -120,12 +144,19 @@ impl PyScenario {
     /// The vehicles' names, in order.
     #[getter]
     fn vehicle_names(&self) -> Vec<String> {
-        self.inner.file.vehicles.iter().map(|v| v.name.clone()).collect()
+        self.inner
+            .file
+            .vehicles
+            .iter()
+            .map(|v| v.name.clone())
+            .collect()
     }
     /// The obstacles' names, in order (`O1`, `O2`, ... when unnamed).
     #[getter]
     fn obstacle_names(&self) -> Vec<String> {
-        (0..self.inner.obstacles().len()).map(|i| self.inner.obstacle_name(i)).collect()
+        (0..self.inner.obstacles().len())
+            .map(|i| self.inner.obstacle_name(i))
+            .collect()
     }
 
     /// The guidance law of one vehicle (by index or name), for `course_rate(s)`.
@@ -147,7 +178,12 @@ impl PyScenario {
     }
 
     fn __repr__(&self) -> String {
-        format!("Scenario(name={:?}, vehicles={}, obstacles={})", self.inner.file.name, self.inner.file.vehicles.len(), self.inner.obstacles().len())
+        format!(
+            "Scenario(name={:?}, vehicles={}, obstacles={})",
+            self.inner.file.name,
+            self.inner.file.vehicles.len(),
+            self.inner.obstacles().len()
+        )
     }
 }
 
@@ -159,11 +195,27 @@ fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
         let key = e.path().to_string();
         let message = e.inner().to_string();
         // serde_json appends "at line 1 column N" of the dumped text: meaningless to the caller.
-        let message = message.split(" at line ").next().unwrap_or(&message).to_string();
+        let message = message
+            .split(" at line ")
+            .next()
+            .unwrap_or(&message)
+            .to_string();
         ScenarioError::new(if key == "." { String::new() } else { key }, message)
     })?;
     let source = toml::to_string(&file).unwrap_or_default();
     Scenario::from_file_spec(file, source)
+}
+
+fn path_arg(o: &Bound<'_, PyAny>) -> PyResult<PathBuf> {
+    if o.is_instance_of::<PyBytes>() {
+        return Err(PyTypeError::new_err("path: expected a str or os.PathLike, got bytes"));
+    }
+    o.extract::<PathBuf>().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "path: expected a str or os.PathLike, got {}",
+            o.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+        ))
+    })
 }
 
 fn vehicle_index(s: &Scenario, v: &Bound<'_, PyAny>) -> PyResult<usize> {
@@ -171,14 +223,23 @@ fn vehicle_index(s: &Scenario, v: &Bound<'_, PyAny>) -> PyResult<usize> {
     if let Ok(name) = v.cast::<PyString>() {
         let name = name.to_cow()?;
         let name: &str = &name;
-        return s.file.vehicles.iter().position(|x| x.name == name).ok_or_else(|| PyKeyError::new_err(format!("vehicle: no vehicle named {name:?}")));
+        return s
+            .file
+            .vehicles
+            .iter()
+            .position(|x| x.name == name)
+            .ok_or_else(|| PyKeyError::new_err(format!("vehicle: no vehicle named {name:?}")));
     }
     if v.is_instance_of::<PyInt>() {
         let i: i64 = v.extract()?;
         let j = if i < 0 { i + n as i64 } else { i };
-        return usize::try_from(j).ok().filter(|&j| j < n).ok_or_else(|| PyIndexError::new_err(format!("vehicle: index {i} out of range ({n} vehicles)")));
+        return usize::try_from(j).ok().filter(|&j| j < n).ok_or_else(|| {
+            PyIndexError::new_err(format!("vehicle: index {i} out of range ({n} vehicles)"))
+        });
     }
-    Err(PyTypeError::new_err("vehicle: expected an index (int) or a name (str)"))
+    Err(PyTypeError::new_err(
+        "vehicle: expected an index (int) or a name (str)",
+    ))
 }
 
 /// One vehicle's run: its name, its logged signals and its part of the report.
@@ -208,10 +269,20 @@ impl PyVehicleResult {
     }
     /// `signals[key]`.
     fn __getitem__<'py>(&self, py: Python<'py>, key: &str) -> PyResult<Bound<'py, PyAny>> {
-        self.signals.bind(py).get_item(key)?.ok_or_else(|| PyKeyError::new_err(format!("no signal {key:?}")))
+        self.signals
+            .bind(py)
+            .get_item(key)?
+            .ok_or_else(|| PyKeyError::new_err(format!("no signal {key:?}")))
     }
     fn __repr__(&self, py: Python<'_>) -> String {
-        let n = self.signals.bind(py).get_item("t").ok().flatten().and_then(|t| t.len().ok()).unwrap_or(0);
+        let n = self
+            .signals
+            .bind(py)
+            .get_item("t")
+            .ok()
+            .flatten()
+            .and_then(|t| t.len().ok())
+            .unwrap_or(0);
         format!("VehicleResult(name={:?}, samples={n})", self.name)
     }
 }
@@ -221,7 +292,26 @@ fn signals<'py>(py: Python<'py>, s: &Series) -> PyResult<Bound<'py, PyDict>> {
     macro_rules! col {
         ($($f:ident),*) => { $(d.set_item(stringify!($f), PyArray1::from_slice(py, &s.$f))?;)* };
     }
-    col!(t, x, y, psi, r, r_d, r_pd, r_od, dominant, s_p, phi, distance, heading_error, m_pd_x, m_pd_y, singular, infeasible, saturated);
+    col!(
+        t,
+        x,
+        y,
+        psi,
+        r,
+        r_d,
+        r_pd,
+        r_od,
+        dominant,
+        s_p,
+        phi,
+        distance,
+        heading_error,
+        m_pd_x,
+        m_pd_y,
+        singular,
+        infeasible,
+        saturated
+    );
     let n = s.t.len();
     let m = s.obstacles.len();
     macro_rules! per_obstacle {
@@ -255,7 +345,11 @@ impl PyRunResult {
         for (v, rep) in result.vehicles.iter().zip(&result.report.vehicles) {
             vehicles.push(Py::new(
                 py,
-                PyVehicleResult { name: v.name.clone(), signals: signals(py, &v.series)?.unbind(), report_json: to_json(rep)? },
+                PyVehicleResult {
+                    name: v.name.clone(),
+                    signals: signals(py, &v.series)?.unbind(),
+                    report_json: to_json(rep)?,
+                },
             )?);
         }
         let target = PyDict::new(py);
@@ -263,8 +357,15 @@ impl PyRunResult {
         target.set_item("x", PyArray1::from_slice(py, &result.target.x))?;
         target.set_item("y", PyArray1::from_slice(py, &result.target.y))?;
         target.set_item("heading", PyArray1::from_slice(py, &result.target.heading))?;
-        let report_json = serde_json::to_string_pretty(&result.report).map_err(|e| value_error("report", e))?;
-        Ok(Self { scenario, result: Arc::new(result), vehicles, target: target.unbind(), report_json })
+        let report_json =
+            serde_json::to_string_pretty(&result.report).map_err(|e| value_error("report", e))?;
+        Ok(Self {
+            scenario,
+            result: Arc::new(result),
+            vehicles,
+            target: target.unbind(),
+            report_json,
+        })
     }
 }
 
@@ -303,7 +404,9 @@ impl PyRunResult {
     /// The scenario that was run.
     #[getter]
     fn scenario(&self) -> PyScenario {
-        PyScenario { inner: Arc::clone(&self.scenario) }
+        PyScenario {
+            inner: Arc::clone(&self.scenario),
+        }
     }
     /// A vehicle by name (or index).
     fn __getitem__(&self, py: Python<'_>, key: &Bound<'_, PyAny>) -> PyResult<Py<PyVehicleResult>> {
@@ -318,17 +421,29 @@ impl PyRunResult {
     }
     /// Writes the Foxglove MCAP log to `path` (atomically), byte for byte what `gvf-cli run`
     /// writes; returns its size in bytes.
-    fn write_mcap(&self, py: Python<'_>, path: PathBuf) -> PyResult<u64> {
+    fn write_mcap(&self, py: Python<'_>, path: &Bound<'_, PyAny>) -> PyResult<u64> {
+        let path = path_arg(path)?;
         let (s, r) = (Arc::clone(&self.scenario), Arc::clone(&self.result));
-        py.detach(|| gvf_sim::log::write_mcap(&s, &r, &path)).map_err(PyOSError::new_err)
+        py.detach(|| gvf_sim::log::write_mcap(&s, &r, &path))
+            .map_err(PyOSError::new_err)
     }
     /// The MCAP log as bytes.
     fn mcap_bytes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
         let (s, r) = (Arc::clone(&self.scenario), Arc::clone(&self.result));
-        let bytes = py.detach(|| gvf_sim::log::mcap_bytes(&s, &r)).map_err(|e| PyOSError::new_err(format!("building the log: {e}")))?;
+        let bytes = py
+            .detach(|| gvf_sim::log::mcap_bytes(&s, &r))
+            .map_err(|e| PyOSError::new_err(format!("building the log: {e}")))?;
         Ok(PyBytes::new(py, &bytes))
     }
     fn __repr__(&self) -> String {
-        format!("RunResult(scenario={:?}, vehicles={:?})", self.scenario.file.name, self.result.vehicles.iter().map(|v| v.name.as_str()).collect::<Vec<_>>())
+        format!(
+            "RunResult(scenario={:?}, vehicles={:?})",
+            self.scenario.file.name,
+            self.result
+                .vehicles
+                .iter()
+                .map(|v| v.name.as_str())
+                .collect::<Vec<_>>()
+        )
     }
 }

@@ -1,0 +1,459 @@
+"""Typed stubs of the compiled module ``gvf._gvf`` (re-exported by ``gvf``).
+
+Units: positions in m, angles in rad (from +x toward +y), rates in rad/s, speeds in m/s, level-set
+values ``phi`` in the path's own unit (m² for circles and ellipses, m for lines and sinusoids).
+Errors: bad values raise ``ValueError`` whose message starts with the parameter's name
+(``"repulsive_radius: must be smaller than reactive_radius ..."``); wrong types raise
+``TypeError``.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+ArrayLike = Union[float, Sequence[float], npt.NDArray[Any]]
+Vec2 = Tuple[float, float]
+Latches = Optional[Sequence[Optional[int]]]
+
+class ScenarioError(ValueError):
+    """A scenario that cannot be read or run; the message starts with the key, e.g.
+    ``obstacles[1].repulsive_radius: ...``."""
+
+class Path:
+    """The base class of every path: a C² level-set function ``φ(p)`` (target-frame
+    coordinates, m) whose zero set is the path, placed by ``offset`` (m) and ``rotation`` (rad)."""
+
+    @property
+    def offset(self) -> Vec2:
+        """Offset of the shape's origin in the target frame, m."""
+    @property
+    def rotation(self) -> float:
+        """Rotation of the shape's axes in the target frame, rad."""
+    def eval(self, x: ArrayLike, y: ArrayLike) -> Tuple[Any, npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """``(φ, ∇φ, ∇²φ)`` at target-frame point(s) ``(x, y)`` (m).
+
+        Scalars give ``(float, ndarray (2,), ndarray (2, 2))``; arrays (broadcast together) give
+        ``φ`` of their shape ``S``, ``∇φ`` of shape ``S + (2,)`` and ``∇²φ`` of shape ``S + (2, 2)``.
+        """
+
+class Line(Path):
+    """A straight line through ``point`` (m) with direction angle ``angle`` (rad):
+    ``φ = −sin θ (x − x₀) + cos θ (y − y₀)``, the signed distance (m). With direction ``+1`` the
+    field travels it against its angle."""
+
+    def __init__(self, point: Vec2 = (0.0, 0.0), angle: float = 0.0, *, offset: Vec2 = (0.0, 0.0), rotation: float = 0.0) -> None: ...
+    @property
+    def point(self) -> Vec2:
+        """A point on the line, m."""
+    @property
+    def angle(self) -> float:
+        """Direction angle, rad."""
+
+class Circle(Path):
+    """A circle of radius ``radius`` (m) about the shape origin: ``φ = x² + y² − r²`` (m²), the
+    paper's case-2 path. Direction ``+1`` circulates counter-clockwise."""
+
+    def __init__(self, radius: float, *, offset: Vec2 = (0.0, 0.0), rotation: float = 0.0) -> None: ...
+    @property
+    def radius(self) -> float:
+        """Radius, m."""
+
+class Ellipse(Path):
+    """An ellipse with semi-axes ``a`` (along x) and ``b`` (along y), m:
+    ``φ = (b/a) x² + (a/b) y² − a b`` (m²; equals the circle's ``φ`` when ``a = b``)."""
+
+    def __init__(self, a: float, b: float, *, offset: Vec2 = (0.0, 0.0), rotation: float = 0.0) -> None: ...
+    @property
+    def a(self) -> float:
+        """Semi-axis along x, m."""
+    @property
+    def b(self) -> float:
+        """Semi-axis along y, m."""
+
+class Sinusoid(Path):
+    """A sinusoid along x: ``φ = y − A sin(k x + ϕ)`` (m), the paper's case-1 path (``A = 20``,
+    wavelength 25 m). Give exactly one of ``wavenumber`` (rad/m) and ``wavelength`` (m, ``k = 2π/λ``)."""
+
+    def __init__(
+        self,
+        amplitude: float,
+        wavenumber: Optional[float] = None,
+        wavelength: Optional[float] = None,
+        phase: float = 0.0,
+        *,
+        offset: Vec2 = (0.0, 0.0),
+        rotation: float = 0.0,
+    ) -> None: ...
+    @property
+    def amplitude(self) -> float:
+        """Amplitude ``A``, m."""
+    @property
+    def wavenumber(self) -> float:
+        """Wavenumber ``k``, rad/m."""
+    @property
+    def wavelength(self) -> float:
+        """Wavelength ``2π/k``, m (infinite when ``k = 0``)."""
+    @property
+    def phase(self) -> float:
+        """Phase ``ϕ``, rad."""
+
+class Expr(Path):
+    """A formula path ``φ(x, y) = 0``, e.g. ``Expr("y - A*sin(2*pi*x/L)", {"A": 20, "L": 25})``,
+    with exact gradient and Hessian (gvf-expr: ``+ - * / ^``, ``sin cos tan asin acos atan sinh
+    cosh tanh exp ln sqrt atan2 hypot pow``, constants ``pi``, ``e``). Syntax errors raise
+    ``ValueError("phi: ...")``, bad parameters ``ValueError("params: ...")``."""
+
+    def __init__(self, phi: str, params: Optional[Mapping[str, float]] = None, *, offset: Vec2 = (0.0, 0.0), rotation: float = 0.0) -> None: ...
+    @property
+    def phi(self) -> str:
+        """The formula, as given."""
+    @property
+    def params(self) -> Dict[str, float]:
+        """The parameters, by name."""
+
+class FrameState:
+    """The target frame at one instant (from ``Target.state_at``)."""
+
+    @property
+    def position(self) -> Vec2:
+        """``η_T``, m."""
+    @property
+    def velocity(self) -> Vec2:
+        """``v_T``, m/s."""
+    @property
+    def acceleration(self) -> Vec2:
+        """``v̇_T``, m/s²."""
+    @property
+    def heading(self) -> float:
+        """``ψ_T``, rad."""
+    @property
+    def turn_rate(self) -> float:
+        """``ω_T``, rad/s."""
+
+class Target:
+    """How the target frame moves: position ``η_T(0)`` (m), velocity ``v_T(0)`` (m/s), frame
+    heading ``ψ_T(0)`` (rad) and constant turn rate ``ω_T`` (rad/s); the velocity turns with the
+    frame."""
+
+    def __init__(self, position: Vec2 = (0.0, 0.0), velocity: Vec2 = (0.0, 0.0), heading: float = 0.0, turn_rate: float = 0.0) -> None: ...
+    def state_at(self, t: float) -> FrameState:
+        """The exact state of the frame at time ``t`` (s)."""
+    @property
+    def position(self) -> Vec2:
+        """``η_T(0)``, m."""
+    @property
+    def velocity(self) -> Vec2:
+        """``v_T(0)``, m/s."""
+    @property
+    def heading(self) -> float:
+        """``ψ_T(0)``, rad."""
+    @property
+    def turn_rate(self) -> float:
+        """``ω_T``, rad/s."""
+
+class Obstacle:
+    """A circular obstacle: centre ``c(0)`` (m) moving at constant ``velocity`` (m/s), reactive
+    radius ``R1`` > repulsive radius ``R2`` > 0 (m), circulation ``"ccw"`` (the paper's), ``"cw"``
+    or ``"auto"`` (chosen per encounter), and optionally its own ``k_o1``, ``k_o2`` (else the
+    guidance's)."""
+
+    def __init__(
+        self,
+        center: Vec2,
+        reactive_radius: float,
+        repulsive_radius: float,
+        velocity: Vec2 = (0.0, 0.0),
+        circulation: str = "ccw",
+        k_o1: Optional[float] = None,
+        k_o2: Optional[float] = None,
+    ) -> None: ...
+    @property
+    def center(self) -> Vec2:
+        """``c(0)``, m."""
+    def center_at(self, t: float) -> Vec2:
+        """``c(t) = c(0) + v t``, m."""
+    @property
+    def velocity(self) -> Vec2:
+        """``v``, m/s."""
+    @property
+    def reactive_radius(self) -> float:
+        """``R1``, m."""
+    @property
+    def repulsive_radius(self) -> float:
+        """``R2``, m."""
+    @property
+    def circulation(self) -> str:
+        """``"ccw"``, ``"cw"`` or ``"auto"``."""
+    @property
+    def k_o1(self) -> Optional[float]:
+        """Own ``k_o1``, if given."""
+    @property
+    def k_o2(self) -> Optional[float]:
+        """Own ``k_o2``, if given."""
+
+class Gains:
+    """The gains: ``k_p1`` (path field convergence, ≥ 0), ``k_p2`` (heading-error decay, 1/s,
+    > 0), ``k_o1`` (avoidance field convergence, 1/m², ≥ 0), ``k_o2`` (1/s, > 0). Defaults: the
+    paper's case 2."""
+
+    def __init__(self, k_p1: float = 0.1, k_p2: float = 1.0, k_o1: float = 0.1, k_o2: float = 1.0) -> None: ...
+    @property
+    def k_p1(self) -> float:
+        """``k_p1``."""
+    @property
+    def k_p2(self) -> float:
+        """``k_p2``, 1/s."""
+    @property
+    def k_o1(self) -> float:
+        """``k_o1``, 1/m²."""
+    @property
+    def k_o2(self) -> float:
+        """``k_o2``, 1/s."""
+
+class Blend:
+    """The bump constants ``l_p``, ``l_o`` (m², > 0) of the blending (27)–(29). Defaults: the
+    paper's."""
+
+    def __init__(self, l_p: float = 100.0, l_o: float = 1.0) -> None: ...
+    @property
+    def l_p(self) -> float:
+        """``l_p``, m²."""
+    @property
+    def l_o(self) -> float:
+        """``l_o``, m²."""
+    def path_weight(self, phi_o: float, c: float) -> float:
+        """The path weight ``S_p`` (28) for ``phi_o`` and the repulsive level ``c = R2² − R1²``."""
+
+class ObstacleEvaluation:
+    """One obstacle's part of an evaluation."""
+
+    @property
+    def phi_o(self) -> float:
+        """``φ_o = ‖η − c‖² − R1²``, m²."""
+    @property
+    def region(self) -> str:
+        """``"safe"``, ``"reactive"`` or ``"repulsive"``."""
+    @property
+    def s_p(self) -> float:
+        """``S_p,i``: 1 when safe, 0 inside the repulsive circle."""
+    @property
+    def r_od(self) -> float:
+        """``r_od,i``, rad/s (0 when safe)."""
+    @property
+    def sign(self) -> float:
+        """The circulation sign ``s_i`` used, ±1."""
+    @property
+    def m_od(self) -> Vec2:
+        """The avoidance field ``m_od,i`` (zero when safe)."""
+
+class Evaluation:
+    """Everything one evaluation of the composite law computed."""
+
+    @property
+    def rate(self) -> float:
+        """The commanded turn rate ``r``, rad/s (after the turn-rate limit)."""
+    @property
+    def rate_unlimited(self) -> float:
+        """``r_d`` before the limit, rad/s."""
+    @property
+    def r_pd(self) -> float:
+        """``r_pd`` (19), rad/s."""
+    @property
+    def r_od(self) -> float:
+        """The dominant obstacle's ``r_od`` (24), rad/s; 0 when none is active."""
+    @property
+    def dominant(self) -> Optional[int]:
+        """Index of the active obstacle with the largest ``S_o,i``, or ``None``."""
+    @property
+    def s_p(self) -> float:
+        """The path weight ``W_p = Π S_p,i``."""
+    @property
+    def phi(self) -> float:
+        """``φ`` at the vehicle."""
+    @property
+    def heading_error(self) -> float:
+        """Angle from ``m_pd`` to ``m_pr``, rad, in (−π, π]."""
+    @property
+    def m_pd(self) -> Vec2:
+        """The path field ``m_pd`` (14) in the world frame."""
+    @property
+    def m_pr(self) -> Vec2:
+        """The relative velocity ``m_pr`` (13) in the world frame, m/s."""
+    @property
+    def singular(self) -> bool:
+        """A degenerate point: the affected law held the course."""
+    @property
+    def infeasible(self) -> bool:
+        """The path law's denominator was clamped."""
+    @property
+    def saturated(self) -> bool:
+        """The rate was limited by ``max_turn_rate``."""
+    @property
+    def obstacles(self) -> List[ObstacleEvaluation]:
+        """Per obstacle, in order."""
+
+class Guidance:
+    """The composite guidance law for one vehicle: ``path`` in the frame of ``target``, avoiding
+    ``obstacles``, for airspeed ``speed`` (m/s) in the wind ``wind`` (m/s) the guidance assumes,
+    direction ``+1`` (the paper's) or ``−1``, and an optional turn-rate limit (rad/s)."""
+
+    def __init__(
+        self,
+        path: Path,
+        target: Optional[Target] = None,
+        obstacles: Sequence[Obstacle] = ...,
+        gains: Optional[Gains] = None,
+        blend: Optional[Blend] = None,
+        speed: float = 1.0,
+        wind: Vec2 = (0.0, 0.0),
+        direction: int = 1,
+        max_turn_rate: Optional[float] = None,
+    ) -> None: ...
+    def course_rate(self, t: float, x: float, y: float, psi: float, latches: Latches = None) -> Evaluation:
+        """The composite law at time ``t`` (s) for position ``(x, y)`` (m) and heading ``psi`` (rad).
+
+        ``latches`` (one per obstacle: ``1`` ccw held, ``-1`` cw held, ``0`` or ``None`` free) are
+        the held signs of ``"auto"`` obstacles, as ``update_latches`` returns them; by default all
+        free (an ``"auto"`` obstacle then uses the sign of this very state).
+        """
+    def update_latches(self, t: float, x: float, y: float, psi: float, latches: Latches = None) -> List[int]:
+        """The ``"auto"`` circulation latches after a step boundary at ``(t, x, y, psi)``: inside
+        a reactive area with no sign held, the sign is latched; outside, released. Returns the
+        new latches (``1``, ``-1`` or ``0`` per obstacle)."""
+    def course_rates(self, t: ArrayLike, x: ArrayLike, y: ArrayLike, psi: ArrayLike, *, threads: Optional[int] = None) -> Dict[str, npt.NDArray[Any]]:
+        """The law for many states at once: ``x``, ``y``, ``psi`` (and ``t``, a scalar or an
+        array) broadcast together to a shape ``S``; returns a dict of arrays of shape ``S``:
+        ``rate``, ``rate_unlimited``, ``r_pd``, ``r_od``, ``dominant`` (int64, -1 for none),
+        ``s_p``, ``phi``, ``heading_error``, ``m_pd_x``, ``m_pd_y``, ``m_pr_x``, ``m_pr_y``,
+        ``singular``, ``infeasible``, ``saturated`` (bool). Every state is evaluated with all
+        latches free, exactly as ``course_rate`` with ``latches=None``.
+
+        The GIL is released; batches above 20 000 states are split over ``threads`` threads
+        (default: the available cores; results do not depend on it). Non-finite inputs raise
+        ``ValueError``; a formula path that is not finite somewhere gives NaN there.
+        """
+    @property
+    def path(self) -> Optional[Path]:
+        """The path (``None`` for a guidance taken from a scenario)."""
+    @property
+    def target(self) -> Target:
+        """The target motion."""
+    @property
+    def obstacles(self) -> List[Obstacle]:
+        """The obstacles (their gains resolved against the guidance's)."""
+    @property
+    def gains(self) -> Gains:
+        """The gains."""
+    @property
+    def blend(self) -> Blend:
+        """The bump constants."""
+    @property
+    def speed(self) -> float:
+        """Airspeed ``u``, m/s."""
+    @property
+    def wind(self) -> Vec2:
+        """The wind the guidance assumes, m/s."""
+    @property
+    def direction(self) -> int:
+        """Direction of travel ``s``, ``1`` or ``-1``."""
+    @property
+    def max_turn_rate(self) -> Optional[float]:
+        """Turn-rate limit, rad/s, or ``None``."""
+
+class Scenario:
+    """A validated scenario (the TOML schema of ``scenarios/README.md``), ready to run."""
+
+    @staticmethod
+    def from_toml(source: Union[str, os.PathLike[str]]) -> Scenario:
+        """Reads a scenario: ``source`` is a path (str or ``os.PathLike``) of an existing TOML
+        file, or else TOML text. Errors are ``gvf.ScenarioError`` (a ``ValueError``) naming the
+        key; a missing file is ``FileNotFoundError``."""
+    @staticmethod
+    def from_dict(d: Mapping[str, Any]) -> Scenario:
+        """A scenario from a dict with the structure of the TOML file (as ``to_dict`` returns
+        it). Errors name the key (``obstacles[1].repulsive_radius: ...``)."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The scenario as a dict (the structure of the TOML file, defaults filled in)."""
+    @property
+    def name(self) -> str:
+        """Its name."""
+    @property
+    def description(self) -> str:
+        """Its description."""
+    @property
+    def warnings(self) -> List[str]:
+        """Validation warnings (e.g. overlapping reactive areas)."""
+    @property
+    def source(self) -> str:
+        """The TOML text it came from (for a dict, its TOML rendering)."""
+    @property
+    def vehicle_names(self) -> List[str]:
+        """The vehicles' names, in order."""
+    @property
+    def obstacle_names(self) -> List[str]:
+        """The obstacles' names, in order (``O1``, ``O2``, ... when unnamed)."""
+    def guidance(self, vehicle: Union[int, str, None] = None) -> Guidance:
+        """The guidance law of one vehicle (by index or name), for ``course_rate(s)``."""
+    def run(self) -> RunResult:
+        """Runs every vehicle in closed loop (the GIL released) and returns the logged signals
+        and the report, the same as ``gvf-cli run``."""
+
+class VehicleResult:
+    """One vehicle's run: its name, its logged signals and its part of the report."""
+
+    @property
+    def name(self) -> str:
+        """The vehicle's name."""
+    @property
+    def signals(self) -> Dict[str, npt.NDArray[Any]]:
+        """Every logged signal as a NumPy array, one entry per sample: ``t``, ``x``, ``y``,
+        ``psi``, ``r``, ``r_d``, ``r_pd``, ``r_od``, ``dominant`` (int64, -1 none), ``s_p``,
+        ``phi``, ``distance``, ``heading_error``, ``m_pd_x``, ``m_pd_y``, ``singular``,
+        ``infeasible``, ``saturated`` (bool), and per obstacle, of shape
+        ``(n_samples, n_obstacles)``: ``phi_o``, ``region`` (uint8: 0 safe, 1 reactive,
+        2 repulsive), ``obstacle_s_p``, ``obstacle_r_od``, ``sign``, ``center_x``, ``center_y``."""
+    @property
+    def report(self) -> Dict[str, Any]:
+        """This vehicle's part of the report (``name``, ``objectives``, ``metrics``)."""
+    def __getitem__(self, key: str) -> npt.NDArray[Any]:
+        """``signals[key]``."""
+
+class RunResult:
+    """The result of ``Scenario.run()``."""
+
+    @property
+    def report(self) -> Dict[str, Any]:
+        """The report as a dict: the same as the JSON of ``gvf-cli run --report``."""
+    @property
+    def report_json(self) -> str:
+        """The report as JSON text, exactly as ``gvf-cli run --report`` writes it."""
+    @property
+    def report_text(self) -> str:
+        """The report as people read it (what the CLI prints)."""
+    @property
+    def objectives_met(self) -> bool:
+        """Whether every vehicle met the paper's objectives O1 and O2."""
+    @property
+    def vehicles(self) -> List[VehicleResult]:
+        """Per vehicle, in scenario order."""
+    @property
+    def target(self) -> Dict[str, npt.NDArray[np.float64]]:
+        """The target frame at the sample times: arrays ``t``, ``x``, ``y``, ``heading``."""
+    @property
+    def scenario(self) -> Scenario:
+        """The scenario that was run."""
+    def __getitem__(self, key: Union[str, int]) -> VehicleResult:
+        """A vehicle by name (or index)."""
+    def __len__(self) -> int: ...
+    def __iter__(self) -> Iterator[VehicleResult]: ...
+    def write_mcap(self, path: Union[str, os.PathLike[str]]) -> int:
+        """Writes the Foxglove MCAP log to ``path`` (atomically), byte for byte what
+        ``gvf-cli run`` writes; returns its size in bytes."""
+    def mcap_bytes(self) -> bytes:
+        """The MCAP log as bytes."""

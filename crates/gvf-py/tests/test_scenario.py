@@ -1,0 +1,148 @@
+"""Scenarios from Python: load, errors, run, signals, report and MCAP identical to the CLI's."""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import gvf
+
+SIGNALS_1D = [
+    "t", "x", "y", "psi", "r", "r_d", "r_pd", "r_od", "dominant", "s_p", "phi", "distance",
+    "heading_error", "m_pd_x", "m_pd_y", "singular", "infeasible", "saturated",
+]
+SIGNALS_2D = ["phi_o", "region", "obstacle_s_p", "obstacle_r_od", "sign", "center_x", "center_y"]
+
+
+def test_load_by_path_str_and_text(case2_path):
+    a = gvf.Scenario.from_toml(case2_path)
+    b = gvf.Scenario.from_toml(str(case2_path))
+    c = gvf.Scenario.from_toml(case2_path.read_text())
+    assert a.name == b.name == c.name == "paper-case2-moving-circle"
+    assert a.source == case2_path.read_text() == c.source
+    assert a.vehicle_names == ["uav1"] and a.obstacle_names == ["O1", "O2"]
+    assert a.warnings == []
+
+
+def test_dict_round_trip(case2_path, case2_result):
+    s = gvf.Scenario.from_toml(case2_path)
+    d = s.to_dict()
+    assert d["path"]["kind"] == "circle"
+    r = gvf.Scenario.from_dict(d).run()
+    assert r.report == case2_result.report
+    assert np.array_equal(r["uav1"].signals["x"], case2_result["uav1"].signals["x"])
+
+
+def test_run_signals(case2_result):
+    r = case2_result
+    assert len(r) == 1 and [v.name for v in r] == ["uav1"]
+    v = r["uav1"]
+    assert v is not None and r[0].name == "uav1"
+    sig = v.signals
+    n = len(sig["t"])
+    assert n == 4501  # 450 s at 10 Hz, both ends
+    for k in SIGNALS_1D:
+        assert sig[k].shape == (n,), k
+    for k in SIGNALS_2D:
+        assert sig[k].shape == (n, 2), k
+    assert sig["dominant"].dtype == np.int64 and sig["singular"].dtype == np.bool_
+    assert sig["region"].dtype == np.uint8
+    assert (sig["center_x"][:, 0] == 30.0).all()
+    assert abs(sig["phi"][-1]) < 1e-6
+    assert set(r.target) == {"t", "x", "y", "heading"}
+    assert r.target["x"][-1] == pytest.approx(0.3 * 450.0)
+    assert r.objectives_met
+    rep = r.report
+    assert rep["scenario"] == "paper-case2-moving-circle"
+    assert rep["vehicles"][0]["objectives"] == {"O1": True, "O2": True}
+    assert v.report == rep["vehicles"][0]
+    assert "O1 path" in r.report_text
+    assert json.loads(r.report_json) == rep
+    with pytest.raises(KeyError, match="uav9"):
+        r["uav9"]
+    with pytest.raises(IndexError):
+        r[3]
+
+
+def test_signals_match_closed_loop_law(case2_path, case2_result):
+    """The logged r_pd equals the law evaluated at the logged state (all latches free: ccw)."""
+    g = gvf.Scenario.from_toml(case2_path).guidance()
+    s = case2_result["uav1"].signals
+    out = g.course_rates(s["t"], s["x"], s["y"], s["psi"])
+    assert np.array_equal(out["r_pd"], s["r_pd"])
+    assert np.array_equal(out["rate"], s["r"])
+    assert np.array_equal(out["phi"], s["phi"])
+
+
+@pytest.mark.parametrize(
+    "edit, key",
+    [
+        (lambda d: d["obstacles"][1].update(repulsive_radius=7.0), "obstacles[1].repulsive_radius"),
+        (lambda d: d["simulation"].update(dt=-1.0), "simulation.dt"),
+        (lambda d: d["vehicles"][0].update(speed=0.2), "vehicles[0].speed"),
+        (lambda d: d["path"].update(radius=None), "path.radius"),
+        (lambda d: d["path"].update(kind="spiral"), "path.kind"),
+        (lambda d: d["gains"].update(k_p2=0.0), "gains.k_p2"),
+        (lambda d: d["simulation"].update(dt="fast"), "simulation.dt"),
+        (lambda d: d["obstacles"][0].update(colour="red"), "obstacles[0]"),
+        (lambda d: d["simulation"].update(duration=float("nan")), "finite"),
+    ],
+)
+def test_dict_errors_name_the_key(case2_path, edit, key):
+    d = gvf.Scenario.from_toml(case2_path).to_dict()
+    edit(d)
+    if d["path"].get("radius", 0) is None:
+        del d["path"]["radius"]
+    with pytest.raises(ValueError) as info:
+        gvf.Scenario.from_dict(d)
+    assert isinstance(info.value, gvf.ScenarioError)
+    assert key in str(info.value), str(info.value)
+
+
+def test_toml_errors(case2_path, tmp_path):
+    text = case2_path.read_text().replace("repulsive_radius = 2.0", "repulsive_radius = 7.0")
+    with pytest.raises(gvf.ScenarioError, match=r"obstacles\[1\]\.repulsive_radius"):
+        gvf.Scenario.from_toml(text)
+    with pytest.raises(FileNotFoundError):
+        gvf.Scenario.from_toml(tmp_path / "missing.toml")
+    with pytest.raises(FileNotFoundError):
+        gvf.Scenario.from_toml("missing.toml")
+    with pytest.raises(TypeError, match="source"):
+        gvf.Scenario.from_toml(42)
+    with pytest.raises(TypeError, match="source"):
+        gvf.Scenario.from_toml(b"name = 'x'")
+    with pytest.raises(TypeError, match="d:"):
+        gvf.Scenario.from_dict([1, 2])
+    with pytest.raises(TypeError):
+        gvf.Scenario.from_dict({"name": object()})
+
+
+def test_write_mcap_errors(case2_result, tmp_path):
+    with pytest.raises(OSError):
+        case2_result.write_mcap(tmp_path / "no" / "such" / "dir" / "x.mcap")
+
+
+def test_mcap_passes_independent_check(case2_result, check_mcap, tmp_path):
+    out = tmp_path / "py.mcap"
+    size = case2_result.write_mcap(out)
+    assert size == out.stat().st_size > 0
+    assert out.read_bytes() == case2_result.mcap_bytes()
+    summary = check_mcap(str(out))
+    assert summary["topics"]["/vehicle/uav1/state"] == 4501
+
+
+def test_same_as_cli(case2_path, case2_result, cli, tmp_path):
+    mcap_cli, rep_cli = tmp_path / "cli.mcap", tmp_path / "cli.json"
+    proc = subprocess.run(
+        [str(cli), "run", str(case2_path), "--output", str(mcap_cli), "--report", str(rep_cli), "--quiet"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(rep_cli.read_text()) == case2_result.report
+    assert rep_cli.read_text().strip() == case2_result.report_json.strip()
+    mcap_py = tmp_path / "py.mcap"
+    case2_result.write_mcap(mcap_py)
+    assert mcap_py.read_bytes() == mcap_cli.read_bytes()

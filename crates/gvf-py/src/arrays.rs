@@ -118,7 +118,7 @@ pub(crate) fn check_finite(name: &str, data: &[f64], shape: &[usize]) -> PyResul
 }
 
 /// Element `i` of broadcast data.
-#[inline(always)]
+#[inline]
 pub(crate) fn at(data: &[f64], i: usize) -> f64 {
     if data.len() == 1 { data[0] } else { data[i] }
 }

@@ -19,32 +19,43 @@ pub(crate) struct Inputs<'a> {
 
 macro_rules! columns {
     ($($name:ident: $ty:ty),* $(,)?) => {
-        /// The output columns, one entry per state.
+        /// The output columns, one entry per state; unwanted columns stay empty.
         pub(crate) struct Columns {
+            wanted: Vec<&'static str>,
             $($name: Vec<$ty>,)*
         }
-        /// Mutable views of a range of the columns.
+        /// Mutable views of a range of `len` states of the columns (unwanted ones empty).
         struct ColumnsMut<'a> {
+            len: usize,
             $($name: &'a mut [$ty],)*
         }
         impl Columns {
-            fn zeroed(n: usize) -> Self {
-                Self { $($name: vec![<$ty>::default(); n],)* }
+            /// The names of every column, in order.
+            pub(crate) const NAMES: &'static [&'static str] = &[$(stringify!($name),)*];
+            /// `n` zeros for each column in `wanted`, empty columns for the others.
+            fn zeroed(n: usize, wanted: Vec<&'static str>) -> Self {
+                Self {
+                    $($name: if wanted.contains(&stringify!($name)) { vec![<$ty>::default(); n] } else { Vec::new() },)*
+                    wanted,
+                }
             }
-            fn view(&mut self) -> ColumnsMut<'_> {
-                ColumnsMut { $($name: &mut self.$name,)* }
+            fn view(&mut self, len: usize) -> ColumnsMut<'_> {
+                ColumnsMut { len, $($name: &mut self.$name,)* }
             }
-            /// The columns as a dict of arrays of `shape`.
+            /// The wanted columns as a dict of arrays of `shape`.
             pub(crate) fn into_dict<'py>(self, py: Python<'py>, shape: &[usize]) -> PyResult<Bound<'py, PyDict>> {
                 let d = PyDict::new(py);
-                $(d.set_item(stringify!($name), to_array(py, self.$name, shape)?)?;)*
+                $(if self.wanted.contains(&stringify!($name)) {
+                    d.set_item(stringify!($name), to_array(py, self.$name, shape)?)?;
+                })*
                 Ok(d)
             }
         }
-        impl<'a> ColumnsMut<'a> {
+        impl ColumnsMut<'_> {
             fn split_at(self, mid: usize) -> (Self, Self) {
-                $(let $name = self.$name.split_at_mut(mid);)*
-                (ColumnsMut { $($name: $name.0,)* }, ColumnsMut { $($name: $name.1,)* })
+                // An unwanted (empty) column splits into two empty ones.
+                $(let $name = self.$name.split_at_mut(mid.min(self.$name.len()));)*
+                (ColumnsMut { len: mid, $($name: $name.0,)* }, ColumnsMut { len: self.len - mid, $($name: $name.1,)* })
             }
         }
     };
@@ -68,62 +79,76 @@ columns! {
     saturated: bool,
 }
 
+/// Writes `value` into slot `k` of a wanted column (an unwanted column is empty).
+#[inline]
+fn put<T>(col: &mut [T], k: usize, value: T) {
+    if let Some(slot) = col.get_mut(k) {
+        *slot = value;
+    }
+}
+
 fn fill<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(
     g: &Guidance<f64, L, O>,
     inp: &Inputs<'_>,
     start: usize,
     out: ColumnsMut<'_>,
 ) {
-    for k in 0..out.rate.len() {
+    let heading_error = !out.heading_error.is_empty();
+    for k in 0..out.len {
         let i = start + k;
         let s = VehicleState {
             position: Vec2::new(at(inp.x, i), at(inp.y, i)),
             heading: at(inp.psi, i),
         };
         let ev = g.evaluate(at(inp.t, i), &s, &[], &mut []);
-        out.rate[k] = ev.rate;
-        out.rate_unlimited[k] = ev.rate_unlimited;
-        out.r_pd[k] = ev.r_pd;
-        out.r_od[k] = ev.r_od;
-        out.dominant[k] = ev.dominant.map_or(-1, |d| d as i64);
-        out.s_p[k] = ev.s_p;
-        out.phi[k] = ev.phi;
-        out.heading_error[k] = ev.heading_error();
-        out.m_pd_x[k] = ev.m_pd.x;
-        out.m_pd_y[k] = ev.m_pd.y;
-        out.m_pr_x[k] = ev.m_pr.x;
-        out.m_pr_y[k] = ev.m_pr.y;
-        out.singular[k] = ev.flags.singular;
-        out.infeasible[k] = ev.flags.infeasible;
-        out.saturated[k] = ev.flags.saturated;
+        put(out.rate, k, ev.rate);
+        put(out.rate_unlimited, k, ev.rate_unlimited);
+        put(out.r_pd, k, ev.r_pd);
+        put(out.r_od, k, ev.r_od);
+        put(out.dominant, k, ev.dominant.map_or(-1, |d| d as i64));
+        put(out.s_p, k, ev.s_p);
+        put(out.phi, k, ev.phi);
+        if heading_error {
+            // atan2 is a third of the cost of an evaluation: only when asked for.
+            out.heading_error[k] = ev.heading_error();
+        }
+        put(out.m_pd_x, k, ev.m_pd.x);
+        put(out.m_pd_y, k, ev.m_pd.y);
+        put(out.m_pr_x, k, ev.m_pr.x);
+        put(out.m_pr_y, k, ev.m_pr.y);
+        put(out.singular, k, ev.flags.singular);
+        put(out.infeasible, k, ev.flags.infeasible);
+        put(out.saturated, k, ev.flags.saturated);
     }
 }
 
-/// Evaluates `n` states, on up to `threads` threads when `n` is large. Every state is
-/// independent (latches free), so the result does not depend on the split.
+/// Evaluates `n` states into the `wanted` columns, on up to `threads` threads when `n` is
+/// large. Every state is independent (latches free), so the result does not depend on the
+/// split.
 pub(crate) fn evaluate<L, O>(
     g: &Guidance<f64, L, O>,
     inp: &Inputs<'_>,
     n: usize,
     threads: usize,
+    wanted: Vec<&'static str>,
 ) -> Columns
 where
     L: LevelSet<f64> + Sync,
     O: AsRef<[Obstacle<f64>]> + Sync,
 {
-    let mut cols = Columns::zeroed(n);
+    let mut cols = Columns::zeroed(n, wanted);
     let threads = if n < PARALLEL_MIN {
         1
     } else {
         threads.clamp(1, n.div_ceil(PARALLEL_MIN / 2))
     };
     if threads == 1 {
-        fill(g, inp, 0, cols.view());
+        fill(g, inp, 0, cols.view(n));
         return cols;
     }
     let chunk = n.div_ceil(threads);
     std::thread::scope(|scope| {
-        let mut rest = cols.view();
+        let mut rest = cols.view(n);
         let mut start = 0;
         while start < n {
             let len = chunk.min(n - start);

@@ -55,16 +55,30 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyInt, PyString};
 
 fn type_name(o: &Bound<'_, PyAny>) -> String {
-    o.get_type().name().map_or_else(|_| "?".to_string(), |n| n.to_string())
+    o.get_type()
+        .name()
+        .map_or_else(|_| "?".to_string(), |n| n.to_string())
 }
 
 /// A real number (int, float, NumPy scalar, anything with `__float__` but str, bytes and bool):
 /// `TypeError("name: ...")` otherwise. Not checked for finiteness.
 pub(crate) fn real(o: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
-    if o.is_instance_of::<PyString>() || o.is_instance_of::<PyBytes>() || o.is_instance_of::<PyBool>() || o.is_none() {
-        return Err(PyTypeError::new_err(format!("{name}: expected a real number, got {}", type_name(o))));
+    if o.is_instance_of::<PyString>()
+        || o.is_instance_of::<PyBytes>()
+        || o.is_instance_of::<PyBool>()
+        || o.is_none()
+    {
+        return Err(PyTypeError::new_err(format!(
+            "{name}: expected a real number, got {}",
+            type_name(o)
+        )));
     }
-    o.extract::<f64>().map_err(|_| PyTypeError::new_err(format!("{name}: expected a real number, got {}", type_name(o))))
+    o.extract::<f64>().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "{name}: expected a real number, got {}",
+            type_name(o)
+        ))
+    })
 }
 
 /// `real` or `default` when absent (`None` counts as absent).
@@ -85,20 +99,35 @@ pub(crate) fn real_opt(o: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Opt
 
 /// A pair of real numbers `(x, y)` from any sequence of two (tuple, list, array).
 pub(crate) fn pair(o: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
-    let bad = || PyTypeError::new_err(format!("{name}: expected a pair of real numbers (x, y), got {}", type_name(o)));
+    let bad = || {
+        PyTypeError::new_err(format!(
+            "{name}: expected a pair of real numbers (x, y), got {}",
+            type_name(o)
+        ))
+    };
     if o.is_instance_of::<PyString>() || o.is_instance_of::<PyBytes>() {
         return Err(bad());
     }
     let seq = o.cast::<pyo3::types::PySequence>().map_err(|_| bad())?;
     let n = seq.len().map_err(|_| bad())?;
     if n != 2 {
-        return Err(value_error(name, format!("expected a pair of real numbers (x, y), got {n} values")));
+        return Err(value_error(
+            name,
+            format!("expected a pair of real numbers (x, y), got {n} values"),
+        ));
     }
-    Ok((real(&seq.get_item(0)?, &format!("{name}[0]"))?, real(&seq.get_item(1)?, &format!("{name}[1]"))?))
+    Ok((
+        real(&seq.get_item(0)?, &format!("{name}[0]"))?,
+        real(&seq.get_item(1)?, &format!("{name}[1]"))?,
+    ))
 }
 
 /// `pair` or `default` when absent.
-pub(crate) fn pair_or(o: Option<&Bound<'_, PyAny>>, name: &str, default: (f64, f64)) -> PyResult<(f64, f64)> {
+pub(crate) fn pair_or(
+    o: Option<&Bound<'_, PyAny>>,
+    name: &str,
+    default: (f64, f64),
+) -> PyResult<(f64, f64)> {
     match o {
         Some(o) if !o.is_none() => pair(o, name),
         _ => Ok(default),
@@ -108,14 +137,23 @@ pub(crate) fn pair_or(o: Option<&Bound<'_, PyAny>>, name: &str, default: (f64, f
 /// An int (not bool), range-checked into `i64`.
 pub(crate) fn int(o: &Bound<'_, PyAny>, name: &str) -> PyResult<i64> {
     if !o.is_instance_of::<PyInt>() || o.is_instance_of::<PyBool>() {
-        return Err(PyTypeError::new_err(format!("{name}: expected an int, got {}", type_name(o))));
+        return Err(PyTypeError::new_err(format!(
+            "{name}: expected an int, got {}",
+            type_name(o)
+        )));
     }
-    o.extract::<i64>().map_err(|_| value_error(name, "out of range"))
+    o.extract::<i64>()
+        .map_err(|_| value_error(name, "out of range"))
 }
 
 /// `o` as a `T` pyclass instance, or `TypeError("name: expected gvf.What, got ...")`.
-pub(crate) fn instance<'a, 'py, T: pyo3::PyTypeInfo>(o: &'a Bound<'py, PyAny>, name: &str, what: &str) -> PyResult<&'a Bound<'py, T>> {
-    o.cast::<T>().map_err(|_| PyTypeError::new_err(format!("{name}: expected {what}, got {}", type_name(o))))
+pub(crate) fn instance<'a, 'py, T: pyo3::PyTypeInfo>(
+    o: &'a Bound<'py, PyAny>,
+    name: &str,
+    what: &str,
+) -> PyResult<&'a Bound<'py, T>> {
+    o.cast::<T>()
+        .map_err(|_| PyTypeError::new_err(format!("{name}: expected {what}, got {}", type_name(o))))
 }
 
 /// A `str`.
@@ -123,5 +161,5 @@ pub(crate) fn string(o: &Bound<'_, PyAny>, name: &str) -> PyResult<String> {
     o.cast::<PyString>()
         .map_err(|_| PyTypeError::new_err(format!("{name}: expected a str, got {}", type_name(o))))?
         .to_cow()
-        .map(|s| s.into_owned())
+        .map(std::borrow::Cow::into_owned)
 }

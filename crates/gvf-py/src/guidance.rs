@@ -2,6 +2,10 @@
 
 use std::sync::Arc;
 
+use gvf_core::{Circle, Ellipse, GvfError, Line, Shape, Sinusoid};
+use gvf_expr::ExprPath;
+use gvf_sim::SimPath;
+
 use gvf_core::obstacle::Latch;
 use gvf_core::{
     Blend, Circulation, Evaluation, Gains, Guidance, LevelSet, Obstacle, ObstacleEval, Region,
@@ -17,7 +21,8 @@ use numpy::PyUntypedArrayMethods;
 use crate::arrays::{broadcast_data, broadcast_shape, check_finite, float_array};
 use crate::batch;
 use crate::errors::{
-    core_error, finite, finite2, instance, int, pair, pair_or, real, real_opt, real_or, string, value_error,
+    core_error, finite, finite2, instance, int, pair, pair_or, real, real_opt, real_or, string,
+    value_error,
 };
 use crate::paths::{AnyPath, PyPath};
 
@@ -37,7 +42,12 @@ pub(crate) struct PyTarget {
 impl PyTarget {
     #[new]
     #[pyo3(signature = (position = None, velocity = None, heading = None, turn_rate = None), text_signature = "(position=(0.0, 0.0), velocity=(0.0, 0.0), heading=0.0, turn_rate=0.0)")]
-    fn new(position: Option<&Bound<'_, PyAny>>, velocity: Option<&Bound<'_, PyAny>>, heading: Option<&Bound<'_, PyAny>>, turn_rate: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+    fn new(
+        position: Option<&Bound<'_, PyAny>>,
+        velocity: Option<&Bound<'_, PyAny>>,
+        heading: Option<&Bound<'_, PyAny>>,
+        turn_rate: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
         let position = pair_or(position, "position", (0.0, 0.0))?;
         let velocity = pair_or(velocity, "velocity", (0.0, 0.0))?;
         let heading = real_or(heading, "heading", 0.0)?;
@@ -169,12 +179,23 @@ impl PyObstacle {
 impl PyObstacle {
     #[new]
     #[pyo3(signature = (center, reactive_radius, repulsive_radius, velocity = None, circulation = None, k_o1 = None, k_o2 = None), text_signature = "(center, reactive_radius, repulsive_radius, velocity=(0.0, 0.0), circulation='ccw', k_o1=None, k_o2=None)")]
-    fn new(center: &Bound<'_, PyAny>, reactive_radius: &Bound<'_, PyAny>, repulsive_radius: &Bound<'_, PyAny>, velocity: Option<&Bound<'_, PyAny>>, circulation: Option<&Bound<'_, PyAny>>, k_o1: Option<&Bound<'_, PyAny>>, k_o2: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+    fn new(
+        center: &Bound<'_, PyAny>,
+        reactive_radius: &Bound<'_, PyAny>,
+        repulsive_radius: &Bound<'_, PyAny>,
+        velocity: Option<&Bound<'_, PyAny>>,
+        circulation: Option<&Bound<'_, PyAny>>,
+        k_o1: Option<&Bound<'_, PyAny>>,
+        k_o2: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
         let center = pair(center, "center")?;
         let reactive_radius = real(reactive_radius, "reactive_radius")?;
         let repulsive_radius = real(repulsive_radius, "repulsive_radius")?;
         let velocity = pair_or(velocity, "velocity", (0.0, 0.0))?;
-        let circulation = match circulation { Some(c) if !c.is_none() => string(c, "circulation")?, _ => "ccw".to_string() };
+        let circulation = match circulation {
+            Some(c) if !c.is_none() => string(c, "circulation")?,
+            _ => "ccw".to_string(),
+        };
         let circulation: &str = &circulation;
         let k_o1 = real_opt(k_o1, "k_o1")?;
         let k_o2 = real_opt(k_o2, "k_o2")?;
@@ -290,7 +311,12 @@ pub(crate) struct PyGains {
 impl PyGains {
     #[new]
     #[pyo3(signature = (k_p1 = None, k_p2 = None, k_o1 = None, k_o2 = None), text_signature = "(k_p1=0.1, k_p2=1.0, k_o1=0.1, k_o2=1.0)")]
-    fn new(k_p1: Option<&Bound<'_, PyAny>>, k_p2: Option<&Bound<'_, PyAny>>, k_o1: Option<&Bound<'_, PyAny>>, k_o2: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+    fn new(
+        k_p1: Option<&Bound<'_, PyAny>>,
+        k_p2: Option<&Bound<'_, PyAny>>,
+        k_o1: Option<&Bound<'_, PyAny>>,
+        k_o2: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
         let (k_p1, k_p2) = (real_or(k_p1, "k_p1", 0.1)?, real_or(k_p2, "k_p2", 1.0)?);
         let (k_o1, k_o2) = (real_or(k_o1, "k_o1", 0.1)?, real_or(k_o2, "k_o2", 1.0)?);
         Ok(Self {
@@ -482,21 +508,116 @@ fn evaluation(ev: &Evaluation<f64>, out: &[ObstacleEval<f64>]) -> PyEvaluation {
 }
 
 /// A law built from Python objects, or vehicle `i` of a scenario.
+/// A law owned by a `gvf.Guidance`.
+type Own<L> = Guidance<f64, L, Vec<Obstacle<f64>>>;
+
 pub(crate) enum Law {
-    Own(Guidance<f64, AnyPath, Vec<Obstacle<f64>>>),
-    Scenario(Arc<Scenario>, usize),
+    Line(Box<Own<Line<f64>>>),
+    Circle(Box<Own<Circle<f64>>>),
+    Ellipse(Box<Own<Ellipse<f64>>>),
+    Sinusoid(Box<Own<Sinusoid<f64>>>),
+    Expr(Box<Own<ExprPath>>),
+    Placed(Box<Own<AnyPath>>),
+}
+
+/// Everything but the path of a law.
+struct LawParts {
+    target: TargetMotion<f64>,
+    obstacles: Vec<Obstacle<f64>>,
+    gains: Gains<f64>,
+    blend: Blend<f64>,
+    speed: f64,
+    wind: Vec2<f64>,
+    direction: i8,
+    max_turn_rate: Option<f64>,
+}
+
+impl LawParts {
+    fn build<L: LevelSet<f64>>(self, path: L) -> Result<Box<Own<L>>, GvfError> {
+        let mut g = Guidance::new(
+            path,
+            self.target,
+            self.obstacles,
+            self.gains,
+            self.blend,
+            self.speed,
+            self.wind,
+        )?
+        .with_direction(self.direction)?;
+        if let Some(r) = self.max_turn_rate {
+            g = g.with_max_turn_rate(r)?;
+        }
+        Ok(Box::new(g))
+    }
+}
+
+impl Law {
+    /// The law for `path`, monomorphised for an unplaced built-in shape or formula (the
+    /// batch loop then inlines the shape: about 20% faster than through `Placed<Shape>`).
+    fn new(path: &AnyPath, parts: LawParts) -> Result<Self, GvfError> {
+        let unplaced =
+            |offset: &Vec2<f64>, rotation: f64| *offset == Vec2::zeros() && rotation == 0.0;
+        Ok(match path {
+            AnyPath::Builtin(p) if unplaced(&p.offset, p.rotation) => match p.shape {
+                Shape::Line(l) => Self::Line(parts.build(l)?),
+                Shape::Circle(c) => Self::Circle(parts.build(c)?),
+                Shape::Ellipse(e) => Self::Ellipse(parts.build(e)?),
+                Shape::Sinusoid(s) => Self::Sinusoid(parts.build(s)?),
+            },
+            AnyPath::Expr(p) if unplaced(&p.offset, p.rotation) => {
+                Self::Expr(parts.build(p.shape.clone())?)
+            }
+            other => Self::Placed(parts.build(other.clone())?),
+        })
+    }
+
+    /// Vehicle `i`'s law of a scenario, as `Scenario::guidance` builds it.
+    fn from_scenario(s: &Scenario, i: usize) -> Result<Self, GvfError> {
+        let g = s.guidance(i);
+        let path = match g.path() {
+            SimPath::Builtin(b) => AnyPath::Builtin(*b),
+            SimPath::Formula(f) => AnyPath::Expr(f.clone()),
+        };
+        let parts = LawParts {
+            target: *g.target(),
+            obstacles: g.obstacles().to_vec(),
+            gains: *g.gains(),
+            blend: *g.blend(),
+            speed: g.speed(),
+            wind: g.wind(),
+            direction: if g.direction() < 0.0 { -1 } else { 1 },
+            max_turn_rate: g.max_turn_rate(),
+        };
+        Self::new(&path, parts)
+    }
 }
 
 /// Runs `$body` with `$g` bound to the law's `Guidance` (whatever its type parameters).
 macro_rules! with_law {
     ($law:expr, |$g:ident| $body:expr) => {
         match $law {
-            Law::Own(own) => {
-                let $g = own;
+            Law::Line(own) => {
+                let $g = &**own;
                 $body
             }
-            Law::Scenario(s, i) => {
-                let $g = &s.guidance(*i);
+            Law::Circle(own) => {
+                let $g = &**own;
+                $body
+            }
+            Law::Ellipse(own) => {
+                let $g = &**own;
+                $body
+            }
+            Law::Sinusoid(own) => {
+                let $g = &**own;
+                $body
+            }
+            Law::Expr(own) => {
+                let $g = &**own;
+                $body
+            }
+            Law::Placed(own) => {
+                let $g = &**own;
                 $body
             }
         }
@@ -564,7 +685,11 @@ fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>
     Ok(out)
 }
 
-fn optional<T: pyo3::PyClass + pyo3::PyTypeInfo + Clone + Sync>(o: Option<&Bound<'_, PyAny>>, name: &str, what: &str) -> PyResult<Option<T>> {
+fn optional<T: pyo3::PyClass + pyo3::PyTypeInfo + Clone + Sync>(
+    o: Option<&Bound<'_, PyAny>>,
+    name: &str,
+    what: &str,
+) -> PyResult<Option<T>> {
     match o {
         Some(o) if !o.is_none() => Ok(Some(instance::<T>(o, name, what)?.borrow().clone())),
         _ => Ok(None),
@@ -572,14 +697,62 @@ fn optional<T: pyo3::PyClass + pyo3::PyTypeInfo + Clone + Sync>(o: Option<&Bound
 }
 
 fn obstacle_list(o: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<PyObstacle>> {
-    let Some(o) = o.filter(|o| !o.is_none()) else { return Ok(Vec::new()) };
+    let Some(o) = o.filter(|o| !o.is_none()) else {
+        return Ok(Vec::new());
+    };
     let what = "a sequence of gvf.Obstacle";
     if o.is_instance_of::<PyString>() {
-        return Err(PyTypeError::new_err(format!("obstacles: expected {what}, got str")));
+        return Err(PyTypeError::new_err(format!(
+            "obstacles: expected {what}, got str"
+        )));
     }
-    let seq = o.cast::<PySequence>().map_err(|_| PyTypeError::new_err(format!("obstacles: expected {what}, got {}", o.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string()))))?;
+    let seq = o.cast::<PySequence>().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "obstacles: expected {what}, got {}",
+            o.get_type()
+                .name()
+                .map_or_else(|_| "?".into(), |n| n.to_string())
+        ))
+    })?;
     (0..seq.len()?)
-        .map(|i| Ok(instance::<PyObstacle>(&seq.get_item(i)?, &format!("obstacles[{i}]"), "a gvf.Obstacle")?.borrow().clone()))
+        .map(|i| {
+            Ok(instance::<PyObstacle>(
+                &seq.get_item(i)?,
+                &format!("obstacles[{i}]"),
+                "a gvf.Obstacle",
+            )?
+            .borrow()
+            .clone())
+        })
+        .collect()
+}
+
+/// The columns `fields` names (a str or a sequence of str; `None`: all).
+fn wanted_fields(fields: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<&'static str>> {
+    let known = batch::Columns::NAMES;
+    let Some(f) = fields.filter(|f| !f.is_none()) else {
+        return Ok(known.to_vec());
+    };
+    let names: Vec<String> = if f.is_instance_of::<PyString>() {
+        vec![string(f, "fields")?]
+    } else {
+        let seq = f
+            .cast::<PySequence>()
+            .map_err(|_| PyTypeError::new_err("fields: expected a str or a sequence of str"))?;
+        (0..seq.len()?)
+            .map(|i| string(&seq.get_item(i)?, &format!("fields[{i}]")))
+            .collect::<PyResult<_>>()?
+    };
+    names
+        .iter()
+        .map(|n| {
+            known.iter().copied().find(|k| k == n).ok_or_else(|| {
+                value_error(
+                    "fields",
+                    format!("unknown field {n:?} (known: {})", known.join(", ")),
+                )
+            })
+        })
         .collect()
 }
 
@@ -591,11 +764,11 @@ fn state(x: f64, y: f64, psi: f64) -> PyResult<VehicleState<f64>> {
 }
 
 impl PyGuidance {
-    pub(crate) fn from_scenario(s: Arc<Scenario>, i: usize) -> Self {
-        Self {
-            law: Law::Scenario(s, i),
+    pub(crate) fn from_scenario(s: &Arc<Scenario>, i: usize) -> PyResult<Self> {
+        Ok(Self {
+            law: Law::from_scenario(s, i).map_err(|e| core_error(e, &[]))?,
             path: None,
-        }
+        })
     }
 }
 
@@ -603,15 +776,32 @@ impl PyGuidance {
 impl PyGuidance {
     #[new]
     #[pyo3(signature = (path, target = None, obstacles = None, gains = None, blend = None, speed = None, wind = None, direction = None, max_turn_rate = None), text_signature = "(path, target=None, obstacles=(), gains=None, blend=None, speed=1.0, wind=(0.0, 0.0), direction=1, max_turn_rate=None)")]
-    fn new(path: &Bound<'_, PyAny>, target: Option<&Bound<'_, PyAny>>, obstacles: Option<&Bound<'_, PyAny>>, gains: Option<&Bound<'_, PyAny>>, blend: Option<&Bound<'_, PyAny>>, speed: Option<&Bound<'_, PyAny>>, wind: Option<&Bound<'_, PyAny>>, direction: Option<&Bound<'_, PyAny>>, max_turn_rate: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
-        let path = instance::<PyPath>(path, "path", "a gvf.Path (Line, Circle, Ellipse, Sinusoid or Expr)")?;
+    fn new(
+        path: &Bound<'_, PyAny>,
+        target: Option<&Bound<'_, PyAny>>,
+        obstacles: Option<&Bound<'_, PyAny>>,
+        gains: Option<&Bound<'_, PyAny>>,
+        blend: Option<&Bound<'_, PyAny>>,
+        speed: Option<&Bound<'_, PyAny>>,
+        wind: Option<&Bound<'_, PyAny>>,
+        direction: Option<&Bound<'_, PyAny>>,
+        max_turn_rate: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let path = instance::<PyPath>(
+            path,
+            "path",
+            "a gvf.Path (Line, Circle, Ellipse, Sinusoid or Expr)",
+        )?;
         let target = optional::<PyTarget>(target, "target", "a gvf.Target or None")?;
         let gains = optional::<PyGains>(gains, "gains", "a gvf.Gains or None")?;
         let blend = optional::<PyBlend>(blend, "blend", "a gvf.Blend or None")?;
         let obstacles = obstacle_list(obstacles)?;
         let speed = real_or(speed, "speed", 1.0)?;
         let wind = pair_or(wind, "wind", (0.0, 0.0))?;
-        let direction = match direction { Some(d) if !d.is_none() => int(d, "direction")?, _ => 1 };
+        let direction = match direction {
+            Some(d) if !d.is_none() => int(d, "direction")?,
+            _ => 1,
+        };
         let max_turn_rate = real_opt(max_turn_rate, "max_turn_rate")?;
         let gains = gains.map_or_else(
             || Gains::new(0.1, 1.0, 0.1, 1.0).map_err(|e| core_error(e, &[])),
@@ -628,22 +818,19 @@ impl PyGuidance {
             .collect::<PyResult<Vec<_>>>()?;
         let direction =
             i8::try_from(direction).map_err(|_| value_error("direction", "must be +1 or -1"))?;
-        let mut g = Guidance::new(
-            path.get().path.clone(),
+        let parts = LawParts {
             target,
-            obs,
+            obstacles: obs,
             gains,
             blend,
             speed,
-            finite2("wind", wind)?,
-        )
-        .and_then(|g| g.with_direction(direction))
-        .map_err(|e| core_error(e, &[]))?;
-        if let Some(r) = max_turn_rate {
-            g = g.with_max_turn_rate(r).map_err(|e| core_error(e, &[]))?;
-        }
+            wind: finite2("wind", wind)?,
+            direction,
+            max_turn_rate,
+        };
+        let law = Law::new(&path.get().path, parts).map_err(|e| core_error(e, &[]))?;
         Ok(Self {
-            law: Law::Own(g),
+            law,
             path: Some(path.clone().unbind()),
         })
     }
@@ -710,13 +897,14 @@ impl PyGuidance {
     /// broadcast together to a shape `S`; returns a dict of arrays of shape `S`: `rate`,
     /// `rate_unlimited`, `r_pd`, `r_od`, `dominant` (int64, -1 for none), `s_p`, `phi`,
     /// `heading_error`, `m_pd_x`, `m_pd_y`, `m_pr_x`, `m_pr_y`, `singular`, `infeasible`,
-    /// `saturated` (bool). Every state is evaluated with all latches free, exactly as
-    /// `course_rate` with `latches=None`.
+    /// `saturated` (bool); `fields` (a name or a list of names) keeps only those (faster:
+    /// `heading_error` costs an `atan2`). Every state is evaluated with all latches free,
+    /// exactly as `course_rate` with `latches=None`.
     ///
     /// The GIL is released; batches above 20 000 states are split over `threads` threads
     /// (default: the available cores; results do not depend on it). Non-finite inputs raise
     /// `ValueError`; a formula path that is not finite somewhere gives NaN there.
-    #[pyo3(signature = (t, x, y, psi, *, threads = None))]
+    #[pyo3(signature = (t, x, y, psi, *, threads = None, fields = None))]
     fn course_rates<'py>(
         &self,
         py: Python<'py>,
@@ -725,6 +913,7 @@ impl PyGuidance {
         y: &Bound<'py, PyAny>,
         psi: &Bound<'py, PyAny>,
         threads: Option<&Bound<'py, PyAny>>,
+        fields: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let arrays = [
             float_array("t", t)?,
@@ -739,8 +928,12 @@ impl PyGuidance {
         for (n, d) in names.iter().zip(&data) {
             check_finite(n, d, &shape)?;
         }
+        let wanted = wanted_fields(fields)?;
         let threads = match threads {
-            Some(t) if !t.is_none() => Some(usize::try_from(int(t, "threads")?).map_err(|_| value_error("threads", "must be at least 1"))?),
+            Some(t) if !t.is_none() => Some(
+                usize::try_from(int(t, "threads")?)
+                    .map_err(|_| value_error("threads", "must be at least 1"))?,
+            ),
             _ => None,
         };
         if threads == Some(0) {
@@ -756,7 +949,11 @@ impl PyGuidance {
             y: &data[2],
             psi: &data[3],
         };
-        let cols = py.detach(|| with_law!(&self.law, |g| batch::evaluate(g, &inputs, n, threads)));
+        let cols = py.detach(|| {
+            with_law!(&self.law, |g| batch::evaluate(
+                g, &inputs, n, threads, wanted
+            ))
+        });
         cols.into_dict(py, &shape)
     }
 

@@ -14,6 +14,8 @@
     clippy::unused_self,
     clippy::trivially_copy_pass_by_ref
 )]
+// `__repr__` builders; not hot.
+#![allow(clippy::format_push_string)]
 
 use pyo3::prelude::*;
 

@@ -10,7 +10,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::arrays::{at, broadcast_data, broadcast_shape, float_array, to_array};
-use crate::errors::{core_error, finite, finite2, pair_or, real, real_opt, real_or, string, value_error};
+use crate::errors::{
+    core_error, finite, finite2, pair_or, real, real_opt, real_or, string, value_error,
+};
 
 /// Any path the module can build, placed in the target frame.
 #[derive(Clone, Debug)]
@@ -31,17 +33,28 @@ impl LevelSet<f64> for AnyPath {
     }
 }
 
-fn placement(offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<((f64, f64), f64)> {
-    Ok((pair_or(offset, "offset", (0.0, 0.0))?, real_or(rotation, "rotation", 0.0)?))
+fn placement(
+    offset: Option<&Bound<'_, PyAny>>,
+    rotation: Option<&Bound<'_, PyAny>>,
+) -> PyResult<((f64, f64), f64)> {
+    Ok((
+        pair_or(offset, "offset", (0.0, 0.0))?,
+        real_or(rotation, "rotation", 0.0)?,
+    ))
 }
 
 fn expr_params(params: Option<&Bound<'_, PyAny>>) -> PyResult<BTreeMap<String, f64>> {
     let mut out = BTreeMap::new();
-    let Some(params) = params.filter(|p| !p.is_none()) else { return Ok(out) };
+    let Some(params) = params.filter(|p| !p.is_none()) else {
+        return Ok(out);
+    };
     let d = params.cast::<pyo3::types::PyDict>().map_err(|_| {
         pyo3::exceptions::PyTypeError::new_err(format!(
             "params: expected a dict of name: number, got {}",
-            params.get_type().name().map_or_else(|_| "?".to_string(), |n| n.to_string())
+            params
+                .get_type()
+                .name()
+                .map_or_else(|_| "?".to_string(), |n| n.to_string())
         ))
     })?;
     for (k, v) in d.iter() {
@@ -188,7 +201,12 @@ pub(crate) struct PyLine {
 impl PyLine {
     #[new]
     #[pyo3(signature = (point = None, angle = None, *, offset = None, rotation = None), text_signature = "(point=(0.0, 0.0), angle=0.0, *, offset=(0.0, 0.0), rotation=0.0)")]
-    fn new(point: Option<&Bound<'_, PyAny>>, angle: Option<&Bound<'_, PyAny>>, offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        point: Option<&Bound<'_, PyAny>>,
+        angle: Option<&Bound<'_, PyAny>>,
+        offset: Option<&Bound<'_, PyAny>>,
+        rotation: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
         let point = pair_or(point, "point", (0.0, 0.0))?;
         let angle = real_or(angle, "angle", 0.0)?;
         let (offset, rotation) = placement(offset, rotation)?;
@@ -233,7 +251,11 @@ pub(crate) struct PyCircle {
 impl PyCircle {
     #[new]
     #[pyo3(signature = (radius, *, offset = None, rotation = None), text_signature = "(radius, *, offset=(0.0, 0.0), rotation=0.0)")]
-    fn new(radius: &Bound<'_, PyAny>, offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        radius: &Bound<'_, PyAny>,
+        offset: Option<&Bound<'_, PyAny>>,
+        rotation: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
         let radius = real(radius, "radius")?;
         let (offset, rotation) = placement(offset, rotation)?;
         let c = Circle::new(radius).map_err(|e| core_error(e, &[]))?;
@@ -270,7 +292,12 @@ pub(crate) struct PyEllipse {
 impl PyEllipse {
     #[new]
     #[pyo3(signature = (a, b, *, offset = None, rotation = None), text_signature = "(a, b, *, offset=(0.0, 0.0), rotation=0.0)")]
-    fn new(a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>, offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        a: &Bound<'_, PyAny>,
+        b: &Bound<'_, PyAny>,
+        offset: Option<&Bound<'_, PyAny>>,
+        rotation: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
         let (a, b) = (real(a, "a")?, real(b, "b")?);
         let (offset, rotation) = placement(offset, rotation)?;
         let e = Ellipse::new(a, b)
@@ -315,7 +342,14 @@ pub(crate) struct PySinusoid {
 impl PySinusoid {
     #[new]
     #[pyo3(signature = (amplitude, wavenumber = None, wavelength = None, phase = None, *, offset = None, rotation = None), text_signature = "(amplitude, wavenumber=None, wavelength=None, phase=0.0, *, offset=(0.0, 0.0), rotation=0.0)")]
-    fn new(amplitude: &Bound<'_, PyAny>, wavenumber: Option<&Bound<'_, PyAny>>, wavelength: Option<&Bound<'_, PyAny>>, phase: Option<&Bound<'_, PyAny>>, offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        amplitude: &Bound<'_, PyAny>,
+        wavenumber: Option<&Bound<'_, PyAny>>,
+        wavelength: Option<&Bound<'_, PyAny>>,
+        phase: Option<&Bound<'_, PyAny>>,
+        offset: Option<&Bound<'_, PyAny>>,
+        rotation: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
         let amplitude = real(amplitude, "amplitude")?;
         let wavenumber = real_opt(wavenumber, "wavenumber")?;
         let wavelength = real_opt(wavelength, "wavelength")?;
@@ -324,7 +358,7 @@ impl PySinusoid {
         let k = match (wavenumber, wavelength) {
             (Some(k), None) => finite("wavenumber", k)?,
             (None, Some(l)) => {
-                if !(finite("wavelength", l)? > 0.0) {
+                if finite("wavelength", l)? <= 0.0 {
                     return Err(value_error("wavelength", "must be greater than zero"));
                 }
                 TAU / l
@@ -399,7 +433,12 @@ fn expr_error(e: &ExprError) -> PyErr {
 impl PyExpr {
     #[new]
     #[pyo3(signature = (phi, params = None, *, offset = None, rotation = None), text_signature = "(phi, params=None, *, offset=(0.0, 0.0), rotation=0.0)")]
-    fn new(phi: &Bound<'_, PyAny>, params: Option<&Bound<'_, PyAny>>, offset: Option<&Bound<'_, PyAny>>, rotation: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        phi: &Bound<'_, PyAny>,
+        params: Option<&Bound<'_, PyAny>>,
+        offset: Option<&Bound<'_, PyAny>>,
+        rotation: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
         let phi = string(phi, "phi")?;
         let params = expr_params(params)?;
         let (offset, rotation) = placement(offset, rotation)?;

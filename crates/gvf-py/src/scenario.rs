@@ -166,7 +166,7 @@ impl PyScenario {
             None => 0,
             Some(v) => vehicle_index(&self.inner, v)?,
         };
-        Ok(PyGuidance::from_scenario(Arc::clone(&self.inner), i))
+        PyGuidance::from_scenario(&self.inner, i)
     }
 
     /// Runs every vehicle in closed loop (the GIL released) and returns the logged signals
@@ -208,12 +208,16 @@ fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
 
 fn path_arg(o: &Bound<'_, PyAny>) -> PyResult<PathBuf> {
     if o.is_instance_of::<PyBytes>() {
-        return Err(PyTypeError::new_err("path: expected a str or os.PathLike, got bytes"));
+        return Err(PyTypeError::new_err(
+            "path: expected a str or os.PathLike, got bytes",
+        ));
     }
     o.extract::<PathBuf>().map_err(|_| {
         PyTypeError::new_err(format!(
             "path: expected a str or os.PathLike, got {}",
-            o.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+            o.get_type()
+                .name()
+                .map_or_else(|_| "?".into(), |n| n.to_string())
         ))
     })
 }

@@ -172,3 +172,18 @@ def test_scenario_guidance_equals_own():
     for k in a:
         assert np.array_equal(a[k], b[k]), k
     assert sg.path is None
+
+
+def test_fields_select_outputs():
+    g = case2_guidance()
+    x, y, psi = random_states(30_000, seed=5)
+    full = g.course_rates(0.0, x, y, psi)
+    only = g.course_rates(0.0, x, y, psi, fields=["rate", "phi"])
+    assert set(only) == {"rate", "phi"}
+    assert np.array_equal(only["rate"], full["rate"]) and np.array_equal(only["phi"], full["phi"])
+    one = g.course_rates(0.0, x, y, psi, fields="heading_error", threads=2)
+    assert set(one) == {"heading_error"} and np.array_equal(one["heading_error"], full["heading_error"])
+    with pytest.raises(ValueError, match="fields"):
+        g.course_rates(0.0, x, y, psi, fields=["rate", "nope"])
+    with pytest.raises(TypeError, match="fields"):
+        g.course_rates(0.0, x, y, psi, fields=3)

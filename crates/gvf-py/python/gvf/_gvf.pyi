@@ -326,13 +326,23 @@ class Guidance:
         """The ``"auto"`` circulation latches after a step boundary at ``(t, x, y, psi)``: inside
         a reactive area with no sign held, the sign is latched; outside, released. Returns the
         new latches (``1``, ``-1`` or ``0`` per obstacle)."""
-    def course_rates(self, t: ArrayLike, x: ArrayLike, y: ArrayLike, psi: ArrayLike, *, threads: Optional[int] = None) -> Dict[str, npt.NDArray[Any]]:
+    def course_rates(
+        self,
+        t: ArrayLike,
+        x: ArrayLike,
+        y: ArrayLike,
+        psi: ArrayLike,
+        *,
+        threads: Optional[int] = None,
+        fields: Union[str, Sequence[str], None] = None,
+    ) -> Dict[str, npt.NDArray[Any]]:
         """The law for many states at once: ``x``, ``y``, ``psi`` (and ``t``, a scalar or an
         array) broadcast together to a shape ``S``; returns a dict of arrays of shape ``S``:
         ``rate``, ``rate_unlimited``, ``r_pd``, ``r_od``, ``dominant`` (int64, -1 for none),
         ``s_p``, ``phi``, ``heading_error``, ``m_pd_x``, ``m_pd_y``, ``m_pr_x``, ``m_pr_y``,
-        ``singular``, ``infeasible``, ``saturated`` (bool). Every state is evaluated with all
-        latches free, exactly as ``course_rate`` with ``latches=None``.
+        ``singular``, ``infeasible``, ``saturated`` (bool); ``fields`` (a name or a list of names)
+        keeps only those (faster: ``heading_error`` costs an ``atan2``). Every state is evaluated
+        with all latches free, exactly as ``course_rate`` with ``latches=None``.
 
         The GIL is released; batches above 20 000 states are split over ``threads`` threads
         (default: the available cores; results do not depend on it). Non-finite inputs raise

@@ -106,9 +106,9 @@ def test_strict_exits_3_when_an_objective_fails(tmp_path: Path):
 BASE = CASE2.read_text()
 
 BAD = {
-    "unknown_key": (BASE.replace("radius = 6.0", "radius = 6.0\nradious = 2.0"), "path.radious"),
+    "unknown_key": (BASE.replace("radius = 6.0", "radius = 6.0\nradious = 2.0", 1), "path.radious"),
     "wrong_type": (BASE.replace("duration = 450.0", 'duration = "long"'), "simulation.duration"),
-    "missing_value": (BASE.replace("radius = 6.0\n", ""), "path.radius"),
+    "missing_value": (BASE.replace("radius = 6.0\n", "", 1), "path.radius"),
     "radii_order": (
         BASE.replace("repulsive_radius = 2.0", "repulsive_radius = 6.0"),
         "obstacles[1].repulsive_radius",

@@ -104,15 +104,17 @@ pub fn angle_rate<T: Real>(v: &Vec2<T>, v_dot: &Vec2<T>, eps: T) -> Option<T> {
     }
 }
 
-/// `sin` of the angle from `a` to `b`, `â × b̂`; `None` when either is shorter than `eps`.
+/// `sin` of the angle from `a` to `b`, `â × b̂ = (a × b) / √(‖a‖² ‖b‖²)`; `None` when either is
+/// shorter than `eps`.
 #[inline]
 pub fn sin_between<T: Real>(a: &Vec2<T>, b: &Vec2<T>, eps: T) -> Option<T> {
-    let na = a.norm();
-    let nb = b.norm();
-    if na < eps || nb < eps {
+    let na2 = a.norm_squared();
+    let nb2 = b.norm_squared();
+    let e2 = eps * eps;
+    if na2 < e2 || nb2 < e2 {
         None
     } else {
-        Some(cross(a, b) / (na * nb))
+        Some(cross(a, b) / (na2 * nb2).sqrt())
     }
 }
 

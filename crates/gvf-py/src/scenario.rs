@@ -312,6 +312,8 @@ fn signals<'py>(py: Python<'py>, s: &Series) -> PyResult<Bound<'py, PyDict>> {
         heading_error,
         m_pd_x,
         m_pd_y,
+        m_pr_x,
+        m_pr_y,
         singular,
         infeasible,
         saturated

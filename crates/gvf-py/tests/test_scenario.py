@@ -10,7 +10,7 @@ import gvf
 
 SIGNALS_1D = [
     "t", "x", "y", "psi", "r", "r_d", "r_pd", "r_od", "dominant", "s_p", "phi", "distance",
-    "heading_error", "m_pd_x", "m_pd_y", "singular", "infeasible", "saturated",
+    "heading_error", "m_pd_x", "m_pd_y", "m_pr_x", "m_pr_y", "singular", "infeasible", "saturated",
 ]
 SIGNALS_2D = ["phi_o", "region", "obstacle_s_p", "obstacle_r_od", "sign", "center_x", "center_y"]
 

@@ -41,6 +41,7 @@ pub fn state_schema() -> Value {
             "distance": {"type": ["number", "null"], "description": "|phi| / |grad phi|, m; null at a critical point"},
             "heading_error": num,
             "m_pd": {"type": "object", "properties": {"x": num, "y": num}, "required": ["x", "y"]},
+            "m_pr": {"type": "object", "properties": {"x": num, "y": num}, "required": ["x", "y"]},
             "singular": flag, "infeasible": flag, "saturated": flag,
             "obstacles": {"type": "array", "items": {
                 "type": "object",
@@ -54,7 +55,7 @@ pub fn state_schema() -> Value {
             }}
         },
         "required": ["timestamp", "t", "x", "y", "psi", "r", "r_d", "r_pd", "r_od", "dominant", "s_p", "phi",
-                     "distance", "heading_error", "m_pd", "singular", "infeasible", "saturated", "obstacles"]
+                     "distance", "heading_error", "m_pd", "m_pr", "singular", "infeasible", "saturated", "obstacles"]
     })
 }
 
@@ -306,6 +307,7 @@ fn state_message(ts: Timestamp, s: &crate::run::Series, k: usize, names: &[Strin
         "distance": if d.is_finite() { json!(d) } else { Value::Null },
         "heading_error": s.heading_error[k],
         "m_pd": {"x": s.m_pd_x[k], "y": s.m_pd_y[k]},
+        "m_pr": {"x": s.m_pr_x[k], "y": s.m_pr_y[k]},
         "singular": s.singular[k], "infeasible": s.infeasible[k], "saturated": s.saturated[k],
         "obstacles": obstacles,
     })

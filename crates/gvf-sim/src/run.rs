@@ -59,6 +59,10 @@ pub struct Series {
     pub m_pd_x: Vec<f64>,
     /// Path field `m_pd` (in `I`), y.
     pub m_pd_y: Vec<f64>,
+    /// Relative velocity `m_pr` (in `I`), x, m/s.
+    pub m_pr_x: Vec<f64>,
+    /// Relative velocity `m_pr` (in `I`), y, m/s.
+    pub m_pr_y: Vec<f64>,
     /// Singular flag.
     pub singular: Vec<bool>,
     /// Infeasible flag.
@@ -224,6 +228,8 @@ fn run_vehicle(scenario: &Scenario, i: usize) -> (VehicleRun, VehicleReport) {
         series.heading_error.push(ev.heading_error());
         series.m_pd_x.push(ev.m_pd.x);
         series.m_pd_y.push(ev.m_pd.y);
+        series.m_pr_x.push(ev.m_pr.x);
+        series.m_pr_y.push(ev.m_pr.y);
         series.singular.push(ev.flags.singular);
         series.infeasible.push(ev.flags.infeasible);
         series.saturated.push(ev.flags.saturated);

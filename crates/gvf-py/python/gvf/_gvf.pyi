@@ -424,8 +424,8 @@ class VehicleResult:
     def signals(self) -> Dict[str, npt.NDArray[Any]]:
         """Every logged signal as a NumPy array, one entry per sample: ``t``, ``x``, ``y``,
         ``psi``, ``r``, ``r_d``, ``r_pd``, ``r_od``, ``dominant`` (int64, -1 none), ``s_p``,
-        ``phi``, ``distance``, ``heading_error``, ``m_pd_x``, ``m_pd_y``, ``singular``,
-        ``infeasible``, ``saturated`` (bool), and per obstacle, of shape
+        ``phi``, ``distance``, ``heading_error``, ``m_pd_x``, ``m_pd_y``, ``m_pr_x``,
+        ``m_pr_y``, ``singular``, ``infeasible``, ``saturated`` (bool), and per obstacle, of shape
         ``(n_samples, n_obstacles)``: ``phi_o``, ``region`` (uint8: 0 safe, 1 reactive,
         2 repulsive), ``obstacle_s_p``, ``obstacle_r_od``, ``sign``, ``center_x``, ``center_y``."""
     @property

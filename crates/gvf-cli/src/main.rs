@@ -68,13 +68,13 @@ fn warn(s: &Scenario) {
 fn summary(s: &Scenario) -> String {
     let f = &s.file;
     format!(
-        "{}: {} steps of {} s ({} s), log every {} steps, path {:?}, {} vehicle(s) [{}], {} obstacle(s)",
+        "{}: {} steps of {} s ({} s), log every {} steps, path {}, {} vehicle(s) [{}], {} obstacle(s)",
         f.name,
         s.steps(),
         f.simulation.dt,
         f.simulation.duration,
         s.log_every(),
-        f.path.kind,
+        f.path.kind.name(),
         f.vehicles.len(),
         f.vehicles
             .iter()

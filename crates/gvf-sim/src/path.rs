@@ -4,7 +4,7 @@ use gvf_core::{LevelSet, LevelSetEval, Placed, Shape, Vec2};
 use gvf_expr::ExprPath;
 
 use crate::error::ScenarioError;
-use crate::scenario::{PathKind, PathSpec, builtin_keys_absent, builtin_shape, place};
+use crate::scenario::{PathKind, PathSpec, builtin_shape, check_path_keys, place};
 
 /// A scenario's path: any built-in or a formula, with its placement.
 #[derive(Clone, Debug)]
@@ -20,7 +20,7 @@ impl SimPath {
     pub fn from_spec(p: &PathSpec) -> Result<Self, ScenarioError> {
         match p.kind {
             PathKind::Expr => {
-                builtin_keys_absent(p)?;
+                check_path_keys(p)?;
                 let phi = p.phi.as_deref().ok_or_else(|| {
                     ScenarioError::new("path.phi", "required for kind = \"expr\"")
                 })?;

@@ -94,6 +94,19 @@ pub enum PathKind {
     Expr,
 }
 
+impl PathKind {
+    /// The kind as written in a scenario (`"circle"`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Line => "line",
+            Self::Circle => "circle",
+            Self::Ellipse => "ellipse",
+            Self::Sinusoid => "sinusoid",
+            Self::Expr => "expr",
+        }
+    }
+}
+
 /// `[path]`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -716,7 +729,7 @@ fn closest_distance(a: &Obstacle<f64>, b: &Obstacle<f64>, duration: f64) -> f64 
 }
 
 /// Checks that `[path]` has only the keys of its kind.
-pub(crate) fn builtin_keys_absent(p: &PathSpec) -> Result<(), ScenarioError> {
+pub(crate) fn check_path_keys(p: &PathSpec) -> Result<(), ScenarioError> {
     let used: &[&str] = match p.kind {
         PathKind::Line => &["point", "angle"],
         PathKind::Circle => &["radius"],
@@ -736,10 +749,7 @@ pub(crate) fn builtin_keys_absent(p: &PathSpec) -> Result<(), ScenarioError> {
         ("phi", p.phi.is_some()),
         ("params", p.params.is_some()),
     ];
-    let kind = serde_json::to_value(p.kind)
-        .ok()
-        .and_then(|v| v.as_str().map(String::from))
-        .unwrap_or_default();
+    let kind = p.kind.name();
     for (k, is) in present {
         if is && !used.contains(&k) {
             return Err(ScenarioError::new(
@@ -756,11 +766,8 @@ pub(crate) fn builtin_keys_absent(p: &PathSpec) -> Result<(), ScenarioError> {
 
 /// Builds a built-in shape from `[path]` (keys checked against the kind).
 pub(crate) fn builtin_shape(p: &PathSpec) -> Result<Shape<f64>, ScenarioError> {
-    builtin_keys_absent(p)?;
-    let kind = serde_json::to_value(p.kind)
-        .ok()
-        .and_then(|v| v.as_str().map(String::from))
-        .unwrap_or_default();
+    check_path_keys(p)?;
+    let kind = p.kind.name();
     let need = |k: &str, v: Option<f64>| {
         v.ok_or_else(|| {
             ScenarioError::new(

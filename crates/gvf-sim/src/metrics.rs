@@ -82,9 +82,10 @@ pub(crate) struct MetricsAcc {
     dt: f64,
     steps: u64,
     finite: bool,
-    last_far: Option<f64>,
-    first_t: f64,
-    samples: Vec<(f64, f64)>,
+    /// The run since the last step too far from the path: its first time and largest `|φ|`
+    /// (`None` while the latest step is too far). At the end this is `t_c` and the maximum after
+    /// it, with no history kept.
+    within: Option<(f64, f64)>,
     max_rate: f64,
     effort: f64,
     saturated: u64,
@@ -122,9 +123,7 @@ impl MetricsAcc {
             dt,
             steps: 0,
             finite: true,
-            last_far: None,
-            first_t: 0.0,
-            samples: Vec::new(),
+            within: None,
             max_rate: 0.0,
             effort: 0.0,
             saturated: 0,
@@ -158,13 +157,15 @@ impl MetricsAcc {
     ) {
         let d = distance_estimate(ev, k_p1);
         self.finite &= ev.phi.is_finite() && ev.rate.is_finite();
-        if self.last.is_none() {
-            self.first_t = t;
-        }
-        if d.is_nan() || d > self.tol {
-            self.last_far = Some(t);
-        }
-        self.samples.push((t, ev.phi.abs()));
+        let abs_phi = ev.phi.abs();
+        self.within = if d.is_nan() || d > self.tol {
+            None
+        } else {
+            Some(
+                self.within
+                    .map_or((t, abs_phi), |(tc, m)| (tc, m.max(abs_phi))),
+            )
+        };
         self.last = Some((ev.phi.abs(), d));
         if stepped {
             self.steps += 1;
@@ -204,21 +205,8 @@ impl MetricsAcc {
 
     pub(crate) fn finish(self, names: &[String]) -> (Objectives, Metrics) {
         let (final_abs_phi, final_distance) = self.last.unwrap_or((f64::NAN, f64::NAN));
-        let convergence_time = match self.last_far {
-            None => Some(self.first_t),
-            Some(t) if t < self.samples.last().map_or(f64::NEG_INFINITY, |s| s.0) => {
-                // Converged at the first sample after the last one that was too far.
-                self.samples.iter().find(|s| s.0 > t).map(|s| s.0)
-            }
-            Some(_) => None,
-        };
-        let max_after = convergence_time.map(|tc| {
-            self.samples
-                .iter()
-                .filter(|s| s.0 >= tc)
-                .map(|s| s.1)
-                .fold(0.0, f64::max)
-        });
+        let convergence_time = self.within.map(|(tc, _)| tc);
+        let max_after = self.within.map(|(_, m)| m);
         let obstacles: Vec<ObstacleMetrics> = self
             .obstacles
             .iter()
@@ -270,5 +258,83 @@ impl MetricsAcc {
             obstacles,
         };
         (Objectives { o1, o2 }, metrics)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gvf_core::Flags;
+
+    fn ev(phi: f64) -> Evaluation<f64> {
+        Evaluation {
+            rate: 0.5,
+            rate_unlimited: 0.5,
+            r_pd: 0.5,
+            r_od: 0.0,
+            dominant: None,
+            s_p: 1.0,
+            phi,
+            m_pd: Vec2::new(1.0, 0.0),
+            m_pr: Vec2::new(1.0, 0.0),
+            flags: Flags::default(),
+        }
+    }
+
+    fn obs(region: Region) -> ObstacleEval<f64> {
+        ObstacleEval {
+            region,
+            ..ObstacleEval::default()
+        }
+    }
+
+    /// Convergence is the start of the last run within tolerance, and "after convergence"
+    /// covers that run only; regions count entries, exits and a deadlock at the end.
+    #[test]
+    fn convergence_time_is_start_of_final_run_within_tolerance() {
+        let mut acc = MetricsAcc::new(0.1, 1.0, 1);
+        let phis = [5.0, 0.05, 2.0, 0.08, 0.01, 0.0];
+        let regions = [
+            Region::Safe,
+            Region::Reactive,
+            Region::Repulsive,
+            Region::Reactive,
+            Region::Safe,
+            Region::Reactive,
+        ];
+        let c = [(Vec2::new(10.0, 0.0), 1.0)];
+        for (k, (&phi, &reg)) in phis.iter().zip(&regions).enumerate() {
+            acc.record(
+                k as f64,
+                &Vec2::zeros(),
+                &ev(phi),
+                &[obs(reg)],
+                &c,
+                0.0,
+                k + 1 < phis.len(),
+            );
+        }
+        let (obj, m) = acc.finish(&["A".to_string()]);
+        assert_eq!(m.convergence_time_s, Some(3.0));
+        assert_eq!(m.max_abs_phi_after_convergence, Some(0.08));
+        assert_eq!(
+            (m.reactive_entries, m.reactive_exits, m.repulsive_entries),
+            (2, 1, 1)
+        );
+        assert_eq!(m.ended_in_reactive, vec!["A".to_string()]);
+        assert!((m.control_effort - 5.0 * 0.25).abs() < 1e-12);
+        assert!(!obj.o1 && !obj.o2);
+    }
+
+    #[test]
+    fn never_converged_is_null() {
+        let mut acc = MetricsAcc::new(0.1, 1.0, 0);
+        for k in 0..3 {
+            acc.record(f64::from(k), &Vec2::zeros(), &ev(1.0), &[], &[], 0.0, true);
+        }
+        let (obj, m) = acc.finish(&[]);
+        assert_eq!(m.convergence_time_s, None);
+        assert_eq!(m.max_abs_phi_after_convergence, None);
+        assert!(!obj.o1 && obj.o2);
     }
 }

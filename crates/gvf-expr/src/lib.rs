@@ -44,6 +44,11 @@
 //! differences. Existing expression crates (e.g. `exmex`) differentiate symbolically one partial
 //! at a time: `∇²φ` would then be six separately evaluated expressions, several times slower
 //! than one hyper-dual pass.
+//!
+//! A formula that is a polynomial of degree ≤ 2 in `(x, y)` (lines, circles, ellipses, any
+//! conic: [`ExprPath::is_quadratic`]) is its own second-order Taylor expansion, so its
+//! coefficients are taken from the tape once, at construction, and each evaluation is the
+//! quadratic form about its stationary point: as exact, and as fast as a built-in shape.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -64,6 +69,45 @@ pub struct ExprPath {
     source: String,
     parameters: BTreeMap<String, f64>,
     tape: tape::Tape,
+    quadratic: Option<Quadratic>,
+}
+
+/// A formula of degree ≤ 2 in `(x, y)` (a line, circle, ellipse, any conic) is its own exact
+/// second-order Taylor expansion, `φ(p) = c + g·d + ½ dᵀ H d` with `d = p − p₀`: `∇φ = g + H d`,
+/// `∇²φ = H`. Its coefficients come from the tape at construction; `p₀` is the stationary point
+/// `−H⁻¹ ∇φ(0)` when `H` is invertible (the centre of a circle or ellipse, so no cancellation
+/// near the curve), else the origin.
+#[derive(Clone, Debug, PartialEq)]
+struct Quadratic {
+    p0: Vec2<f64>,
+    c: f64,
+    g: Vec2<f64>,
+    h: Mat2<f64>,
+}
+
+impl Quadratic {
+    fn of(tape: &tape::Tape) -> Option<Self> {
+        let at = |p: &Vec2<f64>| {
+            let e = tape.eval(p.x, p.y);
+            (
+                e.v,
+                Vec2::new(e.dx, e.dy),
+                Mat2::new(e.xx, e.xy, e.xy, e.yy),
+            )
+        };
+        let (_, g0, h) = at(&Vec2::zeros());
+        let p0 = match h.try_inverse() {
+            Some(inv) if h.determinant().abs() > 1e-12 * h.norm_squared() => -(inv * g0),
+            _ => Vec2::zeros(),
+        };
+        let (c, g, _) = at(&p0);
+        let finite = c.is_finite()
+            && g.iter()
+                .chain(h.iter())
+                .chain(p0.iter())
+                .all(|v| v.is_finite());
+        finite.then_some(Self { p0, c, g, h })
+    }
 }
 
 impl ExprPath {
@@ -112,10 +156,16 @@ impl ExprPath {
             column: 1,
             message: "formula too large".to_owned(),
         })?;
+        let quadratic = if tree.degree().is_some_and(|d| d <= 2) {
+            Quadratic::of(&tape)
+        } else {
+            None
+        };
         Ok(Self {
             source: source.to_owned(),
             parameters,
             tape,
+            quadratic,
         })
     }
 
@@ -127,6 +177,12 @@ impl ExprPath {
     /// The parameters, by name.
     pub fn parameters(&self) -> &BTreeMap<String, f64> {
         &self.parameters
+    }
+
+    /// Whether the formula is a polynomial of degree ≤ 2 evaluated by its exact quadratic form
+    /// (see the crate docs).
+    pub fn is_quadratic(&self) -> bool {
+        self.quadratic.is_some()
     }
 
     /// The number of instructions of the compiled tape (after folding and sharing).
@@ -164,11 +220,81 @@ impl ExprPath {
 impl LevelSet<f64> for ExprPath {
     #[inline]
     fn eval(&self, p: &Vec2<f64>) -> LevelSetEval<f64> {
+        if let Some(q) = &self.quadratic {
+            let d = p - q.p0;
+            let hd = q.h * d;
+            return LevelSetEval {
+                value: q.c + q.g.dot(&d) + 0.5 * d.dot(&hd),
+                gradient: q.g + hd,
+                hessian: q.h,
+            };
+        }
         let h = self.tape.eval(p.x, p.y);
         LevelSetEval {
             value: h.v,
             gradient: Vec2::new(h.dx, h.dy),
             hessian: Mat2::new(h.xx, h.xy, h.xy, h.yy),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The quadratic form is taken for exactly the polynomials of degree ≤ 2, and agrees with
+    /// the hyper-dual tape (value, gradient, Hessian) everywhere.
+    #[test]
+    fn quadratic_form_matches_the_tape() {
+        let quadratic = [
+            "x^2 + y^2 - 36",
+            "(x - 3)^2 + (y + 4)^2 - 25",
+            "0.5*x^2 + 2*y^2 - x*y + 3*x - 7",
+            "-0.5*x + 0.8*y - 2",
+            "x*y - 1",
+            "(x - 1000)^2/4 + (y - 2000)^2 - 9",
+        ];
+        let not = [
+            "y - 20*sin(x)",
+            "(x^2 + y^2)^2 - 2*(x^2 - y^2)",
+            "x^3 - y",
+            "1/x + y",
+            "sqrt(x^2 + y^2) - 6",
+        ];
+        for src in not {
+            assert!(
+                !ExprPath::new::<&str>(src, &[]).unwrap().is_quadratic(),
+                "{src}"
+            );
+        }
+        for src in quadratic {
+            let f = ExprPath::new::<&str>(src, &[]).unwrap();
+            assert!(f.is_quadratic(), "{src}");
+            for k in 0..200 {
+                let t = f64::from(k);
+                let p = Vec2::new(
+                    1000.0 + 30.0 * (0.37 * t).sin(),
+                    2000.0 + 30.0 * (0.91 * t).cos(),
+                ) * f64::from(k % 2)
+                    + Vec2::new(20.0 * (1.3 * t).cos(), 20.0 * (0.7 * t).sin());
+                let q = f.eval(&p);
+                let h = f.tape.eval(p.x, p.y);
+                let scale = 1.0 + h.v.abs() + h.dx.abs() + h.dy.abs();
+                assert!(
+                    (q.value - h.v).abs() <= 1e-12 * scale,
+                    "{src} at {p:?}: {} vs {}",
+                    q.value,
+                    h.v
+                );
+                assert!(
+                    (q.gradient - Vec2::new(h.dx, h.dy)).norm() <= 1e-12 * scale,
+                    "{src}"
+                );
+                assert!(
+                    (q.hessian - Mat2::new(h.xx, h.xy, h.xy, h.yy)).norm() <= 1e-12,
+                    "{src}"
+                );
+            }
         }
     }
 }

@@ -92,6 +92,28 @@ pub(crate) enum Node {
 }
 
 impl Node {
+    /// The total degree in `(x, y)` when the formula is a polynomial, else `None`.
+    pub(crate) fn degree(&self) -> Option<u32> {
+        match self {
+            Node::Const(_) => Some(0),
+            Node::X | Node::Y => Some(1),
+            Node::Un(Un::Neg, a) => a.degree(),
+            Node::Bin(Bin::Add | Bin::Sub, a, b) => Some(a.degree()?.max(b.degree()?)),
+            Node::Bin(Bin::Mul, a, b) => a.degree()?.checked_add(b.degree()?),
+            Node::Bin(Bin::Div, a, b) => match **b {
+                Node::Const(c) if c != 0.0 => a.degree(),
+                _ => None,
+            },
+            Node::Bin(Bin::Pow, a, b) => match **b {
+                Node::Const(c) if c >= 0.0 && c.fract() == 0.0 && c <= 16.0 => {
+                    a.degree()?.checked_mul(c as u32)
+                }
+                _ => None,
+            },
+            Node::Un(..) | Node::Bin(..) => None,
+        }
+    }
+
     fn un(f: Un, a: Node) -> Node {
         match a {
             Node::Const(c) => Node::Const(f.apply(c)),

@@ -18,8 +18,9 @@ fn main() {
     let f = |i: usize| a[i].parse::<f64>().expect("number");
     let (x0, x1, nx, y0, y1, ny) = (f(1), f(2), f(3) as usize, f(4), f(5), f(6) as usize);
     for circ in [CirculationSpec::Ccw, CirculationSpec::Auto] {
-        let (mut n, mut rejoin, mut entered, mut circling, mut started_in) = (0, 0, 0, 0, 0);
-        let (mut outside, mut entered_outside) = (0, 0);
+        let (mut n, mut started_in) = (0u32, 0u32);
+        let (mut rejoin, mut entered, mut circling) = (0u32, 0u32, 0u32);
+        let (mut outside, mut entered_outside) = (0u32, 0u32);
         let mut min_clear = f64::INFINITY;
         let mut min_clear_outside = f64::INFINITY;
         for i in 0..nx {
@@ -46,11 +47,11 @@ fn main() {
                         started_in += 1;
                         continue;
                     }
-                    rejoin += usize::from(rep.objectives.o1);
-                    entered += usize::from(rep.metrics.repulsive_entries > 0);
+                    rejoin += u32::from(rep.objectives.o1);
+                    entered += u32::from(rep.metrics.repulsive_entries > 0);
                     if starts_outside {
                         outside += 1;
-                        entered_outside += usize::from(rep.metrics.repulsive_entries > 0);
+                        entered_outside += u32::from(rep.metrics.repulsive_entries > 0);
                         min_clear_outside = rep
                             .metrics
                             .min_clearance_m
@@ -58,7 +59,7 @@ fn main() {
                             .copied()
                             .fold(min_clear_outside, f64::min);
                     }
-                    circling += usize::from(!rep.metrics.ended_in_reactive.is_empty());
+                    circling += u32::from(!rep.metrics.ended_in_reactive.is_empty());
                     min_clear = rep
                         .metrics
                         .min_clearance_m
@@ -68,12 +69,12 @@ fn main() {
                 }
             }
         }
-        let m = (n - started_in) as f64 / 100.0;
+        let m = f64::from(n - started_in) / 100.0;
         println!(
             "{circ:?}: {n} runs ({started_in} started inside a repulsive circle, left out): rejoined {:.1}%, entered a repulsive circle {:.1}%, circling inside a reactive band at the end {:.1}%, least clearance {min_clear:.2} m; of the {outside} starting outside every reactive area, {entered_outside} entered a repulsive circle (least clearance {min_clear_outside:.2} m)",
-            rejoin as f64 / m,
-            entered as f64 / m,
-            circling as f64 / m
+            f64::from(rejoin) / m,
+            f64::from(entered) / m,
+            f64::from(circling) / m
         );
     }
 }

@@ -174,3 +174,23 @@ def test_overlapping_reactive_areas_warn_then_run(tmp_path: Path):
     assert p.returncode == 0, p.stderr
     assert "warning" in p.stderr and "overlapping reactive areas" in p.stderr
     assert (tmp_path / "o.mcap").exists()
+
+
+@pytest.mark.parametrize("ext", ["svg", "png"])
+def test_plot_is_written(ext: str, tmp_path: Path):
+    fig = tmp_path / f"case1.{ext}"
+    p = cli("run", str(CASE1), "--output", str(tmp_path / "c1.mcap"), "--plot", str(fig))
+    assert p.returncode == 0, p.stderr
+    data = fig.read_bytes()
+    if ext == "png":
+        assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    else:
+        assert b"<svg" in data[:400] and b"paper-case1-static-sinusoid" in data
+    assert sorted(x.name for x in tmp_path.iterdir()) == sorted(["c1.mcap", fig.name])
+
+
+def test_plot_with_unknown_extension_is_usage_error(tmp_path: Path):
+    p = cli("run", str(CASE1), "--output", str(tmp_path / "c1.mcap"), "--plot", str(tmp_path / "fig.gif"))
+    assert p.returncode == 2
+    assert "--plot" in p.stderr
+    assert not list(tmp_path.iterdir())

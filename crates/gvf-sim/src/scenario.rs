@@ -24,6 +24,12 @@ fn yes() -> bool {
     true
 }
 
+/// Most integration steps one run may take (a typo such as `duration = 1e9` is an error, not a
+/// run that never ends).
+pub const MAX_STEPS: f64 = 1e8;
+/// Most logged samples per vehicle (memory for the signals and the log).
+pub const MAX_SAMPLES: f64 = 1e7;
+
 /// The whole scenario file.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -480,6 +486,24 @@ impl Scenario {
             return Err(ScenarioError::new(
                 "simulation.log_rate",
                 "must not exceed 1 / simulation.dt",
+            ));
+        }
+        let steps = sim.duration / sim.dt;
+        if steps > MAX_STEPS {
+            return Err(ScenarioError::new(
+                "simulation.duration",
+                format!(
+                    "{steps:.3e} steps of simulation.dt; at most {MAX_STEPS:.0e} are allowed per run"
+                ),
+            ));
+        }
+        let samples = sim.duration * sim.log_rate;
+        if samples > MAX_SAMPLES {
+            return Err(ScenarioError::new(
+                "simulation.log_rate",
+                format!(
+                    "{samples:.3e} logged samples per vehicle; at most {MAX_SAMPLES:.0e} (lower log_rate or duration)"
+                ),
             ));
         }
         let path = SimPath::from_spec(&file.path)?;

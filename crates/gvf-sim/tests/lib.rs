@@ -166,6 +166,12 @@ fn validation_errors_name_the_key() {
         ("dt = 0.02", "dt = 0.0", "simulation.dt"),
         ("dt = 0.02", "dt = 1000.0", "simulation.dt"),
         ("duration = 450.0", "duration = nan", "simulation.duration"),
+        ("duration = 450.0", "duration = 1e12", "simulation.duration"),
+        (
+            "duration = 450.0",
+            "duration = 1e6\nlog_rate = 50.0",
+            "simulation.log_rate",
+        ),
         ("k_p2 = 1.0", "k_p2 = -1.0", "gains.k_p2"),
         ("l_p = 100.0", "l_p = 0.0", "blend.l_p"),
         (

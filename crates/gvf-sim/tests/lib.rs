@@ -255,3 +255,20 @@ fn vehicles_are_independent() {
     assert_eq!(r2.vehicles[0].series, r1.vehicles[0].series);
     assert!(r2.report.vehicles[1].objectives.o1);
 }
+
+/// Wind the guidance does not know leaves a residual error (O1 fails honestly); the same
+/// geometry with the wind known converges.
+#[test]
+fn unknown_wind_fails_o1_known_wind_converges() {
+    let t = text("unknown-wind");
+    let unknown = run(&Scenario::from_toml(&t).unwrap());
+    let known = run(&Scenario::from_toml(&t.replace("known = false", "known = true")).unwrap());
+    let (u, k) = (only_vehicle(&unknown), only_vehicle(&known));
+    println!(
+        "final distance: unknown wind {} m, known wind {} m",
+        u.metrics.final_distance_m, k.metrics.final_distance_m
+    );
+    assert!(!u.objectives.o1);
+    assert!(u.metrics.convergence_time_s.is_none());
+    assert!(k.objectives.o1 && k.metrics.final_distance_m < 1e-6);
+}

@@ -434,6 +434,16 @@ fn toml_error(text: &str, e: &toml::de::Error) -> ScenarioError {
             (false, false) => format!("{table}.{k}"),
         }
     };
+    // "missing field `x`" names the key that is absent from the table found above.
+    let missing = message
+        .strip_prefix("missing field `")
+        .and_then(|r| r.split_once('`'))
+        .map(|(k, _)| k.to_string());
+    let key = match (missing, on_header || key.is_empty()) {
+        (Some(m), true) if key.is_empty() => m,
+        (Some(m), true) => format!("{key}.{m}"),
+        _ => key,
+    };
     let key = if key.is_empty() {
         format!("line {line_no}")
     } else {

@@ -200,6 +200,9 @@ fn validation_errors_name_the_key() {
             "[[obstacles]]\nname = \"O2\"\ncirculation = \"sideways\"",
             "obstacles[1].circulation",
         ),
+        ("name = \"paper-case2-moving-circle\"\n", "", "name"),
+        ("center = [30.0, 20.0]\n", "", "obstacles[0].center"),
+        ("dt = 0.02\n", "", "simulation.dt"),
     ];
     for (from, to, key) in cases {
         assert!(base.contains(from), "{from}");

@@ -47,7 +47,7 @@ impl<T: Real> Blend<T> {
         }
     }
 
-    /// `f_p = exp(−l_p / (φ_o − c))` for `φ_o > c`, else `0` (27): vanishes at the repulsive circle.
+    /// `f_p = exp(−l_p / (φ_o − c))` for `φ_o > c`, else `0` (29): vanishes at the repulsive circle.
     #[inline]
     pub fn f_p(&self, phi_o: T, c: T) -> T {
         if phi_o > c {
@@ -57,7 +57,7 @@ impl<T: Real> Blend<T> {
         }
     }
 
-    /// `f_o = exp(−l_o / (−φ_o))` for `φ_o < 0`, else `0` (27): vanishes at the reactive circle.
+    /// `f_o = exp(−l_o / (−φ_o))` for `φ_o < 0`, else `0` (29): vanishes at the reactive circle.
     #[inline]
     pub fn f_o(&self, phi_o: T) -> T {
         if phi_o < T::zero() {

@@ -1,5 +1,5 @@
 //! The composite law: the path law and every obstacle's avoidance law blended by bump
-//! functions, (26)–(29) and guidance-math.md, "Blending".
+//! functions, (27)–(29) and guidance-math.md, "Blending".
 
 use crate::GvfError;
 use crate::blend::Blend;
@@ -286,7 +286,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     ///
     /// `r_d = W_p r_pd + (1 − W_p) Σ S_o,i r_od,i / Σ S_o,i`,
     ///
-    /// which is (26) exactly with one active obstacle; `r = clamp(r_d, ±r_max)`.
+    /// which is (27) exactly with one active obstacle; `r = clamp(r_d, ±r_max)`.
     pub fn evaluate(
         &self,
         t: T,

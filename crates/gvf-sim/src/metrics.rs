@@ -1,7 +1,7 @@
 //! Metrics of a run and the paper's objectives O1 and O2 as pass/fail (definitions in
 //! `scenarios/README.md`, "Report").
 
-use gvf_core::{Evaluation, ObstacleEval, Region, Vec2};
+use gvf_core::{Evaluation, ObstacleEval, Region};
 use serde::Serialize;
 
 /// The verdicts on the paper's objectives.
@@ -80,6 +80,7 @@ pub struct Metrics {
 pub(crate) struct MetricsAcc {
     tol: f64,
     dt: f64,
+    k_p1: f64,
     steps: u64,
     finite: bool,
     /// The run since the last step too far from the path: its first time and largest `|φ|`
@@ -98,6 +99,10 @@ pub(crate) struct MetricsAcc {
 
 #[derive(Clone, Debug)]
 struct ObsAcc {
+    /// `R1²`, m².
+    r1_sq: f64,
+    /// `R2`, m.
+    r2: f64,
     min_clearance: f64,
     entries: u32,
     exits: u32,
@@ -117,10 +122,13 @@ pub(crate) fn distance_estimate(ev: &Evaluation<f64>, k_p1: f64) -> f64 {
 }
 
 impl MetricsAcc {
-    pub(crate) fn new(tol: f64, dt: f64, obstacles: usize) -> Self {
+    /// Metrics with convergence tolerance `tol` (m), step `dt` (s), the path gain `k_p1` (for
+    /// the distance estimate) and each obstacle's radii `(R1, R2)` (m).
+    pub(crate) fn new(tol: f64, dt: f64, k_p1: f64, radii: &[(f64, f64)]) -> Self {
         Self {
             tol,
             dt,
+            k_p1,
             steps: 0,
             finite: true,
             within: None,
@@ -130,8 +138,11 @@ impl MetricsAcc {
             singular: 0,
             infeasible: 0,
             started_in_repulsive: false,
-            obstacles: (0..obstacles)
-                .map(|_| ObsAcc {
+            obstacles: radii
+                .iter()
+                .map(|&(r1, r2)| ObsAcc {
+                    r1_sq: r1 * r1,
+                    r2,
                     min_clearance: f64::INFINITY,
                     entries: 0,
                     exits: 0,
@@ -148,14 +159,11 @@ impl MetricsAcc {
     pub(crate) fn record(
         &mut self,
         t: f64,
-        eta: &Vec2<f64>,
         ev: &Evaluation<f64>,
         obs: &[ObstacleEval<f64>],
-        centers_r2: &[(Vec2<f64>, f64)],
-        k_p1: f64,
         stepped: bool,
     ) {
-        let d = distance_estimate(ev, k_p1);
+        let d = distance_estimate(ev, self.k_p1);
         self.finite &= ev.phi.is_finite() && ev.rate.is_finite();
         let abs_phi = ev.phi.abs();
         self.within = if d.is_nan() || d > self.tol {
@@ -175,9 +183,10 @@ impl MetricsAcc {
             self.singular += u64::from(ev.flags.singular);
             self.infeasible += u64::from(ev.flags.infeasible);
         }
-        for (i, (acc, o)) in self.obstacles.iter_mut().zip(obs).enumerate() {
-            let (c, r2) = centers_r2[i];
-            acc.min_clearance = acc.min_clearance.min((eta - c).norm() - r2);
+        for (acc, o) in self.obstacles.iter_mut().zip(obs) {
+            // ‖η − c_i‖ = √(φ_o + R1²), from the evaluation itself.
+            let clearance = (o.phi_o + acc.r1_sq).max(0.0).sqrt() - acc.r2;
+            acc.min_clearance = acc.min_clearance.min(clearance);
             match acc.region {
                 None => {
                     if o.region == Region::Repulsive {
@@ -264,7 +273,7 @@ impl MetricsAcc {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use gvf_core::Flags;
+    use gvf_core::{Flags, Vec2};
 
     fn ev(phi: f64) -> Evaluation<f64> {
         Evaluation {
@@ -292,7 +301,7 @@ mod tests {
     /// covers that run only; regions count entries, exits and a deadlock at the end.
     #[test]
     fn convergence_time_is_start_of_final_run_within_tolerance() {
-        let mut acc = MetricsAcc::new(0.1, 1.0, 1);
+        let mut acc = MetricsAcc::new(0.1, 1.0, 0.0, &[(2.0, 1.0)]);
         let phis = [5.0, 0.05, 2.0, 0.08, 0.01, 0.0];
         let regions = [
             Region::Safe,
@@ -302,17 +311,8 @@ mod tests {
             Region::Safe,
             Region::Reactive,
         ];
-        let c = [(Vec2::new(10.0, 0.0), 1.0)];
         for (k, (&phi, &reg)) in phis.iter().zip(&regions).enumerate() {
-            acc.record(
-                k as f64,
-                &Vec2::zeros(),
-                &ev(phi),
-                &[obs(reg)],
-                &c,
-                0.0,
-                k + 1 < phis.len(),
-            );
+            acc.record(k as f64, &ev(phi), &[obs(reg)], k + 1 < phis.len());
         }
         let (obj, m) = acc.finish(&["A".to_string()]);
         assert_eq!(m.convergence_time_s, Some(3.0));
@@ -328,9 +328,9 @@ mod tests {
 
     #[test]
     fn never_converged_is_null() {
-        let mut acc = MetricsAcc::new(0.1, 1.0, 0);
+        let mut acc = MetricsAcc::new(0.1, 1.0, 0.0, &[]);
         for k in 0..3 {
-            acc.record(f64::from(k), &Vec2::zeros(), &ev(1.0), &[], &[], 0.0, true);
+            acc.record(f64::from(k), &ev(1.0), &[], true);
         }
         let (obj, m) = acc.finish(&[]);
         assert_eq!(m.convergence_time_s, None);

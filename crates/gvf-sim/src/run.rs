@@ -197,8 +197,16 @@ fn run_vehicle(scenario: &Scenario, i: usize) -> (VehicleRun, VehicleReport) {
     let k_p1 = scenario.file.gains.k_p1;
     let mut latches = vec![Latch::Free; n_obs];
     let mut out = vec![ObstacleEval::default(); n_obs];
-    let mut centers = vec![(Vec2::zeros(), 0.0); n_obs];
-    let mut acc = MetricsAcc::new(scenario.file.metrics.convergence_tolerance, dt, n_obs);
+    let radii: Vec<(f64, f64)> = obstacles
+        .iter()
+        .map(|o| (o.reactive_radius(), o.repulsive_radius()))
+        .collect();
+    let mut acc = MetricsAcc::new(
+        scenario.file.metrics.convergence_tolerance,
+        dt,
+        k_p1,
+        &radii,
+    );
     let mut series = Series {
         obstacles: vec![ObstacleSeries::default(); n_obs],
         ..Series::default()
@@ -244,17 +252,11 @@ fn run_vehicle(scenario: &Scenario, i: usize) -> (VehicleRun, VehicleReport) {
             os.center_y.push(c.y);
         }
     };
-    let fill_centers = |centers: &mut [(Vec2<f64>, f64)], t: f64| {
-        for (c, o) in centers.iter_mut().zip(obstacles) {
-            *c = (o.center_at(t), o.repulsive_radius());
-        }
-    };
 
     for k in 0..steps {
         let t = k as f64 * dt;
         let (next, ev) = vehicle.step(&guidance, t, dt, &state, &mut latches, &mut out);
-        fill_centers(&mut centers, t);
-        acc.record(t, &state.position, &ev, &out, &centers, k_p1, true);
+        acc.record(t, &ev, &out, true);
         if k % every == 0 {
             sample(&mut series, t, &state, &ev, &out);
         }
@@ -263,8 +265,7 @@ fn run_vehicle(scenario: &Scenario, i: usize) -> (VehicleRun, VehicleReport) {
     let t_end = steps as f64 * dt;
     guidance.update_latches(t_end, &state, &mut latches);
     let ev = guidance.evaluate(t_end, &state, &latches, &mut out);
-    fill_centers(&mut centers, t_end);
-    acc.record(t_end, &state.position, &ev, &out, &centers, k_p1, false);
+    acc.record(t_end, &ev, &out, false);
     if steps % every == 0 {
         sample(&mut series, t_end, &state, &ev, &out);
     }

@@ -151,8 +151,41 @@ def test_failure_logs_are_mcap(tmp_path: Path):
 
 @pytest.mark.parametrize("path", SWEEPS, ids=[p.stem for p in SWEEPS])
 def test_shipped_sweep_files_are_valid(path: Path, tmp_path: Path):
-    # Validation only: the sweeps themselves are the README's measurements.
+    # Validation only (every run checked, none run): the sweeps are the README's measurements.
     text = path.read_text()
     assert text.lstrip().startswith("#"), "each sweep file opens with a comment"
     p = cli("check", str(path))
-    assert p.returncode == 2 and "sweep" in p.stderr, "a plain run refuses the [sweep] table"
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.startswith("ok: sweep of ") and "every run valid" in p.stdout, p.stdout
+
+
+@pytest.mark.parametrize("spec,key", BAD, ids=[k for _, k in BAD])
+def test_check_of_a_bad_sweep_exits_2_naming_the_key(tmp_path: Path, spec: str, key: str):
+    extra = "[target]\nvelocity = [0.0, 0.0]\n" if "target" in spec else ""
+    f = case1(tmp_path, f"\n{extra}[sweep]\n{spec}\n")
+    p = cli("check", str(f))
+    assert p.returncode == 2, p.stderr
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and f"{key}:" in lines[0], p.stderr
+    assert p.stdout == ""
+
+
+def test_table_has_avoidable_and_stopped_columns(tmp_path: Path):
+    f = case1(tmp_path, SMALL)
+    table, summary = tmp_path / "t.csv", tmp_path / "s.json"
+    p = cli("sweep", str(f), "--out", str(table), "--summary", str(summary))
+    assert p.returncode == 0, p.stderr
+    rows = list(csv.DictReader(table.open()))
+    s = json.loads(summary.read_text())
+    for j in (0, 1):
+        assert {r[f"obstacles[{j}].avoidable"] for r in rows} <= {"true", "false"}
+    assert all(r["stopped"] == "" for r in rows), "no run of case 1 diverges"
+    entries = [
+        int(r["index"])
+        for r in rows
+        if any(r[f"obstacles[{j}].avoidable"] == "true" and r[f"obstacles[{j}].repulsive_entries"] != "0" for j in (0, 1))
+    ]
+    assert s["avoidable_entries"]["count"] == len(entries)
+    assert s["avoidable_entries"]["examples"] == entries[:5]
+    assert s["avoidable_starts"] == sum(all(r[f"obstacles[{j}].avoidable"] == "true" for j in (0, 1)) for r in rows)
+    assert f"avoidable entries {len(entries)} of 60 runs" in p.stdout

@@ -64,7 +64,8 @@ enum Command {
     },
     /// Run a scenario's `[sweep]`: one CSV row per run, outcome rates in a summary.
     Sweep(sweep::Args),
-    /// Validate a scenario without running it and print what would run.
+    /// Validate a scenario (or every run of a sweep) without running it and print what would
+    /// run.
     Check {
         /// The scenario file (TOML).
         scenario: PathBuf,
@@ -157,7 +158,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         // The sweep handles SIGINT itself (it writes the runs that completed).
         Command::Sweep(args) => Ok(sweep::main(&args)),
-        Command::Check { scenario } => check(&scenario),
+        Command::Check { scenario } => sweep::check(&scenario).unwrap_or_else(|| check(&scenario)),
         Command::Run {
             scenario,
             output,

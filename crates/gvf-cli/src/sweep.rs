@@ -111,17 +111,62 @@ fn one_line(s: &Summary) -> String {
             )
         })
         .collect();
-    classes.join(", ")
+    format!(
+        "{}; avoidable entries {} of {} runs",
+        classes.join(", "),
+        s.avoidable_entries.rate.count,
+        s.completed
+    )
+}
+
+/// Reads and parses a sweep file (at most the size of a scenario file); exit 2 on error.
+fn load(path: &Path) -> Result<Sweep, ExitCode> {
+    let text = crate::read_scenario(path).map_err(|e| {
+        crate::say(format_args!("error: {}: cannot read: {e}", path.display()));
+        ExitCode::from(2)
+    })?;
+    Sweep::from_toml(&text).map_err(|e| {
+        crate::say(format_args!("error: {}: {e}", path.display()));
+        ExitCode::from(2)
+    })
+}
+
+/// `gvf-cli check` of a file with a `[sweep]` table: every run validated, none run. `None`
+/// when the file has no `[sweep]` table (or is not TOML: the scenario check says why).
+pub(crate) fn check(path: &Path) -> Option<Result<ExitCode, ExitCode>> {
+    let text = crate::read_scenario(path).ok()?;
+    Sweep::is_sweep(&text).then(|| check_sweep(path))
+}
+
+fn check_sweep(path: &Path) -> Result<ExitCode, ExitCode> {
+    let sweep = load(path)?;
+    let invalid = |e: gvf_sim::ScenarioError| {
+        crate::say(format_args!("error: {}: {e}", path.display()));
+        ExitCode::from(2)
+    };
+    // Every run is valid or the first invalid one is named; the scenario of run 0 stands for
+    // the rest in the description.
+    sweep.validate(None).map_err(invalid)?;
+    let first = sweep.scenario(0).map_err(invalid)?;
+    crate::warn(&first);
+    let seed = sweep
+        .seed()
+        .map_or_else(String::new, |s| format!(", seed {s}"));
+    crate::print_out(&format!(
+        "ok: sweep of {} runs ({}{seed}) over {}, every run valid; run 0: {}\n",
+        sweep.len(),
+        sweep.mode().as_str(),
+        sweep.keys().join(", "),
+        crate::summary(&first)
+    ))?;
+    Ok(ExitCode::SUCCESS)
 }
 
 /// Runs the sweep.
 pub(crate) fn main(a: &Args) -> ExitCode {
-    let sweep = match Sweep::from_path(&a.file) {
+    let sweep = match load(&a.file) {
         Ok(s) => s,
-        Err(e) => {
-            eprintln!("error: {}: {e}", a.file.display());
-            return ExitCode::from(2);
-        }
+        Err(code) => return code,
     };
     // Bad output paths are refused before any work (the sweep file itself, twice the same
     // file, a FIFO or a device).

@@ -3,6 +3,7 @@
 //! like any other, validated the same way; a run keeps no signals (O(1) memory per run) and
 //! becomes one [`Row`] of the table.
 
+mod avoidable;
 mod key;
 mod spec;
 mod summary;
@@ -17,12 +18,13 @@ use rayon::prelude::*;
 use toml_edit::DocumentMut;
 
 use crate::run::{RunOptions, run_with};
-use crate::{Scenario, ScenarioError};
+use crate::{Scenario, ScenarioError, ScenarioFile};
+pub use avoidable::{avoidable, clears_head_on};
 use spec::{Axis, SweepSpec};
 pub use spec::{Level, MAX_RUNS, Mode};
 pub use summary::{
-    ClassSummary, Counts, EXAMPLES, Extreme, KeySummary, LevelSummary, MAX_GROUPS, Rate, Summary,
-    SummaryAcc, wilson,
+    AvoidableEntries, ClassSummary, Counts, EXAMPLES, Extreme, KeySummary, LevelSummary,
+    MAX_GROUPS, Rate, Summary, SummaryAcc, wilson,
 };
 pub use table::{Cell, Column, Kind, Outcome, Row};
 
@@ -107,12 +109,10 @@ impl Sweep {
         Ok(sweep)
     }
 
-    /// Reads a sweep file.
-    pub fn from_path(path: &std::path::Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            ScenarioError::new(path.display().to_string(), format!("cannot read: {e}"))
-        })?;
-        Self::from_toml(&text)
+    /// Whether `text` is TOML with a `[sweep]` table (what [`Sweep::from_toml`] reads).
+    pub fn is_sweep(text: &str) -> bool {
+        text.parse::<DocumentMut>()
+            .is_ok_and(|d| d.contains_key("sweep"))
     }
 
     /// Number of runs.
@@ -187,20 +187,37 @@ impl Sweep {
             .join(", ")
     }
 
-    /// The scenario text of run `i` (TOML).
-    pub fn scenario_toml(&self, i: u64) -> String {
+    /// The base document with run `i`'s values set.
+    fn document(&self, i: u64) -> DocumentMut {
         let mut doc = self.base.clone();
         for (a, l) in self.axes.iter().zip(self.levels(i)) {
             a.key
                 .set(&mut doc, l.to_toml())
                 .expect("every key was set at load");
         }
-        doc.to_string()
+        doc
     }
 
-    /// The scenario of run `i`, validated; the error names the key and the run's values.
-    pub fn scenario(&self, i: u64) -> Result<Scenario, ScenarioError> {
-        Scenario::from_toml(&self.scenario_toml(i)).map_err(|e| {
+    /// The scenario text of run `i` (TOML).
+    pub fn scenario_toml(&self, i: u64) -> String {
+        self.document(i).to_string()
+    }
+
+    /// Run `i`'s scenario, validated, deserialised from its document (no TOML text is written
+    /// or read); it keeps `source(doc)` as its text. The error names the key and the run's
+    /// values.
+    fn build(
+        &self,
+        i: u64,
+        source: impl FnOnce(&DocumentMut) -> String,
+    ) -> Result<Scenario, ScenarioError> {
+        let doc = self.document(i);
+        let text = source(&doc);
+        ScenarioFile::deserialize_named(toml_edit::de::Deserializer::from(doc), |e| {
+            e.message().trim().replace('\n', " ")
+        })
+        .and_then(|file| Scenario::from_file_spec(file, text))
+        .map_err(|e| {
             ScenarioError::new(
                 e.key,
                 format!(
@@ -211,6 +228,17 @@ impl Sweep {
                 ),
             )
         })
+    }
+
+    /// The scenario of run `i` with its TOML text, validated; the error names the key and the
+    /// run's values.
+    pub fn scenario(&self, i: u64) -> Result<Scenario, ScenarioError> {
+        self.build(i, DocumentMut::to_string)
+    }
+
+    /// Run `i`'s scenario for running only: without its text (which only a log shows).
+    fn scenario_to_run(&self, i: u64) -> Result<Scenario, ScenarioError> {
+        self.build(i, |_| String::new())
     }
 
     /// The columns of the table.
@@ -229,11 +257,11 @@ impl Sweep {
             let end = (start + 16 * CHUNK).min(self.runs);
             (start..end)
                 .into_par_iter()
-                .try_for_each(|i| self.scenario(i).map(|_| ()))
+                .try_for_each(|i| self.scenario_to_run(i).map(|_| ()))
                 .map_err(|_| {
                     // The first failure in index order, whichever thread saw one first.
                     (start..end)
-                        .find_map(|i| self.scenario(i).err())
+                        .find_map(|i| self.scenario_to_run(i).err())
                         .expect("a run failed")
                 })?;
             start = end;
@@ -247,7 +275,7 @@ impl Sweep {
         i: u64,
         cancel: Option<&AtomicBool>,
     ) -> Result<Option<Row>, ScenarioError> {
-        let s = self.scenario(i)?;
+        let s = self.scenario_to_run(i)?;
         let Some(result) = run_with(
             &s,
             RunOptions {
@@ -267,6 +295,7 @@ impl Sweep {
             index: i,
             levels: self.levels(i),
             outcome: Outcome::of(&report),
+            avoidable: avoidable(&s, 0),
             report,
         }))
     }

@@ -52,6 +52,17 @@ pub struct ClassSummary {
     pub examples: Vec<u64>,
 }
 
+/// The runs that entered a repulsive circle from a start avoidable for it
+/// ([`Row::avoidable_entry`]).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct AvoidableEntries {
+    /// Their count and rate (of the completed runs).
+    #[serde(flatten)]
+    pub rate: Rate,
+    /// The first few of them (indices).
+    pub examples: Vec<u64>,
+}
+
 /// The least clearance to a repulsive circle over the sweep.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Extreme {
@@ -107,6 +118,8 @@ pub struct LevelSummary {
     pub outcomes: Counts,
     /// Their least clearance, m, as [`Summary::least_clearance_m`].
     pub least_clearance_m: Option<f64>,
+    /// Their avoidable entries, as [`Summary::avoidable_entries`].
+    pub avoidable_entries: u64,
 }
 
 /// One varied key, value by value.
@@ -145,6 +158,10 @@ pub struct Summary {
     pub o2: Rate,
     /// Runs that started inside a repulsive circle.
     pub started_in_repulsive: u64,
+    /// Runs whose start was avoidable for every obstacle (`obstacles[j].avoidable`).
+    pub avoidable_starts: u64,
+    /// Runs that entered the repulsive circle of an obstacle from a start avoidable for it.
+    pub avoidable_entries: AvoidableEntries,
     /// Least `min_clearance_m` over every obstacle and every run that did not start inside a
     /// repulsive circle (`null` without such runs or obstacles).
     pub least_clearance_m: Option<Extreme>,
@@ -158,6 +175,7 @@ struct LevelAcc {
     runs: u64,
     outcomes: Counts,
     least: Option<f64>,
+    avoidable_entries: u64,
 }
 
 fn least_of(a: Option<f64>, b: Option<f64>) -> Option<f64> {
@@ -183,6 +201,9 @@ pub struct SummaryAcc {
     o1: u64,
     o2: u64,
     started_in_repulsive: u64,
+    avoidable_starts: u64,
+    avoidable_entries: u64,
+    avoidable_examples: Vec<u64>,
     least: Option<Extreme>,
 }
 
@@ -211,12 +232,21 @@ impl SummaryAcc {
         } else {
             m.min_clearance_m.iter().copied().reduce(f64::min)
         };
+        let entry = row.avoidable_entry();
+        self.avoidable_starts += u64::from(row.avoidable.iter().all(|&a| a));
+        if entry {
+            self.avoidable_entries += 1;
+            if self.avoidable_examples.len() < EXAMPLES {
+                self.avoidable_examples.push(row.index);
+            }
+        }
         for ((axis, _, values), acc) in self.keys.iter().zip(&mut self.by_key) {
             if let Some(j) = values.iter().position(|v| *v == row.levels[*axis]) {
                 let l = &mut acc[j];
                 l.runs += 1;
                 l.outcomes.add(row.outcome);
                 l.least = least_of(l.least, least);
+                l.avoidable_entries += u64::from(entry);
             }
         }
         let c = Outcome::ALL
@@ -250,6 +280,11 @@ impl SummaryAcc {
         self.o1 += later.o1;
         self.o2 += later.o2;
         self.started_in_repulsive += later.started_in_repulsive;
+        self.avoidable_starts += later.avoidable_starts;
+        self.avoidable_entries += later.avoidable_entries;
+        let room = EXAMPLES.saturating_sub(self.avoidable_examples.len());
+        self.avoidable_examples
+            .extend(later.avoidable_examples.iter().take(room));
         if let Some(l) = &later.least
             && self.least.as_ref().is_none_or(|m| l.value < m.value)
         {
@@ -260,6 +295,7 @@ impl SummaryAcc {
                 a.runs += b.runs;
                 a.outcomes.merge(&b.outcomes);
                 a.least = least_of(a.least, b.least);
+                a.avoidable_entries += b.avoidable_entries;
             }
         }
     }
@@ -304,6 +340,11 @@ impl SummaryAcc {
             o1: rate(self.o1),
             o2: rate(self.o2),
             started_in_repulsive: self.started_in_repulsive,
+            avoidable_starts: self.avoidable_starts,
+            avoidable_entries: AvoidableEntries {
+                rate: rate(self.avoidable_entries),
+                examples: self.avoidable_examples.clone(),
+            },
             least_clearance_m: self.least.clone(),
             by_key: self
                 .keys
@@ -319,6 +360,7 @@ impl SummaryAcc {
                             runs: l.runs,
                             outcomes: l.outcomes.clone(),
                             least_clearance_m: l.least,
+                            avoidable_entries: l.avoidable_entries,
                         })
                         .collect(),
                 })

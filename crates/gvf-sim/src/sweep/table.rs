@@ -10,7 +10,8 @@ use crate::run::VehicleReport;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Outcome {
-    /// The final `|φ|` or the control effort `∫ r² dt` is not finite.
+    /// The runner stopped the vehicle: a quantity of its state or of the guidance was not
+    /// finite (`VehicleReport::stopped` says which, and when).
     Diverged,
     /// Entered a repulsive area (or ended inside one).
     Repulsive,
@@ -46,7 +47,7 @@ impl Outcome {
     /// The class of a vehicle's report.
     pub fn of(r: &VehicleReport) -> Self {
         let m = &r.metrics;
-        if !(m.final_abs_phi.is_finite() && m.control_effort.is_finite()) {
+        if r.stopped.is_some() {
             Self::Diverged
         } else if m.repulsive_entries > 0
             || m.obstacles
@@ -75,6 +76,8 @@ pub struct Row {
     pub outcome: Outcome,
     /// The vehicle's report.
     pub report: VehicleReport,
+    /// Per obstacle, whether the start was avoidable ([`avoidable`](super::avoidable())).
+    pub avoidable: Vec<bool>,
 }
 
 /// The type of a column.
@@ -127,6 +130,9 @@ fn n(x: impl Into<i64>) -> Cell {
 
 /// The report's columns: name, type, value.
 const VEHICLE: &[(&str, Kind, Get<VehicleReport>)] = &[
+    ("stopped", Kind::Str, |r| {
+        Cell::Str(r.stopped.clone().unwrap_or_default())
+    }),
     ("O1", Kind::Bool, |r| Cell::Bool(r.objectives.o1)),
     ("O2", Kind::Bool, |r| Cell::Bool(r.objectives.o2)),
     ("final_abs_phi", Kind::Float, |r| f(r.metrics.final_abs_phi)),
@@ -166,16 +172,24 @@ const VEHICLE: &[(&str, Kind, Get<VehicleReport>)] = &[
     }),
 ];
 
+/// An obstacle's cell from its metrics and whether the start was avoidable for it.
+type ObstacleGet = fn(&ObstacleMetrics, bool) -> Cell;
+
 /// Each obstacle's columns, named `obstacles[j].NAME`.
-const OBSTACLE: &[(&str, Kind, Get<ObstacleMetrics>)] = &[
-    ("min_clearance_m", Kind::Float, |o| f(o.min_clearance_m)),
-    ("reactive_entries", Kind::Int, |o| n(o.reactive_entries)),
-    ("reactive_exits", Kind::Int, |o| n(o.reactive_exits)),
-    ("repulsive_entries", Kind::Int, |o| n(o.repulsive_entries)),
-    ("final_region", Kind::Str, |o| {
+const OBSTACLE: &[(&str, Kind, ObstacleGet)] = &[
+    ("avoidable", Kind::Bool, |_, a| Cell::Bool(a)),
+    ("min_clearance_m", Kind::Float, |o, _| f(o.min_clearance_m)),
+    ("reactive_entries", Kind::Int, |o, _| n(o.reactive_entries)),
+    ("reactive_exits", Kind::Int, |o, _| n(o.reactive_exits)),
+    (
+        "repulsive_entries",
+        Kind::Int,
+        |o, _| n(o.repulsive_entries),
+    ),
+    ("final_region", Kind::Str, |o, _| {
         Cell::Str(o.final_region.as_str().to_string())
     }),
-    ("time_in_reactive_s", Kind::Float, |o| {
+    ("time_in_reactive_s", Kind::Float, |o, _| {
         f(o.time_in_reactive_s)
     }),
 ];
@@ -232,9 +246,20 @@ impl Row {
         }));
         c.push(Cell::Str(self.outcome.as_str().to_string()));
         c.extend(VEHICLE.iter().map(|(_, _, g)| g(&self.report)));
-        for o in &self.report.metrics.obstacles {
-            c.extend(OBSTACLE.iter().map(|(_, _, g)| g(o)));
+        for (o, &a) in self.report.metrics.obstacles.iter().zip(&self.avoidable) {
+            c.extend(OBSTACLE.iter().map(|(_, _, g)| g(o, a)));
         }
         c
+    }
+
+    /// Whether the run entered the repulsive circle of an obstacle from a start avoidable for
+    /// it (an *avoidable entry*).
+    pub fn avoidable_entry(&self) -> bool {
+        self.report
+            .metrics
+            .obstacles
+            .iter()
+            .zip(&self.avoidable)
+            .any(|(o, &a)| a && o.repulsive_entries > 0)
     }
 }

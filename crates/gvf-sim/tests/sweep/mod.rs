@@ -269,3 +269,105 @@ fn merged_pieces_give_the_whole_summary() {
             .count() as u64
     );
 }
+
+/// `obstacles[j].avoidable` is `d² ≥ R2² + 2 R2 ρ` with `ρ = (u + ‖w − v_j‖) / r_max` at the
+/// run's own start and turn-rate limit; the summary counts the entries from avoidable starts.
+#[test]
+fn avoidable_column_is_the_head_on_turn_condition() {
+    let spec = r#"
+[wind]
+velocity = [0.3, 0.0]
+[sweep]
+[sweep.start]
+x = [57.0, 73.0, 9]
+y = [-26.0, -10.0, 9]
+heading = [0.0]
+[[sweep.vary]]
+key = "vehicles[0].max_turn_rate"
+values = [0.5, 2.0]
+"#;
+    let text = case1(spec).replace("duration = 60.0", "duration = 20.0");
+    let s = Sweep::from_toml(&text).unwrap();
+    let all = rows(&s, 2);
+    let header: Vec<String> = s.columns().into_iter().map(|c| c.name).collect();
+    let col = header
+        .iter()
+        .position(|c| c == "obstacles[1].avoidable")
+        .unwrap();
+    let mut seen = [false, false];
+    for r in &all {
+        let num = |k: usize| match r.levels[k] {
+            gvf_sim::sweep::Level::Float(x) => x,
+            ref other => panic!("{other:?}"),
+        };
+        let (x, y, r_max) = (num(0), num(1), num(3));
+        // O2: centre (65, -18), R2 = 5; u = 1, w = (0.3, 0), static.
+        let rho = (1.0 + 0.3) / r_max;
+        let d2 = (x - 65.0).powi(2) + (y + 18.0).powi(2);
+        let want = d2 >= 25.0 + 10.0 * rho;
+        assert_eq!(r.avoidable[1], want, "run {}", r.index);
+        assert_eq!(
+            r.cells()[col],
+            gvf_sim::sweep::Cell::Bool(want),
+            "run {}",
+            r.index
+        );
+        seen[usize::from(want)] = true;
+        let entry =
+            (0..2).any(|j| r.avoidable[j] && r.report.metrics.obstacles[j].repulsive_entries > 0);
+        assert_eq!(r.avoidable_entry(), entry);
+    }
+    assert_eq!(seen, [true, true], "both kinds of start");
+    let mut acc = s.summary_acc();
+    for r in &all {
+        acc.add(r);
+    }
+    let sum = s.summary(&acc);
+    let entries: Vec<u64> = all
+        .iter()
+        .filter(|r| r.avoidable_entry())
+        .map(|r| r.index)
+        .collect();
+    assert_eq!(sum.avoidable_entries.rate.count, entries.len() as u64);
+    assert_eq!(
+        sum.avoidable_entries.examples,
+        entries.iter().copied().take(5).collect::<Vec<_>>()
+    );
+    assert_eq!(
+        sum.avoidable_starts,
+        all.iter()
+            .filter(|r| r.avoidable.iter().all(|&a| a))
+            .count() as u64
+    );
+}
+
+/// A run whose guidance turns non-finite is `diverged` because the runner stopped it, and the
+/// `stopped` column says why; the others are not.
+#[test]
+fn diverged_is_the_runners_non_finite_stop() {
+    // Finite only for |x - 95| <= 60: runs that leave that band (heading -x) are stopped.
+    let text = case1("[sweep]\n[sweep.start]\nx = [80.0, 110.0, 4]\ny = [-10.0, 10.0, 2]\n")
+        .replace(
+            "kind = \"sinusoid\"\namplitude = 20.0\nwavelength = 25.0",
+            "kind = \"expr\"\nphi = \"y - 5 + 0*sqrt(1 - ((x - 95)/60)^2)\"",
+        );
+    let s = Sweep::from_toml(&text).unwrap();
+    let all = rows(&s, 1);
+    let header: Vec<String> = s.columns().into_iter().map(|c| c.name).collect();
+    let col = header.iter().position(|c| c == "stopped").unwrap();
+    let mut diverged = 0;
+    for r in &all {
+        let stopped = r.report.stopped.as_deref().unwrap_or_default();
+        assert_eq!(r.outcome == Outcome::Diverged, !stopped.is_empty());
+        assert_eq!(
+            r.cells()[col],
+            gvf_sim::sweep::Cell::Str(stopped.to_string())
+        );
+        diverged += usize::from(r.outcome == Outcome::Diverged);
+    }
+    assert!(
+        diverged > 0 && diverged < all.len(),
+        "{diverged} of {}",
+        all.len()
+    );
+}

@@ -1,0 +1,59 @@
+//! Avoidable starts: those from which a full-rate turn keeps out of an obstacle's repulsive
+//! circle even when the vehicle starts heading straight at its centre (the acceptance of the
+//! `hybrid` mode counts entries from these starts only, `docs/hybrid-avoidance.md`).
+//!
+//! Heading at the centre from distance `d`, a full-rate turn of radius `ρ` follows a circle
+//! whose centre is `√(d² + ρ²)` from the obstacle's, so its closest approach to that centre is
+//! `√(d² + ρ²) − ρ`. It stays outside the repulsive circle when that is at least `R2`:
+//!
+//! `d² ≥ R2² + 2 R2 ρ`,  `ρ = V / r_max`,  `V = u + ‖w − v_i‖`,
+//!
+//! with `u` the airspeed, `w` the wind and `v_i` the obstacle's velocity (`V` bounds the speed
+//! relative to the obstacle, so a larger `ρ` than any heading gives: an avoidable start is
+//! avoidable for every heading), `r_max` the vehicle's `max_turn_rate` or, without one, the
+//! `hybrid` barrier's 2 rad/s. `d` is measured at `t = 0`; a start inside the repulsive circle
+//! is never avoidable.
+
+use gvf_core::hybrid::DEFAULT_TURN_RATE;
+
+use crate::Scenario;
+
+/// Whether `d² ≥ R2² + 2 R2 ρ`: from distance `d` (m) to the centre, a turn of radius `ρ` (m)
+/// begun head-on keeps out of the circle of radius `r2` (m).
+pub fn clears_head_on(d: f64, r2: f64, rho: f64) -> bool {
+    d * d >= r2 * r2 + 2.0 * r2 * rho
+}
+
+/// Per obstacle of `scenario`, whether the start of vehicle `vehicle` is avoidable.
+pub fn avoidable(scenario: &Scenario, vehicle: usize) -> Vec<bool> {
+    let v = &scenario.file.vehicles[vehicle];
+    let r_max = v.max_turn_rate.unwrap_or(DEFAULT_TURN_RATE);
+    let start = gvf_core::Vec2::new(v.position[0], v.position[1]);
+    let [wx, wy] = scenario.file.wind.velocity;
+    let wind = gvf_core::Vec2::new(wx, wy);
+    scenario
+        .obstacles()
+        .iter()
+        .map(|o| {
+            let rho = (v.speed + (wind - o.velocity()).norm()) / r_max;
+            clears_head_on((start - o.center()).norm(), o.repulsive_radius(), rho)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::clears_head_on;
+
+    /// The boundary: `R2 = 3`, `ρ = 2` gives `d = √21`; a turn from there just touches the
+    /// circle, closest approach `√(21 + 4) − 2 = 3`.
+    #[test]
+    fn boundary_is_where_the_turning_circle_touches() {
+        let d = 21.0_f64.sqrt();
+        assert!(((d * d + 4.0).sqrt() - 2.0 - 3.0).abs() < 1e-12);
+        assert!(clears_head_on(d + 1e-9, 3.0, 2.0));
+        assert!(!clears_head_on(d - 1e-9, 3.0, 2.0));
+        assert!(!clears_head_on(2.9, 3.0, 0.0));
+        assert!(clears_head_on(3.0, 3.0, 0.0));
+    }
+}

@@ -8,6 +8,7 @@ pub mod contour;
 pub mod draw;
 mod error;
 mod exact;
+pub mod figure;
 #[cfg(feature = "live")]
 pub mod live;
 pub mod log;

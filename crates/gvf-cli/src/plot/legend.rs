@@ -1,0 +1,162 @@
+//! Legends: a column of keys (line, patch, marker) with their labels, shortened to fit.
+
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+
+use super::{FONT, INK, MARGIN};
+
+/// How an entry's key is drawn.
+pub(super) enum Key {
+    Line(RGBAColor, u32),
+    Dashed(RGBAColor, u32),
+    VLine(RGBColor),
+    Patch(RGBColor),
+    Ring(RGBColor),
+    Dot(RGBColor),
+    Triangle(RGBColor),
+    Cross(RGBColor),
+    Gap,
+}
+
+/// One line of a legend.
+pub(super) struct LegendEntry {
+    pub(super) label: String,
+    pub(super) key: Key,
+}
+
+/// Draws `entries` in a column down `area`.
+pub(super) fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[LegendEntry],
+    k: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let style = TextStyle::from((FONT, 14 * k).into_font()).color(&INK);
+    let ki = k as i32;
+    let (x0, mut y) = (6 * ki, (MARGIN as i32 + 6) * ki);
+    let (kx0, kx1) = (x0, x0 + 34 * ki);
+    let max_w = area.dim_in_pixel().0 as i32 - (kx1 + 8 * ki) - 4 * ki;
+    for e in entries {
+        let cy = y + 9 * ki;
+        match e.key {
+            Key::Gap => {
+                if e.label.is_empty() {
+                    y += 10 * ki;
+                } else {
+                    area.draw_text(
+                        &fit(area, &e.label, &style, max_w + 40 * ki)?,
+                        &style,
+                        (x0, y + 2 * ki),
+                    )?;
+                    y += 24 * ki;
+                }
+                continue;
+            }
+            Key::Line(c, w) => area.draw(&PathElement::new(
+                vec![(kx0, cy), (kx1, cy)],
+                c.stroke_width(w * k),
+            ))?,
+            Key::Dashed(c, w) => area.draw(&DashedPathElement::new(
+                vec![(kx0, cy), (kx1, cy)],
+                6 * k,
+                4 * k,
+                c.stroke_width(w * k),
+            ))?,
+            Key::VLine(c) => area.draw(&PathElement::new(
+                vec![
+                    (i32::midpoint(kx0, kx1), cy - 9 * ki),
+                    (i32::midpoint(kx0, kx1), cy + 9 * ki),
+                ],
+                c.stroke_width(k),
+            ))?,
+            Key::Patch(c) => {
+                area.draw(&Rectangle::new(
+                    [(kx0 + 4 * ki, cy - 8 * ki), (kx1 - 4 * ki, cy + 8 * ki)],
+                    c.filled(),
+                ))?;
+            }
+            Key::Ring(c) => {
+                area.draw(&Circle::new(
+                    (i32::midpoint(kx0, kx1), cy),
+                    7 * k,
+                    c.stroke_width(3 * k),
+                ))?;
+            }
+            Key::Dot(c) => area.draw(&Circle::new(
+                (i32::midpoint(kx0, kx1), cy),
+                5 * k,
+                c.filled(),
+            ))?,
+            Key::Triangle(c) => area.draw(&TriangleMarker::new(
+                (i32::midpoint(kx0, kx1), cy),
+                7 * k,
+                c.filled(),
+            ))?,
+            Key::Cross(c) => area.draw(&Cross::new(
+                (i32::midpoint(kx0, kx1), cy),
+                5 * k,
+                c.stroke_width(2 * k),
+            ))?,
+        }
+        area.draw_text(
+            &fit(area, &e.label, &style, max_w)?,
+            &style,
+            (kx1 + 8 * ki, y + 2 * ki),
+        )?;
+        y += 24 * ki;
+    }
+    Ok(())
+}
+
+/// `text`, shortened with `…` to at most `max_w` pixels. The longest prefix that fits is found
+/// by bisection (widths grow with the prefix) among the first `max_w` characters (no glyph is
+/// narrower than a pixel), so a name of a megabyte costs a few measurements, not one per
+/// character.
+fn fit<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    style: &TextStyle,
+    max_w: i32,
+) -> Result<String, DrawingAreaErrorKind<DB::ErrorType>> {
+    let fits = |s: &str| {
+        area.estimate_text_size(s, style)
+            .map(|(w, _)| w as i32 <= max_w)
+    };
+    let chars: Vec<char> = text.chars().take(max_w.max(0) as usize + 1).collect();
+    let whole = chars.len() < max_w.max(0) as usize + 1;
+    if whole && fits(text)? {
+        return Ok(text.to_string());
+    }
+    let shortened = |n: usize| chars[..n].iter().collect::<String>() + "…";
+    // Invariant: a prefix of `lo` characters fits (0 always does, as "…"), `hi` does not.
+    let (mut lo, mut hi) = (0, chars.len());
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if fits(&shortened(mid))? {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(shortened(lo))
+}
+
+/// Blends a translucent colour over white into an opaque one (for legend patches).
+pub(super) trait OverWhite {
+    fn into_rgb_over_white(self) -> RGBColor;
+}
+impl OverWhite for RGBAColor {
+    fn into_rgb_over_white(self) -> RGBColor {
+        let RGBAColor(r, g, b, a) = self;
+        let mix = |c: u8| (f64::from(c) * a + 255.0 * (1.0 - a)).round() as u8;
+        RGBColor(mix(r), mix(g), mix(b))
+    }
+}
+
+/// An entry (a `Key::Gap` with an empty label is a small vertical space).
+pub(super) fn entry(label: impl Into<String>, key: Key) -> LegendEntry {
+    LegendEntry {
+        label: label.into(),
+        key,
+    }
+}

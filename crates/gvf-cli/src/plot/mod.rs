@@ -1,0 +1,303 @@
+//! Plots: a run (trajectories, path, obstacles; φ over time) and a sweep (outcome map or
+//! metrics against a parameter), drawn with plotters from the figure model of
+//! [`gvf_sim::figure`].
+//!
+//! A run's figure has a title (scenario name and each vehicle's O1 / O2 verdicts), a large top
+//! panel in the world frame at equal scale (trajectories, the path — at a few instants when the
+//! target frame moves, with the target's track — each obstacle's reactive and repulsive circles
+//! and the `hybrid` mode's switch points) and a bottom panel with `|φ|` and the distance
+//! estimate `|φ| / ‖∇φ‖` on a log scale. Legends sit in a column on the right of each panel.
+//!
+//! Text is set in DejaVu Sans, bundled in `assets/` and registered with plotters' `ab_glyph`
+//! font support, so the PNG needs no system fonts.
+
+mod legend;
+mod phi;
+mod raster;
+mod world;
+
+use std::sync::OnceLock;
+
+use gvf_sim::figure::{Figure, Point};
+use gvf_sim::{RunResult, Scenario};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+
+use legend::draw_legend;
+pub(crate) use raster::Format;
+
+/// The font family every text of the figure uses.
+const FONT: &str = "sans-serif";
+/// DejaVu Sans (Bitstream Vera licence, `assets/DejaVuSans-LICENSE.txt`).
+static FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+
+fn register_font() -> Result<(), String> {
+    static DONE: OnceLock<Result<(), String>> = OnceLock::new();
+    DONE.get_or_init(|| {
+        for style in [
+            FontStyle::Normal,
+            FontStyle::Bold,
+            FontStyle::Italic,
+            FontStyle::Oblique,
+        ] {
+            plotters::style::register_font(FONT, style, FONT_BYTES)
+                .map_err(|_| "the bundled font cannot be loaded".to_string())?;
+        }
+        Ok(())
+    })
+    .clone()
+}
+
+const INK: RGBColor = RGBColor(30, 30, 30);
+const GRID_LIGHT: RGBColor = RGBColor(238, 238, 238);
+const GRID_BOLD: RGBColor = RGBColor(212, 212, 212);
+const PATH_INK: RGBColor = RGBColor(25, 25, 25);
+const TARGET_INK: RGBColor = RGBColor(110, 110, 110);
+const REACTIVE: RGBColor = RGBColor(230, 145, 0);
+const REPULSIVE: RGBColor = RGBColor(205, 30, 35);
+const PASS: RGBColor = RGBColor(0, 130, 60);
+const FAIL: RGBColor = RGBColor(200, 20, 20);
+
+/// Vehicle colours (no red or orange: those are the obstacles').
+const VEHICLE_COLOURS: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+    RGBColor(188, 189, 34),
+    RGBColor(127, 127, 127),
+];
+
+fn vehicle_colour(i: usize) -> RGBColor {
+    VEHICLE_COLOURS[i % VEHICLE_COLOURS.len()]
+}
+
+/// Shade of instant `k` of `n` (light → dark) as an opacity.
+fn instant_alpha(k: usize, n: usize) -> f64 {
+    if n <= 1 {
+        1.0
+    } else {
+        0.25 + 0.75 * k as f64 / (n - 1) as f64
+    }
+}
+
+const WIDTH: u32 = 1400;
+const TITLE_H: u32 = 78;
+const LEGEND_W: u32 = 300;
+const BOTTOM_H: u32 = 340;
+const MARGIN: u32 = 16;
+const X_LABEL_AREA: u32 = 52;
+const Y_LABEL_AREA: u32 = 72;
+const MIN_PLOT_H: f64 = 420.0;
+const MAX_PLOT_H: f64 = 1000.0;
+
+/// Something drawn at a size in layout pixels, `k` device pixels each.
+trait Drawing {
+    /// The size, layout pixels.
+    fn size(&self) -> (u32, u32);
+    /// Draws on `root`, `k` device pixels per layout pixel.
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, k: u32) -> Result<(), String>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// Renders the figure of a run into the bytes of a file of `format`.
+pub(crate) fn render(
+    scenario: &Scenario,
+    result: &RunResult,
+    format: Format,
+) -> Result<Vec<u8>, String> {
+    raster::render(&RunPlot::new(Figure::new(scenario, result)), format)
+}
+
+/// A run's figure laid out.
+struct RunPlot {
+    fig: Figure,
+    /// Top panel height, layout pixels.
+    top_h: u32,
+    /// World box of the top panel, equal scale.
+    xr: Point,
+    yr: Point,
+}
+
+impl RunPlot {
+    fn new(fig: Figure) -> Self {
+        let (xr, yr, plot_h) = fig.bounds.equal_aspect(
+            f64::from(WIDTH - LEGEND_W - 2 * MARGIN - Y_LABEL_AREA),
+            (MIN_PLOT_H, MAX_PLOT_H),
+        );
+        let top_h = plot_h + 2 * MARGIN + X_LABEL_AREA;
+        Self { fig, top_h, xr, yr }
+    }
+
+    /// The title: the scenario's name and each vehicle's verdicts, each piece with its colour.
+    fn title(&self) -> Vec<(String, RGBColor)> {
+        let verdict = |o: &str, pass: bool| {
+            let (word, colour) = if pass { ("PASS", PASS) } else { ("FAIL", FAIL) };
+            (format!("{o} {word}"), colour)
+        };
+        let mut pieces = vec![(self.fig.title.clone(), INK)];
+        for (i, v) in self.fig.vehicles.iter().enumerate() {
+            let sep = if i == 0 { "   —   " } else { ";   " };
+            pieces.push((format!("{sep}{}: ", v.name), INK));
+            pieces.push(verdict("O1", v.o1));
+            pieces.push((", ".to_string(), INK));
+            pieces.push(verdict("O2", v.o2));
+        }
+        pieces
+    }
+}
+
+/// The title block: `pieces` in a line (as many as fit), each in its colour, and `subtitle`.
+fn draw_title<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    pieces: &[(String, RGBColor)],
+    subtitle: &str,
+    k: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let ki = k as i32;
+    let big = TextStyle::from((FONT, 26 * k).into_font()).color(&INK);
+    let small = TextStyle::from((FONT, 15 * k).into_font()).color(&TARGET_INK);
+    let mut x = 24 * ki;
+    let width = area.dim_in_pixel().0 as i32;
+    for (text, colour) in pieces {
+        let (w, _) = area.estimate_text_size(text, &big)?;
+        if x + w as i32 > width - 10 * ki {
+            break;
+        }
+        area.draw_text(text, &big.color(colour), (x, 14 * ki))?;
+        x += w as i32;
+    }
+    area.draw_text(subtitle, &small, (24 * ki, 50 * ki))?;
+    Ok(())
+}
+
+impl Drawing for RunPlot {
+    fn size(&self) -> (u32, u32) {
+        (WIDTH, TITLE_H + self.top_h + BOTTOM_H)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, k: u32) -> Result<(), String>
+    where
+        DB::ErrorType: 'static,
+    {
+        let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("drawing the plot: {e}");
+        root.fill(&WHITE).map_err(e)?;
+        let (title, rest) = root.split_vertically(TITLE_H * k);
+        let (top, bottom) = rest.split_vertically(self.top_h * k);
+        draw_title(&title, &self.title(), &self.fig.subtitle, k).map_err(e)?;
+        let chart_w = top.dim_in_pixel().0 - LEGEND_W * k;
+        let (top_chart, top_legend) = top.split_horizontally(chart_w);
+        self.draw_world(&top_chart, k).map_err(e)?;
+        draw_legend(&top_legend, &self.world_legend(), k).map_err(e)?;
+        let (bottom_chart, bottom_legend) = bottom.split_horizontally(chart_w);
+        self.draw_phi(&bottom_chart, k).map_err(e)?;
+        draw_legend(&bottom_legend, &self.phi_legend(), k).map_err(e)?;
+        Ok(())
+    }
+}
+
+/// A tick label: no trailing zeros (`20`, `2.5`, `-0.25`).
+fn tick(v: f64) -> String {
+    if v.abs() < 1e-9 {
+        return "0".into();
+    }
+    let s = format!("{v:.4}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    const SMALL: &str = r#"
+name = "plot-test"
+description = "a short moving-target run"
+[simulation]
+duration = 20.0
+dt = 0.05
+[path]
+kind = "circle"
+radius = 6.0
+[target]
+velocity = [0.3, 0.0]
+[[vehicles]]
+name = "a"
+position = [20.0, 5.0]
+heading = 3.0
+speed = 1.0
+[[vehicles]]
+name = "b"
+position = [-15.0, -8.0]
+heading = 0.0
+speed = 1.2
+[[obstacles]]
+center = [10.0, 3.0]
+reactive_radius = 4.0
+repulsive_radius = 1.5
+[[obstacles]]
+center = [-6.0, -6.0]
+velocity = [0.1, 0.0]
+reactive_radius = 3.0
+repulsive_radius = 1.0
+"#;
+
+    fn run_small(text: &str) -> (Scenario, RunResult) {
+        let s = Scenario::from_toml(text).unwrap();
+        let r = gvf_sim::run(&s);
+        (s, r)
+    }
+
+    #[test]
+    fn format_from_extension() {
+        assert_eq!(Format::of(Path::new("a/b.SVG")), Some(Format::Svg));
+        assert_eq!(Format::of(Path::new("b.png")), Some(Format::Png));
+        assert_eq!(Format::of(Path::new("b.jpg")), None);
+        assert_eq!(Format::of(Path::new("b")), None);
+    }
+
+    #[test]
+    fn draws_svg_and_png() {
+        let (s, r) = run_small(SMALL);
+        let text = String::from_utf8(render(&s, &r, Format::Svg).unwrap()).unwrap();
+        assert!(text.starts_with("<svg"), "{}", &text[..text.len().min(80)]);
+        assert!(text.contains("<polyline") || text.contains("<path"));
+        assert!(text.contains("plot-test"));
+        assert!(text.contains("O1 PASS") || text.contains("O1 FAIL"));
+
+        let plot = RunPlot::new(Figure::new(&s, &r));
+        let png_bytes = render(&s, &r, Format::Png).unwrap();
+        let decoder = png::Decoder::new(png_bytes.as_slice());
+        let mut reader = decoder.read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        assert_eq!((info.width, info.height), plot.size());
+        assert_eq!(info.width, WIDTH);
+        // Not blank: some pixels are neither white nor one colour.
+        let px = &buf[..info.buffer_size()];
+        let non_white = px.chunks(3).filter(|c| c != &[255, 255, 255]).count();
+        assert!(non_white > 10_000, "{non_white} non-white pixels");
+    }
+
+    #[test]
+    fn static_scenario_draws_the_path_once() {
+        let text = SMALL
+            .replace("velocity = [0.3, 0.0]", "velocity = [0.0, 0.0]")
+            .replace("velocity = [0.1, 0.0]", "velocity = [0.0, 0.0]");
+        let (s, r) = run_small(&text);
+        let fig = Figure::new(&s, &r);
+        assert!(!fig.target_moves);
+        assert_eq!(fig.paths.len(), 1);
+        assert_eq!(fig.instants.len(), 1);
+        assert!(fig.obstacles.iter().all(|o| o.centres.len() == 1));
+        let (s, r) = run_small(SMALL);
+        let moving = Figure::new(&s, &r);
+        assert_eq!(moving.paths.len(), 4);
+        assert_eq!(moving.obstacles[1].centres.len(), 4);
+        assert_eq!(moving.obstacles[0].centres.len(), 1);
+    }
+}

@@ -1,0 +1,262 @@
+//! The world panel at equal scale: obstacles, the path (at the instants when the target moves)
+//! and the trajectories; the obstacles and the path are shared with the sweep's outcome map.
+
+use gvf_sim::draw::Polyline;
+use gvf_sim::figure::{
+    ObstacleCircles, Point, circle_points, clip, finite_pt, finite_runs, sample_at, thin,
+};
+use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+
+use super::legend::{Key, LegendEntry, entry};
+use super::{
+    FONT, GRID_BOLD, GRID_LIGHT, INK, MARGIN, PATH_INK, REACTIVE, REPULSIVE, RunPlot, TARGET_INK,
+    X_LABEL_AREA, Y_LABEL_AREA, instant_alpha, tick, vehicle_colour,
+};
+
+/// A chart in the world frame, m.
+pub(super) type World<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+type Drawn<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// The world chart over `xr × yr` with its grid, and its metres per pixel.
+pub(super) fn world_chart<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    xr: Point,
+    yr: Point,
+    k: u32,
+) -> Result<(World<'_, DB>, f64), DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut chart = ChartBuilder::on(area)
+        .margin(MARGIN * k)
+        .x_label_area_size(X_LABEL_AREA * k)
+        .y_label_area_size(Y_LABEL_AREA * k)
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)?;
+    chart
+        .configure_mesh()
+        .x_desc("x (m)")
+        .y_desc("y (m)")
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
+        .label_style((FONT, 15 * k))
+        .axis_desc_style((FONT, 17 * k))
+        .light_line_style(GRID_LIGHT)
+        .bold_line_style(GRID_BOLD)
+        .draw()?;
+    let (pw, _) = chart.plotting_area().dim_in_pixel();
+    let mpp = (xr.1 - xr.0) / f64::from(pw.max(1));
+    Ok((chart, mpp))
+}
+
+/// Each obstacle's reactive (light fill, dashed edge) and repulsive (red) circles, at each of
+/// its centres (lighter earlier), with its track when it moves and its name.
+pub(super) fn draw_obstacles<DB: DrawingBackend>(
+    chart: &mut World<'_, DB>,
+    obstacles: &[ObstacleCircles],
+    k: u32,
+) -> Drawn<DB> {
+    let ki = k as i32;
+    let label = TextStyle::from((FONT, 14 * k).into_font());
+    for o in obstacles {
+        let n = o.centres.len();
+        if o.moving {
+            chart.draw_series(DashedLineSeries::new(
+                o.centres.clone(),
+                4 * k,
+                5 * k,
+                TARGET_INK.stroke_width(k),
+            ))?;
+        }
+        for (j, &c) in o.centres.iter().enumerate() {
+            let a = if o.moving { instant_alpha(j, n) } else { 1.0 };
+            let reactive = circle_points(c, o.reactive);
+            let repulsive = circle_points(c, o.repulsive);
+            chart.draw_series([Polygon::new(
+                reactive.clone(),
+                REACTIVE.mix(0.10 * a).filled(),
+            )])?;
+            chart.draw_series([DashedPathElement::new(
+                reactive,
+                7 * k,
+                5 * k,
+                REACTIVE.mix(a).stroke_width(2 * k),
+            )])?;
+            chart.draw_series([Polygon::new(
+                repulsive.clone(),
+                REPULSIVE.mix(0.28 * a).filled(),
+            )])?;
+            chart.draw_series([PathElement::new(
+                repulsive,
+                REPULSIVE.mix(a).stroke_width(2 * k),
+            )])?;
+            if j + 1 == n {
+                let name = o.name.clone();
+                chart.draw_series([EmptyElement::at((c.0, c.1 + o.reactive))
+                    + Text::new(name, (4 * ki, -20 * ki), label.color(&REPULSIVE))])?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The path's polylines `set` at opacity `a`, clipped to `xr × yr` and thinned to `mpp`.
+pub(super) fn draw_path<DB: DrawingBackend>(
+    chart: &mut World<'_, DB>,
+    set: &[Polyline],
+    (xr, yr): (Point, Point),
+    a: f64,
+    mpp: f64,
+    k: u32,
+) -> Drawn<DB> {
+    for l in set {
+        let mut pts: Vec<Point> = l.points.iter().map(|p| (p[0], p[1])).collect();
+        if l.closed
+            && let Some(&first) = pts.first()
+        {
+            pts.push(first);
+        }
+        for run in clip(&pts, xr, yr) {
+            chart.draw_series([PathElement::new(
+                thin(&run, mpp),
+                PATH_INK.mix(a).stroke_width(2 * k),
+            )])?;
+        }
+    }
+    Ok(())
+}
+
+/// The legend lines of the obstacles' circles.
+pub(super) fn obstacle_legend(out: &mut Vec<LegendEntry>) {
+    out.push(entry("reactive area (R1)", Key::Dashed(REACTIVE.into(), 2)));
+    out.push(entry("repulsive area (R2)", Key::Patch(REPULSIVE)));
+}
+
+impl RunPlot {
+    pub(super) fn draw_world<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        k: u32,
+    ) -> Drawn<DB> {
+        let (f, ki) = (&self.fig, k as i32);
+        let (mut chart, mpp) = world_chart(area, self.xr, self.yr, k)?;
+        let label = TextStyle::from((FONT, 14 * k).into_font());
+        draw_obstacles(&mut chart, &f.obstacles, k)?;
+
+        // Target track and the path.
+        for run in clip(&f.target_track, self.xr, self.yr) {
+            chart.draw_series(DashedLineSeries::new(
+                thin(&run, mpp),
+                3 * k,
+                5 * k,
+                TARGET_INK.stroke_width(2 * k),
+            ))?;
+        }
+        let n_paths = f.paths.len();
+        for (j, set) in f.paths.iter().enumerate() {
+            let a = instant_alpha(j, n_paths);
+            draw_path(&mut chart, set, (self.xr, self.yr), a, mpp, k)?;
+            if f.target_moves {
+                let m = f.target_marks[j];
+                chart.draw_series([Cross::new(m, 5 * k, PATH_INK.mix(a).stroke_width(2 * k))])?;
+                let text = format!("t = {:.0} s", f.instants[j]);
+                let (tw, _) = chart.plotting_area().estimate_text_size(&text, &label)?;
+                // Under the closed curves of the path if there are any, else by the target.
+                let bottom = set
+                    .iter()
+                    .filter(|l| l.closed)
+                    .flat_map(|l| l.points.iter())
+                    .map(|p| p[1])
+                    .fold(f64::INFINITY, f64::min);
+                let (at, dy) = if bottom.is_finite() {
+                    ((m.0, bottom), 5 * ki)
+                } else {
+                    (m, 9 * ki)
+                };
+                chart.draw_series([EmptyElement::at(at)
+                    + Text::new(
+                        text,
+                        (-(tw as i32) / 2, dy),
+                        label.color(&PATH_INK.mix(a.max(0.6))),
+                    )])?;
+            }
+        }
+
+        // Trajectories, start and end markers, and positions at the instants.
+        for (i, v) in f.vehicles.iter().enumerate() {
+            let colour = vehicle_colour(i);
+            for seg in finite_runs(&v.xy) {
+                for run in clip(seg, self.xr, self.yr) {
+                    chart.draw_series([PathElement::new(
+                        thin(&run, mpp),
+                        colour.stroke_width(2 * k),
+                    )])?;
+                }
+            }
+            let pts: Vec<Point> = v.xy.iter().copied().filter(|&p| finite_pt(p)).collect();
+            if let (Some(&s), Some(&e)) = (pts.first(), pts.last()) {
+                chart.draw_series([Circle::new(s, 7 * k, colour.stroke_width(3 * k))])?;
+                chart.draw_series([Circle::new(s, 5 * k, WHITE.filled())])?;
+                chart.draw_series([TriangleMarker::new(e, 7 * k, colour.filled())])?;
+            }
+            let inner = f.instants.len().saturating_sub(2);
+            for &t in f.instants.iter().skip(1).take(inner) {
+                if let Some(p) = sample_at(&v.t, &v.xy, t).filter(|&p| finite_pt(p)) {
+                    chart.draw_series([Circle::new(p, 5 * k, colour.filled())])?;
+                    chart.draw_series([Circle::new(p, 5 * k, WHITE.stroke_width(k))])?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub(super) fn world_legend(&self) -> Vec<LegendEntry> {
+        let f = &self.fig;
+        let mut out: Vec<LegendEntry> = (0..f.vehicles.len())
+            .map(|i| {
+                let label = format!("{} trajectory", f.vehicles[i].name);
+                entry(label, Key::Line(vehicle_colour(i).to_rgba(), 2))
+            })
+            .collect();
+        if !f.vehicles.is_empty() {
+            let c = if f.vehicles.len() == 1 {
+                vehicle_colour(0)
+            } else {
+                INK
+            };
+            out.push(entry("start", Key::Ring(c)));
+            out.push(entry("end", Key::Triangle(c)));
+            if f.instants.len() > 2 {
+                let times: Vec<String> = f.instants[1..f.instants.len() - 1]
+                    .iter()
+                    .map(|t| format!("{t:.0}"))
+                    .collect();
+                let label = format!("position at t = {} s", times.join(", "));
+                out.push(entry(label, Key::Dot(c)));
+            }
+        }
+        out.push(entry("", Key::Gap));
+        if f.target_moves {
+            let n = f.paths.len();
+            for (k, t) in f.instants.iter().enumerate() {
+                let key = Key::Line(PATH_INK.mix(instant_alpha(k, n)), 2);
+                out.push(entry(format!("path at t = {t:.0} s"), key));
+            }
+            out.push(entry("target (frame origin)", Key::Cross(PATH_INK)));
+            out.push(entry("target track", Key::Dashed(TARGET_INK.into(), 2)));
+        } else {
+            out.push(entry("path", Key::Line(PATH_INK.into(), 2)));
+        }
+        if !f.obstacles.is_empty() {
+            out.push(entry("", Key::Gap));
+            obstacle_legend(&mut out);
+            if f.obstacles.iter().any(|o| o.moving) {
+                let times: Vec<String> = f.instants.iter().map(|t| format!("{t:.0}")).collect();
+                let label = format!("moving obstacles at t = {} s", times.join(", "));
+                out.push(entry(label, Key::Gap));
+                out.push(entry("obstacle track", Key::Dashed(TARGET_INK.into(), 1)));
+            }
+        }
+        out
+    }
+}

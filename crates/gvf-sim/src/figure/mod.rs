@@ -1,0 +1,298 @@
+//! The figure of a run as data, for any plotting front end (the CLI draws it with plotters):
+//! each vehicle's track and signals, the path at a few instants (when the target frame moves),
+//! each obstacle's circles, and the world box that holds them. Lengths in m, times in s.
+
+mod geom;
+
+pub use geom::{
+    Bounds, Point, circle_points, clip, finite_pt, finite_runs, sample_at, thin, thin_log,
+};
+
+use crate::contour::Polyline;
+use crate::sample::Region;
+use crate::{RunResult, Scenario};
+
+/// A time span `[t0, t1]` (s) spent inside some obstacle's area.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Span {
+    /// Entry time, s.
+    pub t0: f64,
+    /// Exit time (or the end), s.
+    pub t1: f64,
+    /// [`Region::Reactive`] (any area: reactive or repulsive) or [`Region::Repulsive`].
+    pub region: Region,
+}
+
+/// One vehicle's part of the figure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VehicleTrack {
+    /// The vehicle's name.
+    pub name: String,
+    /// Positions at the sample times, m.
+    pub xy: Vec<Point>,
+    /// Sample times, s.
+    pub t: Vec<f64>,
+    /// `φ` at the samples.
+    pub phi: Vec<f64>,
+    /// The distance estimate `|φ| / ‖∇φ‖` at the samples, m.
+    pub distance: Vec<f64>,
+    /// The report's convergence time, s.
+    pub convergence_time: Option<f64>,
+    /// Spans inside a reactive area (any obstacle's), then spans inside a repulsive one.
+    pub inside: Vec<Span>,
+    /// Objective O1 met.
+    pub o1: bool,
+    /// Objective O2 met.
+    pub o2: bool,
+}
+
+/// One obstacle's part of the figure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ObstacleCircles {
+    /// The obstacle's name.
+    pub name: String,
+    /// Whether it moves.
+    pub moving: bool,
+    /// Its centres at the figure's instants (one when static), m.
+    pub centres: Vec<Point>,
+    /// `R1`, m.
+    pub reactive: f64,
+    /// `R2`, m.
+    pub repulsive: f64,
+}
+
+/// Everything a figure of one run shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figure {
+    /// The scenario's name.
+    pub title: String,
+    /// Its description and timing.
+    pub subtitle: String,
+    /// Instants at which the path (moving target) and moving obstacles are shown, s: four
+    /// evenly spaced from 0 to the end when anything moves, else `[0]`.
+    pub instants: Vec<f64>,
+    /// Whether the target frame moves.
+    pub target_moves: bool,
+    /// The path in the world frame, one set of polylines per instant (one set when the target
+    /// is static).
+    pub paths: Vec<Vec<Polyline>>,
+    /// The target frame's origin at each instant of [`Figure::paths`].
+    pub target_marks: Vec<Point>,
+    /// The target's track (empty when it is static).
+    pub target_track: Vec<Point>,
+    /// One per vehicle, in scenario order.
+    pub vehicles: Vec<VehicleTrack>,
+    /// One per obstacle, in scenario order.
+    pub obstacles: Vec<ObstacleCircles>,
+    /// The convergence tolerance on `|φ|`.
+    pub tolerance: f64,
+    /// The run's duration, s.
+    pub duration: f64,
+    /// The box of the trajectories, the obstacles' reactive circles, the target's track and the
+    /// closed path curves (open ones, a line or a sinusoid, would span the whole view); the
+    /// scenario's view box when there is nothing else.
+    pub bounds: Bounds,
+}
+
+/// Spans of `t` where `inside(k)` holds, as `(t0, t1)`.
+fn spans(t: &[f64], inside: impl Fn(usize) -> bool) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (k, &tk) in t.iter().enumerate() {
+        match (inside(k), start) {
+            (true, None) => start = Some(tk),
+            (false, Some(s)) => {
+                out.push((s, tk));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let (Some(s), Some(&e)) = (start, t.last()) {
+        out.push((s, e));
+    }
+    out
+}
+
+/// Each obstacle of `scenario` at `instants` (at 0 only when it is static); moving only when
+/// there are several instants.
+fn obstacle_circles(scenario: &Scenario, instants: &[f64]) -> Vec<ObstacleCircles> {
+    scenario
+        .obstacles()
+        .iter()
+        .enumerate()
+        .map(|(i, o)| {
+            let moving = o.velocity().norm() > 0.0 && instants.len() > 1;
+            let times: &[f64] = if moving { instants } else { &[0.0] };
+            ObstacleCircles {
+                name: scenario.obstacle_name(i),
+                moving,
+                centres: times
+                    .iter()
+                    .map(|&t| {
+                        let c = o.center_at(t);
+                        (c.x, c.y)
+                    })
+                    .collect(),
+                reactive: o.reactive_radius(),
+                repulsive: o.repulsive_radius(),
+            }
+        })
+        .collect()
+}
+
+/// Grows `b` by each obstacle's reactive circles and the closed curves of `path`.
+fn extend_by(b: &mut Bounds, obstacles: &[ObstacleCircles], path: &[Polyline]) {
+    for o in obstacles {
+        for &(x, y) in &o.centres {
+            b.extend([
+                (x - o.reactive, y - o.reactive),
+                (x + o.reactive, y + o.reactive),
+            ]);
+        }
+    }
+    for l in path.iter().filter(|l| l.closed) {
+        b.extend(l.points.iter().map(|p| (p[0], p[1])));
+    }
+}
+
+impl Figure {
+    /// The figure of `result`, a run of `scenario`.
+    pub fn new(scenario: &Scenario, result: &RunResult) -> Self {
+        let file = &scenario.file;
+        let duration = result
+            .target
+            .t
+            .last()
+            .copied()
+            .filter(|t| t.is_finite() && *t > 0.0)
+            .unwrap_or(file.simulation.duration);
+        let spec = &file.target;
+        let target_moves = spec.velocity != [0.0, 0.0] || spec.turn_rate != 0.0;
+        let any_obstacle_moves = scenario
+            .obstacles()
+            .iter()
+            .any(|o| o.velocity().norm() > 0.0);
+        let instants: Vec<f64> = if target_moves || any_obstacle_moves {
+            (0..4).map(|k| duration * f64::from(k) / 3.0).collect()
+        } else {
+            vec![0.0]
+        };
+
+        let lines = crate::draw::path_polylines(scenario);
+        let path_times: &[f64] = if target_moves { &instants } else { &[0.0] };
+        let paths: Vec<Vec<Polyline>> = path_times
+            .iter()
+            .map(|&t| crate::draw::path_polylines_at(scenario, &lines, t))
+            .collect();
+        let target_marks = path_times
+            .iter()
+            .map(|&t| {
+                let p = scenario.target().state_at(t).position;
+                (p.x, p.y)
+            })
+            .collect();
+        let target_track: Vec<Point> = if target_moves {
+            result
+                .target
+                .x
+                .iter()
+                .zip(&result.target.y)
+                .map(|(&x, &y)| (x, y))
+                .filter(|&p| finite_pt(p))
+                .collect()
+        } else {
+            Vec::new()
+        };
+
+        let vehicles: Vec<VehicleTrack> = result
+            .vehicles
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let s = &v.samples;
+                let report = result
+                    .report
+                    .vehicles
+                    .iter()
+                    .find(|r| r.name == v.name)
+                    .or(result.report.vehicles.get(i));
+                let t: Vec<f64> = s.iter().map(|p| p.t).collect();
+                let xy: Vec<Point> = s.iter().map(|p| (p.x, p.y)).collect();
+                let span = |region: Region| {
+                    spans(&t, |k| s[k].region() >= region)
+                        .into_iter()
+                        .map(move |(t0, t1)| Span { t0, t1, region })
+                };
+                let inside = span(Region::Reactive)
+                    .chain(span(Region::Repulsive))
+                    .collect();
+                VehicleTrack {
+                    name: v.name.clone(),
+                    phi: s.iter().map(|p| p.phi).collect(),
+                    distance: s.iter().map(|p| p.distance).collect(),
+                    convergence_time: report.and_then(|r| r.metrics.convergence_time_s),
+                    inside,
+                    o1: report.is_some_and(|r| r.objectives.o1),
+                    o2: report.is_some_and(|r| r.objectives.o2),
+                    xy,
+                    t,
+                }
+            })
+            .collect();
+
+        let obstacles = obstacle_circles(scenario, &instants);
+
+        let mut bounds = Bounds::default();
+        for v in &vehicles {
+            bounds.extend(v.xy.iter().copied());
+        }
+        bounds.extend(target_track.iter().copied());
+        for set in &paths {
+            extend_by(&mut bounds, &obstacles, set);
+        }
+        if bounds.is_empty() {
+            let vb = scenario.view_bounds();
+            bounds.extend([(vb[0], vb[2]), (vb[1], vb[3])]);
+        }
+
+        let description = file.description.trim();
+        let timing = format!(
+            "{:.0} s, dt = {} s",
+            file.simulation.duration, file.simulation.dt
+        );
+        let subtitle = if description.is_empty() {
+            timing
+        } else {
+            format!("{description}  ({timing})")
+        };
+
+        Self {
+            title: file.name.clone(),
+            subtitle,
+            instants,
+            target_moves,
+            paths,
+            target_marks,
+            target_track,
+            vehicles,
+            obstacles,
+            tolerance: file.metrics.convergence_tolerance,
+            duration,
+            bounds,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spans_close_at_the_end() {
+        let t = [0.0, 1.0, 2.0, 3.0, 4.0];
+        let inside = [false, true, true, false, true];
+        assert_eq!(spans(&t, |k| inside[k]), [(1.0, 3.0), (4.0, 4.0)]);
+        assert!(spans(&t, |_| false).is_empty());
+    }
+}

@@ -172,7 +172,9 @@ typedef uint8_t GvfMode;
  * Which built-in path `phi = 0` the law follows (the values of `GvfPath::kind`).
  *
  * 0 is deliberately no kind, so that a zero-initialised configuration fails validation
- * instead of following a line nobody asked for.
+ * instead of following a line nobody asked for. Each kind is a cargo feature of the library
+ * (`line`, `circle`, `ellipse`, `sinusoid`); a kind the library was built without is refused by
+ * `gvf_*_init` as unknown.
  */
 enum GvfPathKind
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
@@ -496,6 +498,136 @@ typedef struct GvfError {
 } GvfError;
 
 /**
+ * The state of the vehicle: position `eta` (m) and heading `psi` (rad, from +x toward +y).
+ */
+typedef struct GvfStateF32 {
+    /**
+     * `eta`, m.
+     */
+    float position[2];
+    /**
+     * `psi`, rad.
+     */
+    float heading;
+} GvfStateF32;
+
+/**
+ * One obstacle's state across calls, owned by the caller (one per obstacle, zero-initialised
+ * before the first call), written only by `gvf_*_update_states` at each step boundary.
+ */
+typedef struct GvfObstacleState {
+    /**
+     * A `GvfLatch` value: nothing held, the sign an `auto` obstacle holds, or a `hybrid`
+     * encounter (the fields below are read only then).
+     */
+    uint8_t latch;
+    /**
+     * `hybrid`: a `GvfMode` value.
+     */
+    uint8_t mode;
+    /**
+     * `hybrid`: the circulation sign held, `+1` or `-1`.
+     */
+    int8_t sign;
+    /**
+     * `hybrid`: octant `0..8` of the bearing from the obstacle at the last step boundary.
+     */
+    uint8_t octant;
+    /**
+     * `hybrid`: net octants (`pi/4`) swept round the obstacle in the current mode, `+`
+     * counter-clockwise.
+     */
+    int8_t winding;
+} GvfObstacleState;
+
+/**
+ * One obstacle's part of an evaluation.
+ */
+typedef struct GvfObstacleEvalF32 {
+    /**
+     * `phi_o = |eta - c_i|^2 - R1^2` (7), m^2.
+     */
+    float phi_o;
+    /**
+     * `S_p,i` (28): 1 when safe, 0 inside the repulsive circle.
+     */
+    float s_p;
+    /**
+     * `r_od,i` (24), rad/s; 0 when safe.
+     */
+    float r_od;
+    /**
+     * The circulation sign `s_i` used (`+1` or `-1`).
+     */
+    float sign;
+    /**
+     * The avoidance field `m_od,i` (21) in the inertial frame; zero when safe.
+     */
+    float m_od[2];
+    /**
+     * The region `phi_o` falls in.
+     */
+    GvfRegion region;
+    /**
+     * The avoidance mode (`GVF_MODE_CIRCULATE` only for a circulating `hybrid` obstacle).
+     */
+    GvfMode mode;
+} GvfObstacleEvalF32;
+
+/**
+ * Everything one evaluation of the composite law computed.
+ */
+typedef struct GvfEvaluationF32 {
+    /**
+     * The commanded turn rate `r` (rad/s, counter-clockwise positive): `r_d` after the
+     * turn-rate limit.
+     */
+    float rate;
+    /**
+     * `r_d`, the composite rate before the limit, rad/s.
+     */
+    float rate_unlimited;
+    /**
+     * The path law's rate `r_pd` (19), rad/s.
+     */
+    float r_pd;
+    /**
+     * The dominant obstacle's `r_od` (24), rad/s; 0 when none is active.
+     */
+    float r_od;
+    /**
+     * The path weight `W_p = prod_i S_p,i` (28).
+     */
+    float s_p;
+    /**
+     * `phi` at the vehicle (the path's level-set value).
+     */
+    float phi;
+    /**
+     * `|grad phi|` at the vehicle; `|phi| / |grad phi|` estimates the distance to the path.
+     */
+    float grad_norm;
+    /**
+     * The path field `R(psi_T) m_pd` (14) in the inertial frame.
+     */
+    float m_pd[2];
+    /**
+     * The relative velocity `R(psi_T) m_pr` (13) in the inertial frame, m/s. The heading
+     * error the path law drives to 0 is `atan2(m_pd x m_pr, m_pd . m_pr)` (not computed here:
+     * an `atan2` per call would cost more than the rest of the ABI).
+     */
+    float m_pr[2];
+    /**
+     * Index of the active obstacle with the largest avoidance weight; -1 when none.
+     */
+    int32_t dominant;
+    /**
+     * `GVF_FLAG_*` bits.
+     */
+    uint32_t flags;
+} GvfEvaluationF32;
+
+/**
  * A validated `double` law, in storage the caller owns: fill it with `gvf_f64_init`. It holds
  * no pointer, so a byte copy of an initialised law is a law.
  */
@@ -694,49 +826,6 @@ typedef struct GvfObstacleF64 {
 /**
  * The state of the vehicle: position `eta` (m) and heading `psi` (rad, from +x toward +y).
  */
-typedef struct GvfStateF32 {
-    /**
-     * `eta`, m.
-     */
-    float position[2];
-    /**
-     * `psi`, rad.
-     */
-    float heading;
-} GvfStateF32;
-
-/**
- * One obstacle's state across calls, owned by the caller (one per obstacle, zero-initialised
- * before the first call), written only by `gvf_*_update_states` at each step boundary.
- */
-typedef struct GvfObstacleState {
-    /**
-     * A `GvfLatch` value: nothing held, the sign an `auto` obstacle holds, or a `hybrid`
-     * encounter (the fields below are read only then).
-     */
-    uint8_t latch;
-    /**
-     * `hybrid`: a `GvfMode` value.
-     */
-    uint8_t mode;
-    /**
-     * `hybrid`: the circulation sign held, `+1` or `-1`.
-     */
-    int8_t sign;
-    /**
-     * `hybrid`: octant `0..8` of the bearing from the obstacle at the last step boundary.
-     */
-    uint8_t octant;
-    /**
-     * `hybrid`: net octants (`pi/4`) swept round the obstacle in the current mode, `+`
-     * counter-clockwise.
-     */
-    int8_t winding;
-} GvfObstacleState;
-
-/**
- * The state of the vehicle: position `eta` (m) and heading `psi` (rad, from +x toward +y).
- */
 typedef struct GvfStateF64 {
     /**
      * `eta`, m.
@@ -747,93 +836,6 @@ typedef struct GvfStateF64 {
      */
     double heading;
 } GvfStateF64;
-
-/**
- * One obstacle's part of an evaluation.
- */
-typedef struct GvfObstacleEvalF32 {
-    /**
-     * `phi_o = |eta - c_i|^2 - R1^2` (7), m^2.
-     */
-    float phi_o;
-    /**
-     * `S_p,i` (28): 1 when safe, 0 inside the repulsive circle.
-     */
-    float s_p;
-    /**
-     * `r_od,i` (24), rad/s; 0 when safe.
-     */
-    float r_od;
-    /**
-     * The circulation sign `s_i` used (`+1` or `-1`).
-     */
-    float sign;
-    /**
-     * The avoidance field `m_od,i` (21) in the inertial frame; zero when safe.
-     */
-    float m_od[2];
-    /**
-     * The region `phi_o` falls in.
-     */
-    GvfRegion region;
-    /**
-     * The avoidance mode (`GVF_MODE_CIRCULATE` only for a circulating `hybrid` obstacle).
-     */
-    GvfMode mode;
-} GvfObstacleEvalF32;
-
-/**
- * Everything one evaluation of the composite law computed.
- */
-typedef struct GvfEvaluationF32 {
-    /**
-     * The commanded turn rate `r` (rad/s, counter-clockwise positive): `r_d` after the
-     * turn-rate limit.
-     */
-    float rate;
-    /**
-     * `r_d`, the composite rate before the limit, rad/s.
-     */
-    float rate_unlimited;
-    /**
-     * The path law's rate `r_pd` (19), rad/s.
-     */
-    float r_pd;
-    /**
-     * The dominant obstacle's `r_od` (24), rad/s; 0 when none is active.
-     */
-    float r_od;
-    /**
-     * The path weight `W_p = prod_i S_p,i` (28).
-     */
-    float s_p;
-    /**
-     * `phi` at the vehicle (the path's level-set value).
-     */
-    float phi;
-    /**
-     * `|grad phi|` at the vehicle; `|phi| / |grad phi|` estimates the distance to the path.
-     */
-    float grad_norm;
-    /**
-     * The path field `R(psi_T) m_pd` (14) in the inertial frame.
-     */
-    float m_pd[2];
-    /**
-     * The relative velocity `R(psi_T) m_pr` (13) in the inertial frame, m/s. The heading
-     * error the path law drives to 0 is `atan2(m_pd x m_pr, m_pd . m_pr)` (not computed here:
-     * an `atan2` per call would cost more than the rest of the ABI).
-     */
-    float m_pr[2];
-    /**
-     * Index of the active obstacle with the largest avoidance weight; -1 when none.
-     */
-    int32_t dominant;
-    /**
-     * `GVF_FLAG_*` bits.
-     */
-    uint32_t flags;
-} GvfEvaluationF32;
 
 /**
  * One obstacle's part of an evaluation.
@@ -927,16 +929,16 @@ extern "C" {
 #endif // __cplusplus
 
 /**
- * Validates `config` and the `n_obstacles` obstacles at `obstacles` (which may be `NULL` when
- * `n_obstacles` is 0) and stores the law in `*law`. The law copies them: the arrays may be
- * reused afterwards.
+ * Validates `config` and the `n_obstacles` obstacles at `obstacles` (which may be
+ * `NULL` when `n_obstacles` is 0) and builds the law in `*law`, once, before the
+ * control loop. The law copies them: the arrays may be reused afterwards.
  *
  * On failure `*law` is marked not initialised and every other call refuses it with
  * `GVF_STATUS_NOT_INITIALISED`.
  *
  * # Safety
- * Each non-null pointer points to valid memory of its type: `law` writable, `config` and the
- * `n_obstacles` entries of `obstacles` readable, `error` writable.
+ * Each non-null pointer points to valid memory of its type: `law` writable, `config`
+ * and the `n_obstacles` entries of `obstacles` readable, `error` writable.
  */
 enum GvfStatus gvf_f32_init(struct GvfLawF32 *law,
                             const struct GvfConfigF32 *config,
@@ -945,32 +947,21 @@ enum GvfStatus gvf_f32_init(struct GvfLawF32 *law,
                             struct GvfError *error);
 
 /**
- * The `double` counterpart of `gvf_f32_init`.
+ * At a step boundary, before `gvf_*_evaluate`: for each `auto` obstacle, latches the
+ * circulation sign on entering its reactive area and releases it once outside; for
+ * each `hybrid` obstacle, also switches its mode (docs/hybrid-avoidance.md); other
+ * obstacles' states are reset to free. `states` has at least as many entries as the
+ * law has obstacles (zero-initialised before the first call) and belongs to the
+ * caller. `*switched` (when `switched` is not `NULL`) is set to 1 when a `hybrid`
+ * obstacle switched mode or sign, else 0.
  *
- * # Safety
- * As for `gvf_f32_init`.
- */
-enum GvfStatus gvf_f64_init(struct GvfLawF64 *law,
-                            const struct GvfConfigF64 *config,
-                            const struct GvfObstacleF64 *obstacles,
-                            size_t n_obstacles,
-                            struct GvfError *error);
-
-/**
- * At a step boundary, before `gvf_f32_evaluate`: for each `auto` obstacle, latches the
- * circulation sign on entering its reactive area and releases it once outside; for each
- * `hybrid` obstacle, also switches its mode (docs/hybrid-avoidance.md); other obstacles'
- * states are reset to free. `states` has at least as many entries as the law has obstacles
- * (zero-initialised before the first call) and belongs to the caller. `*switched` (when
- * `switched` is not `NULL`) is set to 1 when a `hybrid` obstacle switched mode or sign, else 0.
- *
- * Call it once per control step, not at the stages of an integrator: a sign held through a
- * step is what keeps the avoidance field continuous.
+ * Call it once per control step, not at the stages of an integrator: a sign held
+ * through a step is what keeps the avoidance field continuous.
  *
  * # Safety
  * Each non-null pointer points to valid memory of its type: `law` initialised by
- * `gvf_f32_init` (or a byte copy of one), `state` readable, the `n_states` entries of `states`
- * writable, `switched` and `error` writable.
+ * `gvf_*_init` of the same precision (or a byte copy of one), `state` readable, the
+ * `n_states` entries of `states` writable, `switched` and `error` writable.
  */
 enum GvfStatus gvf_f32_update_states(const struct GvfLawF32 *law,
                                      float t,
@@ -981,33 +972,23 @@ enum GvfStatus gvf_f32_update_states(const struct GvfLawF32 *law,
                                      struct GvfError *error);
 
 /**
- * The `double` counterpart of `gvf_f32_update_states`.
+ * Evaluates the composite law at time `t` (s) and state `*state` with the obstacles'
+ * states `states` (read only), writing the evaluation into `*out` and obstacle `i`'s
+ * part into `obstacle_out[i]` for `i < min(n_out, number of obstacles)`
+ * (`obstacle_out` may be `NULL` with `n_out` 0). `out->rate` is the commanded turn
+ * rate, rad/s, counter-clockwise positive. The law was validated by init: this call
+ * checks only the pointers, the lengths, and that `t`, the state and the obstacle
+ * states hold values (finite numbers, known enumerations).
  *
- * # Safety
- * As for `gvf_f32_update_states`, with a law from `gvf_f64_init`.
- */
-enum GvfStatus gvf_f64_update_states(const struct GvfLawF64 *law,
-                                     double t,
-                                     const struct GvfStateF64 *state,
-                                     struct GvfObstacleState *states,
-                                     size_t n_states,
-                                     uint8_t *switched,
-                                     struct GvfError *error);
-
-/**
- * Evaluates the composite law at time `t` (s) and state `*state` with the obstacles' states
- * `states` (read only), writing the evaluation into `*out` and obstacle `i`'s part into
- * `obstacle_out[i]` for `i < min(n_out, number of obstacles)` (`obstacle_out` may be `NULL`
- * with `n_out` 0). `out->rate` is the commanded turn rate, rad/s, counter-clockwise positive.
- *
- * With `W_p = prod_i S_p,i` and the active obstacles sharing `1 - W_p` in proportion to their
- * `S_o,i`: `r_d = W_p r_pd + (1 - W_p) sum S_o,i r_od,i / sum S_o,i` ((27) with one active
- * obstacle), `rate = clamp(r_d, +-max_turn_rate)`.
+ * With `W_p = prod_i S_p,i` and the active obstacles sharing `1 - W_p` in proportion
+ * to their `S_o,i`: `r_d = W_p r_pd + (1 - W_p) sum S_o,i r_od,i / sum S_o,i` ((27)
+ * with one active obstacle), `rate = clamp(r_d, +-max_turn_rate)`.
  *
  * # Safety
  * Each non-null pointer points to valid memory of its type: `law` initialised by
- * `gvf_f32_init` (or a byte copy of one), `state` and the `n_states` entries of `states`
- * readable, the `n_out` entries of `obstacle_out`, `out` and `error` writable.
+ * `gvf_*_init` of the same precision (or a byte copy of one), `state` and the
+ * `n_states` entries of `states` readable, the `n_out` entries of `obstacle_out`,
+ * `out` and `error` writable.
  */
 enum GvfStatus gvf_f32_evaluate(const struct GvfLawF32 *law,
                                 float t,
@@ -1020,10 +1001,73 @@ enum GvfStatus gvf_f32_evaluate(const struct GvfLawF32 *law,
                                 struct GvfError *error);
 
 /**
- * The `double` counterpart of `gvf_f32_evaluate`.
+ * A configuration with the paper's constants (case-2 gains `k_p1 = 0.1, k_p2 = 1,
+ * k_o1 = 0.1, k_o2 = 1`; `l_p = 100, l_o = 1`; direction +1) and everything else
+ * zero: set the path (its kind is 0, which init refuses), the target and the speed.
+ */
+struct GvfConfigF32 gvf_f32_config_default(void);
+
+/**
+ * Validates `config` and the `n_obstacles` obstacles at `obstacles` (which may be
+ * `NULL` when `n_obstacles` is 0) and builds the law in `*law`, once, before the
+ * control loop. The law copies them: the arrays may be reused afterwards.
+ *
+ * On failure `*law` is marked not initialised and every other call refuses it with
+ * `GVF_STATUS_NOT_INITIALISED`.
  *
  * # Safety
- * As for `gvf_f32_evaluate`, with a law from `gvf_f64_init`.
+ * Each non-null pointer points to valid memory of its type: `law` writable, `config`
+ * and the `n_obstacles` entries of `obstacles` readable, `error` writable.
+ */
+enum GvfStatus gvf_f64_init(struct GvfLawF64 *law,
+                            const struct GvfConfigF64 *config,
+                            const struct GvfObstacleF64 *obstacles,
+                            size_t n_obstacles,
+                            struct GvfError *error);
+
+/**
+ * At a step boundary, before `gvf_*_evaluate`: for each `auto` obstacle, latches the
+ * circulation sign on entering its reactive area and releases it once outside; for
+ * each `hybrid` obstacle, also switches its mode (docs/hybrid-avoidance.md); other
+ * obstacles' states are reset to free. `states` has at least as many entries as the
+ * law has obstacles (zero-initialised before the first call) and belongs to the
+ * caller. `*switched` (when `switched` is not `NULL`) is set to 1 when a `hybrid`
+ * obstacle switched mode or sign, else 0.
+ *
+ * Call it once per control step, not at the stages of an integrator: a sign held
+ * through a step is what keeps the avoidance field continuous.
+ *
+ * # Safety
+ * Each non-null pointer points to valid memory of its type: `law` initialised by
+ * `gvf_*_init` of the same precision (or a byte copy of one), `state` readable, the
+ * `n_states` entries of `states` writable, `switched` and `error` writable.
+ */
+enum GvfStatus gvf_f64_update_states(const struct GvfLawF64 *law,
+                                     double t,
+                                     const struct GvfStateF64 *state,
+                                     struct GvfObstacleState *states,
+                                     size_t n_states,
+                                     uint8_t *switched,
+                                     struct GvfError *error);
+
+/**
+ * Evaluates the composite law at time `t` (s) and state `*state` with the obstacles'
+ * states `states` (read only), writing the evaluation into `*out` and obstacle `i`'s
+ * part into `obstacle_out[i]` for `i < min(n_out, number of obstacles)`
+ * (`obstacle_out` may be `NULL` with `n_out` 0). `out->rate` is the commanded turn
+ * rate, rad/s, counter-clockwise positive. The law was validated by init: this call
+ * checks only the pointers, the lengths, and that `t`, the state and the obstacle
+ * states hold values (finite numbers, known enumerations).
+ *
+ * With `W_p = prod_i S_p,i` and the active obstacles sharing `1 - W_p` in proportion
+ * to their `S_o,i`: `r_d = W_p r_pd + (1 - W_p) sum S_o,i r_od,i / sum S_o,i` ((27)
+ * with one active obstacle), `rate = clamp(r_d, +-max_turn_rate)`.
+ *
+ * # Safety
+ * Each non-null pointer points to valid memory of its type: `law` initialised by
+ * `gvf_*_init` of the same precision (or a byte copy of one), `state` and the
+ * `n_states` entries of `states` readable, the `n_out` entries of `obstacle_out`,
+ * `out` and `error` writable.
  */
 enum GvfStatus gvf_f64_evaluate(const struct GvfLawF64 *law,
                                 double t,
@@ -1037,80 +1081,54 @@ enum GvfStatus gvf_f64_evaluate(const struct GvfLawF64 *law,
 
 /**
  * A configuration with the paper's constants (case-2 gains `k_p1 = 0.1, k_p2 = 1,
- * k_o1 = 0.1, k_o2 = 1`; `l_p = 100, l_o = 1`; direction +1) and everything else zero: set
- * the path (its kind is 0, which init refuses), the target and the speed.
- */
-struct GvfConfigF32 gvf_f32_config_default(void);
-
-/**
- * The `double` counterpart of `gvf_f32_config_default`.
+ * k_o1 = 0.1, k_o2 = 1`; `l_p = 100, l_o = 1`; direction +1) and everything else
+ * zero: set the path (its kind is 0, which init refuses), the target and the speed.
  */
 struct GvfConfigF64 gvf_f64_config_default(void);
 
 /**
- * The heading `psi` (rad, counter-clockwise from east) of a course `chi` (rad, clockwise from
- * north): `psi = pi/2 - chi`. Not wrapped (the law only takes its sine and cosine).
+ * The heading `psi` (rad, counter-clockwise from east) of a course `chi` (rad,
+ * clockwise from north): `psi = pi/2 - chi`. Not wrapped (the law only takes its sine
+ * and cosine).
  */
 float gvf_f32_heading_from_course(float course);
 
 /**
- * The `double` counterpart of `gvf_f32_heading_from_course`.
- */
-double gvf_f64_heading_from_course(double course);
-
-/**
- * The course rate `chi_dot` (rad/s, clockwise positive, as NED yaw rates are) of a commanded
- * rate `r` (counter-clockwise positive): `chi_dot = -r`.
+ * The course rate `chi_dot` (rad/s, clockwise positive, as NED yaw rates are) of a
+ * commanded rate `r` (counter-clockwise positive): `chi_dot = -r`.
  */
 float gvf_f32_course_rate(float rate);
 
 /**
- * The `double` counterpart of `gvf_f32_course_rate`.
- */
-double gvf_f64_course_rate(double rate);
-
-/**
- * The state of a vehicle at `north`, `east` (m, NED) with course `course` (rad, clockwise from
- * north): position `{east, north}`, heading `pi/2 - course`.
+ * The state of a vehicle at `north`, `east` (m, NED) with course `course` (rad,
+ * clockwise from north): position `{east, north}`, heading `pi/2 - course`.
  */
 struct GvfStateF32 gvf_f32_state_from_ned(float north,
                                           float east,
                                           float course);
 
 /**
- * The `double` counterpart of `gvf_f32_state_from_ned`.
- */
-struct GvfStateF64 gvf_f64_state_from_ned(double north,
-                                          double east,
-                                          double course);
-
-/**
- * The state of a vehicle at `east`, `north` (m, ENU, as Paparazzi's `stateGetPositionEnu_f`)
- * with course `course` (rad, clockwise from north): heading `pi/2 - course`.
+ * The state of a vehicle at `east`, `north` (m, ENU, as Paparazzi's
+ * `stateGetPositionEnu_f`) with course `course` (rad, clockwise from north): heading
+ * `pi/2 - course`.
  */
 struct GvfStateF32 gvf_f32_state_from_enu(float east,
                                           float north,
                                           float course);
 
 /**
- * The `double` counterpart of `gvf_f32_state_from_enu`.
- */
-struct GvfStateF64 gvf_f64_state_from_enu(double east,
-                                          double north,
-                                          double course);
-
-/**
- * Sets `config->path`, `config->gains.k_p1`, `config->gains.k_p2` and `config->direction` from
- * Paparazzi's `gvf` parameters, so that the law flies Paparazzi's field: `kind` is
- * `GVF_PATH_LINE` (`p = {a, b, heading}`), `GVF_PATH_ELLIPSE` (`p = {x, y, a, b, alpha}`; a
- * circle is `a = b`) or `GVF_PATH_SINUSOID` (`p = {a, b, alpha, w, off, A}`), exactly as in
- * Paparazzi's `gvf_trajectory.p` (ENU, m, rad); `ke`, `kn` and `s` are Paparazzi's gains and
- * direction. The other fields of `config` are left as they are; `gvf_*_init` validates the
- * result. The mapping is tabulated in `docs/c-abi.md`.
+ * Sets `config->path`, `config->gains.k_p1`, `config->gains.k_p2` and
+ * `config->direction` from Paparazzi's `gvf` parameters, so that the law flies
+ * Paparazzi's field: `kind` is `GVF_PATH_LINE` (`p = {a, b, heading}`),
+ * `GVF_PATH_ELLIPSE` (`p = {x, y, a, b, alpha}`; a circle is `a = b`) or
+ * `GVF_PATH_SINUSOID` (`p = {a, b, alpha, w, off, A}`), exactly as in Paparazzi's
+ * `gvf_trajectory.p` (ENU, m, rad); `ke`, `kn` and `s` are Paparazzi's gains and
+ * direction. The other fields of `config` are left as they are; `gvf_*_init`
+ * validates the result. The mapping is tabulated in `docs/c-abi.md`.
  *
  * # Safety
- * Each non-null pointer points to valid memory of its type: `config` writable, the `n_p`
- * entries of `p` readable, `error` writable.
+ * Each non-null pointer points to valid memory of its type: `config` writable, the
+ * `n_p` entries of `p` readable, `error` writable.
  */
 enum GvfStatus gvf_f32_paparazzi(struct GvfConfigF32 *config,
                                  uint32_t kind,
@@ -1122,10 +1140,48 @@ enum GvfStatus gvf_f32_paparazzi(struct GvfConfigF32 *config,
                                  struct GvfError *error);
 
 /**
- * The `double` counterpart of `gvf_f32_paparazzi`.
+ * The heading `psi` (rad, counter-clockwise from east) of a course `chi` (rad,
+ * clockwise from north): `psi = pi/2 - chi`. Not wrapped (the law only takes its sine
+ * and cosine).
+ */
+double gvf_f64_heading_from_course(double course);
+
+/**
+ * The course rate `chi_dot` (rad/s, clockwise positive, as NED yaw rates are) of a
+ * commanded rate `r` (counter-clockwise positive): `chi_dot = -r`.
+ */
+double gvf_f64_course_rate(double rate);
+
+/**
+ * The state of a vehicle at `north`, `east` (m, NED) with course `course` (rad,
+ * clockwise from north): position `{east, north}`, heading `pi/2 - course`.
+ */
+struct GvfStateF64 gvf_f64_state_from_ned(double north,
+                                          double east,
+                                          double course);
+
+/**
+ * The state of a vehicle at `east`, `north` (m, ENU, as Paparazzi's
+ * `stateGetPositionEnu_f`) with course `course` (rad, clockwise from north): heading
+ * `pi/2 - course`.
+ */
+struct GvfStateF64 gvf_f64_state_from_enu(double east,
+                                          double north,
+                                          double course);
+
+/**
+ * Sets `config->path`, `config->gains.k_p1`, `config->gains.k_p2` and
+ * `config->direction` from Paparazzi's `gvf` parameters, so that the law flies
+ * Paparazzi's field: `kind` is `GVF_PATH_LINE` (`p = {a, b, heading}`),
+ * `GVF_PATH_ELLIPSE` (`p = {x, y, a, b, alpha}`; a circle is `a = b`) or
+ * `GVF_PATH_SINUSOID` (`p = {a, b, alpha, w, off, A}`), exactly as in Paparazzi's
+ * `gvf_trajectory.p` (ENU, m, rad); `ke`, `kn` and `s` are Paparazzi's gains and
+ * direction. The other fields of `config` are left as they are; `gvf_*_init`
+ * validates the result. The mapping is tabulated in `docs/c-abi.md`.
  *
  * # Safety
- * As for `gvf_f32_paparazzi`.
+ * Each non-null pointer points to valid memory of its type: `config` writable, the
+ * `n_p` entries of `p` readable, `error` writable.
  */
 enum GvfStatus gvf_f64_paparazzi(struct GvfConfigF64 *config,
                                  uint32_t kind,

@@ -1,28 +1,33 @@
 //! What the C ABI costs: one evaluation of the paper's case-2 law (two obstacles, per-obstacle
 //! parts written) through `gvf_f64_evaluate` / `gvf_f32_evaluate` (called through a function
 //! pointer, as C calls it: no inlining across the boundary) against the same call on the core's
-//! `Guidance`, over 1024 seeded states of which a quarter lie inside a reactive area.
+//! `Guidance`, over 1024 seeded states of which a quarter lie inside a reactive area. Each
+//! precision is one generic function over the `Abi` trait of the tests.
 //!
 //! `cargo bench -p gvf-ffi --bench abi -- --warm-up-time 1 --measurement-time 3`; the time per
 //! evaluation is the reported time divided by 1024.
 
 // `criterion_group!` generates an undocumented function.
-#![allow(missing_docs, clippy::borrow_as_ptr)]
+#![allow(missing_docs, unreachable_pub, clippy::borrow_as_ptr)]
+
+// Shared with the tests, which use the rest of it.
+#[allow(dead_code)]
+#[path = "../tests/common/abi.rs"]
+mod abi;
 
 use std::f64::consts::PI;
 use std::hint::black_box;
 use std::mem::MaybeUninit;
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use abi::Abi;
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, Criterion, Throughput, criterion_group, criterion_main};
 use gvf_core::math::lit;
 use gvf_core::{
-    Blend, Circle, Gains, Guidance, Latch, Obstacle, ObstacleEval, Placed, Real, Shape,
-    TargetMotion, Vec2, VehicleState,
+    Blend, Circle, Gains, Guidance, Latch, Obstacle, ObstacleEval, Placed, Shape, TargetMotion,
+    Vec2, VehicleState,
 };
-use gvf_ffi::{
-    GvfCirculation, GvfConfig, GvfError, GvfEvaluation, GvfLawF32, GvfLawF64, GvfObstacle,
-    GvfObstacleEval, GvfObstacleState, GvfPathKind, GvfRegion, GvfState, GvfStatus,
-};
+use gvf_ffi::{GvfCirculation, GvfConfig, GvfObstacle, GvfObstacleState, GvfPathKind, GvfState};
 
 const STATES: usize = 1024;
 
@@ -62,7 +67,7 @@ fn states() -> Vec<[f64; 4]> {
         .collect()
 }
 
-fn core_law<T: Real>() -> Guidance<T, Placed<Shape<T>, T>, [Obstacle<T>; 2]> {
+fn core_law<T: Abi>() -> Guidance<T, Placed<Shape<T>, T>, [Obstacle<T>; 2]> {
     let v2 = |x: f64, y: f64| Vec2::new(lit::<T>(x), lit(y));
     Guidance::new(
         Placed::new(
@@ -84,7 +89,8 @@ fn core_law<T: Real>() -> Guidance<T, Placed<Shape<T>, T>, [Obstacle<T>; 2]> {
     .unwrap()
 }
 
-fn c_config<T: Real>(mut c: GvfConfig<T>) -> (GvfConfig<T>, [GvfObstacle<T>; 2]) {
+fn c_config<T: Abi>() -> (GvfConfig<T>, [GvfObstacle<T>; 2]) {
+    let mut c = T::config_default();
     c.path.kind = GvfPathKind::GvfPathCircle as u32;
     c.path.radius = lit(6.0);
     c.target.velocity = [lit(0.3), T::zero()];
@@ -102,58 +108,22 @@ fn c_config<T: Real>(mut c: GvfConfig<T>) -> (GvfConfig<T>, [GvfObstacle<T>; 2])
     (c, [o(30.0, 20.0, 8.0, 3.0), o(40.0, 50.0, 6.0, 2.0)])
 }
 
-fn part<T: Real>() -> GvfObstacleEval<T> {
-    GvfObstacleEval {
-        phi_o: T::zero(),
-        s_p: T::zero(),
-        r_od: T::zero(),
-        sign: T::zero(),
-        m_od: [T::zero(); 2],
-        region: GvfRegion::GvfRegionSafe,
-        mode: gvf_ffi::GvfMode::GvfModeBlend,
-    }
-}
-
-type EvaluateF64 = unsafe extern "C" fn(
-    *const GvfLawF64,
-    f64,
-    *const GvfState<f64>,
-    *const GvfObstacleState,
-    usize,
-    *mut GvfObstacleEval<f64>,
-    usize,
-    *mut GvfEvaluation<f64>,
-    *mut GvfError,
-) -> GvfStatus;
-
-type EvaluateF32 = unsafe extern "C" fn(
-    *const GvfLawF32,
-    f32,
-    *const GvfState<f32>,
-    *const GvfObstacleState,
-    usize,
-    *mut GvfObstacleEval<f32>,
-    usize,
-    *mut GvfEvaluation<f32>,
-    *mut GvfError,
-) -> GvfStatus;
-
-fn bench(c: &mut Criterion) {
-    let raw = states();
-    let mut group = c.benchmark_group("evaluate_case2");
-    group.throughput(Throughput::Elements(STATES as u64));
-
-    // double
-    let g = core_law::<f64>();
-    let rust_states: Vec<(f64, VehicleState<f64>)> = raw
+/// The Rust calls (a fixed array and a `Vec` of obstacles) and the C ABI's, in precision `T`.
+fn bench_precision<T: Abi>(group: &mut BenchmarkGroup<'_, WallTime>, raw: &[[f64; 4]]) {
+    let name = std::any::type_name::<T>();
+    let rust_states: Vec<(T, VehicleState<T>)> = raw
         .iter()
-        .map(|&[t, x, y, psi]| (t, VehicleState::new(Vec2::new(x, y), psi).unwrap()))
+        .map(|&[t, x, y, psi]| {
+            let s = VehicleState::new(Vec2::new(lit(x), lit(y)), lit(psi)).unwrap();
+            (lit(t), s)
+        })
         .collect();
-    group.bench_function("rust_f64", |b| {
+    let g = core_law::<T>();
+    group.bench_function(format!("rust_{name}"), |b| {
         let latches = [Latch::Free; 2];
         let mut out = [ObstacleEval::default(); 2];
         b.iter(|| {
-            let mut acc = 0.0;
+            let mut acc = T::zero();
             for (t, s) in &rust_states {
                 acc += black_box(g.evaluate(black_box(*t), black_box(s), &latches, &mut out)).rate;
                 // The parts are the caller's, as through the ABI: they must be written.
@@ -172,11 +142,11 @@ fn bench(c: &mut Criterion) {
         g.wind(),
     )
     .unwrap();
-    group.bench_function("rust_f64_vec", |b| {
+    group.bench_function(format!("rust_{name}_vec"), |b| {
         let latches = [Latch::Free; 2];
         let mut out = [ObstacleEval::default(); 2];
         b.iter(|| {
-            let mut acc = 0.0;
+            let mut acc = T::zero();
             for (t, s) in &rust_states {
                 acc += black_box(gv.evaluate(black_box(*t), black_box(s), &latches, &mut out)).rate;
                 black_box(&mut out);
@@ -184,123 +154,31 @@ fn bench(c: &mut Criterion) {
             acc
         });
     });
-    let (config, obstacles) = c_config(gvf_ffi::gvf_f64_config_default());
-    let mut law = MaybeUninit::<GvfLawF64>::uninit();
-    // SAFETY: pointers from live values; `law` is written by init.
-    let status = unsafe {
-        gvf_ffi::gvf_f64_init(
-            law.as_mut_ptr(),
-            &config,
-            obstacles.as_ptr(),
-            2,
-            std::ptr::null_mut(),
-        )
-    };
-    assert_eq!(status, GvfStatus::GvfStatusOk);
-    // SAFETY: init succeeded, so it wrote the storage.
-    let law = unsafe { law.assume_init() };
-    let c_states: Vec<(f64, GvfState<f64>)> = raw
-        .iter()
-        .map(|&[t, x, y, psi]| {
-            (
-                t,
-                GvfState {
-                    position: [x, y],
-                    heading: psi,
-                },
-            )
-        })
-        .collect();
-    let evaluate: EvaluateF64 = black_box(gvf_ffi::gvf_f64_evaluate);
-    group.bench_function("c_abi_f64", |b| {
-        let states = [GvfObstacleState::default(); 2];
-        let mut parts = [part::<f64>(); 2];
-        let mut out = MaybeUninit::uninit();
-        b.iter(|| {
-            let mut acc = 0.0;
-            for (t, s) in &c_states {
-                // SAFETY: pointers from live values and arrays of the stated lengths; `out` is
-                // written on success, which the assertion checks.
-                acc += unsafe {
-                    let st = evaluate(
-                        &law,
-                        black_box(*t),
-                        black_box(s),
-                        states.as_ptr(),
-                        2,
-                        parts.as_mut_ptr(),
-                        2,
-                        out.as_mut_ptr(),
-                        std::ptr::null_mut(),
-                    );
-                    debug_assert_eq!(st, GvfStatus::GvfStatusOk);
-                    black_box(out.assume_init_ref()).rate
-                };
-            }
-            acc
-        });
-    });
-
-    // float
-    let g = core_law::<f32>();
-    let rust_states: Vec<(f32, VehicleState<f32>)> = raw
-        .iter()
-        .map(|&[t, x, y, psi]| {
-            (
-                t as f32,
-                VehicleState::new(Vec2::new(x as f32, y as f32), psi as f32).unwrap(),
-            )
-        })
-        .collect();
-    group.bench_function("rust_f32", |b| {
-        let latches = [Latch::Free; 2];
-        let mut out = [ObstacleEval::default(); 2];
-        b.iter(|| {
-            let mut acc = 0.0;
-            for (t, s) in &rust_states {
-                acc += black_box(g.evaluate(black_box(*t), black_box(s), &latches, &mut out)).rate;
-                // The parts are the caller's, as through the ABI: they must be written.
-                black_box(&mut out);
-            }
-            acc
-        });
-    });
-    let (config, obstacles) = c_config(gvf_ffi::gvf_f32_config_default());
-    let mut law = MaybeUninit::<GvfLawF32>::uninit();
-    // SAFETY: as for double.
-    let status = unsafe {
-        gvf_ffi::gvf_f32_init(
-            law.as_mut_ptr(),
-            &config,
-            obstacles.as_ptr(),
-            2,
-            std::ptr::null_mut(),
-        )
-    };
-    assert_eq!(status, GvfStatus::GvfStatusOk);
-    // SAFETY: init succeeded.
-    let law = unsafe { law.assume_init() };
-    let c_states: Vec<(f32, GvfState<f32>)> = rust_states
+    let (config, obstacles) = c_config::<T>();
+    let law = T::init(&config, &obstacles).unwrap();
+    let c_states: Vec<(T, GvfState<T>)> = rust_states
         .iter()
         .map(|(t, s)| {
+            let position = [s.position.x, s.position.y];
             (
                 *t,
                 GvfState {
-                    position: [s.position.x, s.position.y],
+                    position,
                     heading: s.heading,
                 },
             )
         })
         .collect();
-    let evaluate: EvaluateF32 = black_box(gvf_ffi::gvf_f32_evaluate);
-    group.bench_function("c_abi_f32", |b| {
+    let evaluate = black_box(T::EVALUATE);
+    group.bench_function(format!("c_abi_{name}"), |b| {
         let states = [GvfObstacleState::default(); 2];
-        let mut parts = [part::<f32>(); 2];
+        let mut parts = [abi::part::<T>(); 2];
         let mut out = MaybeUninit::uninit();
         b.iter(|| {
-            let mut acc = 0.0;
+            let mut acc = T::zero();
             for (t, s) in &c_states {
-                // SAFETY: as for double.
+                // SAFETY: pointers from live values and arrays of the stated lengths; `out` is
+                // written on success, which the debug assertion checks.
                 acc += unsafe {
                     let st = evaluate(
                         &law,
@@ -313,13 +191,21 @@ fn bench(c: &mut Criterion) {
                         out.as_mut_ptr(),
                         std::ptr::null_mut(),
                     );
-                    debug_assert_eq!(st, GvfStatus::GvfStatusOk);
+                    debug_assert_eq!(st, gvf_ffi::GvfStatus::GvfStatusOk);
                     black_box(out.assume_init_ref()).rate
                 };
             }
             acc
         });
     });
+}
+
+fn bench(c: &mut Criterion) {
+    let raw = states();
+    let mut group = c.benchmark_group("evaluate_case2");
+    group.throughput(Throughput::Elements(STATES as u64));
+    bench_precision::<f64>(&mut group, &raw);
+    bench_precision::<f32>(&mut group, &raw);
     group.finish();
 }
 

@@ -32,69 +32,88 @@ fn heading_from_course<T: Real>(course: T) -> T {
     lit::<T>(FRAC_PI_2) - course
 }
 
-/// The heading `psi` (rad, counter-clockwise from east) of a course `chi` (rad, clockwise from
-/// north): `psi = pi/2 - chi`. Not wrapped (the law only takes its sine and cosine).
-#[unsafe(no_mangle)]
-pub extern "C" fn gvf_f32_heading_from_course(course: f32) -> f32 {
-    heading_from_course(course)
+/// The convention helpers of one precision: scalar `$t`, then the names.
+macro_rules! conventions {
+    ($t:ty, $heading_from_course:ident, $course_rate:ident, $state_from_ned:ident,
+     $state_from_enu:ident, $paparazzi:ident) => {
+        /// The heading `psi` (rad, counter-clockwise from east) of a course `chi` (rad,
+        /// clockwise from north): `psi = pi/2 - chi`. Not wrapped (the law only takes its sine
+        /// and cosine).
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $heading_from_course(course: $t) -> $t {
+            heading_from_course(course)
+        }
+
+        /// The course rate `chi_dot` (rad/s, clockwise positive, as NED yaw rates are) of a
+        /// commanded rate `r` (counter-clockwise positive): `chi_dot = -r`.
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $course_rate(rate: $t) -> $t {
+            -rate
+        }
+
+        /// The state of a vehicle at `north`, `east` (m, NED) with course `course` (rad,
+        /// clockwise from north): position `{east, north}`, heading `pi/2 - course`.
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $state_from_ned(north: $t, east: $t, course: $t) -> GvfState<$t> {
+            GvfState {
+                position: [east, north],
+                heading: heading_from_course(course),
+            }
+        }
+
+        /// The state of a vehicle at `east`, `north` (m, ENU, as Paparazzi's
+        /// `stateGetPositionEnu_f`) with course `course` (rad, clockwise from north): heading
+        /// `pi/2 - course`.
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $state_from_enu(east: $t, north: $t, course: $t) -> GvfState<$t> {
+            $state_from_ned(north, east, course)
+        }
+
+        /// Sets `config->path`, `config->gains.k_p1`, `config->gains.k_p2` and
+        /// `config->direction` from Paparazzi's `gvf` parameters, so that the law flies
+        /// Paparazzi's field: `kind` is `GVF_PATH_LINE` (`p = {a, b, heading}`),
+        /// `GVF_PATH_ELLIPSE` (`p = {x, y, a, b, alpha}`; a circle is `a = b`) or
+        /// `GVF_PATH_SINUSOID` (`p = {a, b, alpha, w, off, A}`), exactly as in Paparazzi's
+        /// `gvf_trajectory.p` (ENU, m, rad); `ke`, `kn` and `s` are Paparazzi's gains and
+        /// direction. The other fields of `config` are left as they are; `gvf_*_init`
+        /// validates the result. The mapping is tabulated in `docs/c-abi.md`.
+        ///
+        /// # Safety
+        /// Each non-null pointer points to valid memory of its type: `config` writable, the
+        /// `n_p` entries of `p` readable, `error` writable.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $paparazzi(
+            config: *mut GvfConfig<$t>,
+            kind: u32,
+            p: *const $t,
+            n_p: usize,
+            ke: $t,
+            kn: $t,
+            s: i32,
+            error: *mut GvfError,
+        ) -> GvfStatus {
+            // SAFETY: the caller's contract above is the one `paparazzi_at` and `finish` need.
+            unsafe { finish(paparazzi_at(config, kind, p, n_p, ke, kn, s), error) }
+        }
+    };
 }
 
-/// The `double` counterpart of `gvf_f32_heading_from_course`.
-#[unsafe(no_mangle)]
-pub extern "C" fn gvf_f64_heading_from_course(course: f64) -> f64 {
-    heading_from_course(course)
-}
-
-/// The course rate `chi_dot` (rad/s, clockwise positive, as NED yaw rates are) of a commanded
-/// rate `r` (counter-clockwise positive): `chi_dot = -r`.
-#[unsafe(no_mangle)]
-pub extern "C" fn gvf_f32_course_rate(rate: f32) -> f32 {
-    -rate
-}
-
-/// The `double` counterpart of `gvf_f32_course_rate`.
-#[unsafe(no_mangle)]
-pub extern "C" fn gvf_f64_course_rate(rate: f64) -> f64 {
-    -rate
-}
-
-/// The state of a vehicle at `north`, `east` (m, NED) with course `course` (rad, clockwise from
-/// north): position `{east, north}`, heading `pi/2 - course`.
-#[unsafe(no_mangle)]
-pub extern "C" fn gvf_f32_state_from_ned(north: f32, east: f32, course: f32) -> GvfState<f32> {
-    GvfState {
-        position: [east, north],
-        heading: heading_from_course(course),
-    }
-}
-
-/// The `double` counterpart of `gvf_f32_state_from_ned`.
-#[unsafe(no_mangle)]
-pub extern "C" fn gvf_f64_state_from_ned(north: f64, east: f64, course: f64) -> GvfState<f64> {
-    GvfState {
-        position: [east, north],
-        heading: heading_from_course(course),
-    }
-}
-
-/// The state of a vehicle at `east`, `north` (m, ENU, as Paparazzi's `stateGetPositionEnu_f`)
-/// with course `course` (rad, clockwise from north): heading `pi/2 - course`.
-#[unsafe(no_mangle)]
-pub extern "C" fn gvf_f32_state_from_enu(east: f32, north: f32, course: f32) -> GvfState<f32> {
-    GvfState {
-        position: [east, north],
-        heading: heading_from_course(course),
-    }
-}
-
-/// The `double` counterpart of `gvf_f32_state_from_enu`.
-#[unsafe(no_mangle)]
-pub extern "C" fn gvf_f64_state_from_enu(east: f64, north: f64, course: f64) -> GvfState<f64> {
-    GvfState {
-        position: [east, north],
-        heading: heading_from_course(course),
-    }
-}
+conventions!(
+    f32,
+    gvf_f32_heading_from_course,
+    gvf_f32_course_rate,
+    gvf_f32_state_from_ned,
+    gvf_f32_state_from_enu,
+    gvf_f32_paparazzi
+);
+conventions!(
+    f64,
+    gvf_f64_heading_from_course,
+    gvf_f64_course_rate,
+    gvf_f64_state_from_ned,
+    gvf_f64_state_from_enu,
+    gvf_f64_paparazzi
+);
 
 /// Sets `config`'s path, `k_p1`, `k_p2` and direction from Paparazzi's parameters.
 fn paparazzi<T: Real>(
@@ -163,51 +182,6 @@ fn paparazzi<T: Real>(
     }
     config.gains.k_p2 = kn;
     Ok(())
-}
-
-/// Sets `config->path`, `config->gains.k_p1`, `config->gains.k_p2` and `config->direction` from
-/// Paparazzi's `gvf` parameters, so that the law flies Paparazzi's field: `kind` is
-/// `GVF_PATH_LINE` (`p = {a, b, heading}`), `GVF_PATH_ELLIPSE` (`p = {x, y, a, b, alpha}`; a
-/// circle is `a = b`) or `GVF_PATH_SINUSOID` (`p = {a, b, alpha, w, off, A}`), exactly as in
-/// Paparazzi's `gvf_trajectory.p` (ENU, m, rad); `ke`, `kn` and `s` are Paparazzi's gains and
-/// direction. The other fields of `config` are left as they are; `gvf_*_init` validates the
-/// result. The mapping is tabulated in `docs/c-abi.md`.
-///
-/// # Safety
-/// Each non-null pointer points to valid memory of its type: `config` writable, the `n_p`
-/// entries of `p` readable, `error` writable.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn gvf_f32_paparazzi(
-    config: *mut GvfConfig<f32>,
-    kind: u32,
-    p: *const f32,
-    n_p: usize,
-    ke: f32,
-    kn: f32,
-    s: i32,
-    error: *mut GvfError,
-) -> GvfStatus {
-    // SAFETY: the caller's contract above is the one `paparazzi_at` and `finish` need.
-    unsafe { finish(paparazzi_at(config, kind, p, n_p, ke, kn, s), error) }
-}
-
-/// The `double` counterpart of `gvf_f32_paparazzi`.
-///
-/// # Safety
-/// As for `gvf_f32_paparazzi`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn gvf_f64_paparazzi(
-    config: *mut GvfConfig<f64>,
-    kind: u32,
-    p: *const f64,
-    n_p: usize,
-    ke: f64,
-    kn: f64,
-    s: i32,
-    error: *mut GvfError,
-) -> GvfStatus {
-    // SAFETY: the caller's contract above is the one `paparazzi_at` and `finish` need.
-    unsafe { finish(paparazzi_at(config, kind, p, n_p, ke, kn, s), error) }
 }
 
 /// # Safety

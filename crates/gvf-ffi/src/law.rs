@@ -1,11 +1,19 @@
 //! The law behind the ABI: validated once by `gvf_*_init` into storage the caller owns, then
 //! evaluated as often as the control loop needs, with the caller's per-obstacle state.
 
-use core::mem::{align_of, size_of};
+use core::mem::{MaybeUninit, align_of, size_of};
 
+#[cfg(feature = "circle")]
+use gvf_core::Circle;
+#[cfg(feature = "ellipse")]
+use gvf_core::Ellipse;
+#[cfg(feature = "line")]
+use gvf_core::Line;
+#[cfg(feature = "sinusoid")]
+use gvf_core::Sinusoid;
 use gvf_core::{
-    Blend, Circle, Circulation, Ellipse, Gains, Guidance, Hybrid, Latch, Line, Mode, Obstacle,
-    ObstacleEval, Placed, Real, Region, Shape, Sinusoid, TargetMotion, Vec2, VehicleState,
+    Blend, Circulation, Gains, Guidance, Hybrid, Latch, LevelSet, LevelSetEval, Mode, Obstacle,
+    ObstacleEval, Placed, Real, Region, TargetMotion, Vec2, VehicleState,
 };
 
 use crate::status::{Fault, GvfStatus};
@@ -57,15 +65,48 @@ impl<T> AsRef<[Obstacle<T>]> for Obstacles<T> {
     }
 }
 
-/// The path of a law: any built-in shape, placed in the target frame.
-pub(crate) type LawPath<T> = Placed<Shape<T>, T>;
+/// The built-in path kinds of this build, one variant per cargo feature (`line`, `circle`,
+/// `ellipse`, `sinusoid`), so that a kind left out is not linked.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Path<T> {
+    #[cfg(feature = "line")]
+    Line(Line<T>),
+    #[cfg(feature = "circle")]
+    Circle(Circle<T>),
+    #[cfg(feature = "ellipse")]
+    Ellipse(Ellipse<T>),
+    #[cfg(feature = "sinusoid")]
+    Sinusoid(Sinusoid<T>),
+}
+
+impl<T: Real> LevelSet<T> for Path<T> {
+    #[inline]
+    fn eval(&self, p: &Vec2<T>) -> LevelSetEval<T> {
+        match self {
+            #[cfg(feature = "line")]
+            Self::Line(l) => l.eval(p),
+            #[cfg(feature = "circle")]
+            Self::Circle(c) => c.eval(p),
+            #[cfg(feature = "ellipse")]
+            Self::Ellipse(e) => e.eval(p),
+            #[cfg(feature = "sinusoid")]
+            Self::Sinusoid(s) => s.eval(p),
+        }
+    }
+}
+
+/// The path of a law: a built-in kind, placed in the target frame.
+pub(crate) type LawPath<T> = Placed<Path<T>, T>;
 
 /// What the opaque storage holds. `repr(C)` so that `tag` is at offset 0 whatever the rest.
 #[repr(C)]
 pub(crate) struct Law<T> {
     tag: u32,
-    pub(crate) guidance: Guidance<T, LawPath<T>, Obstacles<T>>,
+    pub(crate) guidance: LawGuidance<T>,
 }
+
+/// The core law the storage holds.
+pub(crate) type LawGuidance<T> = Guidance<T, LawPath<T>, Obstacles<T>>;
 
 // The storage must hold the law, on every target this is built for.
 const _: () = assert!(size_of::<Law<f32>>() <= size_of::<GvfLawF32>());
@@ -89,25 +130,36 @@ fn v2<T: Real>(a: [T; 2]) -> Vec2<T> {
     Vec2::new(a[0], a[1])
 }
 
-fn shape<T: Real>(p: &GvfPath<T>) -> Result<Shape<T>, Fault> {
-    let path = |e| Fault::core(e).within("path");
-    let shape = match p.kind {
+/// The path of `p.kind`, if this build has that kind.
+/// The core's refusal of a field of `path`.
+#[cfg(any(feature = "line", feature = "circle", feature = "sinusoid"))]
+fn in_path(e: gvf_core::GvfError) -> Fault {
+    Fault::core(e).within("path")
+}
+
+fn path<T: Real>(p: &GvfPath<T>) -> Result<Path<T>, Fault> {
+    // A kind whose feature is off has no arm here: it is unknown.
+    Ok(match p.kind {
+        #[cfg(feature = "line")]
         k if k == GvfPathKind::GvfPathLine as u32 => {
-            Shape::Line(Line::new(v2(p.point), p.angle).map_err(path)?)
+            Path::Line(Line::new(v2(p.point), p.angle).map_err(in_path)?)
         }
+        #[cfg(feature = "circle")]
         k if k == GvfPathKind::GvfPathCircle as u32 => {
-            Shape::Circle(Circle::new(p.radius).map_err(path)?)
+            Path::Circle(Circle::new(p.radius).map_err(in_path)?)
         }
-        k if k == GvfPathKind::GvfPathEllipse as u32 => Shape::Ellipse(
+        #[cfg(feature = "ellipse")]
+        k if k == GvfPathKind::GvfPathEllipse as u32 => Path::Ellipse(
+            // The core names `a` or `b`; the caller's field is `semi_axes`.
             Ellipse::new(p.semi_axes[0], p.semi_axes[1])
                 .map_err(|e| Fault::named(e, "semi_axes").within("path"))?,
         ),
+        #[cfg(feature = "sinusoid")]
         k if k == GvfPathKind::GvfPathSinusoid as u32 => {
-            Shape::Sinusoid(Sinusoid::new(p.amplitude, p.wavenumber, p.phase).map_err(path)?)
+            Path::Sinusoid(Sinusoid::new(p.amplitude, p.wavenumber, p.phase).map_err(in_path)?)
         }
         _ => return Err(Fault::new(GvfStatus::GvfStatusUnknownValue, "kind").within("path")),
-    };
-    Ok(shape)
+    })
 }
 
 fn obstacle<T: Real>(o: &GvfObstacle<T>, i: usize) -> Result<Obstacle<T>, Fault> {
@@ -133,18 +185,21 @@ fn obstacle<T: Real>(o: &GvfObstacle<T>, i: usize) -> Result<Obstacle<T>, Fault>
     Ok(obstacle)
 }
 
-/// Validates everything and builds the law. Each error names the caller's field.
-pub(crate) fn build<T: Scalar>(
-    c: &GvfConfig<T>,
-    obstacles: &[GvfObstacle<T>],
-) -> Result<Law<T>, Fault> {
-    if obstacles.len() > GVF_MAX_OBSTACLES {
-        return Err(Fault::new(
-            GvfStatus::GvfStatusTooManyObstacles,
-            "n_obstacles",
-        ));
-    }
-    let path = Placed::new(shape(&c.path)?, v2(c.path.offset), c.path.rotation)
+/// The validated configuration but for the obstacles (small: no obstacle list).
+struct Parts<T> {
+    path: LawPath<T>,
+    target: TargetMotion<T>,
+    gains: Gains<T>,
+    blend: Blend<T>,
+    direction: i8,
+}
+
+/// Validates the configuration but for the obstacles. Out of line, as `assemble` is: this one
+/// reaches the float library (a line's `sin_cos`), that one holds the law-sized temporaries,
+/// and the deepest stack is then the larger of the two, not their sum.
+#[inline(never)]
+fn parts<T: Scalar>(c: &GvfConfig<T>) -> Result<Parts<T>, Fault> {
+    let path = Placed::new(path(&c.path)?, v2(c.path.offset), c.path.rotation)
         .map_err(|e| Fault::core(e).within("path"))?;
     let GvfTarget {
         position,
@@ -163,6 +218,33 @@ pub(crate) fn build<T: Scalar>(
     let gains = Gains::new(k_p1, k_p2, k_o1, k_o2).map_err(|e| Fault::core(e).within("gains"))?;
     let GvfBlend { l_p, l_o } = c.blend;
     let blend = Blend::new(l_p, l_o).map_err(|e| Fault::core(e).within("blend"))?;
+    let direction = i8::try_from(c.direction)
+        .map_err(|_| Fault::new(GvfStatus::GvfStatusDirection, "direction"))?;
+    Ok(Parts {
+        path,
+        target,
+        gains,
+        blend,
+        direction,
+    })
+}
+
+/// Validates the obstacles into the law's list and writes the guidance into `*dest`, the
+/// caller's storage. Each error names the caller's field; on error `*dest` may be partly
+/// written (the storage's tag still says it is no law).
+#[inline(never)]
+fn assemble<T: Scalar>(
+    dest: &mut MaybeUninit<LawGuidance<T>>,
+    c: &GvfConfig<T>,
+    parts: &Parts<T>,
+    obstacles: &[GvfObstacle<T>],
+) -> Result<(), Fault> {
+    if obstacles.len() > GVF_MAX_OBSTACLES {
+        return Err(Fault::new(
+            GvfStatus::GvfStatusTooManyObstacles,
+            "n_obstacles",
+        ));
+    }
     let mut list = Obstacles {
         // A valid placeholder for the unused slots, never read (`as_ref` stops at `len`).
         items: [Obstacle::new(Vec2::zeros(), T::one() + T::one(), T::one()).map_err(Fault::core)?;
@@ -172,30 +254,34 @@ pub(crate) fn build<T: Scalar>(
     for (i, (slot, o)) in list.items.iter_mut().zip(obstacles).enumerate() {
         *slot = obstacle(o, i)?;
     }
-    let direction = i8::try_from(c.direction)
-        .map_err(|_| Fault::new(GvfStatus::GvfStatusDirection, "direction"))?;
-    let mut guidance = Guidance::new(path, target, list, gains, blend, c.speed, v2(c.wind))
-        .and_then(|g| g.with_direction(direction))
+    let Parts {
+        path,
+        target,
+        gains,
+        blend,
+        direction,
+    } = *parts;
+    let mut g = Guidance::new(path, target, list, gains, blend, c.speed, v2(c.wind))
         .map_err(Fault::core)?;
+    // The options, each validated by the core; left at the core's default when not given.
+    if direction != 1 {
+        g = g.with_direction(direction).map_err(Fault::core)?;
+    }
     if c.max_turn_rate != T::zero() {
-        guidance = guidance
-            .with_max_turn_rate(c.max_turn_rate)
-            .map_err(Fault::core)?;
+        g = g.with_max_turn_rate(c.max_turn_rate).map_err(Fault::core)?;
     }
     if c.epsilon != T::zero() {
-        guidance = guidance.with_epsilon(c.epsilon).map_err(Fault::core)?;
+        g = g.with_epsilon(c.epsilon).map_err(Fault::core)?;
     }
-    Ok(Law {
-        tag: T::TAG,
-        guidance,
-    })
+    dest.write(g);
+    Ok(())
 }
 
 /// Fills `storage` with the validated law, or marks it not initialised.
 ///
 /// # Safety
-/// `storage` is null or valid for writing `words` 8-byte words, which must hold a `Law<T>`
-/// (checked at compile time for both precisions).
+/// `storage` is null or valid for writing one `GvfLawF32` (for `T = f32`) or `GvfLawF64`,
+/// which holds a `Law<T>` (checked at compile time for both precisions).
 pub(crate) unsafe fn init<T: Scalar>(
     storage: *mut u64,
     config: *const GvfConfig<T>,
@@ -207,9 +293,9 @@ pub(crate) unsafe fn init<T: Scalar>(
     }
     let law = storage.cast::<Law<T>>();
     // SAFETY: `storage` is non-null, aligned for `u64` (hence for `Law<T>`, asserted above)
-    // and by contract writable; the tag is a `u32` at offset 0 of the `repr(C)` `Law<T>`.
-    // Marking first means a failed init leaves storage that later calls refuse.
-    unsafe { law.cast::<u32>().write(0) };
+    // and by contract valid for writing a `Law<T>`, whose `repr(C)` field `tag` this is.
+    // Marked first, so that a failed init leaves storage that later calls refuse.
+    unsafe { (&raw mut (*law).tag).write(0) };
     // SAFETY: null is refused by `as_ref`; otherwise the caller promises one readable,
     // initialised config (every bit pattern of its fields is a valid value).
     let config = unsafe { config.as_ref() }
@@ -218,9 +304,12 @@ pub(crate) unsafe fn init<T: Scalar>(
     // SAFETY: as for `config`, for `n_obstacles` entries.
     let obstacles = unsafe { slice(obstacles, n_obstacles) }
         .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "obstacles"))?;
-    let value = build(config, obstacles)?;
-    // SAFETY: as above; `write` does not drop the uninitialised previous contents.
-    unsafe { law.write(value) };
+    // SAFETY: the `guidance` field of the storage, valid for writes as above, which nothing
+    // else accesses during the call; `MaybeUninit` (same layout) claims nothing of its bytes.
+    let guidance = unsafe { &mut *(&raw mut (*law).guidance).cast::<MaybeUninit<_>>() };
+    assemble(guidance, config, &parts(config)?, obstacles)?;
+    // SAFETY: as for the first write; `assemble` succeeded: the storage holds a whole law.
+    unsafe { (&raw mut (*law).tag).write(T::TAG) };
     Ok(())
 }
 
@@ -282,38 +371,53 @@ fn state<T: Real>(s: &GvfState<T>) -> Result<VehicleState<T>, Fault> {
     VehicleState::new(v2(s.position), s.heading).map_err(|e| Fault::core(e).within("state"))
 }
 
-/// The caller's obstacle states as the core's latches (fixed capacity, no heap).
-fn latches(states: &[GvfObstacleState], n: usize) -> Result<[Latch; GVF_MAX_OBSTACLES], Fault> {
-    if states.len() < n {
+/// The caller's obstacle states as the core's latches, written in place into `out` (one per
+/// obstacle of the law): no array is returned by value through the hot call.
+#[inline]
+fn latches(states: &[GvfObstacleState], out: &mut [Latch]) -> Result<(), Fault> {
+    if states.len() < out.len() {
         return Err(Fault::new(GvfStatus::GvfStatusTooShort, "n_states"));
     }
-    let mut out = [Latch::Free; GVF_MAX_OBSTACLES];
-    for (i, (slot, s)) in out.iter_mut().zip(states).take(n).enumerate() {
-        let unknown = |name| Fault::new(GvfStatus::GvfStatusUnknownValue, name).at("states", i);
+    for (i, (slot, s)) in out.iter_mut().zip(states).enumerate() {
         // The values of `GvfLatch` and `GvfMode` (asserted below).
         *slot = match s.latch {
             0 => Latch::Free,
             1 => Latch::Ccw,
             2 => Latch::Cw,
-            3 => {
-                let mode = match s.mode {
-                    0 => Mode::Blend,
-                    1 => Mode::Circulate,
-                    _ => return Err(unknown("mode")),
-                };
-                let h = Hybrid::from_parts(mode, s.sign, s.octant, s.winding).ok_or_else(|| {
-                    unknown(if matches!(s.sign, 1 | -1) {
-                        "octant"
-                    } else {
-                        "sign"
-                    })
-                })?;
-                Latch::Hybrid(h)
-            }
-            _ => return Err(unknown("latch")),
+            _ => Latch::Hybrid(hybrid(*s).ok_or_else(|| unknown_state(*s, i))?),
         };
     }
-    Ok(out)
+    Ok(())
+}
+
+/// A `hybrid` state (`latch` 3) with values an encounter has; `None` otherwise.
+#[inline]
+fn hybrid(s: GvfObstacleState) -> Option<Hybrid> {
+    let mode = match s.mode {
+        0 => Mode::Blend,
+        1 => Mode::Circulate,
+        _ => return None,
+    };
+    if s.latch == GvfLatch::GvfLatchHybrid as u8 {
+        Hybrid::from_parts(mode, s.sign, s.octant, s.winding)
+    } else {
+        None
+    }
+}
+
+/// The refusal of obstacle state `i`, naming its first field that no encounter has.
+#[cold]
+fn unknown_state(s: GvfObstacleState, i: usize) -> Fault {
+    let name = if s.latch != GvfLatch::GvfLatchHybrid as u8 {
+        "latch"
+    } else if s.mode > 1 {
+        "mode"
+    } else if !matches!(s.sign, 1 | -1) {
+        "sign"
+    } else {
+        "octant"
+    };
+    Fault::new(GvfStatus::GvfStatusUnknownValue, name).at("states", i)
 }
 
 const _: () = assert!(
@@ -398,7 +502,8 @@ pub(crate) unsafe fn update_states<T: Scalar>(
     // At most `GVF_MAX_OBSTACLES` (init checked it); the `min` lets the compiler see it, so
     // that the slicing below has no panic path.
     let n = g.obstacles().len().min(GVF_MAX_OBSTACLES);
-    let mut l = latches(states, n)?;
+    let mut l = [Latch::Free; GVF_MAX_OBSTACLES];
+    latches(states, &mut l[..n])?;
     let changed = g.update_latches(t, &s, &mut l[..n]);
     for (slot, &latch) in states.iter_mut().zip(&l[..n]) {
         *slot = latch_out(latch);
@@ -441,16 +546,24 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
     // SAFETY: forwarded contract for `n_states` entries.
     let states = unsafe { slice(states, n_states) }
         .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "states"))?;
+    // As in `update_states`: the `min` removes the slicing's panic paths.
+    let n = g.obstacles().len().min(GVF_MAX_OBSTACLES);
+    let mut l = [Latch::Free; GVF_MAX_OBSTACLES];
+    latches(states, &mut l[..n])?;
     // SAFETY: forwarded contract for `n_out` entries.
     let obstacle_out = unsafe { slice_mut(obstacle_out, n_out) }
         .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "obstacle_out"))?;
-    // As in `update_states`: the `min` removes the slicing's panic paths.
-    let n = g.obstacles().len().min(GVF_MAX_OBSTACLES);
-    let l = latches(states, n)?;
-    let mut parts = [ObstacleEval::default(); GVF_MAX_OBSTACLES];
+    // The core's parts, for the `m` obstacles the caller asked for and no more.
     let m = n.min(obstacle_out.len());
-    let ev = g.evaluate(t, &s, &l[..n], &mut parts[..m]);
-    for (slot, p) in obstacle_out.iter_mut().zip(&parts[..m]) {
+    let mut buf = [const { MaybeUninit::<ObstacleEval<T>>::uninit() }; GVF_MAX_OBSTACLES];
+    for slot in &mut buf[..m] {
+        slot.write(ObstacleEval::default());
+    }
+    // SAFETY: the first `m <= GVF_MAX_OBSTACLES` entries of `buf` were initialised just above,
+    // and `MaybeUninit<A>` has the layout of `A`.
+    let parts = unsafe { core::slice::from_raw_parts_mut(buf.as_mut_ptr().cast(), m) };
+    let ev = g.evaluate(t, &s, &l[..n], parts);
+    for (slot, p) in obstacle_out.iter_mut().zip(&*parts) {
         *slot = GvfObstacleEval {
             phi_o: p.phi_o,
             s_p: p.s_p,

@@ -18,12 +18,22 @@
 //! ```
 //!
 //! Build for firmware without `std`: `cargo build -p gvf-ffi --release --no-default-features
-//! --features libm --target thumbv7em-none-eabihf` gives `libgvf_ffi.a`.
+//! --features libm,paths --target thumbv7em-none-eabihf` gives `libgvf_ffi.a`; name only the
+//! path kinds flown (`--features libm,circle,line`) and the others are not linked.
 #![no_std]
 #![warn(missing_docs)]
 
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!("gvf-ffi needs the `std` or the `libm` feature (as gvf-core does)");
+#[cfg(not(any(
+    feature = "line",
+    feature = "circle",
+    feature = "ellipse",
+    feature = "sinusoid"
+)))]
+compile_error!(
+    "gvf-ffi needs a path kind: a feature `line`, `circle`, `ellipse` or `sinusoid` (all: `paths`)"
+);
 
 pub mod api;
 pub mod convention;

@@ -111,7 +111,9 @@ impl Fault {
         Self::new(status, name)
     }
 
-    /// The report: `scope[index].name`, cut to fit.
+    /// The report: `scope[index].name`, cut to fit (out of line: refusals are rare).
+    #[cold]
+    #[inline(never)]
     fn report(self) -> GvfError {
         let mut report = GvfError {
             status: self.status,
@@ -158,6 +160,7 @@ fn decimal(mut i: usize, buf: &mut [u8; 20]) -> &[u8] {
 ///
 /// # Safety
 /// `error` is null or points to writable memory for one `GvfError`.
+#[inline]
 pub(crate) unsafe fn finish(result: Result<(), Fault>, error: *mut GvfError) -> GvfStatus {
     let report = match result {
         Ok(()) => GvfError {

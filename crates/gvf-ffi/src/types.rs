@@ -9,7 +9,9 @@
 /// Which built-in path `phi = 0` the law follows (the values of `GvfPath::kind`).
 ///
 /// 0 is deliberately no kind, so that a zero-initialised configuration fails validation
-/// instead of following a line nobody asked for.
+/// instead of following a line nobody asked for. Each kind is a cargo feature of the library
+/// (`line`, `circle`, `ellipse`, `sinusoid`); a kind the library was built without is refused by
+/// `gvf_*_init` as unknown.
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GvfPathKind {

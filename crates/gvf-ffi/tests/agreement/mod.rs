@@ -1,18 +1,16 @@
 //! Through the C ABI the law gives the core's results bit for bit, in `double` and `float`, for
 //! every field of the configuration mapped onto the core's own constructors.
 
-use core::ptr;
-
 use gvf_core::{
     Blend, Circulation, Ellipse, Gains, Guidance, Latch, Mode, Obstacle, ObstacleEval, Placed,
     Region, Shape, Sinusoid, TargetMotion, Unicycle, Vec2, VehicleState,
 };
 use gvf_ffi::{
-    GvfCirculation, GvfConfig, GvfEvaluation, GvfObstacle, GvfObstacleEval, GvfObstacleState,
-    GvfPathKind, GvfRegion, GvfState, GvfStatus, gvf_f32_evaluate, gvf_f32_update_states,
+    GvfCirculation, GvfConfig, GvfEvaluation, GvfObstacle, GvfObstacleState, GvfPathKind,
+    GvfRegion, GvfState,
 };
 
-use crate::common::{Rng, evaluate_f64, init_f32, init_f64, update_f64};
+use crate::common::{Abi, Rng, case2_config, part};
 
 /// Every field set away from its default: a placed ellipse travelled clockwise around a turning
 /// target in wind, a turn-rate limit, a moving obstacle with its own gains, `auto` circulation.
@@ -194,7 +192,7 @@ fn assert_same(ffi: &GvfEvaluation<f64>, core: &gvf_core::Evaluation<f64>) {
 #[test]
 fn double_law_is_the_core_law_bit_for_bit() {
     let (c, obstacles) = rich_config();
-    let law = init_f64(&c, &obstacles).unwrap();
+    let law = f64::init(&c, &obstacles).unwrap();
     let g = core_law(&c, &obstacles);
     let mut rng = Rng(0x1234_5678_9abc_def1);
     let mut latches = [Latch::Free; 3];
@@ -217,20 +215,12 @@ fn double_law_is_the_core_law_bit_for_bit() {
             heading: psi,
         };
         g.update_latches(t, &s, &mut latches);
-        update_f64(&law, t, &cs, &mut states);
+        f64::update_states(&law, t, &cs, &mut states);
         assert_eq!(states, latches.map(state_of));
         let mut parts = [ObstacleEval::default(); 3];
         let expected = g.evaluate(t, &s, &latches, &mut parts);
-        let mut ffi_parts = [GvfObstacleEval {
-            phi_o: 0.0,
-            s_p: 0.0,
-            r_od: 0.0,
-            sign: 0.0,
-            m_od: [0.0; 2],
-            region: GvfRegion::GvfRegionSafe,
-            mode: gvf_ffi::GvfMode::GvfModeBlend,
-        }; 3];
-        let got = evaluate_f64(&law, t, &cs, &states, &mut ffi_parts).unwrap();
+        let mut ffi_parts = [part::<f64>(); 3];
+        let got = f64::evaluate(&law, t, &cs, &states, &mut ffi_parts).unwrap();
         assert_same(&got, &expected);
         for (f, p) in ffi_parts.iter().zip(&parts) {
             assert_eq!(
@@ -254,7 +244,7 @@ fn double_law_is_the_core_law_bit_for_bit() {
 
 #[test]
 fn float_law_is_the_core_law_bit_for_bit() {
-    let mut c = crate::common::case2_config_f32();
+    let mut c = case2_config::<f32>();
     c.max_turn_rate = 0.2;
     let o = |center: [f32; 2], r1: f32, r2: f32| GvfObstacle {
         center,
@@ -267,7 +257,7 @@ fn float_law_is_the_core_law_bit_for_bit() {
         own_gains: 0,
     };
     let obstacles = [o([30.0, 20.0], 8.0, 3.0), o([40.0, 50.0], 6.0, 2.0)];
-    let law = init_f32(&c, &obstacles).unwrap();
+    let law = f32::init(&c, &obstacles).unwrap();
     let core_obstacles = [
         Obstacle::new(Vec2::new(30.0f32, 20.0), 8.0, 3.0)
             .unwrap()
@@ -312,38 +302,10 @@ fn float_law_is_the_core_law_bit_for_bit() {
             heading: s.heading,
         };
         g.update_latches(t, &s, &mut latches);
-        // SAFETY: pointers from live references and arrays of the stated lengths.
-        let status = unsafe {
-            gvf_f32_update_states(
-                &law,
-                t,
-                &cs,
-                states.as_mut_ptr(),
-                2,
-                ptr::null_mut(),
-                ptr::null_mut(),
-            )
-        };
-        assert_eq!(status, GvfStatus::GvfStatusOk);
+        f32::update_states(&law, t, &cs, &mut states);
         assert_eq!(states, latches.map(state_of));
         let expected = g.evaluate(t, &s, &latches, &mut []);
-        let mut out = core::mem::MaybeUninit::uninit();
-        // SAFETY: as above; `out` is written by the call on success.
-        let got = unsafe {
-            let status = gvf_f32_evaluate(
-                &law,
-                t,
-                &cs,
-                states.as_ptr(),
-                2,
-                ptr::null_mut(),
-                0,
-                out.as_mut_ptr(),
-                ptr::null_mut(),
-            );
-            assert_eq!(status, GvfStatus::GvfStatusOk);
-            out.assume_init()
-        };
+        let got = f32::evaluate(&law, t, &cs, &states, &mut []).unwrap();
         assert_eq!(got.rate.to_bits(), expected.rate.to_bits());
         assert_eq!(got.phi.to_bits(), expected.phi.to_bits());
         assert_eq!(got.s_p.to_bits(), expected.s_p.to_bits());
@@ -384,7 +346,7 @@ fn hybrid_closed_loop_is_the_core_bit_for_bit() {
         own_gains: 0,
     };
     let obstacles = [o([35.0, 5.0], 10.0, 3.0), o([65.0, -18.0], 12.0, 5.0)];
-    let law = init_f64(&c, &obstacles).unwrap();
+    let law = f64::init(&c, &obstacles).unwrap();
     let core_obstacles = obstacles.map(|o| {
         Obstacle::new(Vec2::from(o.center), o.reactive_radius, o.repulsive_radius)
             .unwrap()
@@ -420,16 +382,16 @@ fn hybrid_closed_loop_is_the_core_bit_for_bit() {
     for k in 0..12_500 {
         let t = f64::from(k) * dt;
         let (next, ev) = vehicle.step(&g, t, dt, &s, &mut latches, &mut out);
-        let switched = update_f64(&law, t, &c_state(&cs), &mut states);
+        let switched = f64::update_states(&law, t, &c_state(&cs), &mut states);
         assert_eq!(states, latches.map(state_of), "step {k}");
         assert_eq!(switched, ev.flags.switched, "step {k}");
-        let start_ev = evaluate_f64(&law, t, &c_state(&cs), &states, &mut []).unwrap();
+        let start_ev = f64::evaluate(&law, t, &c_state(&cs), &states, &mut []).unwrap();
         assert_same(&start_ev, &ev);
         let mut first = Some(start_ev.rate);
         let c_next = vehicle.rk4_step(t, dt, &cs, |tau, st| match first.take() {
             Some(r) => r,
             None => {
-                evaluate_f64(&law, tau, &c_state(st), &states, &mut [])
+                f64::evaluate(&law, tau, &c_state(st), &states, &mut [])
                     .unwrap()
                     .rate
             }

@@ -5,14 +5,11 @@
 use core::ptr;
 
 use gvf_ffi::{
-    GVF_MAX_OBSTACLES, GvfCirculation, GvfObstacleEval, GvfObstacleState, GvfState, GvfStatus,
+    GVF_MAX_OBSTACLES, GvfCirculation, GvfObstacleState, GvfPathKind, GvfState, GvfStatus,
     gvf_f32_evaluate, gvf_f64_evaluate, gvf_f64_init, gvf_f64_update_states, gvf_status_message,
 };
 
-use crate::common::{
-    case2_config, case2_config_f32, case2_obstacles, evaluate_f64, init_f32, init_f64, no_error,
-    parameter, zeroed_f32, zeroed_f64,
-};
+use crate::common::{Abi, case2_config, case2_obstacles, no_error, parameter, part};
 
 const CCW: u32 = GvfCirculation::GvfCirculationCcw as u32;
 const AUTO: u32 = GvfCirculation::GvfCirculationAuto as u32;
@@ -22,21 +19,21 @@ fn refusal(
     config: &gvf_ffi::GvfConfig<f64>,
     obstacles: &[gvf_ffi::GvfObstacle<f64>],
 ) -> (GvfStatus, String, i32) {
-    let e = init_f64(config, obstacles).expect_err("init must refuse");
+    let e = f64::init(config, obstacles).expect_err("init must refuse");
     (e.status, parameter(&e), e.obstacle)
 }
 
 #[test]
 fn nan_speed_is_named() {
-    let mut c = case2_config();
+    let mut c = case2_config::<f64>();
     c.speed = f64::NAN;
-    let r = refusal(&c, &case2_obstacles([CCW, CCW]));
+    let r = refusal(&c, &case2_obstacles::<f64>([CCW, CCW]));
     assert_eq!(r, (GvfStatus::GvfStatusNonFinite, "speed".into(), -1));
 }
 
 #[test]
 fn nan_in_each_struct_is_named_with_its_struct() {
-    let obstacles = case2_obstacles([CCW, CCW]);
+    let obstacles = case2_obstacles::<f64>([CCW, CCW]);
     let cases: [(fn(&mut gvf_ffi::GvfConfig<f64>), &str); 6] = [
         (|c| c.path.radius = f64::NAN, "path.radius"),
         (|c| c.path.offset[1] = f64::INFINITY, "path.offset"),
@@ -46,7 +43,7 @@ fn nan_in_each_struct_is_named_with_its_struct() {
         (|c| c.wind[0] = f64::NAN, "wind"),
     ];
     for (set, name) in cases {
-        let mut c = case2_config();
+        let mut c = case2_config::<f64>();
         set(&mut c);
         assert_eq!(
             refusal(&c, &obstacles),
@@ -56,7 +53,7 @@ fn nan_in_each_struct_is_named_with_its_struct() {
     let mut o = obstacles;
     o[1].center[0] = f64::NAN;
     assert_eq!(
-        refusal(&case2_config(), &o),
+        refusal(&case2_config::<f64>(), &o),
         (
             GvfStatus::GvfStatusNonFinite,
             "obstacles[1].center".into(),
@@ -67,26 +64,26 @@ fn nan_in_each_struct_is_named_with_its_struct() {
 
 #[test]
 fn slower_than_the_target_or_an_obstacle() {
-    let mut c = case2_config();
+    let mut c = case2_config::<f64>();
     c.target.velocity = [1.0, 0.0];
     assert_eq!(
-        refusal(&c, &case2_obstacles([CCW, CCW])),
+        refusal(&c, &case2_obstacles::<f64>([CCW, CCW])),
         (GvfStatus::GvfStatusSlowerThanTarget, "speed".into(), -1)
     );
-    let mut o = case2_obstacles([CCW, CCW]);
+    let mut o = case2_obstacles::<f64>([CCW, CCW]);
     o[0].velocity = [0.0, -1.5];
     assert_eq!(
-        refusal(&case2_config(), &o).0,
+        refusal(&case2_config::<f64>(), &o).0,
         GvfStatus::GvfStatusSlowerThanObstacle
     );
 }
 
 #[test]
 fn radii_order_names_the_obstacle() {
-    let mut o = case2_obstacles([CCW, CCW]);
+    let mut o = case2_obstacles::<f64>([CCW, CCW]);
     o[1].repulsive_radius = 6.0;
     assert_eq!(
-        refusal(&case2_config(), &o),
+        refusal(&case2_config::<f64>(), &o),
         (
             GvfStatus::GvfStatusRadiiOrder,
             "obstacles[1].repulsive_radius".into(),
@@ -94,33 +91,24 @@ fn radii_order_names_the_obstacle() {
         )
     );
     // The same in float.
-    let mut o32: Vec<gvf_ffi::GvfObstacle<f32>> = case2_obstacles([CCW, CCW])
-        .iter()
-        .map(|o| gvf_ffi::GvfObstacle {
-            center: [o.center[0] as f32, o.center[1] as f32],
-            velocity: [0.0; 2],
-            reactive_radius: o.reactive_radius as f32,
-            repulsive_radius: o.repulsive_radius as f32,
-            k_o1: 0.0,
-            k_o2: 0.0,
-            circulation: o.circulation,
-            own_gains: 0,
-        })
-        .collect();
+    let mut o32 = case2_obstacles::<f32>([CCW, CCW]);
     o32[0].repulsive_radius = 9.0;
-    let e = init_f32(&case2_config_f32(), &o32).unwrap_err();
+    let e = f32::init(&case2_config::<f32>(), &o32).unwrap_err();
     assert_eq!(e.status, GvfStatus::GvfStatusRadiiOrder);
     assert_eq!(parameter(&e), "obstacles[0].repulsive_radius");
 }
 
 #[test]
 fn own_gains_are_validated_only_when_used() {
-    let mut o = case2_obstacles([CCW, CCW]);
+    let mut o = case2_obstacles::<f64>([CCW, CCW]);
     o[0].k_o2 = -1.0;
-    assert!(init_f64(&case2_config(), &o).is_ok(), "own_gains = 0");
+    assert!(
+        f64::init(&case2_config::<f64>(), &o).is_ok(),
+        "own_gains = 0"
+    );
     o[0].own_gains = 1;
     assert_eq!(
-        refusal(&case2_config(), &o),
+        refusal(&case2_config::<f64>(), &o),
         (
             GvfStatus::GvfStatusNotPositive,
             "obstacles[0].k_o2".into(),
@@ -132,7 +120,7 @@ fn own_gains_are_validated_only_when_used() {
 #[test]
 fn enum_fields_with_unknown_values_are_refused() {
     // A zero-initialised configuration has no path kind.
-    let mut c = case2_config();
+    let mut c = case2_config::<f64>();
     c.path.kind = 0;
     assert_eq!(
         refusal(&c, &[]),
@@ -140,9 +128,9 @@ fn enum_fields_with_unknown_values_are_refused() {
     );
     c.path.kind = 99;
     assert_eq!(refusal(&c, &[]).0, GvfStatus::GvfStatusUnknownValue);
-    let mut o = case2_obstacles([CCW, 4]);
+    let mut o = case2_obstacles::<f64>([CCW, 4]);
     assert_eq!(
-        refusal(&case2_config(), &o),
+        refusal(&case2_config::<f64>(), &o),
         (
             GvfStatus::GvfStatusUnknownValue,
             "obstacles[1].circulation".into(),
@@ -150,7 +138,7 @@ fn enum_fields_with_unknown_values_are_refused() {
         )
     );
     o[1].circulation = AUTO;
-    let law = init_f64(&case2_config(), &o).unwrap();
+    let law = f64::init(&case2_config::<f64>(), &o).unwrap();
     let s = GvfState {
         position: [30.0, 25.0],
         heading: 0.0,
@@ -162,7 +150,7 @@ fn enum_fields_with_unknown_values_are_refused() {
             ..Default::default()
         },
     ];
-    let e = evaluate_f64(&law, 0.0, &s, &states, &mut []).unwrap_err();
+    let e = f64::evaluate(&law, 0.0, &s, &states, &mut []).unwrap_err();
     assert_eq!(e.status, GvfStatus::GvfStatusUnknownValue);
     assert_eq!(parameter(&e), "states[1].latch");
     assert_eq!(e.obstacle, 1);
@@ -180,14 +168,14 @@ fn enum_fields_with_unknown_values_are_refused() {
         (hybrid(0, -1, 8), "states[0].octant"),
     ] {
         let e =
-            evaluate_f64(&law, 0.0, &s, &[bad, GvfObstacleState::default()], &mut []).unwrap_err();
+            f64::evaluate(&law, 0.0, &s, &[bad, GvfObstacleState::default()], &mut []).unwrap_err();
         assert_eq!(
             (e.status, parameter(&e).as_str()),
             (GvfStatus::GvfStatusUnknownValue, name)
         );
     }
     assert!(
-        evaluate_f64(
+        f64::evaluate(
             &law,
             0.0,
             &s,
@@ -198,10 +186,44 @@ fn enum_fields_with_unknown_values_are_refused() {
     );
 }
 
+/// Each path kind is a cargo feature: a kind built in is flown, one left out is refused as
+/// unknown (`cargo test -p gvf-ffi --no-default-features --features std,circle,line --test lib
+/// path_kinds` checks the second half).
+#[test]
+fn path_kinds_left_out_of_the_build_are_unknown() {
+    let kinds = [
+        (GvfPathKind::GvfPathLine, cfg!(feature = "line")),
+        (GvfPathKind::GvfPathCircle, cfg!(feature = "circle")),
+        (GvfPathKind::GvfPathEllipse, cfg!(feature = "ellipse")),
+        (GvfPathKind::GvfPathSinusoid, cfg!(feature = "sinusoid")),
+    ];
+    for (kind, built) in kinds {
+        let mut c = case2_config::<f64>();
+        c.path.kind = kind as u32;
+        c.path.semi_axes = [6.0, 4.0];
+        c.path.amplitude = 2.0;
+        c.path.wavenumber = 0.1;
+        match f64::init(&c, &[]) {
+            Ok(_) => assert!(built, "{kind:?} is not built but was accepted"),
+            Err(e) => {
+                assert!(
+                    !built,
+                    "{kind:?} is built but was refused: {}",
+                    parameter(&e)
+                );
+                assert_eq!(
+                    (e.status, parameter(&e).as_str()),
+                    (GvfStatus::GvfStatusUnknownValue, "path.kind")
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn direction_other_than_plus_or_minus_one() {
     for d in [0, 2, -2, 1000] {
-        let mut c = case2_config();
+        let mut c = case2_config::<f64>();
         c.direction = d;
         assert_eq!(
             refusal(&c, &[]),
@@ -212,21 +234,21 @@ fn direction_other_than_plus_or_minus_one() {
 
 #[test]
 fn turn_rate_limit_zero_is_none_negative_is_refused() {
-    let mut c = case2_config();
+    let mut c = case2_config::<f64>();
     c.max_turn_rate = -0.5;
     assert_eq!(
         refusal(&c, &[]),
         (GvfStatus::GvfStatusNotPositive, "max_turn_rate".into(), -1)
     );
     c.max_turn_rate = 0.0;
-    assert!(init_f64(&c, &[]).is_ok());
+    assert!(f64::init(&c, &[]).is_ok());
 }
 
 #[test]
 fn null_pointers_and_lengths_are_checked() {
-    let c = case2_config();
-    let o = case2_obstacles([CCW, AUTO]);
-    let mut law = zeroed_f64();
+    let c = case2_config::<f64>();
+    let o = case2_obstacles::<f64>([CCW, AUTO]);
+    let mut law = f64::zeroed();
     let mut e = no_error();
     // SAFETY (all calls below): every non-null pointer is a live reference; null ones are what
     // is tested.
@@ -255,27 +277,19 @@ fn null_pointers_and_lengths_are_checked() {
         (GvfStatus::GvfStatusTooManyObstacles, "n_obstacles")
     );
 
-    let law = init_f64(&c, &o).unwrap();
+    let law = f64::init(&c, &o).unwrap();
     let s = GvfState {
         position: [20.0, 60.0],
         heading: -1.5,
     };
     let states = [GvfObstacleState::default(); 2];
     // Fewer states than obstacles.
-    let err = evaluate_f64(&law, 0.0, &s, &states[..1], &mut []).unwrap_err();
+    let err = f64::evaluate(&law, 0.0, &s, &states[..1], &mut []).unwrap_err();
     assert_eq!(
         (err.status, parameter(&err).as_str()),
         (GvfStatus::GvfStatusTooShort, "n_states")
     );
-    let mut parts = [GvfObstacleEval {
-        phi_o: 0.0,
-        s_p: 0.0,
-        r_od: 0.0,
-        sign: 0.0,
-        m_od: [0.0; 2],
-        region: gvf_ffi::GvfRegion::GvfRegionSafe,
-        mode: gvf_ffi::GvfMode::GvfModeBlend,
-    }; 2];
+    let mut parts = [part::<f64>(); 2];
     let mut out = core::mem::MaybeUninit::uninit();
     let calls = [
         (
@@ -395,28 +409,28 @@ fn null_pointers_and_lengths_are_checked() {
 
 #[test]
 fn non_finite_state_or_time_is_refused() {
-    let law = init_f64(&case2_config(), &case2_obstacles([CCW, CCW])).unwrap();
+    let law = f64::init(&case2_config::<f64>(), &case2_obstacles::<f64>([CCW, CCW])).unwrap();
     let states = [GvfObstacleState::default(); 2];
     let mut s = GvfState {
         position: [20.0, f64::NAN],
         heading: 0.0,
     };
-    let e = evaluate_f64(&law, 0.0, &s, &states, &mut []).unwrap_err();
+    let e = f64::evaluate(&law, 0.0, &s, &states, &mut []).unwrap_err();
     assert_eq!(
         (e.status, parameter(&e).as_str()),
         (GvfStatus::GvfStatusNonFinite, "state.position")
     );
     s.position[1] = 0.0;
     s.heading = f64::INFINITY;
-    let e = evaluate_f64(&law, 0.0, &s, &states, &mut []).unwrap_err();
+    let e = f64::evaluate(&law, 0.0, &s, &states, &mut []).unwrap_err();
     assert_eq!(parameter(&e), "state.heading");
     s.heading = 0.0;
-    let e = evaluate_f64(&law, f64::NAN, &s, &states, &mut []).unwrap_err();
+    let e = f64::evaluate(&law, f64::NAN, &s, &states, &mut []).unwrap_err();
     assert_eq!(
         (e.status, parameter(&e).as_str()),
         (GvfStatus::GvfStatusNonFinite, "t")
     );
-    assert!(evaluate_f64(&law, 1.0, &s, &states, &mut []).is_ok());
+    assert!(f64::evaluate(&law, 1.0, &s, &states, &mut []).is_ok());
 }
 
 #[test]
@@ -427,20 +441,20 @@ fn storage_that_init_did_not_fill_is_refused() {
         heading: -1.5,
     };
     // Never initialised (zeroed, as a C static).
-    let law = zeroed_f64();
-    let e = evaluate_f64(&law, 0.0, &s, &states, &mut []).unwrap_err();
+    let law = f64::zeroed();
+    let e = f64::evaluate(&law, 0.0, &s, &states, &mut []).unwrap_err();
     assert_eq!(e.status, GvfStatus::GvfStatusNotInitialised);
     // A failed init leaves it refused, even where a good law was before.
-    let mut law = init_f64(&case2_config(), &case2_obstacles([CCW, CCW])).unwrap();
-    let mut bad = case2_config();
+    let mut law = f64::init(&case2_config::<f64>(), &case2_obstacles::<f64>([CCW, CCW])).unwrap();
+    let mut bad = case2_config::<f64>();
     bad.speed = -1.0;
     // SAFETY: pointers from live references.
     let status = unsafe { gvf_f64_init(&raw mut law, &bad, ptr::null(), 0, ptr::null_mut()) };
     assert_eq!(status, GvfStatus::GvfStatusNotPositive);
-    let e = evaluate_f64(&law, 0.0, &s, &states, &mut []).unwrap_err();
+    let e = f64::evaluate(&law, 0.0, &s, &states, &mut []).unwrap_err();
     assert_eq!(e.status, GvfStatus::GvfStatusNotInitialised);
     // A float law is not a double law: zeroed f32 storage is refused by the f32 entry point.
-    let law32 = zeroed_f32();
+    let law32 = f32::zeroed();
     let s32 = GvfState {
         position: [20.0f32, 60.0],
         heading: -1.5,

@@ -7,7 +7,7 @@ use core::ptr;
 
 use gvf_ffi::{GvfPathKind, GvfState, GvfStatus, gvf_f64_paparazzi};
 
-use crate::common::{Rng, evaluate_f64, init_f64, no_error, parameter};
+use crate::common::{Abi, Rng, no_error, parameter};
 
 /// Paparazzi's `phi`, gradient and Hessian `[h11, h12, h22]` at `(x, y)` for trajectory `p`.
 fn pprz_level_set(kind: GvfPathKind, p: &[f64], x: f64, y: f64) -> (f64, [f64; 2], [f64; 3]) {
@@ -147,7 +147,7 @@ fn the_law_flies_paparazzis_field() {
                 )
             };
             assert_eq!(status, GvfStatus::GvfStatusOk);
-            let law = init_f64(&c, &[]).unwrap();
+            let law = f64::init(&c, &[]).unwrap();
             let mut compared = 0;
             for _ in 0..3000 {
                 let (x, y) = (rng.range(-150.0, 150.0), rng.range(-150.0, 150.0));
@@ -159,7 +159,7 @@ fn the_law_flies_paparazzis_field() {
                     position: [x, y],
                     heading: gvf_ffi::gvf_f64_heading_from_course(chi),
                 };
-                let ev = evaluate_f64(&law, 0.0, &state, &[], &mut []).unwrap();
+                let ev = f64::evaluate(&law, 0.0, &state, &[], &mut []).unwrap();
                 assert!(
                     (ev.rate - omega).abs() <= 1e-9 * (1.0 + omega.abs()),
                     "{kind:?} s = {s}: ours {} Paparazzi {omega} at ({x}, {y}), chi {chi}",
@@ -273,7 +273,7 @@ fn paparazzi_parameters_are_checked() {
     };
     assert_eq!(status, GvfStatus::GvfStatusOk);
     c.speed = 10.0;
-    let err = init_f64(&c, &[]).unwrap_err();
+    let err = f64::init(&c, &[]).unwrap_err();
     assert_eq!(err.status, GvfStatus::GvfStatusNotPositive);
     assert_eq!(parameter(&err), "path.semi_axes");
 }

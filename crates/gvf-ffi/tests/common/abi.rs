@@ -1,0 +1,195 @@
+//! The two precisions of the ABI behind one trait, so that the tests and the bench write each
+//! use of an entry point once, generic over `f32` and `f64`.
+
+use core::mem::MaybeUninit;
+
+use gvf_core::Real;
+use gvf_ffi::{
+    GvfConfig, GvfError, GvfEvaluation, GvfLawF32, GvfLawF64, GvfMode, GvfObstacle,
+    GvfObstacleEval, GvfObstacleState, GvfRegion, GvfState, GvfStatus,
+};
+
+/// `gvf_*_init`.
+pub type Init<T, L> = unsafe extern "C" fn(
+    *mut L,
+    *const GvfConfig<T>,
+    *const GvfObstacle<T>,
+    usize,
+    *mut GvfError,
+) -> GvfStatus;
+
+/// `gvf_*_update_states`.
+pub type UpdateStates<T, L> = unsafe extern "C" fn(
+    *const L,
+    T,
+    *const GvfState<T>,
+    *mut GvfObstacleState,
+    usize,
+    *mut u8,
+    *mut GvfError,
+) -> GvfStatus;
+
+/// `gvf_*_evaluate`.
+pub type Evaluate<T, L> = unsafe extern "C" fn(
+    *const L,
+    T,
+    *const GvfState<T>,
+    *const GvfObstacleState,
+    usize,
+    *mut GvfObstacleEval<T>,
+    usize,
+    *mut GvfEvaluation<T>,
+    *mut GvfError,
+) -> GvfStatus;
+
+/// A scalar of the ABI with its law storage and entry points.
+pub trait Abi: Real {
+    /// `GvfLawF32` or `GvfLawF64`.
+    type Law: Copy;
+    /// `gvf_*_init`.
+    const INIT: Init<Self, Self::Law>;
+    /// `gvf_*_update_states`.
+    const UPDATE_STATES: UpdateStates<Self, Self::Law>;
+    /// `gvf_*_evaluate`.
+    const EVALUATE: Evaluate<Self, Self::Law>;
+    /// `gvf_*_config_default`.
+    fn config_default() -> GvfConfig<Self>;
+    /// Zeroed law storage (what a C static is before init).
+    fn zeroed() -> Self::Law;
+
+    /// `gvf_*_init` on fresh storage: the law, or the report (whose status is the returned one).
+    fn init(
+        config: &GvfConfig<Self>,
+        obstacles: &[GvfObstacle<Self>],
+    ) -> Result<Self::Law, GvfError> {
+        let mut law = Self::zeroed();
+        let mut e = no_error();
+        // SAFETY: every pointer comes from a live reference or slice of the stated length.
+        let status = unsafe {
+            Self::INIT(
+                &raw mut law,
+                config,
+                obstacles.as_ptr(),
+                obstacles.len(),
+                &raw mut e,
+            )
+        };
+        assert_eq!(status, e.status, "the returned status is the reported one");
+        if status == GvfStatus::GvfStatusOk {
+            Ok(law)
+        } else {
+            Err(e)
+        }
+    }
+
+    /// `gvf_*_evaluate` with per-obstacle output, or the report.
+    fn evaluate(
+        law: &Self::Law,
+        t: Self,
+        s: &GvfState<Self>,
+        states: &[GvfObstacleState],
+        parts: &mut [GvfObstacleEval<Self>],
+    ) -> Result<GvfEvaluation<Self>, GvfError> {
+        let mut out = MaybeUninit::<GvfEvaluation<Self>>::uninit();
+        let mut e = no_error();
+        // SAFETY: pointers from live references and slices of the stated lengths; `out` is
+        // only written by the call.
+        let status = unsafe {
+            Self::EVALUATE(
+                law,
+                t,
+                s,
+                states.as_ptr(),
+                states.len(),
+                parts.as_mut_ptr(),
+                parts.len(),
+                out.as_mut_ptr(),
+                &raw mut e,
+            )
+        };
+        assert_eq!(status, e.status);
+        if status == GvfStatus::GvfStatusOk {
+            // SAFETY: on success the call wrote `out`.
+            Ok(unsafe { out.assume_init() })
+        } else {
+            Err(e)
+        }
+    }
+
+    /// `gvf_*_update_states`, asserting success: whether a `hybrid` obstacle switched.
+    fn update_states(
+        law: &Self::Law,
+        t: Self,
+        s: &GvfState<Self>,
+        states: &mut [GvfObstacleState],
+    ) -> bool {
+        let mut switched = 7u8;
+        // SAFETY: pointers from live references; `states.len()` entries.
+        let status = unsafe {
+            Self::UPDATE_STATES(
+                law,
+                t,
+                s,
+                states.as_mut_ptr(),
+                states.len(),
+                &raw mut switched,
+                core::ptr::null_mut(),
+            )
+        };
+        assert_eq!(status, GvfStatus::GvfStatusOk);
+        assert!(switched <= 1, "switched is written as 0 or 1");
+        switched == 1
+    }
+}
+
+impl Abi for f32 {
+    type Law = GvfLawF32;
+    const INIT: Init<Self, Self::Law> = gvf_ffi::gvf_f32_init;
+    const UPDATE_STATES: UpdateStates<Self, Self::Law> = gvf_ffi::gvf_f32_update_states;
+    const EVALUATE: Evaluate<Self, Self::Law> = gvf_ffi::gvf_f32_evaluate;
+    fn config_default() -> GvfConfig<Self> {
+        gvf_ffi::gvf_f32_config_default()
+    }
+    fn zeroed() -> Self::Law {
+        GvfLawF32 {
+            opaque: [0; gvf_ffi::GVF_LAW_F32_WORDS],
+        }
+    }
+}
+
+impl Abi for f64 {
+    type Law = GvfLawF64;
+    const INIT: Init<Self, Self::Law> = gvf_ffi::gvf_f64_init;
+    const UPDATE_STATES: UpdateStates<Self, Self::Law> = gvf_ffi::gvf_f64_update_states;
+    const EVALUATE: Evaluate<Self, Self::Law> = gvf_ffi::gvf_f64_evaluate;
+    fn config_default() -> GvfConfig<Self> {
+        gvf_ffi::gvf_f64_config_default()
+    }
+    fn zeroed() -> Self::Law {
+        GvfLawF64 {
+            opaque: [0; gvf_ffi::GVF_LAW_F64_WORDS],
+        }
+    }
+}
+
+/// A report with values no call writes, to see what a call wrote.
+pub fn no_error() -> GvfError {
+    GvfError {
+        status: GvfStatus::GvfStatusOther,
+        obstacle: 7,
+        parameter: [0; gvf_ffi::GVF_PARAMETER_LEN],
+    }
+}
+
+/// An obstacle part with zeros, to be written by an evaluation.
+pub fn part<T: Real>() -> GvfObstacleEval<T> {
+    GvfObstacleEval {
+        phi_o: T::zero(),
+        s_p: T::zero(),
+        r_od: T::zero(),
+        sign: T::zero(),
+        m_od: [T::zero(); 2],
+        region: GvfRegion::GvfRegionSafe,
+        mode: GvfMode::GvfModeBlend,
+    }
+}

@@ -155,8 +155,11 @@ fn case_2_with(circulation: Circulation) -> Guidance<f64, Circle<f64>, [Obstacle
 /// The `hybrid` mode against the paper's `ccw` on the same states. `hybrid`: each state with the
 /// latches a run would hold there (an encounter held for the obstacles whose reactive area it is
 /// in, so the barrier filter runs for those); `hybrid_circulating`: every obstacle circulating
-/// on every state (the worst case: the circulate field and both barriers everywhere). Then one
-/// RK4 step each (the step includes the mode update).
+/// on every state (an upper bound: the circulate field and both barriers everywhere);
+/// `*_on_circulation_circle`: states on O1's circulation circle with O1 circulating, where a run
+/// circulates (the realistic worst case: `ccw` evaluates only the path law there), one
+/// evaluation and one RK4 step (with the mode update) per state. Then one RK4 step each from
+/// one state deep in O1's band.
 fn bench_circulation(c: &mut Criterion) {
     let mut group = c.benchmark_group("evaluate_case2_circulation");
     group.throughput(Throughput::Elements(STATES as u64));
@@ -195,9 +198,52 @@ fn bench_circulation(c: &mut Criterion) {
     group.bench_function("hybrid_circulating", |b| {
         b.iter(|| evaluate_with(&hybrid, &s64, circulating));
     });
+
+    // Where circulating costs most: on O1's circulation circle (outside its reactive area, so
+    // `ccw` evaluates the path law alone there), heading along it, O1 circulating.
+    let o1 = hybrid.obstacles()[0];
+    let rc = gvf_core::hybrid::circulation_radius(o1.reactive_radius(), o1.repulsive_radius());
+    let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+    let on_circle: Vec<(f64, VehicleState<f64>)> = (0..STATES)
+        .map(|_| {
+            let a = rng.range(-PI, PI);
+            let eta = o1.center() + Vec2::new(a.cos(), a.sin()) * rc;
+            let psi = a + PI / 2.0 + rng.range(-0.3, 0.3);
+            (rng.range(0.0, 450.0), VehicleState::new(eta, psi).unwrap())
+        })
+        .collect();
+    let o1_circulating = [circulating[0], Latch::Free];
+    group.bench_function("ccw_on_circulation_circle", |b| {
+        b.iter(|| evaluate_all(&ccw, &on_circle));
+    });
+    group.bench_function("hybrid_on_circulation_circle", |b| {
+        b.iter(|| evaluate_with(&hybrid, &on_circle, o1_circulating));
+    });
     group.finish();
 
     let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
+    let mut group = c.benchmark_group("rk4_steps_on_circulation_circle");
+    group.throughput(Throughput::Elements(STATES as u64));
+    for (name, g, latches) in [
+        ("ccw", &ccw, [Latch::Free; 2]),
+        ("hybrid", &hybrid, o1_circulating),
+    ] {
+        group.bench_function(name, |b| {
+            let mut out = [ObstacleEval::default(); 2];
+            b.iter(|| {
+                let mut acc = 0.0;
+                for (t, s) in &on_circle {
+                    let mut l = latches;
+                    let (next, _) =
+                        vehicle.step(g, black_box(*t), 0.02, black_box(s), &mut l, &mut out);
+                    acc += next.heading;
+                }
+                acc
+            });
+        });
+    }
+    group.finish();
+
     let state = VehicleState::new(Vec2::new(25.0, 22.0), -1.5).unwrap();
     let mut group = c.benchmark_group("rk4_step_case2_circulation");
     for (name, g) in [("ccw", &ccw), ("hybrid", &hybrid)] {

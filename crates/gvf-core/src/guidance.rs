@@ -10,9 +10,9 @@ use crate::hybrid::{
     circulation_gain, circulation_radius, depth_trigger, leaves_outward, motion_sign, octant,
     octant_step, turning_clearance,
 };
-use crate::law::path_law;
+use crate::law::{PathTerms, path_law};
 use crate::level_set::LevelSet;
-use crate::math::{Real, Vec2, angle_between, heading_vector, lit, perp};
+use crate::math::{Real, Rot2, Vec2, angle_between, heading_vector, lit, perp};
 use crate::obstacle::{Circulation, Latch, Obstacle, Region, avoidance_law};
 
 /// The four gains of the law.
@@ -139,6 +139,27 @@ impl<T: Real> Evaluation<T> {
             T::one() / T::zero()
         }
     }
+}
+
+/// The path law's part of one evaluation.
+struct PathPart<T> {
+    pt: PathTerms<T>,
+    /// `R(ψ_T) m_pd` in `I`.
+    m_pd: Vec2<T>,
+    /// `R(ψ_T)`.
+    rot: Rot2<T>,
+    /// The heading `m(ψ)`.
+    m: Vec2<T>,
+}
+
+/// The obstacles' part of one evaluation of (27).
+struct Blended<T> {
+    w_p: T,
+    sum_so: T,
+    sum_so_r: T,
+    /// `(index, S_o, r_od)` of the active obstacle with the largest `S_o`.
+    dominant: Option<(usize, T, T)>,
+    any_hybrid: bool,
 }
 
 /// The state of the vehicle: position `η` in `I` (m) and heading `ψ` (rad).
@@ -323,31 +344,129 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         latches: &[Latch],
         out: &mut [ObstacleEval<T>],
     ) -> Evaluation<T> {
-        let eps = self.eps;
+        self.evaluate_path(t, state, latches, out, self.path_terms(t, state))
+    }
+
+    /// At a step boundary: [`update_latches`](Self::update_latches), then
+    /// [`evaluate`](Self::evaluate) with the updated latches, the two sharing one evaluation
+    /// of the path field. Returns whether a `hybrid` obstacle switched, and the evaluation.
+    pub fn update_and_evaluate(
+        &self,
+        t: T,
+        state: &VehicleState<T>,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<T>],
+    ) -> (bool, Evaluation<T>) {
+        let path = self.path_terms(t, state);
+        let switched = self.update_latches_from(t, state, latches, Some(path.m_pd));
+        (switched, self.evaluate_path(t, state, latches, out, path))
+    }
+
+    /// The path law (19) at `(t, state)`.
+    #[inline]
+    fn path_terms(&self, t: T, state: &VehicleState<T>) -> PathPart<T> {
         let frame = self.target.state_at(t);
         let m = heading_vector(state.heading);
-        let eta = state.position;
         let pt = path_law(
             &self.path,
             self.direction,
             self.gains.k_p1,
             self.gains.k_p2,
             &frame,
-            &eta,
+            &state.position,
             &m,
             self.speed,
             &self.wind,
-            eps,
+            self.eps,
         );
         let rot = frame.rotation();
-        let m_pd = rot.apply(&pt.m_pd);
+        PathPart {
+            m_pd: rot.apply(&pt.m_pd),
+            pt,
+            rot,
+            m,
+        }
+    }
+
+    /// [`evaluate`](Self::evaluate) given the path terms at `(t, state)`.
+    #[inline]
+    fn evaluate_path(
+        &self,
+        t: T,
+        state: &VehicleState<T>,
+        latches: &[Latch],
+        out: &mut [ObstacleEval<T>],
+        PathPart { pt, m_pd, rot, m }: PathPart<T>,
+    ) -> Evaluation<T> {
+        let eta = state.position;
         let mut flags = Flags {
             singular: pt.singular,
             infeasible: pt.infeasible,
             ..Flags::default()
         };
-        let mut any_hybrid = false;
+        let b = self.blend_obstacles(t, &eta, &m, latches, out, || m_pd, &mut flags);
+        let r_d = if b.sum_so > T::zero() {
+            b.w_p * pt.r_pd + (T::one() - b.w_p) * (b.sum_so_r / b.sum_so)
+        } else {
+            pt.r_pd
+        };
+        let rate = self.limit_and_filter(t, &eta, &m, latches, r_d, b.any_hybrid, &mut flags);
+        let dominant = b.dominant;
+        Evaluation {
+            rate,
+            rate_unlimited: r_d,
+            r_pd: pt.r_pd,
+            r_od: dominant.map_or(T::zero(), |(_, _, r)| r),
+            dominant: dominant.map(|(i, _, _)| i),
+            s_p: b.w_p,
+            phi: pt.phi,
+            grad_norm: pt.grad_norm,
+            m_pd,
+            m_pr: rot.apply(&pt.m_pr),
+            flags,
+        }
+    }
 
+    /// The rate alone, `evaluate(t, state, latches, &mut []).rate`, cheaper while a `hybrid`
+    /// obstacle circulates: the path law then has weight `W_p = 0` and is skipped (its field
+    /// is evaluated only if an unlatched obstacle needs it for its sign). The integrator's
+    /// stages call this.
+    pub fn rate(&self, t: T, state: &VehicleState<T>, latches: &[Latch]) -> T {
+        let circulating =
+            self.obstacles.as_ref().iter().zip(latches).any(|(o, l)| {
+                o.circulation() == Circulation::Hybrid && l.mode() == Mode::Circulate
+            });
+        if !circulating {
+            return self.evaluate(t, state, latches, &mut []).rate;
+        }
+        let m = heading_vector(state.heading);
+        let eta = state.position;
+        let mut flags = Flags::default();
+        let field = || self.path_field(t, &eta);
+        let b = self.blend_obstacles(t, &eta, &m, latches, &mut [], field, &mut flags);
+        // W_p = 0 and Σ S_o ≥ 1: r_d = Σ S_o r_od / Σ S_o.
+        let r_d = b.sum_so_r / b.sum_so;
+        self.limit_and_filter(t, &eta, &m, latches, r_d, b.any_hybrid, &mut flags)
+    }
+
+    /// Every obstacle's part of (27): `W_p`, `Σ S_o`, `Σ S_o r_od`, the dominant obstacle;
+    /// `m_pd` gives the path field `R(ψ_T) m_pd` for the sign of an unlatched obstacle.
+    // The law's inputs, one each.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn blend_obstacles<F: FnMut() -> Vec2<T>>(
+        &self,
+        t: T,
+        eta: &Vec2<T>,
+        m: &Vec2<T>,
+        latches: &[Latch],
+        out: &mut [ObstacleEval<T>],
+        mut m_pd: F,
+        flags: &mut Flags,
+    ) -> Blended<T> {
+        let eps = self.eps;
+        let m = *m;
+        let mut any_hybrid = false;
         let mut w_p = T::one();
         let mut sum_so = T::zero();
         let mut sum_so_r = T::zero();
@@ -362,7 +481,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                 (Circulation::Cw, _) => -T::one(),
                 (Circulation::Auto | Circulation::Hybrid, l) => match l.sign() {
                     Some(s) => lit(f64::from(s)),
-                    None => Self::auto_sign(&q, &m_pd),
+                    None => Self::auto_sign(&q, &m_pd()),
                 },
             };
             let mode = if o.circulation() == Circulation::Hybrid {
@@ -420,12 +539,30 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                 *slot = ev;
             }
         }
-        let r_d = if sum_so > T::zero() {
-            w_p * pt.r_pd + (T::one() - w_p) * (sum_so_r / sum_so)
-        } else {
-            pt.r_pd
-        };
-        let mut rate = match self.max_turn_rate {
+        Blended {
+            w_p,
+            sum_so,
+            sum_so_r,
+            dominant,
+            any_hybrid,
+        }
+    }
+
+    /// `r = clamp(r_d, ±r_max)`, then the barrier filter when an obstacle is `hybrid`.
+    // The law's inputs, one each.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn limit_and_filter(
+        &self,
+        t: T,
+        eta: &Vec2<T>,
+        m: &Vec2<T>,
+        latches: &[Latch],
+        r_d: T,
+        any_hybrid: bool,
+        flags: &mut Flags,
+    ) -> T {
+        let rate = match self.max_turn_rate {
             Some(r_max) if r_d.abs() > r_max => {
                 flags.saturated = true;
                 if r_d > T::zero() { r_max } else { -r_max }
@@ -433,20 +570,9 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
             _ => r_d,
         };
         if any_hybrid {
-            rate = self.barrier_filter(t, &eta, &m, latches, rate, &mut flags);
-        }
-        Evaluation {
-            rate,
-            rate_unlimited: r_d,
-            r_pd: pt.r_pd,
-            r_od: dominant.map_or(T::zero(), |(_, _, r)| r),
-            dominant: dominant.map(|(i, _, _)| i),
-            s_p: w_p,
-            phi: pt.phi,
-            grad_norm: pt.grad_norm,
-            m_pd,
-            m_pr: rot.apply(&pt.m_pr),
-            flags,
+            self.barrier_filter(t, eta, m, latches, rate, flags)
+        } else {
+            rate
         }
     }
 
@@ -474,10 +600,17 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
             let (Circulation::Hybrid, Some(s)) = (o.circulation(), latch.sign()) else {
                 continue;
             };
-            let sigma: T = -lit::<T>(f64::from(s));
             let q = eta - o.center_at(t);
-            let (h, zh) = turning_clearance(&q, m, rho, sigma, o.repulsive_radius());
             let drift = self.wind - o.velocity();
+            if rate.abs() <= r_ref {
+                // Far out the bound is at most −r_ref (`hybrid::barrier_reach`): nothing to do.
+                let reach = hybrid::barrier_reach(o.repulsive_radius(), rho, drift.norm(), r_ref);
+                if q.norm_squared() >= reach * reach {
+                    continue;
+                }
+            }
+            let sigma: T = -lit::<T>(f64::from(s));
+            let (h, zh) = turning_clearance(&q, m, rho, sigma, o.repulsive_radius());
             if let Some(bound) = barrier_bound(h, &zh, m, &drift, self.speed, r_ref) {
                 let bound = bound.min(r_ref);
                 if sigma * rate < bound {
@@ -492,7 +625,11 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// The velocity relative to obstacle `o` that following the path field at `eta` would give,
     /// `u m̂_pd + v_T − v_i` (m/s; exact for a vehicle aligned with the field without wind).
     fn flow_velocity(&self, t: T, eta: &Vec2<T>, o: &Obstacle<T>) -> Vec2<T> {
-        let f = self.path_field(t, eta);
+        self.flow_of(t, self.path_field(t, eta), o)
+    }
+
+    /// [`flow_velocity`](Self::flow_velocity) from the path field `f` there.
+    fn flow_of(&self, t: T, f: Vec2<T>, o: &Obstacle<T>) -> Vec2<T> {
         let n = f.norm();
         let dir = if n > self.eps { f / n } else { f };
         dir * self.speed + self.target.state_at(t).velocity - o.velocity()
@@ -501,10 +638,10 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// Whether a circulating vehicle at `q` from obstacle `o` may leave: the path flow points
     /// outward here and, followed for [`hybrid::LOOKAHEAD_STEPS`] steps of `R1 / 2`, stays
     /// outside the circulation circle.
-    fn exit_clear(&self, t: T, q: &Vec2<T>, o: &Obstacle<T>) -> bool {
+    fn exit_clear(&self, t: T, q: &Vec2<T>, o: &Obstacle<T>, field: Vec2<T>) -> bool {
         let c = o.center_at(t);
         let mut p = c + q;
-        let mut v = self.flow_velocity(t, &p, o);
+        let mut v = self.flow_of(t, field, o);
         if !leaves_outward(q, &v) {
             return false;
         }
@@ -554,9 +691,10 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         let phi_o = q.norm_squared() - r1 * r1;
         let m = heading_vector(state.heading);
         let oct = octant(&q);
+        let here = || self.path_field(t, &state.position);
         let Latch::Hybrid(hs) = *latch else {
             *latch = if phi_o < T::zero() {
-                let field = *m_pd.get_or_insert_with(|| self.path_field(t, &state.position));
+                let field = *m_pd.get_or_insert_with(here);
                 let s = if Self::auto_sign(&q, &field) > T::zero() {
                     1
                 } else {
@@ -599,7 +737,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
             Mode::Circulate => {
                 if hs.sign * winding >= DWELL_OCTANTS
                     && phi_o >= T::zero()
-                    && self.exit_clear(t, &q, o)
+                    && self.exit_clear(t, &q, o, *m_pd.get_or_insert_with(here))
                 {
                     *latch = Latch::Free;
                     return true;
@@ -620,7 +758,18 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// (module [`hybrid`]). Obstacles with a fixed circulation keep [`Latch::Free`]. Returns
     /// whether a `hybrid` obstacle switched mode or sign.
     pub fn update_latches(&self, t: T, state: &VehicleState<T>, latches: &mut [Latch]) -> bool {
-        let mut m_pd: Option<Vec2<T>> = None;
+        self.update_latches_from(t, state, latches, None)
+    }
+
+    /// [`update_latches`](Self::update_latches) given the path field `R(ψ_T) m_pd` at the
+    /// state, if known.
+    fn update_latches_from(
+        &self,
+        t: T,
+        state: &VehicleState<T>,
+        latches: &mut [Latch],
+        mut m_pd: Option<Vec2<T>>,
+    ) -> bool {
         let mut switched = false;
         for (o, latch) in self.obstacles.as_ref().iter().zip(latches.iter_mut()) {
             if o.circulation() == Circulation::Hybrid {

@@ -196,6 +196,15 @@ pub fn barrier_bound<T: Real>(
     Some(r_max * (T::one() - (alpha * h + zh.dot(drift)) / (speed * (-closing))))
 }
 
+/// The distance from the obstacle's centre beyond which the barrier filter cannot bind,
+/// `R2 + 4ρ + ‖d‖ / r_max` (m), while `|r| ≤ r_max`: there `‖q‖ − 2ρ − R2 ≥ 2ρ + ‖d‖ / r_max`
+/// bounds `h_σ` from below, so `α h_σ + ẑ_σ · d ≥ 2u` and [`barrier_bound`] is at most
+/// `r_max (1 − 2 / |ẑ_σ · m|) ≤ −r_max ≤ σ r`. The filter skips such obstacles.
+#[inline]
+pub fn barrier_reach<T: Real>(r2: T, rho: T, drift: T, r_max: T) -> T {
+    r2 + rho * lit(4.0) + drift / r_max
+}
+
 /// Whether the flow of the path field leaves the obstacle here: the velocity relative to the
 /// obstacle `v` that following the path field would give points outward, `q̂ · v̂ ≥ EXIT_COS`.
 #[inline]

@@ -76,13 +76,12 @@ impl<T: Real> Unicycle<T> {
         latches: &mut [Latch],
         out: &mut [ObstacleEval<T>],
     ) -> (VehicleState<T>, Evaluation<T>) {
-        let switched = guidance.update_latches(t, state, latches);
-        let mut start = guidance.evaluate(t, state, latches, out);
+        let (switched, mut start) = guidance.update_and_evaluate(t, state, latches, out);
         start.flags.switched = switched;
         let mut first = Some(start.rate);
         let next = self.rk4_step(t, dt, state, |tau, s| match first.take() {
             Some(r) => r,
-            None => guidance.evaluate(tau, s, latches, &mut []).rate,
+            None => guidance.rate(tau, s, latches),
         });
         (next, start)
     }

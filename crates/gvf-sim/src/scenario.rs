@@ -772,31 +772,35 @@ fn obstacle_name(file: &ScenarioFile, i: usize) -> String {
 }
 
 /// The assumptions of the `hybrid` mode's no-entry guarantee (`docs/hybrid-avoidance.md`) that
-/// a scenario breaks, one warning each: the turn-rate condition `ρ ≤ (R1² − R2²) / (2 R2)` with
-/// `ρ = V / r_max` and `V = u + ‖w − v_i‖` (without a limit `r_max` = 2 rad/s, the rate the
-/// barrier assumes), and a drift `w − v_i ≠ 0`, for which the barrier is best effort only.
+/// a scenario breaks, one warning each: the turn condition of a head-on approach from the
+/// reactive circle, `√(R1² + ρ²) − ρ − R2 ≥ π ‖d‖ / r_max` and `(u − ‖d‖) R1 ≥ (2 + π) ρ ‖d‖`
+/// with `ρ = u / r_max` and the drift `d = w − v_i` (without a limit `r_max` = 2 rad/s, the rate
+/// the barrier assumes; with `d = 0` it is `ρ ≤ (R1² − R2²) / (2 R2)`), and a drift `d ≠ 0`, for
+/// which the barrier is best effort only.
 fn hybrid_warnings(
     file: &ScenarioFile,
     obstacles: &[Obstacle<f64>],
     wind: Vec2<f64>,
     names: &[String],
 ) -> Vec<String> {
+    use std::f64::consts::PI;
     let mut out = Vec::new();
     for (o, name) in obstacles.iter().zip(names) {
         if o.circulation() != Circulation::Hybrid {
             continue;
         }
         let (r1, r2) = (o.reactive_radius(), o.repulsive_radius());
-        let rho_max = (r1 * r1 - r2 * r2) / (2.0 * r2);
         let drift = (wind - o.velocity()).norm();
         for v in &file.vehicles {
             let r_max = v
                 .max_turn_rate
                 .unwrap_or(gvf_core::hybrid::DEFAULT_TURN_RATE);
-            let rho = (v.speed + drift) / r_max;
-            if rho > rho_max {
+            let rho = v.speed / r_max;
+            let clearance = (r1 * r1 + rho * rho).sqrt() - rho - r2;
+            let drifted = PI * drift / r_max;
+            if clearance < drifted || (v.speed - drift) * r1 < (2.0 + PI) * rho * drift {
                 out.push(format!(
-                    "vehicle {} and hybrid obstacle {name}: turning radius (u + |w - v_i|) / r_max = {rho:.2} m exceeds (R1^2 - R2^2) / (2 R2) = {rho_max:.2} m, so a head-on approach can enter the repulsive circle (docs/hybrid-avoidance.md)",
+                    "vehicle {} and hybrid obstacle {name}: a head-on approach can enter the repulsive circle: turning radius u / r_max = {rho:.2} m, clearance of the full-rate turn sqrt(R1^2 + rho^2) - rho - R2 = {clearance:.2} m against the drift in a half turn pi |w - v_i| / r_max = {drifted:.2} m (docs/hybrid-avoidance.md)",
                     v.name
                 ));
             }

@@ -2,7 +2,7 @@
 //! invariance under a full-rate turn, no entry from head-on approaches that the turn-rate
 //! condition allows (where the paper's `ccw` enters), and every switch flagged.
 
-use gvf_core::hybrid::{octant, octant_step, turning_clearance};
+use gvf_core::hybrid::{barrier_bound, barrier_reach, octant, octant_step, turning_clearance};
 use gvf_core::math::heading_vector;
 use gvf_core::{
     Blend, Circulation, Gains, Guidance, Latch, Line, Mode, Obstacle, ObstacleEval, Sinusoid,
@@ -154,6 +154,14 @@ fn hybrid_flags_every_switch_and_rejoins_case_1() {
         );
         switches += usize::from(changed);
         circulated |= out.iter().any(|o| o.mode == Mode::Circulate);
+        // The integrator's stages take `rate`, which skips the path law while circulating.
+        let t = f64::from(k) * dt + dt / 2.0;
+        let full = g.evaluate(t, &next, &latches, &mut []).rate;
+        assert_eq!(
+            g.rate(t, &next, &latches).to_bits(),
+            full.to_bits(),
+            "step {k}"
+        );
         s = next;
     }
     let last = g.evaluate(250.0, &s, &latches, &mut out);
@@ -167,4 +175,42 @@ fn hybrid_flags_every_switch_and_rejoins_case_1() {
         "ends outside the reactive areas"
     );
     assert!(last.phi.abs() < 1e-3, "|φ| at the end {}", last.phi);
+}
+
+/// Beyond `barrier_reach` the barrier's bound is at most `−r_max`, so skipping the filter there
+/// (as the law does while `|r| ≤ r_max`) changes nothing; a little inside it the bound can bind.
+#[test]
+fn the_barrier_cannot_bind_beyond_its_reach() {
+    let (u, r2) = (1.0, 2.5);
+    let mut binds_inside = false;
+    for r_max in [0.25, 0.5, 2.0] {
+        let rho = u / r_max;
+        for drift in [Vec2::zeros(), Vec2::new(0.0, 0.4), Vec2::new(-0.3, -0.5)] {
+            let reach = barrier_reach(r2, rho, drift.norm(), r_max);
+            for k in 0..72 {
+                for j in 0..24 {
+                    let b = TAU * f64::from(k) / 72.0;
+                    let m = heading_vector(TAU * f64::from(j) / 24.0);
+                    for (d, outside) in [(reach, true), (reach * 1.5, true), (r2 + rho, false)] {
+                        let q = Vec2::new(b.cos(), b.sin()) * d;
+                        for sigma in [1.0, -1.0] {
+                            let (h, zh) = turning_clearance(&q, &m, rho, sigma, r2);
+                            let Some(bound) = barrier_bound(h, &zh, &m, &drift, u, r_max) else {
+                                continue;
+                            };
+                            if outside {
+                                assert!(bound <= -r_max * (1.0 - 1e-12), "{d} m: {bound}");
+                            } else {
+                                binds_inside |= bound > -r_max;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        binds_inside,
+        "inside the reach the bound should bind somewhere"
+    );
 }

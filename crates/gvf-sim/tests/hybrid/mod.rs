@@ -46,6 +46,10 @@ fn hybrid_removes_the_case1_circling_deadlock_of_auto() {
 }
 
 fn with_turn_limit(circulation: &str, r_max: f64) -> Scenario {
+    moving(circulation, r_max, 0.0)
+}
+
+fn moving(circulation: &str, r_max: f64, velocity: f64) -> Scenario {
     let toml = format!(
         r#"
 name = "turn-condition"
@@ -65,6 +69,7 @@ name = "rock"
 center = [0.0, 0.0]
 reactive_radius = 4.0
 repulsive_radius = 3.0
+velocity = [{velocity:?}, 0.0]
 circulation = "{circulation}"
 "#
     );
@@ -85,6 +90,21 @@ fn validation_warns_when_the_turn_rate_condition_fails() {
     );
     assert!(with_turn_limit("hybrid", 1.0).warnings().is_empty());
     assert!(with_turn_limit("ccw", 0.5).warnings().is_empty());
+}
+
+/// With `ρ = 1 m` the full-rate turn clears the repulsive circle by `√17 − 4 = 0.12 m`: a
+/// static obstacle passes, one drifting at 0.1 m/s (`π · 0.1 / 1 = 0.31 m` in a half turn) fails.
+#[test]
+fn validation_warns_when_the_drift_outruns_the_turn() {
+    let head_on = |w: &String| w.contains("head-on approach") && w.contains("0.31 m");
+    assert!(!moving("hybrid", 1.0, 0.0).warnings().iter().any(head_on));
+    let drifting = moving("hybrid", 1.0, 0.1);
+    assert!(
+        drifting.warnings().iter().any(head_on),
+        "{:?}",
+        drifting.warnings()
+    );
+    assert!(!moving("hybrid", 1.0, 0.02).warnings().iter().any(head_on));
 }
 
 #[test]

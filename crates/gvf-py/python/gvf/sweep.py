@@ -25,7 +25,7 @@ import numpy as np
 
 from ._gvf import Scenario, _Sweep
 
-#: Runs per Dask task.
+#: Most runs per Dask task.
 CHUNK = 2000
 
 
@@ -151,11 +151,12 @@ class Sweep:
         threads: Optional[int] = None,
         progress: Union[bool, Callable[[int, int], None]] = True,
         client: Any = None,
-        chunk: int = CHUNK,
+        chunk: Optional[int] = None,
     ) -> SweepResult:
         """Validates every run, then runs them: on ``threads`` cores (``None``: all), or with
-        ``client`` (a ``dask.distributed.Client``) in tasks of ``chunk`` runs. ``progress``:
-        ``True`` shows done/total, rate and ETA on a terminal; a callable gets
+        ``client`` (a ``dask.distributed.Client``) in tasks of ``chunk`` runs (``None``: at most
+        ``CHUNK``, and at least four tasks per worker so that the workers finish together).
+        ``progress``: ``True`` shows done/total, rate and ETA on a terminal; a callable gets
         ``(done, total)``. Ctrl-C raises ``KeyboardInterrupt``."""
         n = len(self)
         self._inner.validate(threads)
@@ -173,10 +174,13 @@ class Sweep:
             accs = [acc]
         return SweepResult(self, table, json.loads(self._inner.summary(accs)))
 
-    def _run_dask(self, client: Any, chunk: int) -> Tuple[Dict[str, np.ndarray], List[str]]:
+    def _run_dask(self, client: Any, chunk: Optional[int]) -> Tuple[Dict[str, np.ndarray], List[str]]:
+        n = len(self)
+        if chunk is None:
+            workers = max(1, len(client.scheduler_info().get("workers", {})))
+            chunk = min(CHUNK, max(1, -(-n // (4 * workers))))
         if chunk < 1:
             raise ValueError("chunk: must be at least 1")
-        n = len(self)
         starts = list(range(0, n, chunk))
         ends = [min(s + chunk, n) for s in starts]
         text = client.scatter(self.text, broadcast=True)

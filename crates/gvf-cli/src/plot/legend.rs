@@ -6,6 +6,9 @@ use plotters::prelude::*;
 
 use super::{FONT, INK, MARGIN};
 
+/// Half the side of the square marking a `hybrid` mode switch, layout pixels.
+pub(super) const SQUARE: i32 = 4;
+
 /// How an entry's key is drawn.
 pub(super) enum Key {
     Line(RGBAColor, u32),
@@ -16,6 +19,8 @@ pub(super) enum Key {
     Dot(RGBColor),
     Triangle(RGBColor),
     Cross(RGBColor),
+    /// A hollow square.
+    Square(RGBColor),
     Gap,
 }
 
@@ -92,6 +97,12 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
                 7 * k,
                 c.filled(),
             ))?,
+            Key::Square(c) => {
+                let (x, r) = (i32::midpoint(kx0, kx1), SQUARE * ki);
+                let corners = [(x - r, cy - r), (x + r, cy + r)];
+                area.draw(&Rectangle::new(corners, WHITE.filled()))?;
+                area.draw(&Rectangle::new(corners, c.stroke_width(2 * k)))?;
+            }
             Key::Cross(c) => area.draw(&Cross::new(
                 (i32::midpoint(kx0, kx1), cy),
                 5 * k,

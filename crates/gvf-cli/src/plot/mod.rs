@@ -268,6 +268,10 @@ repulsive_radius = 1.0
         assert!(text.contains("<polyline") || text.contains("<path"));
         assert!(text.contains("plot-test"));
         assert!(text.contains("O1 PASS") || text.contains("O1 FAIL"));
+        assert!(
+            !text.contains("hybrid mode switch"),
+            "no switch, no legend entry"
+        );
 
         let plot = RunPlot::new(Figure::new(&s, &r));
         let png_bytes = render(&s, &r, Format::Png).unwrap();
@@ -281,6 +285,20 @@ repulsive_radius = 1.0
         let px = &buf[..info.buffer_size()];
         let non_white = px.chunks(3).filter(|c| c != &[255, 255, 255]).count();
         assert!(non_white > 10_000, "{non_white} non-white pixels");
+    }
+
+    #[test]
+    fn hybrid_switches_are_marked() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/hybrid-case1.toml");
+        let s = Scenario::from_path(&path).unwrap();
+        let r = gvf_sim::run(&s);
+        let n = r.report.vehicles[0].metrics.switch_times_s.len();
+        assert!(n > 0);
+        let text = String::from_utf8(render(&s, &r, Format::Svg).unwrap()).unwrap();
+        assert!(text.contains("hybrid mode switch"));
+        // A white square per switch, and one in the legend.
+        let squares = text.matches(r##"width="8" height="8" opacity="1" fill="#FFFFFF""##);
+        assert_eq!(squares.count(), n + 1);
     }
 
     #[test]

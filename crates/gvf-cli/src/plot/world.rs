@@ -10,7 +10,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::legend::{Key, LegendEntry, entry};
+use super::legend::{Key, LegendEntry, SQUARE, entry};
 use super::{
     FONT, GRID_BOLD, GRID_LIGHT, INK, MARGIN, PATH_INK, REACTIVE, REPULSIVE, RunPlot, TARGET_INK,
     X_LABEL_AREA, Y_LABEL_AREA, instant_alpha, tick, vehicle_colour,
@@ -206,6 +206,13 @@ impl RunPlot {
                     chart.draw_series([Circle::new(p, 5 * k, WHITE.stroke_width(k))])?;
                 }
             }
+            // Where the `hybrid` mode switched: a hollow square each.
+            let r = SQUARE * ki;
+            chart.draw_series(v.switches.iter().map(|&p| {
+                EmptyElement::at(p)
+                    + Rectangle::new([(-r, -r), (r, r)], WHITE.filled())
+                    + Rectangle::new([(-r, -r), (r, r)], INK.stroke_width(2 * k))
+            }))?;
         }
         Ok(())
     }
@@ -233,6 +240,9 @@ impl RunPlot {
                     .collect();
                 let label = format!("position at t = {} s", times.join(", "));
                 out.push(entry(label, Key::Dot(c)));
+            }
+            if f.vehicles.iter().any(|v| !v.switches.is_empty()) {
+                out.push(entry("hybrid mode switch", Key::Square(INK)));
             }
         }
         out.push(entry("", Key::Gap));

@@ -40,6 +40,9 @@ pub struct VehicleTrack {
     pub convergence_time: Option<f64>,
     /// Spans inside a reactive area (any obstacle's), then spans inside a repulsive one.
     pub inside: Vec<Span>,
+    /// Where the `hybrid` mode switched: the sample nearest each of the report's switch times,
+    /// m.
+    pub switches: Vec<Point>,
     /// Objective O1 met.
     pub o1: bool,
     /// Objective O2 met.
@@ -227,12 +230,20 @@ impl Figure {
                 let inside = span(Region::Reactive)
                     .chain(span(Region::Repulsive))
                     .collect();
+                let switches = report
+                    .map(|r| r.metrics.switch_times_s.as_slice())
+                    .unwrap_or_default()
+                    .iter()
+                    .filter_map(|&ts| sample_at(&t, &xy, ts))
+                    .filter(|&p| finite_pt(p))
+                    .collect();
                 VehicleTrack {
                     name: v.name.clone(),
                     phi: s.iter().map(|p| p.phi).collect(),
                     distance: s.iter().map(|p| p.distance).collect(),
                     convergence_time: report.and_then(|r| r.metrics.convergence_time_s),
                     inside,
+                    switches,
                     o1: report.is_some_and(|r| r.objectives.o1),
                     o2: report.is_some_and(|r| r.objectives.o2),
                     xy,
@@ -294,5 +305,38 @@ mod tests {
         let inside = [false, true, true, false, true];
         assert_eq!(spans(&t, |k| inside[k]), [(1.0, 3.0), (4.0, 4.0)]);
         assert!(spans(&t, |_| false).is_empty());
+    }
+
+    #[test]
+    fn hybrid_switches_are_on_the_track() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../scenarios/hybrid-case1.toml");
+        let s = Scenario::from_path(&path).unwrap();
+        let r = crate::run(&s);
+        let fig = Figure::new(&s, &r);
+        let (v, times) = (
+            &fig.vehicles[0],
+            &r.report.vehicles[0].metrics.switch_times_s,
+        );
+        assert!(!times.is_empty(), "the shipped hybrid scenario switches");
+        assert_eq!(v.switches.len(), times.len());
+        for (p, &ts) in v.switches.iter().zip(times) {
+            let k =
+                v.xy.iter()
+                    .position(|q| q == p)
+                    .expect("a sample of the track");
+            // The nearest sample: within half a log interval of the switch.
+            let half = (v.t[1] - v.t[0]) / 2.0;
+            assert!((v.t[k] - ts).abs() <= half + 1e-9, "{} vs {ts}", v.t[k]);
+        }
+        // Without the hybrid mode, nothing to mark.
+        let ccw = Scenario::from_toml(
+            &std::fs::read_to_string(&path)
+                .unwrap()
+                .replace("\"hybrid\"", "\"ccw\""),
+        )
+        .unwrap();
+        let fig = Figure::new(&ccw, &crate::run(&ccw));
+        assert!(fig.vehicles[0].switches.is_empty());
     }
 }

@@ -4,7 +4,8 @@
 Frames come from the .stack_sizes section (rustc -Z emit-stack-sizes, kept by the linker), the
 call graph from the disassembly (llvm-objdump: direct `bl`/`b` to a symbol). It refuses
 recursion and names functions with indirect calls (their callees are not counted).
-Usage: stack-depth.py ELF ROOT... (used by scripts/size-cortex-m.sh).
+Usage: stack-depth.py [-v] ELF ROOT... (used by scripts/size-cortex-m.sh); -v prints the deepest
+chain, one frame a line, on stderr.
 """
 import re
 import subprocess
@@ -16,7 +17,8 @@ def run(*cmd):
 
 
 def main():
-    elf, roots = sys.argv[1], sys.argv[2:]
+    flags = [a for a in sys.argv[1:] if a.startswith("-")]
+    elf, *roots = [a for a in sys.argv[1:] if not a.startswith("-")]
     frames = {}
     for m in re.finditer(r"Functions: \[([^\]]+)\]\s*Size: (0x[0-9A-Fa-f]+)",
                          run("llvm-readobj", "--stack-sizes", elf)):
@@ -36,17 +38,24 @@ def main():
             calls[cur].add(m.group(1))
         elif cur and re.search(r"\sblx\s+r\d", line):
             indirect.add(cur)
-    memo = {}
+    memo, deepest = {}, {}
 
     def worst(f, chain=()):
         if f in chain:
             sys.exit(f"recursion through {f}")
         if f not in memo:
-            memo[f] = frames.get(f, 0) + max([worst(g, chain + (f,)) for g in calls.get(f, ())],
-                                             default=0)
+            below = max(calls.get(f, ()), key=lambda g: worst(g, chain + (f,)), default=None)
+            memo[f] = frames.get(f, 0) + (worst(below) if below else 0)
+            deepest[f] = below
         return memo[f]
 
-    print(max(worst(r) for r in roots))
+    root = max(roots, key=worst)
+    print(worst(root))
+    if "-v" in flags:
+        f = root
+        while f:
+            print(f"{frames.get(f, 0):6} {f}", file=sys.stderr)
+            f = deepest[f]
     if indirect:
         print("indirect calls (callees not counted) in: " + ", ".join(sorted(indirect)),
               file=sys.stderr)

@@ -99,14 +99,21 @@ impl<T: Real> LevelSet<T> for Path<T> {
 pub(crate) type LawPath<T> = Placed<Path<T>, T>;
 
 /// What the opaque storage holds. `repr(C)` so that `tag` is at offset 0 whatever the rest.
+///
+/// `built` is what the core's constructors returned, written by them in place (a `Result`, not
+/// the law taken out of it, so that no law-sized temporary is on the stack); the tag is set
+/// only when it is `Ok`.
 #[repr(C)]
 pub(crate) struct Law<T> {
     tag: u32,
-    pub(crate) guidance: LawGuidance<T>,
+    built: Built<T>,
 }
 
 /// The core law the storage holds.
 pub(crate) type LawGuidance<T> = Guidance<T, LawPath<T>, Obstacles<T>>;
+
+/// What building the law gave.
+type Built<T> = Result<LawGuidance<T>, gvf_core::GvfError>;
 
 // The storage must hold the law, on every target this is built for.
 const _: () = assert!(size_of::<Law<f32>>() <= size_of::<GvfLawF32>());
@@ -229,12 +236,12 @@ fn parts<T: Scalar>(c: &GvfConfig<T>) -> Result<Parts<T>, Fault> {
     })
 }
 
-/// Validates the obstacles into the law's list and writes the guidance into `*dest`, the
-/// caller's storage. Each error names the caller's field; on error `*dest` may be partly
-/// written (the storage's tag still says it is no law).
+/// Validates the obstacles into the law's list and builds the law in `*dest`, the caller's
+/// storage, without its options (`options`). Each error names the caller's field; on error
+/// `*dest` may be partly written (the storage's tag still says it is no law).
 #[inline(never)]
 fn assemble<T: Scalar>(
-    dest: &mut MaybeUninit<LawGuidance<T>>,
+    dest: &mut MaybeUninit<Built<T>>,
     c: &GvfConfig<T>,
     parts: &Parts<T>,
     obstacles: &[GvfObstacle<T>],
@@ -259,22 +266,60 @@ fn assemble<T: Scalar>(
         target,
         gains,
         blend,
-        direction,
+        ..
     } = *parts;
-    let mut g = Guidance::new(path, target, list, gains, blend, c.speed, v2(c.wind))
-        .map_err(Fault::core)?;
-    // The options, each validated by the core; left at the core's default when not given.
+    dest.write(Guidance::new(
+        path,
+        target,
+        list,
+        gains,
+        blend,
+        c.speed,
+        v2(c.wind),
+    ));
+    Ok(())
+}
+
+/// The options of the law in `*dest` (written by `assemble`), each validated by the core and
+/// left at the core's default when not given. Called after `assemble` has returned, so that
+/// the law-sized copies of the two are never on the stack at once.
+#[inline(never)]
+fn options<T: Scalar>(
+    dest: &mut MaybeUninit<Built<T>>,
+    c: &GvfConfig<T>,
+    direction: i8,
+) -> Result<(), Fault> {
     if direction != 1 {
-        g = g.with_direction(direction).map_err(Fault::core)?;
+        set(dest, |g| g.with_direction(direction))?;
     }
     if c.max_turn_rate != T::zero() {
-        g = g.with_max_turn_rate(c.max_turn_rate).map_err(Fault::core)?;
+        set(dest, |g| g.with_max_turn_rate(c.max_turn_rate))?;
     }
     if c.epsilon != T::zero() {
-        g = g.with_epsilon(c.epsilon).map_err(Fault::core)?;
+        set(dest, |g| g.with_epsilon(c.epsilon))?;
     }
-    dest.write(g);
-    Ok(())
+    // SAFETY: written by `assemble` (then by each `set`).
+    match unsafe { dest.assume_init_ref() } {
+        Ok(_) => Ok(()),
+        Err(e) => Err(Fault::core(*e)),
+    }
+}
+
+/// Applies one option of the core's builder (`with_*`) to the law in `*dest`, if it is one.
+#[inline(never)]
+fn set<T: Scalar>(
+    dest: &mut MaybeUninit<Built<T>>,
+    option: impl FnOnce(LawGuidance<T>) -> Built<T>,
+) -> Result<(), Fault> {
+    // SAFETY: `assemble` wrote `dest` before `options` calls `set`. The law has no drop glue (plain
+    // numbers), so reading a copy out and writing another over it is sound.
+    match unsafe { dest.assume_init_read() } {
+        Ok(g) => {
+            dest.write(option(g));
+            Ok(())
+        }
+        Err(e) => Err(Fault::core(e)),
+    }
 }
 
 /// Fills `storage` with the validated law, or marks it not initialised.
@@ -304,10 +349,12 @@ pub(crate) unsafe fn init<T: Scalar>(
     // SAFETY: as for `config`, for `n_obstacles` entries.
     let obstacles = unsafe { slice(obstacles, n_obstacles) }
         .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "obstacles"))?;
-    // SAFETY: the `guidance` field of the storage, valid for writes as above, which nothing
-    // else accesses during the call; `MaybeUninit` (same layout) claims nothing of its bytes.
-    let guidance = unsafe { &mut *(&raw mut (*law).guidance).cast::<MaybeUninit<_>>() };
-    assemble(guidance, config, &parts(config)?, obstacles)?;
+    // SAFETY: the `built` field of the storage, valid for writes as above, which nothing else
+    // accesses during the call; `MaybeUninit` (same layout) claims nothing of its bytes.
+    let built = unsafe { &mut *(&raw mut (*law).built).cast::<MaybeUninit<_>>() };
+    let parts = parts(config)?;
+    assemble(built, config, &parts, obstacles)?;
+    options(built, config, parts.direction)?;
     // SAFETY: as for the first write; `assemble` succeeded: the storage holds a whole law.
     unsafe { (&raw mut (*law).tag).write(T::TAG) };
     Ok(())
@@ -351,7 +398,7 @@ unsafe fn slice_mut<'a, A>(ptr: *mut A, n: usize) -> Option<&'a mut [A]> {
 /// # Safety
 /// `storage` is null or points to a `GvfLawF32`/`GvfLawF64` (of the precision of `T`) that
 /// only `init` has written.
-unsafe fn law<'a, T: Scalar>(storage: *const u64) -> Result<&'a Law<T>, Fault> {
+unsafe fn law<'a, T: Scalar>(storage: *const u64) -> Result<&'a LawGuidance<T>, Fault> {
     if storage.is_null() || !storage.is_aligned() {
         return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "law"));
     }
@@ -361,9 +408,12 @@ unsafe fn law<'a, T: Scalar>(storage: *const u64) -> Result<&'a Law<T>, Fault> {
     if unsafe { law.cast::<u32>().read() } != T::TAG {
         return Err(Fault::new(GvfStatus::GvfStatusNotInitialised, "law"));
     }
-    // SAFETY: the tag is only written by `init`, right after a whole valid `Law<T>`; the
-    // caller does not write the storage (it is opaque), so this is that law.
-    Ok(unsafe { &*law })
+    // SAFETY: the tag is only written by `init`, after a whole valid `Law<T>` whose `built` is
+    // `Ok`; the caller does not write the storage (it is opaque), so this is that law.
+    match unsafe { &(*law).built } {
+        Ok(g) => Ok(g),
+        Err(_) => Err(Fault::new(GvfStatus::GvfStatusNotInitialised, "law")),
+    }
 }
 
 /// The state, checked finite.
@@ -488,8 +538,7 @@ pub(crate) unsafe fn update_states<T: Scalar>(
     switched: *mut u8,
 ) -> Result<(), Fault> {
     // SAFETY: forwarded contract.
-    let law = unsafe { law::<T>(storage) }?;
-    let g = &law.guidance;
+    let g = unsafe { law::<T>(storage) }?;
     // SAFETY: null and misalignment are refused; otherwise one readable state by contract.
     let s = unsafe { state_ptr.as_ref() }
         .filter(|_| state_ptr.is_aligned())
@@ -532,8 +581,7 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
     out: *mut GvfEvaluation<T>,
 ) -> Result<(), Fault> {
     // SAFETY: forwarded contract.
-    let law = unsafe { law::<T>(storage) }?;
-    let g = &law.guidance;
+    let g = unsafe { law::<T>(storage) }?;
     if out.is_null() || !out.is_aligned() {
         return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "out"));
     }

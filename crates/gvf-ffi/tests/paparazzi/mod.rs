@@ -176,99 +176,78 @@ fn the_law_flies_paparazzis_field() {
 fn paparazzi_parameters_are_checked() {
     let mut c = gvf_ffi::gvf_f64_config_default();
     let p = [0.0; 6];
-    let mut e = no_error();
-    // SAFETY (all calls): pointers from live references, lengths of the arrays or shorter.
-    let status = unsafe {
-        gvf_f64_paparazzi(
+    let (ellipse, circle, line) = (
+        GvfPathKind::GvfPathEllipse,
+        GvfPathKind::GvfPathCircle,
+        GvfPathKind::GvfPathLine,
+    );
+    // (config, kind, p, n_p, s) and the refusal expected.
+    let cases: [(*mut _, _, *const f64, usize, i32, _, &str); 5] = [
+        (
             &raw mut c,
-            GvfPathKind::GvfPathEllipse as u32,
+            ellipse,
             p.as_ptr(),
             4,
-            1.0,
-            1.0,
             1,
-            &raw mut e,
-        )
-    };
-    assert_eq!(
-        (status, parameter(&e).as_str()),
-        (GvfStatus::GvfStatusTooShort, "n_p")
-    );
-    let status = unsafe {
-        gvf_f64_paparazzi(
+            GvfStatus::GvfStatusTooShort,
+            "n_p",
+        ),
+        (
             &raw mut c,
-            GvfPathKind::GvfPathCircle as u32,
+            circle,
             p.as_ptr(),
             6,
-            1.0,
-            1.0,
             1,
-            &raw mut e,
-        )
-    };
-    assert_eq!(
-        (status, parameter(&e).as_str()),
-        (GvfStatus::GvfStatusUnknownValue, "kind")
-    );
-    let status = unsafe {
-        gvf_f64_paparazzi(
+            GvfStatus::GvfStatusUnknownValue,
+            "kind",
+        ),
+        (
             &raw mut c,
-            GvfPathKind::GvfPathLine as u32,
+            line,
             p.as_ptr(),
             3,
-            1.0,
-            1.0,
             0,
-            &raw mut e,
-        )
-    };
-    assert_eq!(
-        (status, parameter(&e).as_str()),
-        (GvfStatus::GvfStatusDirection, "s")
-    );
-    let status = unsafe {
-        gvf_f64_paparazzi(
+            GvfStatus::GvfStatusDirection,
+            "s",
+        ),
+        (
             ptr::null_mut(),
-            GvfPathKind::GvfPathLine as u32,
+            line,
             p.as_ptr(),
             3,
-            1.0,
-            1.0,
             1,
-            &raw mut e,
-        )
-    };
-    assert_eq!(
-        (status, parameter(&e).as_str()),
-        (GvfStatus::GvfStatusBadPointer, "config")
-    );
-    let status = unsafe {
-        gvf_f64_paparazzi(
+            GvfStatus::GvfStatusBadPointer,
+            "config",
+        ),
+        (
             &raw mut c,
-            GvfPathKind::GvfPathLine as u32,
+            line,
             ptr::null(),
             3,
-            1.0,
-            1.0,
             1,
-            &raw mut e,
-        )
-    };
-    assert_eq!(
-        (status, parameter(&e).as_str()),
-        (GvfStatus::GvfStatusBadPointer, "p")
-    );
+            GvfStatus::GvfStatusBadPointer,
+            "p",
+        ),
+    ];
+    for (config, kind, p, n_p, s, status, name) in cases {
+        let mut e = no_error();
+        // SAFETY: non-null pointers come from live values, `n_p` is at most `p`'s length.
+        let got =
+            unsafe { gvf_f64_paparazzi(config, kind as u32, p, n_p, 1.0, 1.0, s, &raw mut e) };
+        assert_eq!((got, parameter(&e).as_str()), (status, name));
+    }
     // A degenerate Paparazzi ellipse is caught by init, named by our field.
+    // SAFETY: pointers from live values, 5 of the 6 entries of `p`.
     let status = unsafe {
         gvf_f64_paparazzi(
             &raw mut c,
-            GvfPathKind::GvfPathEllipse as u32,
+            ellipse as u32,
             p.as_ptr(),
             5,
             1.0,
             1.0,
             1,
-            &raw mut e,
+            ptr::null_mut(),
         )
     };
     assert_eq!(status, GvfStatus::GvfStatusOk);

@@ -4,7 +4,7 @@
 # validation and CSV included), and the sweep's cost per run against a bare stepping loop
 # (Unicycle::step only, no metrics, checks or rows) over the same runs, interleaved.
 # Takes about 2 to 3 minutes on a quiet 2-core machine. Environment: SWEEP_RUNS (runs of the CLI
-# sweeps, default 10000), PAIRED_RUNS (runs of each bare/sweep pair, default 1000), PAIRS (3).
+# sweeps, default 10000), PAIRED_RUNS (runs of each bare/sweep pair, default 500), PAIRS (3).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TERM_COLOR=never
@@ -19,7 +19,7 @@ grep -q "^samples = $runs$" "$tmp/sweep.toml"
 
 echo "== load: $(uptime)"
 echo "== bare stepping loop vs the sweep's runs (same runs, alternating)"
-target/release/examples/sweep_timing "$file" "${PAIRED_RUNS:-1000}" "${PAIRS:-3}"
+target/release/examples/sweep_timing "$file" "${PAIRED_RUNS:-500}" "${PAIRS:-3}"
 echo "== gvf-cli sweep, $runs runs"
 for threads in 2 1; do
   /usr/bin/time -f "whole process: CPU %U s user + %S s system, wall %e s" \

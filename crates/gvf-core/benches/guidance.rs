@@ -15,7 +15,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use gvf_core::math::lit;
 use gvf_core::{
     Blend, Circle, Circulation, Gains, Guidance, Latch, Mode, Obstacle, ObstacleEval, Placed, Real,
-    Shape, TargetMotion, Unicycle, Vec2, VehicleState,
+    Shape, Sinusoid, TargetMotion, Unicycle, Vec2, VehicleState,
 };
 
 const STATES: usize = 1024;
@@ -303,10 +303,55 @@ fn bench_run(c: &mut Criterion) {
     group.finish();
 }
 
+/// A whole case-1 run (300 s) from the start where `auto` circles O2 for ever
+/// (`scenarios/hybrid-case1.toml`, without its turn-rate limit), every obstacle `ccw` or
+/// `hybrid` (which circulates round both obstacles on the way).
+fn bench_case1_run(c: &mut Criterion) {
+    let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
+    let mut group = c.benchmark_group("run_case1_deadlock_start");
+    group.sample_size(10);
+    for (name, circulation) in [("ccw", Circulation::Ccw), ("hybrid", Circulation::Hybrid)] {
+        let obstacles = [
+            Obstacle::new(v2(35.0, 5.0), 10.0, 3.0).unwrap(),
+            Obstacle::new(v2(65.0, -18.0), 12.0, 5.0).unwrap(),
+        ]
+        .map(|o| o.with_circulation(circulation));
+        let g = Guidance::new(
+            Sinusoid::new(20.0, 2.0 * PI / 25.0, 0.0).unwrap(),
+            TargetMotion::new(Vec2::zeros(), Vec2::zeros(), 0.0, 0.0).unwrap(),
+            obstacles,
+            Gains::new(1.0, 1.0, 0.001, 0.5).unwrap(),
+            Blend::new(100.0, 1.0).unwrap(),
+            1.0,
+            Vec2::zeros(),
+        )
+        .unwrap();
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let mut state = VehicleState::new(Vec2::new(75.0, -7.5), PI).unwrap();
+                let (mut latches, mut out) = ([Latch::Free; 2], [ObstacleEval::default(); 2]);
+                for k in 0..15_000 {
+                    (state, _) = vehicle.step(
+                        &g,
+                        f64::from(k) * 0.02,
+                        0.02,
+                        &state,
+                        &mut latches,
+                        &mut out,
+                    );
+                }
+                state
+            });
+        });
+    }
+    group.finish();
+}
+
 criterion_group!(
     benches,
     bench_evaluate,
     bench_circulation,
+    bench_case1_run,
     bench_step,
     bench_run
 );

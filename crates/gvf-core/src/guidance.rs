@@ -4,7 +4,7 @@
 use crate::GvfError;
 use crate::blend::Blend;
 use crate::error::{finite, finite_vec, non_negative, positive};
-use crate::frame::TargetMotion;
+use crate::frame::{FrameState, TargetMotion};
 use crate::hybrid::{
     self, DEFAULT_TURN_RATE, DWELL_OCTANTS, Hybrid, Mode, WINDING_TRIGGER, barrier_bound,
     circulation_gain, circulation_radius, depth_trigger, leaves_outward, motion_sign, octant,
@@ -622,29 +622,26 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         rate
     }
 
-    /// The velocity relative to obstacle `o` that following the path field at `eta` would give,
-    /// `u m̂_pd + v_T − v_i` (m/s; exact for a vehicle aligned with the field without wind).
-    fn flow_velocity(&self, t: T, eta: &Vec2<T>, o: &Obstacle<T>) -> Vec2<T> {
-        self.flow_of(t, self.path_field(t, eta), o)
-    }
-
-    /// [`flow_velocity`](Self::flow_velocity) from the path field `f` there.
-    fn flow_of(&self, t: T, f: Vec2<T>, o: &Obstacle<T>) -> Vec2<T> {
+    /// The velocity relative to obstacle `o` that following the path field `f` would give,
+    /// `u f̂ + v_T − v_i` (m/s; exact for a vehicle aligned with the field without wind).
+    fn flow_of(&self, frame: &FrameState<T>, f: Vec2<T>, o: &Obstacle<T>) -> Vec2<T> {
         let n = f.norm();
         let dir = if n > self.eps { f / n } else { f };
-        dir * self.speed + self.target.state_at(t).velocity - o.velocity()
+        dir * self.speed + frame.velocity - o.velocity()
     }
 
     /// Whether a circulating vehicle at `q` from obstacle `o` may leave: the path flow points
     /// outward here and, followed for [`hybrid::LOOKAHEAD_STEPS`] steps of `R1 / 2`, stays
     /// outside the circulation circle.
     fn exit_clear(&self, t: T, q: &Vec2<T>, o: &Obstacle<T>, field: Vec2<T>) -> bool {
+        let frame = self.target.state_at(t);
         let c = o.center_at(t);
         let mut p = c + q;
-        let mut v = self.flow_of(t, field, o);
+        let mut v = self.flow_of(&frame, field, o);
         if !leaves_outward(q, &v) {
             return false;
         }
+        let rot = frame.rotation();
         let (r1, r2) = (o.reactive_radius(), o.repulsive_radius());
         let rc = circulation_radius(r1, r2);
         let step = r1 * lit(0.5);
@@ -657,7 +654,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
             if (p - c).norm_squared() < rc * rc {
                 return false;
             }
-            v = self.flow_velocity(t, &p, o);
+            v = self.flow_of(&frame, self.field_in(&frame, &rot, &p), o);
         }
         true
     }
@@ -689,7 +686,10 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         let q = state.position - o.center_at(t);
         let (r1, r2) = (o.reactive_radius(), o.repulsive_radius());
         let phi_o = q.norm_squared() - r1 * r1;
-        let m = heading_vector(state.heading);
+        if *latch == Latch::Free && phi_o >= T::zero() {
+            return false;
+        }
+        let m = || heading_vector(state.heading);
         let oct = octant(&q);
         let here = || self.path_field(t, &state.position);
         let Latch::Hybrid(hs) = *latch else {
@@ -702,7 +702,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                 };
                 Latch::Hybrid(Hybrid {
                     mode: Mode::Blend,
-                    sign: self.safest_sign(&q, &m, o, s),
+                    sign: self.safest_sign(&q, &m(), o, s),
                     octant: oct,
                     winding: 0,
                 })
@@ -723,11 +723,11 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                     let s = if wound {
                         winding.signum()
                     } else {
-                        motion_sign(&q, &(m * self.speed + self.wind - o.velocity()))
+                        motion_sign(&q, &(m() * self.speed + self.wind - o.velocity()))
                     };
                     *latch = Latch::Hybrid(Hybrid {
                         mode: Mode::Circulate,
-                        sign: self.safest_sign(&q, &m, o, s),
+                        sign: self.safest_sign(&q, &m(), o, s),
                         octant: oct,
                         winding: 0,
                     });
@@ -798,10 +798,14 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// The path field `R(ψ_T) m_pd` (14) in `I` at point `eta` (m) and time `t` (s).
     pub fn path_field(&self, t: T, eta: &Vec2<T>) -> Vec2<T> {
         let frame = self.target.state_at(t);
-        let ls = self.path.eval(&frame.to_frame(eta));
+        self.field_in(&frame, &frame.rotation(), eta)
+    }
+
+    /// [`path_field`](Self::path_field) in the frame `frame` with rotation `rot = R(ψ_T)`.
+    #[inline]
+    fn field_in(&self, frame: &FrameState<T>, rot: &Rot2<T>, eta: &Vec2<T>) -> Vec2<T> {
+        let ls = self.path.eval(&rot.apply_inv(&(eta - frame.position)));
         let n = ls.gradient;
-        frame
-            .rotation()
-            .apply(&(perp(&n) * self.direction - n * (self.gains.k_p1 * ls.value)))
+        rot.apply(&(perp(&n) * self.direction - n * (self.gains.k_p1 * ls.value)))
     }
 }

@@ -142,35 +142,44 @@ pub trait Abi: Real {
     }
 }
 
-impl Abi for f32 {
-    type Law = GvfLawF32;
-    const INIT: Init<Self, Self::Law> = gvf_ffi::gvf_f32_init;
-    const UPDATE_STATES: UpdateStates<Self, Self::Law> = gvf_ffi::gvf_f32_update_states;
-    const EVALUATE: Evaluate<Self, Self::Law> = gvf_ffi::gvf_f32_evaluate;
-    fn config_default() -> GvfConfig<Self> {
-        gvf_ffi::gvf_f32_config_default()
-    }
-    fn zeroed() -> Self::Law {
-        GvfLawF32 {
-            opaque: [0; gvf_ffi::GVF_LAW_F32_WORDS],
+/// `Abi` for one precision: scalar, law storage, its size in words, then the entry points.
+macro_rules! abi {
+    ($t:ty, $law:ident, $words:ident, $init:ident, $update:ident, $evaluate:ident, $default:ident) => {
+        impl Abi for $t {
+            type Law = $law;
+            const INIT: Init<Self, Self::Law> = gvf_ffi::$init;
+            const UPDATE_STATES: UpdateStates<Self, Self::Law> = gvf_ffi::$update;
+            const EVALUATE: Evaluate<Self, Self::Law> = gvf_ffi::$evaluate;
+            fn config_default() -> GvfConfig<Self> {
+                gvf_ffi::$default()
+            }
+            fn zeroed() -> Self::Law {
+                $law {
+                    opaque: [0; gvf_ffi::$words],
+                }
+            }
         }
-    }
+    };
 }
 
-impl Abi for f64 {
-    type Law = GvfLawF64;
-    const INIT: Init<Self, Self::Law> = gvf_ffi::gvf_f64_init;
-    const UPDATE_STATES: UpdateStates<Self, Self::Law> = gvf_ffi::gvf_f64_update_states;
-    const EVALUATE: Evaluate<Self, Self::Law> = gvf_ffi::gvf_f64_evaluate;
-    fn config_default() -> GvfConfig<Self> {
-        gvf_ffi::gvf_f64_config_default()
-    }
-    fn zeroed() -> Self::Law {
-        GvfLawF64 {
-            opaque: [0; gvf_ffi::GVF_LAW_F64_WORDS],
-        }
-    }
-}
+abi!(
+    f32,
+    GvfLawF32,
+    GVF_LAW_F32_WORDS,
+    gvf_f32_init,
+    gvf_f32_update_states,
+    gvf_f32_evaluate,
+    gvf_f32_config_default
+);
+abi!(
+    f64,
+    GvfLawF64,
+    GVF_LAW_F64_WORDS,
+    gvf_f64_init,
+    gvf_f64_update_states,
+    gvf_f64_evaluate,
+    gvf_f64_config_default
+);
 
 /// A report with values no call writes, to see what a call wrote.
 pub fn no_error() -> GvfError {

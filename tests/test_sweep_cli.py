@@ -189,3 +189,56 @@ def test_table_has_avoidable_and_stopped_columns(tmp_path: Path):
     assert s["avoidable_entries"]["examples"] == entries[:5]
     assert s["avoidable_starts"] == sum(all(r[f"obstacles[{j}].avoidable"] == "true" for j in (0, 1)) for r in rows)
     assert f"avoidable entries {len(entries)} of 60 runs" in p.stdout
+
+
+STARTS = """
+[sweep]
+[sweep.start]
+x = [55.0, 95.0, 5]
+y = [-30.0, 10.0, 3]
+heading = [0.0, 3.14159]
+"""
+
+
+def test_plot_of_a_start_sweep_is_an_outcome_map_with_the_counts(tmp_path: Path):
+    f = case1(tmp_path, STARTS)
+    table, summary, fig = tmp_path / "t.csv", tmp_path / "s.json", tmp_path / "map.svg"
+    p = cli("sweep", str(f), "--out", str(table), "--summary", str(summary), "--plot", str(fig))
+    assert p.returncode == 0, p.stderr
+    assert f"plot: {fig}" in p.stdout
+    svg = fig.read_text()
+    assert svg.startswith("<svg") and svg.rstrip().endswith("</svg>")
+    assert "outcome of each start" in svg and "30 of 30 runs" in svg
+    s = json.loads(summary.read_text())
+    for c in s["outcomes"]:
+        assert f'{c["outcome"]}: {c["count"]} ({100 * c["rate"]:.1f} %)' in svg, c
+    # Each obstacle is labelled with its name.
+    assert ">\nO1\n</text>" in svg and ">\nO2\n</text>" in svg
+
+
+def test_plot_of_a_parameter_sweep_is_a_png(tmp_path: Path):
+    f = case1(tmp_path, SMALL)
+    fig = tmp_path / "metrics.png"
+    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), "--plot", str(fig), "-q")
+    assert p.returncode == 0, p.stderr
+    data = fig.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR"
+    width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+    assert width == 1400 and height > 1000, (width, height)
+
+
+@pytest.mark.parametrize("name", ["map.gif", "map"])
+def test_plot_with_a_bad_extension_is_exit_2_before_running(tmp_path: Path, name: str):
+    f = case1(tmp_path, STARTS)
+    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), "--plot", str(tmp_path / name))
+    assert p.returncode == 2
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and "--plot" in lines[0], p.stderr
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["s.toml"]
+
+
+def test_no_plot_when_the_sweep_is_invalid(tmp_path: Path):
+    f = case1(tmp_path, STARTS.replace("[-30.0, 10.0, 3]", "[10.0, -30.0, 3]"))
+    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), "--plot", str(tmp_path / "m.svg"))
+    assert p.returncode == 2
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["s.toml"]

@@ -206,17 +206,10 @@ fn run(
 ) -> Result<ExitCode, ExitCode> {
     output::clean_up_on_signals();
     let s = load(scenario)?;
-    let format = match plot.map(|p| (p, plot::Format::of(p))) {
-        Some((p, None)) => {
-            say(format_args!(
-                "error: --plot {}: the file must end in .svg or .png",
-                p.display()
-            ));
-            return Err(ExitCode::from(2));
-        }
-        Some((_, f)) => f,
-        None => None,
-    };
+    let format = plot.map(plot::Format::parse).transpose().map_err(|e| {
+        say(format_args!("error: {e}"));
+        ExitCode::from(2)
+    })?;
     let log_path = output.unwrap_or_else(|| {
         let stem = scenario
             .file_stem()

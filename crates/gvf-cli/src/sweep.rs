@@ -8,6 +8,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
+use gvf_sim::figure::SweepFigure;
 use gvf_sim::sweep::{Outcome, Row, Summary};
 use gvf_sim::{Sweep, log};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -28,6 +29,10 @@ pub(crate) struct Args {
     /// Also write the summary (outcome counts, rates, 95 % Wilson intervals) as JSON here.
     #[arg(long)]
     summary: Option<PathBuf>,
+    /// Also draw the outcome map of the starts (a sweep of starts only) or each metric against
+    /// the varied key (`.svg` or `.png`).
+    #[arg(long)]
+    plot: Option<PathBuf>,
     /// Write the MCAP log of runs that did not converge (or entered a repulsive area) into
     /// this directory, as `run-INDEX.mcap`.
     #[arg(long)]
@@ -168,6 +173,18 @@ pub(crate) fn main(a: &Args) -> ExitCode {
         Ok(s) => s,
         Err(code) => return code,
     };
+    let plot = match a
+        .plot
+        .as_deref()
+        .map(crate::plot::Format::parse)
+        .transpose()
+    {
+        Ok(p) => a.plot.as_deref().zip(p),
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
     // Bad output paths are refused before any work (the sweep file itself, twice the same
     // file, a FIFO or a device).
     let mut outputs = vec![Output {
@@ -176,6 +193,10 @@ pub(crate) fn main(a: &Args) -> ExitCode {
     }];
     outputs.extend(a.summary.as_deref().map(|path| Output {
         option: "--summary",
+        path,
+    }));
+    outputs.extend(a.plot.as_deref().map(|path| Output {
+        option: "--plot",
         path,
     }));
     if let Err(e) = output::check(&a.file, &outputs) {
@@ -212,6 +233,13 @@ pub(crate) fn main(a: &Args) -> ExitCode {
             pool.current_num_threads()
         );
     }
+    let mut figure = match plot.map(|_| SweepFigure::new(&sweep)).transpose() {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("error: {}: {e}", a.file.display());
+            return ExitCode::from(2);
+        }
+    };
     let header: Vec<String> = sweep.columns().into_iter().map(|c| c.name).collect();
     let mut table = match Table::create(&a.out, &header) {
         Ok(t) => t,
@@ -229,6 +257,9 @@ pub(crate) fn main(a: &Args) -> ExitCode {
         sweep.run_range(range, Some(&cancel), &tick, |rows| {
             for row in &rows {
                 acc.add(row);
+                if let Some(f) = &mut figure {
+                    f.add(row);
+                }
                 if row.outcome != Outcome::Converged && failures.len() < a.max_logs {
                     failures.push(row.index);
                 }
@@ -250,6 +281,14 @@ pub(crate) fn main(a: &Args) -> ExitCode {
     if let Some(e) = write_error {
         return fail(&a.out, format!("cannot write: {e}"));
     }
+    // Drawn before anything is written, and written after the summary.
+    let drawn = match (&figure, plot) {
+        (Some(f), Some((path, format))) => match crate::plot::sweep::render(f, format) {
+            Ok(bytes) => Some((path, bytes)),
+            Err(e) => return fail(path, format!("cannot draw: {e}")),
+        },
+        _ => None,
+    };
     if let Err(e) = table.persist(&a.out) {
         return fail(&a.out, format!("cannot write: {e}"));
     }
@@ -264,6 +303,16 @@ pub(crate) fn main(a: &Args) -> ExitCode {
             eprintln!("error: {e}");
             return e.exit_code();
         }
+    }
+    let plot_file = |path| Output {
+        option: "--plot",
+        path,
+    };
+    if let Some((path, bytes)) = &drawn
+        && let Err(e) = output::commit(&[(plot_file(path), bytes)])
+    {
+        eprintln!("error: {e}");
+        return e.exit_code();
     }
     if !complete {
         eprintln!(
@@ -291,6 +340,9 @@ pub(crate) fn main(a: &Args) -> ExitCode {
         let _ = writeln!(out, "table: {}", a.out.display());
         if let Some(p) = &a.summary {
             let _ = writeln!(out, "summary: {}", p.display());
+        }
+        if let Some((p, _)) = &drawn {
+            let _ = writeln!(out, "plot: {}", p.display());
         }
         if let Some(d) = &a.log_failures {
             let _ = writeln!(out, "logs: {} run(s) in {}", failures.len(), d.display());

@@ -14,6 +14,7 @@
 mod legend;
 mod phi;
 mod raster;
+pub(crate) mod sweep;
 mod world;
 
 use std::sync::OnceLock;

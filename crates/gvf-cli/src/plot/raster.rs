@@ -16,6 +16,16 @@ pub(crate) enum Format {
 }
 
 impl Format {
+    /// The format of the `--plot` file `path`; the error says which extensions there are.
+    pub(crate) fn parse(path: &Path) -> Result<Self, String> {
+        Self::of(path).ok_or_else(|| {
+            format!(
+                "--plot {}: the file must end in .svg or .png",
+                path.display()
+            )
+        })
+    }
+
     /// The format of `path` from its extension.
     pub(crate) fn of(path: &Path) -> Option<Self> {
         match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {

@@ -1,12 +1,16 @@
 //! The figure of a run as data, for any plotting front end (the CLI draws it with plotters):
 //! each vehicle's track and signals, the path at a few instants (when the target frame moves),
-//! each obstacle's circles, and the world box that holds them. Lengths in m, times in s.
+//! each obstacle's circles, and the world box that holds them; and the figure of a sweep
+//! ([`SweepFigure`]). Lengths in m, times in s.
 
 mod geom;
+mod sweep;
 
 pub use geom::{
     Bounds, Point, circle_points, clip, finite_pt, finite_runs, sample_at, thin, thin_log,
 };
+
+pub use sweep::{METRICS, ParameterRun, Start, SweepFigure, SweepView};
 
 use crate::contour::Polyline;
 use crate::sample::Region;

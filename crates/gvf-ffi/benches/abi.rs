@@ -108,7 +108,9 @@ fn c_config<T: Abi>() -> (GvfConfig<T>, [GvfObstacle<T>; 2]) {
     (c, [o(30.0, 20.0, 8.0, 3.0), o(40.0, 50.0, 6.0, 2.0)])
 }
 
-/// The Rust calls (a fixed array and a `Vec` of obstacles) and the C ABI's, in precision `T`.
+/// The Rust calls (a fixed array and a `Vec` of obstacles) and the C ABI's, in precision `T`:
+/// with the per-obstacle parts written (`rust_f64`, `c_abi_f64`, ...), and for the rate alone
+/// (`..._rate`: no parts asked for, as the C example calls it).
 fn bench_precision<T: Abi>(group: &mut BenchmarkGroup<'_, WallTime>, raw: &[[f64; 4]]) {
     let name = std::any::type_name::<T>();
     let rust_states: Vec<(T, VehicleState<T>)> = raw
@@ -119,19 +121,6 @@ fn bench_precision<T: Abi>(group: &mut BenchmarkGroup<'_, WallTime>, raw: &[[f64
         })
         .collect();
     let g = core_law::<T>();
-    group.bench_function(format!("rust_{name}"), |b| {
-        let latches = [Latch::Free; 2];
-        let mut out = [ObstacleEval::default(); 2];
-        b.iter(|| {
-            let mut acc = T::zero();
-            for (t, s) in &rust_states {
-                acc += black_box(g.evaluate(black_box(*t), black_box(s), &latches, &mut out)).rate;
-                // The parts are the caller's, as through the ABI: they must be written.
-                black_box(&mut out);
-            }
-            acc
-        });
-    });
     let gv = Guidance::new(
         *g.path(),
         *g.target(),
@@ -142,18 +131,6 @@ fn bench_precision<T: Abi>(group: &mut BenchmarkGroup<'_, WallTime>, raw: &[[f64
         g.wind(),
     )
     .unwrap();
-    group.bench_function(format!("rust_{name}_vec"), |b| {
-        let latches = [Latch::Free; 2];
-        let mut out = [ObstacleEval::default(); 2];
-        b.iter(|| {
-            let mut acc = T::zero();
-            for (t, s) in &rust_states {
-                acc += black_box(gv.evaluate(black_box(*t), black_box(s), &latches, &mut out)).rate;
-                black_box(&mut out);
-            }
-            acc
-        });
-    });
     let (config, obstacles) = c_config::<T>();
     let law = T::init(&config, &obstacles).unwrap();
     let c_states: Vec<(T, GvfState<T>)> = rust_states
@@ -170,34 +147,65 @@ fn bench_precision<T: Abi>(group: &mut BenchmarkGroup<'_, WallTime>, raw: &[[f64
         })
         .collect();
     let evaluate = black_box(T::EVALUATE);
-    group.bench_function(format!("c_abi_{name}"), |b| {
-        let states = [GvfObstacleState::default(); 2];
-        let mut parts = [abi::part::<T>(); 2];
-        let mut out = MaybeUninit::uninit();
-        b.iter(|| {
-            let mut acc = T::zero();
-            for (t, s) in &c_states {
-                // SAFETY: pointers from live values and arrays of the stated lengths; `out` is
-                // written on success, which the debug assertion checks.
-                acc += unsafe {
-                    let st = evaluate(
-                        &law,
-                        black_box(*t),
-                        black_box(s),
-                        states.as_ptr(),
-                        2,
-                        parts.as_mut_ptr(),
-                        2,
-                        out.as_mut_ptr(),
-                        std::ptr::null_mut(),
-                    );
-                    debug_assert_eq!(st, gvf_ffi::GvfStatus::GvfStatusOk);
-                    black_box(out.assume_init_ref()).rate
-                };
-            }
-            acc
+    for (n_parts, suffix) in [(2, ""), (0, "_rate")] {
+        group.bench_function(format!("rust_{name}{suffix}"), |b| {
+            let latches = [Latch::Free; 2];
+            let mut out = [ObstacleEval::default(); 2];
+            b.iter(|| {
+                let mut acc = T::zero();
+                for (t, s) in &rust_states {
+                    let parts = &mut out[..n_parts];
+                    acc += black_box(g.evaluate(black_box(*t), black_box(s), &latches, parts)).rate;
+                    // The parts are the caller's, as through the ABI: they must be written.
+                    black_box(&mut out);
+                }
+                acc
+            });
         });
-    });
+        if n_parts > 0 {
+            group.bench_function(format!("rust_{name}_vec"), |b| {
+                let latches = [Latch::Free; 2];
+                let mut out = [ObstacleEval::default(); 2];
+                b.iter(|| {
+                    let mut acc = T::zero();
+                    for (t, s) in &rust_states {
+                        let ev = gv.evaluate(black_box(*t), black_box(s), &latches, &mut out);
+                        acc += black_box(ev).rate;
+                        black_box(&mut out);
+                    }
+                    acc
+                });
+            });
+        }
+        group.bench_function(format!("c_abi_{name}{suffix}"), |b| {
+            let states = [GvfObstacleState::default(); 2];
+            let mut parts = [abi::part::<T>(); 2];
+            let mut out = MaybeUninit::uninit();
+            b.iter(|| {
+                let mut acc = T::zero();
+                for (t, s) in &c_states {
+                    // SAFETY: pointers from live values and arrays of the stated lengths; `out`
+                    // is written on success, which the debug assertion checks.
+                    acc += unsafe {
+                        let st = evaluate(
+                            &law,
+                            black_box(*t),
+                            black_box(s),
+                            states.as_ptr(),
+                            2,
+                            parts.as_mut_ptr(),
+                            n_parts,
+                            out.as_mut_ptr(),
+                            std::ptr::null_mut(),
+                        );
+                        debug_assert_eq!(st, gvf_ffi::GvfStatus::GvfStatusOk);
+                        black_box(out.assume_init_ref()).rate
+                    };
+                }
+                acc
+            });
+        });
+    }
 }
 
 fn bench(c: &mut Criterion) {

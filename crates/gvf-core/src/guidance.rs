@@ -600,16 +600,23 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
             let (Circulation::Hybrid, Some(s)) = (o.circulation(), latch.sign()) else {
                 continue;
             };
+            let sigma: T = -lit::<T>(f64::from(s));
+            if sigma * rate >= r_ref {
+                // Already turning away at the full rate: the bound (at most r_ref) cannot bind.
+                continue;
+            }
             let q = eta - o.center_at(t);
             let drift = self.wind - o.velocity();
             if rate.abs() <= r_ref {
                 // Far out the bound is at most −r_ref (`hybrid::barrier_reach`): nothing to do.
-                let reach = hybrid::barrier_reach(o.repulsive_radius(), rho, drift.norm(), r_ref);
-                if q.norm_squared() >= reach * reach {
+                let q2 = q.norm_squared();
+                let still = drift == Vec2::zeros();
+                let d = if still { T::zero() } else { drift.norm() };
+                let reach = hybrid::barrier_reach(o.repulsive_radius(), rho, d, r_ref);
+                if q2 >= reach * reach {
                     continue;
                 }
             }
-            let sigma: T = -lit::<T>(f64::from(s));
             let (h, zh) = turning_clearance(&q, m, rho, sigma, o.repulsive_radius());
             if let Some(bound) = barrier_bound(h, &zh, m, &drift, self.speed, r_ref) {
                 let bound = bound.min(r_ref);

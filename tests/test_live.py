@@ -112,6 +112,40 @@ def test_live_view_serves_every_channel_and_logs_the_same_bytes(tmp_path: Path):
     assert live_log.read_bytes() == plain_log.read_bytes()
 
 
+def test_python_stepper_serves_its_samples_as_it_steps():
+    """`gvf.Simulator(..., live=0)`: the same channels, each sample sent as it is stepped."""
+    import gvf
+
+    sim = gvf.Simulator(gvf.Scenario.from_toml(CASE2.read_text().replace("duration = 450.0", "duration = 20.0")), live=0)
+    port = sim.live_port
+    assert isinstance(port, int) and port > 0
+
+    def fly():
+        assert sim.wait_for_viewer(BOUND_S)
+        while not sim.done:
+            sim.step()
+
+    async def main():
+        flying = asyncio.ensure_future(asyncio.to_thread(fly))
+        seen = await asyncio.wait_for(watch(port), BOUND_S)
+        await asyncio.wait_for(flying, BOUND_S)
+        return seen
+
+    first, times = asyncio.run(main())
+    assert set(first) == TOPICS
+    signals = sim.result().vehicles[0].signals
+    ts, state = first["/vehicle/uav1/state"]
+    k = int(round(state.t * 10))  # 10 Hz samples
+    assert ts == round(state.t * 1e9) and (state.x, state.y, state.w_p) == (signals["x"][k], signals["y"][k], signals["w_p"][k])
+    _, scene = first["/scene"]
+    assert {e.id for e in scene.entities} == {"path", "obstacle/O1", "obstacle/O2", "vehicle/uav1"}
+    assert times and times == sorted(times) and max(times) <= 20 * 10**9
+    with pytest.raises(ValueError, match="live"):
+        gvf.Simulator(sim.result().scenario, live=70000)
+    with pytest.raises(ValueError, match="live"):
+        gvf.Simulator(sim.result().scenario).wait_for_viewer(0)
+
+
 def test_live_options_are_checked():
     for args, needle in [
         (["--live", "--speed=-1"], "--speed"),

@@ -125,22 +125,18 @@ fn warn(s: &Scenario) {
 }
 
 fn summary(s: &Scenario) -> String {
-    let f = &s.file;
+    let vehicles: Vec<&str> = s.vehicles().iter().map(|v| v.name.as_str()).collect();
     format!(
         "{}: {} steps of {} s ({} s), log every {} steps, path {}, {} vehicle(s) [{}], {} obstacle(s)",
-        f.name,
+        s.name(),
         s.steps(),
-        f.simulation.dt,
-        f.simulation.duration,
+        s.dt(),
+        s.duration(),
         s.log_every(),
-        f.path.kind.name(),
-        f.vehicles.len(),
-        f.vehicles
-            .iter()
-            .map(|v| v.name.as_str())
-            .collect::<Vec<_>>()
-            .join(", "),
-        f.obstacles.len()
+        s.path_kind().name(),
+        vehicles.len(),
+        vehicles.join(", "),
+        s.obstacles().len()
     )
 }
 

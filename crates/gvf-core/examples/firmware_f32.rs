@@ -29,8 +29,8 @@ fn main() -> Result<(), gvf_core::GvfError> {
     law.update_latches(10.0, &state, &mut latches);
     let ev = law.evaluate(10.0, &state, &latches, &mut out);
     println!(
-        "commanded rate {:.4} rad/s (r_pd {:.4}, r_od {:.4}), S_p {:.4}, saturated {}",
-        ev.rate, ev.r_pd, ev.r_od, ev.s_p, ev.flags.saturated
+        "commanded rate {:.4} rad/s (r_pd {:.4}, r_od {:.4}), W_p {:.4}, saturated {}",
+        ev.rate, ev.r_pd, ev.r_od, ev.w_p, ev.flags.saturated
     );
     println!(
         "O1: phi_o {:.2} m^2, region {:?}, latched {:?}",

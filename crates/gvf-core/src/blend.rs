@@ -3,17 +3,36 @@
 
 use crate::GvfError;
 use crate::error::positive;
-use crate::math::Real;
+use crate::math::{Real, lit};
 
 /// The bump constants `l_p` and `l_o` (dimension of `φ_o`, m²). Larger `l_p` gives avoidance
 /// priority over a wider band.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// As a scenario's table: every key optional (the default's), no other key.
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        deny_unknown_fields,
+        default,
+        bound(deserialize = "T: Real + serde::Deserialize<'de>")
+    )
+)]
 pub struct Blend<T> {
     /// `l_p`, m² (paper: 100).
     pub l_p: T,
     /// `l_o`, m² (paper: 1).
     pub l_o: T,
+}
+
+impl<T: Real> Default for Blend<T> {
+    /// The paper's `l_p = 100`, `l_o = 1`.
+    fn default() -> Self {
+        Self {
+            l_p: lit(100.0),
+            l_o: T::one(),
+        }
+    }
 }
 
 impl<T: Real> Blend<T> {

@@ -46,6 +46,13 @@ impl<T: Real> FrameState<T> {
 /// the frame exactly where it is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: crate::Real + serde::Serialize",
+        deserialize = "T: crate::Real + serde::Deserialize<'de>"
+    ))
+)]
 pub struct TargetMotion<T> {
     /// `η_T(0)`, m.
     pub position: Vec2<T>,

@@ -18,6 +18,15 @@ use crate::obstacle::{Circulation, Latch, Obstacle, Region, avoidance_law};
 /// The four gains of the law.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// As a scenario's table: every key optional (the default's), no other key.
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        deny_unknown_fields,
+        default,
+        bound(deserialize = "T: Real + serde::Deserialize<'de>")
+    )
+)]
 pub struct Gains<T> {
     /// `k_p1`: convergence of the path field (14), units 1/\[φ\] so that `k_p1 φ` is a pure
     /// number (case 1: 1, case 2: 0.1).
@@ -28,6 +37,18 @@ pub struct Gains<T> {
     pub k_o1: T,
     /// `k_o2`: heading-error decay rate of the avoidance law (24), 1/s.
     pub k_o2: T,
+}
+
+impl<T: Real> Default for Gains<T> {
+    /// The paper's case 2: `k_p1 = 0.1`, `k_p2 = 1`, `k_o1 = 0.1`, `k_o2 = 1`.
+    fn default() -> Self {
+        Self {
+            k_p1: lit(0.1),
+            k_p2: T::one(),
+            k_o1: lit(0.1),
+            k_o2: T::one(),
+        }
+    }
 }
 
 impl<T: Real> Gains<T> {
@@ -110,7 +131,7 @@ pub struct Evaluation<T> {
     /// The active obstacle with the largest `S_o,i`, if any.
     pub dominant: Option<usize>,
     /// The path weight `W_p = Π_i S_p,i` (`S_p` of (28) with one obstacle).
-    pub s_p: T,
+    pub w_p: T,
     /// `φ(p)`, the path's level-set value at the vehicle.
     pub phi: T,
     /// `‖∇φ(p)‖`, the gradient's norm at the vehicle.
@@ -165,6 +186,13 @@ struct Blended<T> {
 /// The state of the vehicle: position `η` in `I` (m) and heading `ψ` (rad).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: crate::Real + serde::Serialize",
+        deserialize = "T: crate::Real + serde::Deserialize<'de>"
+    ))
+)]
 pub struct VehicleState<T> {
     /// `η`, m.
     pub position: Vec2<T>,
@@ -180,6 +208,15 @@ impl<T: Real> VehicleState<T> {
             heading: finite(heading, "heading")?,
         })
     }
+}
+
+/// The feasibility condition of (19) and (24) for one moving frame: `‖w − v‖` (m/s) when a
+/// vehicle of airspeed `u` (m/s) in wind `w` is not faster than a frame moving at `v` relative to
+/// the air, `u ≤ ‖w − v‖` (the denominator of (19) for the target, `v = v_T`, or of (24) for an
+/// obstacle, `v = v_i`, can vanish); `None` when it is faster.
+pub fn outpaced_by<T: Real>(speed: T, wind: &Vec2<T>, velocity: &Vec2<T>) -> Option<T> {
+    let relative = (wind - velocity).norm();
+    (relative >= speed).then_some(relative)
 }
 
 /// The composite guidance law for one vehicle: a path `L` (any [`LevelSet`]) in a moving target
@@ -228,13 +265,13 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         )?;
         let gains = Gains::new(gains.k_p1, gains.k_p2, gains.k_o1, gains.k_o2)?;
         let blend = Blend::new(blend.l_p, blend.l_o)?;
-        if (wind - target.velocity).norm() >= speed {
+        if outpaced_by(speed, &wind, &target.velocity).is_some() {
             return Err(GvfError::SlowerThanTarget);
         }
         if obstacles
             .as_ref()
             .iter()
-            .any(|o| (wind - o.velocity()).norm() >= speed)
+            .any(|o| outpaced_by(speed, &wind, &o.velocity()).is_some())
         {
             return Err(GvfError::SlowerThanObstacle);
         }
@@ -418,7 +455,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
             r_pd: pt.r_pd,
             r_od: dominant.map_or(T::zero(), |(_, _, r)| r),
             dominant: dominant.map(|(i, _, _)| i),
-            s_p: b.w_p,
+            w_p: b.w_p,
             phi: pt.phi,
             grad_norm: pt.grad_norm,
             m_pd,

@@ -44,6 +44,13 @@ impl<T: Real, L: LevelSet<T> + ?Sized> LevelSet<T> for &L {
 /// `φ'(p) = φ(R(θ)ᵀ (p − o))`, so `∇φ' = R ∇φ` and `∇²φ' = R ∇²φ Rᵀ`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "L: serde::Serialize, T: crate::Real + serde::Serialize",
+        deserialize = "L: serde::Deserialize<'de>, T: crate::Real + serde::Deserialize<'de>"
+    ))
+)]
 pub struct Placed<L, T> {
     /// The shape in its own coordinates.
     pub shape: L,

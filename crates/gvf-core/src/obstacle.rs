@@ -8,7 +8,11 @@ use crate::math::{Real, Vec2, angle_rate, lit, perp, sin_between};
 
 /// Which way the avoidance field (21) circulates around an obstacle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "lowercase")
+)]
 pub enum Circulation {
     /// `s_i = +1`, counter-clockwise: the paper's only choice.
     #[default]
@@ -27,6 +31,9 @@ pub enum Circulation {
 }
 
 impl Circulation {
+    /// Every circulation, in declaration order.
+    pub const ALL: [Self; 4] = [Self::Ccw, Self::Cw, Self::Auto, Self::Hybrid];
+
     /// The circulation as written in a scenario (`"ccw"`, `"cw"`, `"auto"`, `"hybrid"`).
     pub fn as_str(self) -> &'static str {
         match self {
@@ -106,6 +113,13 @@ impl Region {
 /// radius `R2` (`R1 > R2 > 0`, m).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: crate::Real + serde::Serialize",
+        deserialize = "T: crate::Real + serde::Deserialize<'de>"
+    ))
+)]
 pub struct Obstacle<T> {
     center: Vec2<T>,
     velocity: Vec2<T>,
@@ -192,6 +206,15 @@ impl<T: Real> Obstacle<T> {
     #[inline]
     pub fn phi(&self, t: T, eta: &Vec2<T>) -> T {
         (eta - self.center_at(t)).norm_squared() - self.reactive_radius * self.reactive_radius
+    }
+    /// The clearance `‖η − c_i‖ − R2` (m, negative inside the repulsive circle) for a value of
+    /// `φ_o`, from `‖η − c_i‖ = √(φ_o + R1²)`: the evaluation's own distance.
+    #[inline]
+    pub fn clearance(&self, phi_o: T) -> T {
+        (phi_o + self.reactive_radius * self.reactive_radius)
+            .max(T::zero())
+            .sqrt()
+            - self.repulsive_radius
     }
     /// The region for a value of `φ_o`.
     #[inline]

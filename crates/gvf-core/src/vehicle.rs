@@ -10,6 +10,13 @@ use crate::obstacle::{Latch, Obstacle};
 /// The vehicle as it really moves: airspeed `u` (m/s) and the true wind `w` (m/s).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: crate::Real + serde::Serialize",
+        deserialize = "T: crate::Real + serde::Deserialize<'de>"
+    ))
+)]
 pub struct Unicycle<T> {
     /// `u > 0`, m/s.
     pub speed: T,

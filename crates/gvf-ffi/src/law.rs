@@ -632,7 +632,7 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
         rate_unlimited: ev.rate_unlimited,
         r_pd: ev.r_pd,
         r_od: ev.r_od,
-        s_p: ev.s_p,
+        s_p: ev.w_p,
         phi: ev.phi,
         grad_norm: ev.grad_norm,
         m_pd: [ev.m_pd.x, ev.m_pd.y],

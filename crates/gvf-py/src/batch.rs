@@ -97,7 +97,7 @@ columns! {
     r_pd: f64, false;
     r_od: f64, false;
     dominant: i64, false;
-    s_p: f64, false;
+    w_p: f64, false;
     phi: f64, false;
     heading_error: f64, false;
     m_pd_x: f64, false;
@@ -157,10 +157,10 @@ fn desired_course<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(
     let u = g.speed();
     let m = gvf_core::math::heading_vector(s.heading);
     let mut sum = Vec2::zeros();
-    if ev.s_p > 0.0 {
+    if ev.w_p > 0.0 {
         // `m_pr − u m` is what the frame and the wind add to the vehicle's own velocity.
         if let Some(h) = zero_error_heading(&ev.m_pd, &(ev.m_pr - m * u), u) {
-            sum += h * ev.s_p;
+            sum += h * ev.w_p;
         }
     }
     let active: f64 = out
@@ -173,7 +173,7 @@ fn desired_course<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(
             if o.phi_o < 0.0 {
                 let b = g.wind() - ob.velocity();
                 if let Some(h) = zero_error_heading(&o.m_od, &b, u) {
-                    sum += h * ((1.0 - ev.s_p) * (1.0 - o.s_p) / active);
+                    sum += h * ((1.0 - ev.w_p) * (1.0 - o.s_p) / active);
                 }
             }
         }
@@ -211,7 +211,7 @@ fn fill<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(
         put(out.r_pd, k, ev.r_pd);
         put(out.r_od, k, ev.r_od);
         put(out.dominant, k, ev.dominant.map_or(-1, |d| d as i64));
-        put(out.s_p, k, ev.s_p);
+        put(out.w_p, k, ev.w_p);
         put(out.phi, k, ev.phi);
         if heading_error {
             // atan2 is a third of the cost of an evaluation: only when asked for.

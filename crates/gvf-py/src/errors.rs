@@ -1,7 +1,8 @@
 //! Rust errors as Python exceptions that name the parameter.
 
-use pyo3::PyErr;
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyBytes, PyInt, PyString};
 
 pyo3::create_exception!(
     gvf,
@@ -16,17 +17,12 @@ pyo3::create_exception!(
 /// `gvf.Target`).
 pub(crate) fn core_error(e: gvf_core::GvfError, renames: &[(&str, &str)]) -> PyErr {
     let core = e.parameter();
-    let text = e.to_string();
-    let problem = text
-        .strip_prefix(core)
-        .and_then(|rest| rest.strip_prefix(": "))
-        .unwrap_or(&text);
     let name = core.rsplit('.').next().unwrap_or(core);
     let name = renames
         .iter()
         .find(|(c, _)| *c == name)
         .map_or(name, |(_, p)| p);
-    value_error(name, problem)
+    value_error(name, e.problem())
 }
 
 /// `ValueError("name: message")`.
@@ -48,14 +44,13 @@ pub(crate) fn scenario_error(e: &gvf_sim::ScenarioError) -> PyErr {
     ScenarioError::new_err(e.to_string())
 }
 
-use pyo3::exceptions::PyTypeError;
-use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyBytes, PyInt, PyString};
-
-fn type_name(o: &Bound<'_, PyAny>) -> String {
-    o.get_type()
+/// `TypeError("name: expected what, got TYPE")`, `TYPE` the name of `o`'s type.
+pub(crate) fn type_error(name: &str, what: &str, o: &Bound<'_, PyAny>) -> PyErr {
+    let got = o
+        .get_type()
         .name()
-        .map_or_else(|_| "?".to_string(), |n| n.to_string())
+        .map_or_else(|_| "?".to_string(), |n| n.to_string());
+    PyTypeError::new_err(format!("{name}: expected {what}, got {got}"))
 }
 
 /// A real number (int, float, NumPy scalar, anything with `__float__` but str, bytes and bool):
@@ -66,17 +61,10 @@ pub(crate) fn real(o: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
         || o.is_instance_of::<PyBool>()
         || o.is_none()
     {
-        return Err(PyTypeError::new_err(format!(
-            "{name}: expected a real number, got {}",
-            type_name(o)
-        )));
+        return Err(type_error(name, "a real number", o));
     }
-    o.extract::<f64>().map_err(|_| {
-        PyTypeError::new_err(format!(
-            "{name}: expected a real number, got {}",
-            type_name(o)
-        ))
-    })
+    o.extract::<f64>()
+        .map_err(|_| type_error(name, "a real number", o))
 }
 
 /// `real` or `default` when absent (`None` counts as absent).
@@ -98,12 +86,7 @@ pub(crate) fn real_opt(o: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Opt
 /// A pair of real numbers `(x, y)` from any sequence of two (tuple, list) or a NumPy array of
 /// shape `(2,)`.
 pub(crate) fn pair(o: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
-    let bad = || {
-        PyTypeError::new_err(format!(
-            "{name}: expected a pair of real numbers (x, y), got {}",
-            type_name(o)
-        ))
-    };
+    let bad = || type_error(name, "a pair of real numbers (x, y)", o);
     if o.is_instance_of::<PyString>() || o.is_instance_of::<PyBytes>() {
         return Err(bad());
     }
@@ -152,10 +135,7 @@ pub(crate) fn pair_or(
 /// An int (not bool), range-checked into `i64`.
 pub(crate) fn int(o: &Bound<'_, PyAny>, name: &str) -> PyResult<i64> {
     if !o.is_instance_of::<PyInt>() || o.is_instance_of::<PyBool>() {
-        return Err(PyTypeError::new_err(format!(
-            "{name}: expected an int, got {}",
-            type_name(o)
-        )));
+        return Err(type_error(name, "an int", o));
     }
     o.extract::<i64>()
         .map_err(|_| value_error(name, "out of range"))
@@ -167,14 +147,13 @@ pub(crate) fn instance<'a, 'py, T: pyo3::PyTypeInfo>(
     name: &str,
     what: &str,
 ) -> PyResult<&'a Bound<'py, T>> {
-    o.cast::<T>()
-        .map_err(|_| PyTypeError::new_err(format!("{name}: expected {what}, got {}", type_name(o))))
+    o.cast::<T>().map_err(|_| type_error(name, what, o))
 }
 
 /// A `str`.
 pub(crate) fn string(o: &Bound<'_, PyAny>, name: &str) -> PyResult<String> {
     o.cast::<PyString>()
-        .map_err(|_| PyTypeError::new_err(format!("{name}: expected a str, got {}", type_name(o))))?
+        .map_err(|_| type_error(name, "a str", o))?
         .to_cow()
         .map(std::borrow::Cow::into_owned)
 }

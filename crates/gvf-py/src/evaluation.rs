@@ -1,17 +1,9 @@
 //! `gvf.Evaluation` and `gvf.ObstacleEvaluation`: everything one evaluation of the law computed.
 
-use gvf_core::{Evaluation, ObstacleEval, Region};
+use gvf_core::{Evaluation, ObstacleEval};
 use pyo3::prelude::*;
 
 use crate::params::tuple;
-
-fn region_name(r: Region) -> &'static str {
-    match r {
-        Region::Safe => "safe",
-        Region::Reactive => "reactive",
-        Region::Repulsive => "repulsive",
-    }
-}
 
 /// One obstacle's part of an evaluation.
 #[pyclass(name = "ObstacleEvaluation", module = "gvf", frozen, get_all)]
@@ -56,7 +48,7 @@ pub(crate) struct PyEvaluation {
     /// Index of the active obstacle with the largest `S_o,i`, or `None`.
     dominant: Option<usize>,
     /// The path weight `W_p = Π S_p,i`.
-    s_p: f64,
+    w_p: f64,
     /// `φ` at the vehicle.
     phi: f64,
     /// Angle from `m_pd` to `m_pr`, rad, in (−π, π].
@@ -82,12 +74,12 @@ pub(crate) struct PyEvaluation {
 impl PyEvaluation {
     fn __repr__(&self) -> String {
         format!(
-            "Evaluation(rate={:?}, r_pd={:?}, r_od={:?}, dominant={}, s_p={:?}, phi={:?}, singular={}, infeasible={}, saturated={})",
+            "Evaluation(rate={:?}, r_pd={:?}, r_od={:?}, dominant={}, w_p={:?}, phi={:?}, singular={}, infeasible={}, saturated={})",
             self.rate,
             self.r_pd,
             self.r_od,
             self.dominant.map_or("None".to_string(), |d| d.to_string()),
-            self.s_p,
+            self.w_p,
             self.phi,
             if self.singular { "True" } else { "False" },
             if self.infeasible { "True" } else { "False" },
@@ -103,7 +95,7 @@ pub(crate) fn evaluation(ev: &Evaluation<f64>, out: &[ObstacleEval<f64>]) -> PyE
         r_pd: ev.r_pd,
         r_od: ev.r_od,
         dominant: ev.dominant,
-        s_p: ev.s_p,
+        w_p: ev.w_p,
         phi: ev.phi,
         heading_error: ev.heading_error(),
         m_pd: tuple(&ev.m_pd),
@@ -116,7 +108,7 @@ pub(crate) fn evaluation(ev: &Evaluation<f64>, out: &[ObstacleEval<f64>]) -> PyE
             .iter()
             .map(|o| PyObstacleEvaluation {
                 phi_o: o.phi_o,
-                region: region_name(o.region),
+                region: o.region.as_str(),
                 s_p: o.s_p,
                 r_od: o.r_od,
                 sign: o.sign,

@@ -4,7 +4,7 @@
 use std::sync::Arc;
 
 use gvf_core::obstacle::Latch;
-use gvf_core::{Blend, Gains, LevelSet, ObstacleEval, TargetMotion, Vec2, VehicleState};
+use gvf_core::{Blend, Gains, ObstacleEval, TargetMotion, Vec2, VehicleState};
 use gvf_sim::Scenario;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -13,11 +13,12 @@ use pyo3::types::{PyDict, PyInt, PySequence, PyString};
 use crate::arrays::{broadcast, check_finite, float_array};
 use crate::batch;
 use crate::errors::{
-    core_error, finite, instance, int, pair_or, real, real_opt, real_or, string, value_error,
+    core_error, finite, instance, int, pair_or, real, real_opt, real_or, string, type_error,
+    value_error,
 };
 use crate::evaluation::{PyEvaluation, evaluation};
 use crate::law::{Law, LawParts, with_law};
-use crate::params::{PyBlend, PyGains, PyObstacle, PyTarget, default_blend, default_gains, tuple};
+use crate::params::{PyBlend, PyGains, PyObstacle, PyTarget, tuple};
 use crate::paths::PyPath;
 use crate::value::{self, NewArgs};
 use pyo3::IntoPyObjectExt;
@@ -40,14 +41,9 @@ fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>
             "latches: expected a sequence of -1, 0, 1 or None, got str",
         ));
     }
-    let seq = obj.cast::<PySequence>().map_err(|_| {
-        PyTypeError::new_err(format!(
-            "latches: expected a sequence of -1, 0, 1 or None, got {}",
-            obj.get_type()
-                .name()
-                .map_or_else(|_| "?".into(), |s| s.to_string())
-        ))
-    })?;
+    let seq = obj
+        .cast::<PySequence>()
+        .map_err(|_| type_error("latches", "a sequence of -1, 0, 1 or None", obj))?;
     let len = seq.len()?;
     if len != n {
         return Err(value_error(
@@ -104,14 +100,9 @@ fn obstacle_list(o: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<PyObstacle>> {
             "obstacles: expected {what}, got str"
         )));
     }
-    let seq = o.cast::<PySequence>().map_err(|_| {
-        PyTypeError::new_err(format!(
-            "obstacles: expected {what}, got {}",
-            o.get_type()
-                .name()
-                .map_or_else(|_| "?".into(), |n| n.to_string())
-        ))
-    })?;
+    let seq = o
+        .cast::<PySequence>()
+        .map_err(|_| type_error("obstacles", what, o))?;
     (0..seq.len()?)
         .map(|i| {
             Ok(instance::<PyObstacle>(
@@ -201,14 +192,8 @@ impl PyGuidance {
             _ => 1,
         };
         let max_turn_rate = real_opt(max_turn_rate, "max_turn_rate")?;
-        let gains = gains.map_or_else(
-            || Gains::new(0.1, 1.0, 0.1, 1.0).map_err(|e| core_error(e, &[])),
-            |g| Ok(g.inner),
-        )?;
-        let blend = blend.map_or_else(
-            || Blend::new(100.0, 1.0).map_err(|e| core_error(e, &[])),
-            |b| Ok(b.inner),
-        )?;
+        let gains = gains.map_or_else(Gains::default, |g| g.inner);
+        let blend = blend.map_or_else(Blend::default, |b| b.inner);
         let target = target.map_or_else(TargetMotion::fixed, |t| t.inner);
         let obs = obstacles
             .iter()
@@ -254,16 +239,7 @@ impl PyGuidance {
             let latches = latches_from(latches, n)?;
             let frame = g.target().state_at(t);
             let p = frame.to_frame(&s.position);
-            let e = g.path().eval(&p);
-            if !(e.value.is_finite()
-                && e.gradient.iter().all(|v| v.is_finite())
-                && e.hessian.iter().all(|v| v.is_finite()))
-            {
-                return Err(value_error(
-                    "path",
-                    format!("not finite at target-frame point ({}, {})", p.x, p.y),
-                ));
-            }
+            gvf_sim::path::check_finite_at(g.path(), &p).map_err(|m| value_error("path", m))?;
             let mut out = vec![ObstacleEval::default(); n];
             let ev = g.evaluate(t, &s, &latches, &mut out);
             Ok(evaluation(&ev, &out))
@@ -293,7 +269,7 @@ impl PyGuidance {
 
     /// The law for many states at once: `x`, `y`, `psi` (and `t`, a scalar or an array)
     /// broadcast together to a shape `S`; returns a dict of arrays of shape `S`: `rate`,
-    /// `rate_unlimited`, `r_pd`, `r_od`, `dominant` (int64, -1 for none), `s_p`, `phi`,
+    /// `rate_unlimited`, `r_pd`, `r_od`, `dominant` (int64, -1 for none), `w_p` (`W_p`), `phi`,
     /// `heading_error`, `m_pd_x`, `m_pd_y`, `m_pr_x`, `m_pr_y`, `singular`, `infeasible`,
     /// `saturated` (bool); the field to draw: `psi_d` (rad), the heading the composite field
     /// points to (each law's zero-heading-error heading blended with the law's weights; where
@@ -449,7 +425,7 @@ impl PyGuidance {
                             py,
                             PyGains { inner: *g.gains() },
                             &PyGains {
-                                inner: default_gains(),
+                                inner: Gains::default(),
                             },
                         )?,
                     ),
@@ -459,7 +435,7 @@ impl PyGuidance {
                             py,
                             PyBlend { inner: *g.blend() },
                             &PyBlend {
-                                inner: default_blend(),
+                                inner: Blend::default(),
                             },
                         )?,
                     ),

@@ -124,10 +124,6 @@ impl PyFrameState {
     }
 }
 
-pub(crate) fn circulation_name(c: Circulation) -> &'static str {
-    c.as_str()
-}
-
 /// A circular obstacle: centre `c(0)` (m) moving at constant `velocity` (m/s), reactive radius
 /// `R1` > repulsive radius `R2` > 0 (m), circulation `"ccw"` (the paper's), `"cw"` or `"auto"`
 /// (chosen per encounter), and optionally its own `k_o1`, `k_o2` (else the guidance's).
@@ -193,18 +189,15 @@ impl PyObstacle {
         let circulation: &str = &circulation;
         let k_o1 = real_opt(k_o1, "k_o1")?;
         let k_o2 = real_opt(k_o2, "k_o2")?;
-        let circ = match circulation {
-            "ccw" => Circulation::Ccw,
-            "cw" => Circulation::Cw,
-            "auto" => Circulation::Auto,
-            "hybrid" => Circulation::Hybrid,
-            other => {
-                return Err(value_error(
+        let circ = Circulation::ALL
+            .into_iter()
+            .find(|c| c.as_str() == circulation)
+            .ok_or_else(|| {
+                value_error(
                     "circulation",
-                    format!("must be \"ccw\", \"cw\", \"auto\" or \"hybrid\", got {other:?}"),
-                ));
-            }
-        };
+                    format!("must be \"ccw\", \"cw\", \"auto\" or \"hybrid\", got {circulation:?}"),
+                )
+            })?;
         let inner = Obstacle::new(
             Vec2::new(center.0, center.1),
             reactive_radius,
@@ -249,7 +242,7 @@ impl PyObstacle {
     /// `"ccw"`, `"cw"` or `"auto"`.
     #[getter]
     fn circulation(&self) -> &'static str {
-        circulation_name(self.inner.circulation())
+        self.inner.circulation().as_str()
     }
     /// Own `k_o1`, if given.
     #[getter]
@@ -285,7 +278,7 @@ impl PyObstacle {
                 ),
                 (
                     "circulation",
-                    value::unless(py, circulation_name(o.circulation()), &"ccw")?,
+                    value::unless(py, o.circulation().as_str(), &"ccw")?,
                 ),
                 ("k_o1", value::unless(py, self.k_o1, &None)?),
                 ("k_o2", value::unless(py, self.k_o2, &None)?),
@@ -314,7 +307,7 @@ impl PyGains {
         k_o1: Option<&Bound<'_, PyAny>>,
         k_o2: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        let d = default_gains();
+        let d = Gains::default();
         let (k_p1, k_p2) = (
             real_or(k_p1, "k_p1", d.k_p1)?,
             real_or(k_p2, "k_p2", d.k_p2)?,
@@ -355,7 +348,7 @@ impl PyGains {
     }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<NewArgs<'py>> {
-        let (g, d) = (&self.inner, &default_gains());
+        let (g, d) = (&self.inner, &Gains::default());
         let kw = value::kwargs(
             py,
             &[
@@ -381,7 +374,7 @@ impl PyBlend {
     #[new]
     #[pyo3(signature = (l_p = None, l_o = None), text_signature = "(l_p=100.0, l_o=1.0)")]
     fn new(l_p: Option<&Bound<'_, PyAny>>, l_o: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
-        let d = default_blend();
+        let d = Blend::default();
         let (l_p, l_o) = (real_or(l_p, "l_p", d.l_p)?, real_or(l_o, "l_o", d.l_o)?);
         Ok(Self {
             inner: Blend::new(l_p, l_o).map_err(|e| core_error(e, &[]))?,
@@ -412,7 +405,7 @@ impl PyBlend {
     }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<NewArgs<'py>> {
-        let (b, d) = (&self.inner, &default_blend());
+        let (b, d) = (&self.inner, &Blend::default());
         let kw = value::kwargs(
             py,
             &[
@@ -421,25 +414,5 @@ impl PyBlend {
             ],
         )?;
         Ok((PyTuple::empty(py), kw))
-    }
-}
-
-/// The default gains: a scenario's (`[gains]` left out), the paper's case 2.
-pub(crate) fn default_gains() -> Gains<f64> {
-    let d = gvf_sim::scenario::GainsSpec::default();
-    Gains {
-        k_p1: d.k_p1,
-        k_p2: d.k_p2,
-        k_o1: d.k_o1,
-        k_o2: d.k_o2,
-    }
-}
-
-/// The default bump constants: a scenario's (`[blend]` left out), the paper's.
-pub(crate) fn default_blend() -> Blend<f64> {
-    let d = gvf_sim::scenario::BlendSpec::default();
-    Blend {
-        l_p: d.l_p,
-        l_o: d.l_o,
     }
 }

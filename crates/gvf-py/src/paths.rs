@@ -13,7 +13,9 @@ use pyo3::types::PyTuple;
 use crate::value::{self, NewArgs};
 
 use crate::arrays::{at, broadcast, filled, float_array, to_array};
-use crate::errors::{core_error, finite, pair_or, real, real_opt, real_or, string, value_error};
+use crate::errors::{
+    core_error, finite, pair_or, real, real_opt, real_or, string, type_error, value_error,
+};
 
 fn placement(
     offset: Option<&Bound<'_, PyAny>>,
@@ -30,15 +32,9 @@ fn expr_params(params: Option<&Bound<'_, PyAny>>) -> PyResult<BTreeMap<String, f
     let Some(params) = params.filter(|p| !p.is_none()) else {
         return Ok(out);
     };
-    let d = params.cast::<pyo3::types::PyDict>().map_err(|_| {
-        pyo3::exceptions::PyTypeError::new_err(format!(
-            "params: expected a dict of name: number, got {}",
-            params
-                .get_type()
-                .name()
-                .map_or_else(|_| "?".to_string(), |n| n.to_string())
-        ))
-    })?;
+    let d = params
+        .cast::<pyo3::types::PyDict>()
+        .map_err(|_| type_error("params", "a dict of name: number", params))?;
     for (k, v) in d.iter() {
         let k = string(&k, "params (a key)")?;
         let v = real(&v, &format!("params[{k:?}]"))?;
@@ -67,6 +63,20 @@ impl PyPath {
             offset,
             rotation,
         }
+    }
+
+    /// A kind's `__getnewargs_ex__`: `args`, its keyword arguments `kw`, then `offset` and
+    /// `rotation`, defaults left out.
+    fn new_args<'py>(
+        slf: &Bound<'py, Self>,
+        args: Bound<'py, PyTuple>,
+        kw: &[(&str, Option<Bound<'py, PyAny>>)],
+    ) -> PyResult<NewArgs<'py>> {
+        let (py, me) = (slf.py(), slf.get());
+        let mut items = kw.to_vec();
+        items.push(("offset", value::unless(py, me.offset, &(0.0, 0.0))?));
+        items.push(("rotation", value::unless(py, me.rotation, &0.0)?));
+        Ok((args, value::kwargs(py, &items)?))
     }
 }
 
@@ -151,6 +161,13 @@ impl PyPath {
     fn rotation(&self) -> f64 {
         self.rotation
     }
+    // Every kind's, from its `__getnewargs_ex__`.
+    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
+        value::repr(slf.as_any())
+    }
+    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, Self>) -> PyResult<bool> {
+        value::eq(slf.as_any(), other.as_any())
+    }
 }
 
 /// A straight line through `point` (m) with direction angle `angle` (rad):
@@ -192,25 +209,14 @@ impl PyLine {
     fn angle(&self) -> f64 {
         self.angle
     }
-    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
-        value::repr(slf.as_any())
-    }
-    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, Self>) -> PyResult<bool> {
-        value::eq(slf.as_any(), other.as_any())
-    }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
-        let (py, me, base) = (slf.py(), slf.get(), slf.as_super().get());
-        let kw = value::kwargs(
-            py,
-            &[
-                ("point", value::unless(py, me.point, &(0.0, 0.0))?),
-                ("angle", value::unless(py, me.angle, &0.0)?),
-                ("offset", value::unless(py, base.offset, &(0.0, 0.0))?),
-                ("rotation", value::unless(py, base.rotation, &0.0)?),
-            ],
-        )?;
-        Ok((PyTuple::empty(py), kw))
+        let (py, me) = (slf.py(), slf.get());
+        let kw = [
+            ("point", value::unless(py, me.point, &(0.0, 0.0))?),
+            ("angle", value::unless(py, me.angle, &0.0)?),
+        ];
+        PyPath::new_args(slf.as_super(), PyTuple::empty(py), &kw)
     }
 }
 
@@ -244,23 +250,10 @@ impl PyCircle {
     fn radius(&self) -> f64 {
         self.radius
     }
-    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
-        value::repr(slf.as_any())
-    }
-    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, Self>) -> PyResult<bool> {
-        value::eq(slf.as_any(), other.as_any())
-    }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
-        let (py, me, base) = (slf.py(), slf.get(), slf.as_super().get());
-        let kw = value::kwargs(
-            py,
-            &[
-                ("offset", value::unless(py, base.offset, &(0.0, 0.0))?),
-                ("rotation", value::unless(py, base.rotation, &0.0)?),
-            ],
-        )?;
-        Ok(((me.radius,).into_pyobject(py)?, kw))
+        let args = (slf.get().radius,).into_pyobject(slf.py())?;
+        PyPath::new_args(slf.as_super(), args, &[])
     }
 }
 
@@ -302,23 +295,10 @@ impl PyEllipse {
     fn b(&self) -> f64 {
         self.b
     }
-    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
-        value::repr(slf.as_any())
-    }
-    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, Self>) -> PyResult<bool> {
-        value::eq(slf.as_any(), other.as_any())
-    }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
-        let (py, me, base) = (slf.py(), slf.get(), slf.as_super().get());
-        let kw = value::kwargs(
-            py,
-            &[
-                ("offset", value::unless(py, base.offset, &(0.0, 0.0))?),
-                ("rotation", value::unless(py, base.rotation, &0.0)?),
-            ],
-        )?;
-        Ok(((me.a, me.b).into_pyobject(py)?, kw))
+        let me = slf.get();
+        PyPath::new_args(slf.as_super(), (me.a, me.b).into_pyobject(slf.py())?, &[])
     }
 }
 
@@ -394,28 +374,17 @@ impl PySinusoid {
     fn phase(&self) -> f64 {
         self.phase
     }
-    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
-        value::repr(slf.as_any())
-    }
-    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, Self>) -> PyResult<bool> {
-        value::eq(slf.as_any(), other.as_any())
-    }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
-        let (py, me, base) = (slf.py(), slf.get(), slf.as_super().get());
-        let kw = value::kwargs(
-            py,
-            &[
-                (
-                    "wavenumber",
-                    Some(me.wavenumber.into_pyobject(py)?.into_any()),
-                ),
-                ("phase", value::unless(py, me.phase, &0.0)?),
-                ("offset", value::unless(py, base.offset, &(0.0, 0.0))?),
-                ("rotation", value::unless(py, base.rotation, &0.0)?),
-            ],
-        )?;
-        Ok(((me.amplitude,).into_pyobject(py)?, kw))
+        let (py, me) = (slf.py(), slf.get());
+        let kw = [
+            (
+                "wavenumber",
+                Some(me.wavenumber.into_pyobject(py)?.into_any()),
+            ),
+            ("phase", value::unless(py, me.phase, &0.0)?),
+        ];
+        PyPath::new_args(slf.as_super(), (me.amplitude,).into_pyobject(py)?, &kw)
     }
 }
 
@@ -465,30 +434,15 @@ impl PyExpr {
     fn params(&self) -> BTreeMap<String, f64> {
         self.params.clone()
     }
-    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
-        value::repr(slf.as_any())
-    }
-    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, Self>) -> PyResult<bool> {
-        value::eq(slf.as_any(), other.as_any())
-    }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
-        let (py, me, base) = (slf.py(), slf.get(), slf.as_super().get());
-        let kw = value::kwargs(
-            py,
-            &[
-                ("offset", value::unless(py, base.offset, &(0.0, 0.0))?),
-                ("rotation", value::unless(py, base.rotation, &0.0)?),
-            ],
-        )?;
-        Ok((
-            if me.params.is_empty() {
-                (me.phi.as_str(),).into_pyobject(py)?
-            } else {
-                (me.phi.as_str(), me.params.clone()).into_pyobject(py)?
-            },
-            kw,
-        ))
+        let (py, me) = (slf.py(), slf.get());
+        let args = if me.params.is_empty() {
+            (me.phi.as_str(),).into_pyobject(py)?
+        } else {
+            (me.phi.as_str(), me.params.clone()).into_pyobject(py)?
+        };
+        PyPath::new_args(slf.as_super(), args, &[])
     }
 }
 

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use gvf_sim::{RunResult, Sample, Scenario, ScenarioError, ScenarioFile};
+use gvf_sim::{RunResult, Sample, Scenario, ScenarioFile};
 use numpy::PyArray1;
 use pyo3::exceptions::{
     PyFileNotFoundError, PyIndexError, PyIsADirectoryError, PyKeyError, PyOSError, PyTypeError,
@@ -13,7 +13,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyInt, PyList, PyString};
 use pythonize::Depythonizer;
 
-use crate::errors::{scenario_error, value_error};
+use crate::errors::{scenario_error, type_error, value_error};
 use crate::guidance::PyGuidance;
 
 fn json_loads<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyAny>> {
@@ -91,15 +91,9 @@ impl PyScenario {
                 "source: expected a path or TOML text (str), got bytes",
             ));
         }
-        let path: PathBuf = source.extract().map_err(|_| {
-            PyTypeError::new_err(format!(
-                "source: expected a path or TOML text (str), got {}",
-                source
-                    .get_type()
-                    .name()
-                    .map_or_else(|_| "?".into(), |n| n.to_string())
-            ))
-        })?;
+        let path: PathBuf = source
+            .extract()
+            .map_err(|_| type_error("source", "a path or TOML text (str)", source))?;
         from_path(py, path)
     }
 
@@ -108,45 +102,34 @@ impl PyScenario {
     #[staticmethod]
     fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Self> {
         if !d.is_instance_of::<PyDict>() {
-            return Err(PyTypeError::new_err(format!(
-                "d: expected a dict, got {}",
-                d.get_type()
-                    .name()
-                    .map_or_else(|_| "?".into(), |n| n.to_string())
-            )));
+            return Err(type_error("d", "a dict", d));
         }
         let plain = plain(d)?;
-        let file: ScenarioFile = serde_path_to_error::deserialize(&mut Depythonizer::from_object(
-            &plain,
-        ))
-        .map_err(|e| {
-            let key = e.path().to_string();
-            scenario_error(&ScenarioError::new(
-                if key == "." { String::new() } else { key },
-                e.inner().to_string(),
-            ))
-        })?;
-        let source = toml::to_string(&file).unwrap_or_default();
+        let file = ScenarioFile::deserialize_named(
+            &mut Depythonizer::from_object(&plain),
+            ToString::to_string,
+        )
+        .map_err(|e| scenario_error(&e))?;
         let s = py
-            .detach(|| Scenario::from_file_spec(file, source))
+            .detach(|| Scenario::from_spec(file))
             .map_err(|e| scenario_error(&e))?;
         Ok(Self { inner: Arc::new(s) })
     }
 
     /// The scenario as a dict (the structure of the TOML file, defaults filled in).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        json_loads(py, &to_json(&self.inner.file)?)
+        json_loads(py, &to_json(self.inner.spec())?)
     }
 
     /// Its name.
     #[getter]
     fn name(&self) -> String {
-        self.inner.file.name.clone()
+        self.inner.name().to_string()
     }
     /// Its description.
     #[getter]
     fn description(&self) -> String {
-        self.inner.file.description.clone()
+        self.inner.description().to_string()
     }
     /// Validation warnings (e.g. overlapping reactive areas).
     #[getter]
@@ -162,8 +145,7 @@ impl PyScenario {
     #[getter]
     fn vehicle_names(&self) -> Vec<String> {
         self.inner
-            .file
-            .vehicles
+            .vehicles()
             .iter()
             .map(|v| v.name.clone())
             .collect()
@@ -171,9 +153,7 @@ impl PyScenario {
     /// The obstacles' names, in order (`O1`, `O2`, ... when unnamed).
     #[getter]
     fn obstacle_names(&self) -> Vec<String> {
-        (0..self.inner.obstacles().len())
-            .map(|i| self.inner.obstacle_name(i))
-            .collect()
+        self.inner.obstacle_names().to_vec()
     }
 
     /// The path's zero level set in the world frame at time `t` (s): a list of `(N, 2)`
@@ -258,15 +238,15 @@ impl PyScenario {
         let plural = |n: usize, what: &str| format!("{n} {what}{}", if n == 1 { "" } else { "s" });
         format!(
             "<gvf.Scenario {:?}: {}, {}>",
-            self.inner.file.name,
-            plural(self.inner.file.vehicles.len(), "vehicle"),
+            self.inner.name(),
+            plural(self.inner.vehicles().len(), "vehicle"),
             plural(self.inner.obstacles().len(), "obstacle")
         )
     }
     /// Equal when they describe the same scenario (the same values, whatever the comments or
     /// the layout of their TOML).
     fn __eq__(&self, other: &Self) -> bool {
-        self.inner.file == other.inner.file
+        self.inner.spec() == other.inner.spec()
     }
     /// Pickled as its TOML text (`from_toml` rebuilds it).
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
@@ -320,24 +300,17 @@ fn path_arg(o: &Bound<'_, PyAny>) -> PyResult<PathBuf> {
             "path: expected a str or os.PathLike, got bytes",
         ));
     }
-    o.extract::<PathBuf>().map_err(|_| {
-        PyTypeError::new_err(format!(
-            "path: expected a str or os.PathLike, got {}",
-            o.get_type()
-                .name()
-                .map_or_else(|_| "?".into(), |n| n.to_string())
-        ))
-    })
+    o.extract::<PathBuf>()
+        .map_err(|_| type_error("path", "a str or os.PathLike", o))
 }
 
 pub(crate) fn vehicle_index(s: &Scenario, v: &Bound<'_, PyAny>) -> PyResult<usize> {
-    let n = s.file.vehicles.len();
+    let n = s.vehicles().len();
     if let Ok(name) = v.cast::<PyString>() {
         let name = name.to_cow()?;
         let name: &str = &name;
         return s
-            .file
-            .vehicles
+            .vehicles()
             .iter()
             .position(|x| x.name == name)
             .ok_or_else(|| PyKeyError::new_err(format!("vehicle: no vehicle named {name:?}")));
@@ -529,16 +502,14 @@ impl PyRunResult {
         result: RunResult,
         kept: bool,
     ) -> PyResult<Self> {
-        let names: Vec<String> = (0..scenario.obstacles().len())
-            .map(|j| scenario.obstacle_name(j))
-            .collect();
+        let names = scenario.obstacle_names();
         let mut vehicles = Vec::with_capacity(result.vehicles.len());
         for (v, rep) in result.vehicles.iter().zip(&result.report.vehicles) {
             vehicles.push(Py::new(
                 py,
                 PyVehicleResult {
                     name: v.name.clone(),
-                    signals: signals(py, &v.samples, &names)?.unbind(),
+                    signals: signals(py, &v.samples, names)?.unbind(),
                     report_json: to_json(rep)?,
                 },
             )?);
@@ -647,7 +618,7 @@ impl PyRunResult {
     fn __repr__(&self) -> String {
         format!(
             "RunResult(scenario={:?}, vehicles={:?})",
-            self.scenario.file.name,
+            self.scenario.name(),
             self.result
                 .vehicles
                 .iter()

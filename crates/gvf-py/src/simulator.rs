@@ -6,13 +6,13 @@ use std::sync::Arc;
 
 use gvf_core::obstacle::Latch;
 use gvf_core::{ObstacleEval, Vec2, VehicleState};
-use gvf_sim::Scenario;
 use gvf_sim::record::Recorder;
+use gvf_sim::{RunResult, Scenario};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::errors::{finite, real, real_opt};
+use crate::errors::{finite, real, real_opt, value_error};
 use crate::evaluation::{PyEvaluation, evaluation};
 use crate::guidance::PyGuidance;
 use crate::scenario::{PyRunResult, PyScenario, vehicle_index};
@@ -26,13 +26,14 @@ use crate::scenario::{PyRunResult, PyScenario, vehicle_index};
 /// inside the step). `rate=` replaces the commanded turn rate for the whole step (held over
 /// the stages, as a zero-order hold); `add=` adds a term to the law's rate at every stage.
 /// Every step is recorded as `Scenario.run()` records it, so `result()` gives the report,
-/// signals and MCAP log of the trajectory flown.
+/// signals and MCAP log of the trajectory flown. `live=port` also serves the run as it goes
+/// over the Foxglove WebSocket protocol on 127.0.0.1 (the channels of the log, each sample as
+/// it is recorded; port 0: any free port, see `live_port`).
 #[pyclass(name = "Simulator", module = "gvf")]
 pub(crate) struct PySimulator {
     /// The scenario reduced to the simulated vehicle (vehicle 0), so that the recording's
     /// report and log describe that vehicle alone.
     scenario: Arc<Scenario>,
-    vehicle: usize,
     state: VehicleState<f64>,
     step: usize,
     latches: Vec<Latch>,
@@ -41,48 +42,63 @@ pub(crate) struct PySimulator {
     log: Vec<[f64; 5]>,
     /// The steps recorded as `run` records them.
     rec: Recorder,
+    /// The live view, when serving.
+    #[cfg(feature = "live")]
+    live: Option<gvf_sim::live::LiveStream>,
 }
 
 impl PySimulator {
-    fn start(scenario: &Scenario, i: usize) -> VehicleState<f64> {
-        let v = &scenario.file.vehicles[i];
-        VehicleState {
-            position: Vec2::new(v.position[0], v.position[1]),
-            heading: v.heading,
-        }
-    }
     fn dt(&self) -> f64 {
-        self.scenario.file.simulation.dt
+        self.scenario.dt()
     }
     fn t(&self) -> f64 {
         self.step as f64 * self.dt()
     }
 }
 
+#[cfg(feature = "live")]
+fn live_stream(scenario: &Scenario, port: u16) -> PyResult<gvf_sim::live::LiveStream> {
+    gvf_sim::live::LiveStream::start(scenario, port)
+        .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("live: {e}")))
+}
+
 #[pymethods]
 impl PySimulator {
     #[new]
-    #[pyo3(signature = (scenario, vehicle = None))]
-    fn new(scenario: &Bound<'_, PyAny>, vehicle: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+    #[pyo3(signature = (scenario, vehicle = None, *, live = None))]
+    fn new(
+        scenario: &Bound<'_, PyAny>,
+        vehicle: Option<&Bound<'_, PyAny>>,
+        live: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
         let s = crate::errors::instance::<PyScenario>(scenario, "scenario", "a gvf.Scenario")?;
         let whole = s.get().arc();
         let i = match vehicle {
             Some(v) if !v.is_none() => vehicle_index(&whole, v)?,
             _ => 0,
         };
-        let mut file = whole.file.clone();
-        file.vehicles = vec![file.vehicles[i].clone()];
-        let source = toml::to_string(&file).unwrap_or_default();
-        let inner = Arc::new(
-            Scenario::from_file_spec(file, source)
-                .map_err(|e| crate::errors::scenario_error(&e))?,
-        );
+        let port = match live {
+            Some(p) if !p.is_none() => Some(
+                u16::try_from(crate::errors::int(p, "live")?)
+                    .map_err(|_| value_error("live", "must be a TCP port, 0 to 65535"))?,
+            ),
+            _ => None,
+        };
+        #[cfg(not(feature = "live"))]
+        if port.is_some() {
+            return Err(value_error(
+                "live",
+                "this gvf was built without its `live` feature",
+            ));
+        }
+        let inner = Arc::new(whole.single_vehicle(i));
         let n = inner.obstacles().len();
         Ok(Self {
-            state: Self::start(&inner, 0),
-            rec: Recorder::new(&inner, 0),
+            #[cfg(feature = "live")]
+            live: port.map(|p| live_stream(&inner, p)).transpose()?,
+            state: inner.vehicles()[0].start,
+            rec: Recorder::new(&inner, 0, true),
             scenario: inner,
-            vehicle: 0,
             step: 0,
             latches: vec![Latch::Free; n],
             out: vec![ObstacleEval::default(); n],
@@ -109,11 +125,11 @@ impl PySimulator {
             .map(|a| finite("add", a))
             .transpose()?;
         let (t, dt) = (self.t(), self.dt());
-        let (scenario, i) = (Arc::clone(&self.scenario), self.vehicle);
+        let scenario = Arc::clone(&self.scenario);
         let (state, latches, out) = (self.state, &mut self.latches, &mut self.out);
         let (next, ev) = py.detach(|| {
-            let g = scenario.guidance(i);
-            let vehicle = scenario.unicycle(i);
+            let g = scenario.guidance(0);
+            let vehicle = scenario.unicycle(0);
             match (rate, add) {
                 (None, None) => vehicle.step(&g, t, dt, &state, latches, out),
                 (Some(r), _) => {
@@ -141,7 +157,12 @@ impl PySimulator {
         // The recording logs the rate flown (yours when overridden or added to).
         let mut flown = ev;
         flown.rate = applied;
-        self.rec.step(&self.scenario, t, &state, &flown, &self.out);
+        self.rec
+            .step(&self.scenario, &state, &flown, &self.out, &next);
+        #[cfg(feature = "live")]
+        if let Some(live) = &mut self.live {
+            live.send(&self.scenario, self.rec.samples());
+        }
         self.log.push([
             t,
             state.position.x,
@@ -157,7 +178,7 @@ impl PySimulator {
     /// The law at the current state, with the latches the next `step()` will use (the
     /// simulator is not changed).
     fn evaluate(&self) -> PyEvaluation {
-        let g = self.scenario.guidance(self.vehicle);
+        let g = self.scenario.guidance(0);
         let mut latches = self.latches.clone();
         let mut out = self.out.clone();
         g.update_latches(self.t(), &self.state, &mut latches);
@@ -182,11 +203,11 @@ impl PySimulator {
 
     /// Back to the scenario's initial state, `t = 0`, latches free, nothing recorded.
     fn reset(&mut self) {
-        self.state = Self::start(&self.scenario, self.vehicle);
+        self.state = self.scenario.vehicles()[0].start;
         self.step = 0;
         self.latches.fill(Latch::Free);
         self.log.clear();
-        self.rec = Recorder::new(&self.scenario, self.vehicle);
+        self.rec = Recorder::new(&self.scenario, 0, true);
     }
 
     /// The run so far as `Scenario.run()` would give it for this trajectory: the report
@@ -194,14 +215,15 @@ impl PySimulator {
     /// the MCAP log (`write_mcap`), for this one vehicle, ended at the current state. With
     /// plain `step()` calls to the end it equals `Scenario.run()` of that vehicle exactly.
     fn result(&self, py: Python<'_>) -> PyResult<PyRunResult> {
-        let g = self.scenario.guidance(self.vehicle);
+        let g = self.scenario.guidance(0);
         let (mut latches, mut out) = (self.latches.clone(), self.out.clone());
         g.update_latches(self.t(), &self.state, &mut latches);
         let ev = g.evaluate(self.t(), &self.state, &latches, &mut out);
-        let r = self
+        let vehicle = self
             .rec
             .clone()
-            .finish(&self.scenario, self.t(), &self.state, &ev, &out);
+            .finish(&self.scenario, &self.state, &ev, &out);
+        let r = RunResult::new(&self.scenario, vec![vehicle]);
         PyRunResult::new(py, Arc::clone(&self.scenario), r, true)
     }
 
@@ -253,11 +275,57 @@ impl PySimulator {
     /// The vehicle's name.
     #[getter]
     fn vehicle(&self) -> String {
-        self.scenario.file.vehicles[self.vehicle].name.clone()
+        self.scenario.vehicles()[0].name.clone()
     }
     /// The vehicle's guidance law (for your own evaluations).
     fn guidance(&self, py: Python<'_>) -> PyResult<PyGuidance> {
-        PyGuidance::from_scenario(py, &self.scenario, self.vehicle)
+        PyGuidance::from_scenario(py, &self.scenario, 0)
+    }
+    /// The TCP port of the live view (`live=`), or `None` when not serving.
+    #[getter]
+    fn live_port(&self) -> Option<u16> {
+        #[cfg(feature = "live")]
+        {
+            self.live.as_ref().map(gvf_sim::live::LiveStream::port)
+        }
+        #[cfg(not(feature = "live"))]
+        {
+            None
+        }
+    }
+    /// Waits until a client of the live view subscribes (so that it sees the run from its
+    /// start), at most `timeout` seconds (`None`: for ever; Ctrl-C interrupts); whether one
+    /// did. Without `live=` there is nothing to wait for: `ValueError`.
+    #[pyo3(signature = (timeout = None))]
+    fn wait_for_viewer(&self, py: Python<'_>, timeout: Option<f64>) -> PyResult<bool> {
+        let timeout = timeout
+            .map(|t| {
+                std::time::Duration::try_from_secs_f64(t)
+                    .map_err(|_| value_error("timeout", "must be a number of seconds, >= 0"))
+            })
+            .transpose()?;
+        #[cfg(feature = "live")]
+        if let Some(live) = &self.live {
+            // In slices, so that Ctrl-C is seen between them.
+            let slice = std::time::Duration::from_millis(100);
+            let start = std::time::Instant::now();
+            loop {
+                let left = timeout.map(|t| t.saturating_sub(start.elapsed()));
+                let wait = left.map_or(slice, |l| l.min(slice));
+                if py.detach(|| live.wait_for_client(Some(wait))) {
+                    return Ok(true);
+                }
+                py.check_signals()?;
+                if left.is_some_and(|l| l.is_zero()) {
+                    return Ok(false);
+                }
+            }
+        }
+        let _ = (py, timeout);
+        Err(value_error(
+            "live",
+            "this simulator does not serve a live view (Simulator(..., live=port))",
+        ))
     }
     /// The steps taken so far: arrays `t`, `x`, `y`, `psi` (the state at each step's start)
     /// and `rate` (the rate applied at its start), then the current state as the last entry
@@ -278,8 +346,8 @@ impl PySimulator {
     fn __repr__(&self) -> String {
         format!(
             "<gvf.Simulator {:?} of {:?}: t = {} s, step {} of {}>",
-            self.scenario.file.vehicles[self.vehicle].name,
-            self.scenario.file.name,
+            self.scenario.vehicles()[0].name,
+            self.scenario.name(),
             self.t(),
             self.step,
             self.scenario.steps()

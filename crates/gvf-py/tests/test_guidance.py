@@ -27,17 +27,17 @@ def test_single_evaluation_fields():
     g = case2_guidance()
     e = g.course_rate(0.0, 30.0, 13.0, 0.5)
     assert e.dominant == 0
-    assert 0.0 < e.s_p < 1.0
+    assert 0.0 < e.w_p < 1.0
     assert e.phi == pytest.approx(30**2 + 13**2 - 36)
     assert len(e.obstacles) == 2
     o1, o2 = e.obstacles
     assert o1.region == "reactive" and o2.region == "safe"
     assert o1.phi_o == pytest.approx(49 - 64)
-    assert e.rate == pytest.approx(e.s_p * e.r_pd + (1 - e.s_p) * e.r_od, rel=1e-12)
+    assert e.rate == pytest.approx(e.w_p * e.r_pd + (1 - e.w_p) * e.r_od, rel=1e-12)
     assert isinstance(e.m_pd, tuple) and len(e.m_pd) == 2
     assert not (e.singular or e.infeasible or e.saturated)
     far = g.course_rate(0.0, -40.0, -40.0, 0.0)
-    assert far.dominant is None and far.s_p == 1.0 and far.rate == far.r_pd
+    assert far.dominant is None and far.w_p == 1.0 and far.rate == far.r_pd
 
 
 def test_singular_centre_is_not_nan():
@@ -65,7 +65,7 @@ KEYS = {
     "rate_unlimited": "rate_unlimited",
     "r_pd": "r_pd",
     "r_od": "r_od",
-    "s_p": "s_p",
+    "w_p": "w_p",
     "phi": "phi",
     "heading_error": "heading_error",
     "singular": "singular",
@@ -105,7 +105,7 @@ def test_batch_shapes_dtypes_and_broadcasting():
     g = case2_guidance()
     X, Y = np.meshgrid(np.linspace(0, 60, 7), np.linspace(0, 60, 5))
     out = g.course_rates(12.5, X, Y, 0.3)
-    assert set(out) >= {"rate", "r_pd", "r_od", "s_p", "phi", "m_pd_x", "m_pd_y", "singular", "dominant"}
+    assert set(out) >= {"rate", "r_pd", "r_od", "w_p", "phi", "m_pd_x", "m_pd_y", "singular", "dominant"}
     for k, v in out.items():
         assert v.shape == ((5, 7, 2) if k in PER_OBSTACLE else (5, 7)), k
     assert out["rate"].dtype == np.float64

@@ -9,7 +9,7 @@ import pytest
 import gvf
 
 SIGNALS_1D = [
-    "t", "x", "y", "psi", "rate", "rate_unlimited", "r_pd", "r_od", "dominant", "s_p", "phi", "distance",
+    "t", "x", "y", "psi", "rate", "rate_unlimited", "r_pd", "r_od", "dominant", "w_p", "phi", "distance",
     "heading_error", "m_pd_x", "m_pd_y", "m_pr_x", "m_pr_y", "singular", "infeasible", "saturated",
     "filtered", "switched",
 ]

@@ -24,5 +24,5 @@ pub use error::ScenarioError;
 pub use path::SimPath;
 pub use run::{Report, RunOptions, RunResult, run, run_with};
 pub use sample::{ObstacleSample, Sample};
-pub use scenario::{Scenario, ScenarioFile};
+pub use scenario::{Scenario, ScenarioFile, Vehicle};
 pub use sweep::Sweep;

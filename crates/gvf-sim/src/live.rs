@@ -6,16 +6,18 @@
 //! The server advertises the channels, then waits for a client to subscribe before the run
 //! starts, so the viewer sees it from `t = 0`. It announces the simulated time (capability
 //! `time`) before each sample. The MCAP log is recorded from the same messages: it is the same
-//! bytes as [`log::mcap_bytes`](crate::log::mcap_bytes).
+//! bytes as [`log::mcap_bytes`](crate::log::mcap_bytes). [`LiveStream`] serves a run as it goes
+//! instead (the Python stepper), a sample at a time.
 
-use std::sync::{Arc, Condvar, Mutex};
+use std::sync::{Arc, Condvar, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
 use foxglove::websocket::{Capability, ChannelView, Client, ServerListener};
-use foxglove::{Context, FoxgloveError};
+use foxglove::{Context, FoxgloveError, WebSocketServerHandle};
 
-use crate::log::{Channels, record};
+use crate::log::{Channels, LogState, nanos, record};
 use crate::run::RunResult;
+use crate::sample::Sample;
 use crate::scenario::Scenario;
 
 /// The address the live view listens on (loopback only).
@@ -47,26 +49,24 @@ struct Subscribed {
 
 impl ServerListener for Subscribed {
     fn on_subscribe(&self, _client: Client, _channel: ChannelView) {
-        *self
-            .yes
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner) = true;
+        *self.yes.lock().unwrap_or_else(PoisonError::into_inner) = true;
         self.changed.notify_all();
     }
 }
 
 impl Subscribed {
-    fn wait(&self) {
-        let mut yes = self
-            .yes
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner);
-        while !*yes {
-            yes = self
-                .changed
-                .wait(yes)
-                .unwrap_or_else(std::sync::PoisonError::into_inner);
-        }
+    /// Waits until a client subscribes, at most `timeout` (`None`: for ever); whether one did.
+    fn wait(&self, timeout: Option<Duration>) -> bool {
+        let yes = self.yes.lock().unwrap_or_else(PoisonError::into_inner);
+        let not_yet = |yes: &mut bool| !*yes;
+        let yes = match timeout {
+            None => (self.changed.wait_while(yes, not_yet)).unwrap_or_else(PoisonError::into_inner),
+            Some(d) => {
+                let waited = self.changed.wait_timeout_while(yes, d, not_yet);
+                waited.unwrap_or_else(PoisonError::into_inner).0
+            }
+        };
+        *yes
     }
 }
 
@@ -78,21 +78,12 @@ pub fn serve(
     options: LiveOptions,
     on_listening: impl FnOnce(u16),
 ) -> Result<Vec<u8>, FoxgloveError> {
-    let ctx = Context::new();
-    let channels = Channels::new(&ctx, scenario);
-    let subscribed = Arc::new(Subscribed::default());
-    let server = ctx
-        .websocket_server()
-        .name(format!("gvf {}", scenario.file.name))
-        .bind(HOST, options.port)
-        .capabilities([Capability::Time])
-        .listener(subscribed.clone())
-        .start_blocking()?;
-    on_listening(server.port());
-    subscribed.wait();
-    std::thread::sleep(SETTLE);
+    let mut live = LiveStream::start(scenario, options.port)?;
+    on_listening(live.port());
+    live.wait_for_client(None);
+    let server = live.server.take().expect("started");
     let start = Instant::now();
-    let bytes = record(&ctx, &channels, scenario, result, |ns| {
+    let bytes = record(&live.ctx, &live.channels, scenario, result, |ns| {
         if options.speed > 0.0 {
             let due = Duration::try_from_secs_f64(ns as f64 * 1e-9 / options.speed);
             if let Some(wait) = due.ok().and_then(|d| d.checked_sub(start.elapsed())) {
@@ -104,4 +95,79 @@ pub fn serve(
     std::thread::sleep(DRAIN);
     server.stop().wait_blocking();
     bytes
+}
+
+/// The live view of a run on the log's channels: [`serve`] records a finished run through it;
+/// the Python stepper sends each sample as it is recorded. Dropping it stops the server.
+pub struct LiveStream {
+    /// The channels' context (the server is one of its sinks, an MCAP writer may be another).
+    ctx: Arc<Context>,
+    channels: Channels,
+    server: Option<WebSocketServerHandle>,
+    subscribed: Arc<Subscribed>,
+    state: LogState,
+    sent: usize,
+}
+
+impl LiveStream {
+    /// Serves the channels of `scenario` on [`HOST`]:`port` (0: any free port).
+    pub fn start(scenario: &Scenario, port: u16) -> Result<Self, FoxgloveError> {
+        let ctx = Context::new();
+        let subscribed = Arc::new(Subscribed::default());
+        let server = ctx
+            .websocket_server()
+            .name(format!("gvf {}", scenario.name()))
+            .bind(HOST, port)
+            .capabilities([Capability::Time])
+            .listener(subscribed.clone())
+            .start_blocking()?;
+        Ok(Self {
+            channels: Channels::new(&ctx, scenario),
+            ctx,
+            server: Some(server),
+            subscribed,
+            state: LogState::new(scenario),
+            sent: 0,
+        })
+    }
+
+    /// The TCP port it listens on.
+    pub fn port(&self) -> u16 {
+        self.server.as_ref().map_or(0, WebSocketServerHandle::port)
+    }
+
+    /// Waits at most `timeout` (`None`: for ever) until a client subscribes, then a moment for
+    /// its other subscriptions; whether one did.
+    pub fn wait_for_client(&self, timeout: Option<Duration>) -> bool {
+        let yes = self.subscribed.wait(timeout);
+        if yes {
+            std::thread::sleep(SETTLE);
+        }
+        yes
+    }
+
+    /// Sends the samples of `samples` (one vehicle's, recorded so far) not sent yet, with the
+    /// simulated time. Fewer samples than were sent is a new run (after a reset): it starts over.
+    pub fn send(&mut self, scenario: &Scenario, samples: &[Sample]) {
+        if samples.len() < self.sent {
+            self.sent = 0;
+            self.state = LogState::new(scenario);
+        }
+        for k in self.sent..samples.len() {
+            if let Some(server) = &self.server {
+                server.broadcast_time(nanos(samples[k].t));
+            }
+            self.channels
+                .log_sample(scenario, &[samples], k, false, &mut self.state);
+        }
+        self.sent = samples.len();
+    }
+}
+
+impl Drop for LiveStream {
+    fn drop(&mut self) {
+        if let Some(server) = self.server.take() {
+            drop(server.stop());
+        }
+    }
 }

@@ -49,7 +49,7 @@ pub const TRAIL_PERIOD_S: f64 = 1.0;
 /// Seconds between the points of a trail (or every logged sample if they are further apart).
 pub const TRAIL_SPACING_S: f64 = 0.5;
 
-fn nanos(t: f64) -> u64 {
+pub(crate) fn nanos(t: f64) -> u64 {
     (t * 1e9).round().max(0.0) as u64
 }
 
@@ -161,8 +161,7 @@ impl Channels {
             scene: ctx.channel_builder("/scene").build(),
             trails: ctx.channel_builder("/trails").build(),
             states: scenario
-                .file
-                .vehicles
+                .vehicles()
                 .iter()
                 .map(|v| {
                     ctx.channel_builder(format!("/vehicle/{}/state", v.name))
@@ -175,99 +174,119 @@ impl Channels {
     /// Logs `result` (a run of `scenario`) in log-time order. `pace(ns)` is called before the
     /// messages of each sample, with its log time (a live view waits there).
     pub fn log_run(&self, scenario: &Scenario, result: &RunResult, mut pace: impl FnMut(u64)) {
-        let names: Vec<String> = (0..scenario.obstacles().len())
-            .map(|i| scenario.obstacle_name(i))
-            .collect();
-        let path_lines = crate::draw::path_polylines(scenario);
-        let n = result.target.t.len();
-        let log_dt = result
-            .target
-            .t
-            .get(1)
-            .map_or(1.0, |t1| t1 - result.target.t[0]);
-        let stride = ((TRAIL_SPACING_S / log_dt).round() as usize).max(1);
-        let (mut next_scene, mut next_trail) = (0.0, 0.0);
+        let mut state = LogState::new(scenario);
+        let vehicles: Vec<&[Sample]> = result.vehicles.iter().map(|v| &v.samples[..]).collect();
+        let n = vehicles.first().map_or(0, |s| s.len());
         for k in 0..n {
-            let t = result.target.t[k];
-            let ns = nanos(t);
-            pace(ns);
-            let at = |m| foxglove::PartialMetadata::with_log_time(m);
-            self.tf
-                .log_with_meta(&transforms(scenario, result, &names, k, ns), at(ns));
-            for (v, ch) in result.vehicles.iter().zip(&self.states) {
-                ch.log_with_meta(&v.samples[k], at(ns));
-            }
-            if t + 1e-9 >= next_scene {
-                self.scene
-                    .log_with_meta(&static_scene(scenario, &names, &path_lines, ns), at(ns));
-                next_scene += SCENE_PERIOD_S;
-            }
-            if t + 1e-9 >= next_trail || k + 1 == n {
-                let entities = result
-                    .vehicles
-                    .iter()
-                    .enumerate()
-                    .map(|(i, v)| {
-                        let s = &v.samples;
-                        // Every `stride`-th sample, and the current one.
-                        let pts = (0..k).step_by(stride).chain([k]).map(|j| [s[j].x, s[j].y]);
-                        let mut e = entity(ns, WORLD, format!("trail/{}", v.name), false);
-                        e.lines.push(line(pts, false, vehicle_color(i), 0.1));
-                        e
-                    })
-                    .collect();
-                self.trails.log_with_meta(
-                    &SceneUpdate {
-                        deletions: Vec::new(),
-                        entities,
-                    },
-                    at(ns),
-                );
-                next_trail += TRAIL_PERIOD_S;
-            }
+            pace(nanos(vehicles[0][k].t));
+            self.log_sample(scenario, &vehicles, k, k + 1 == n, &mut state);
+        }
+    }
+
+    /// Logs the `k`-th sample of every vehicle (`vehicles[i]`, vehicle `i`'s samples so far):
+    /// the transforms, the state rows, and the scene and the trails when due (the trails
+    /// always at the `last` sample of a run).
+    pub fn log_sample(
+        &self,
+        scenario: &Scenario,
+        vehicles: &[&[Sample]],
+        k: usize,
+        last: bool,
+        state: &mut LogState,
+    ) {
+        let t = vehicles[0][k].t;
+        let ns = nanos(t);
+        let at = |m| foxglove::PartialMetadata::with_log_time(m);
+        self.tf
+            .log_with_meta(&transforms(scenario, vehicles, k, ns), at(ns));
+        for (s, ch) in vehicles.iter().zip(&self.states) {
+            ch.log_with_meta(&s[k], at(ns));
+        }
+        if t + 1e-9 >= state.next_scene {
+            self.scene
+                .log_with_meta(&static_scene(scenario, &state.path_lines, ns), at(ns));
+            state.next_scene += SCENE_PERIOD_S;
+        }
+        if t + 1e-9 >= state.next_trail || last {
+            let entities = vehicles
+                .iter()
+                .zip(scenario.vehicles())
+                .enumerate()
+                .map(|(i, (s, v))| {
+                    // Every `stride`-th sample, and the current one.
+                    let pts = (0..k)
+                        .step_by(state.stride)
+                        .chain([k])
+                        .map(|j| [s[j].x, s[j].y]);
+                    let mut e = entity(ns, WORLD, format!("trail/{}", v.name), false);
+                    e.lines.push(line(pts, false, vehicle_color(i), 0.1));
+                    e
+                })
+                .collect();
+            self.trails.log_with_meta(
+                &SceneUpdate {
+                    deletions: Vec::new(),
+                    entities,
+                },
+                at(ns),
+            );
+            state.next_trail += TRAIL_PERIOD_S;
         }
     }
 }
 
-fn transforms(
-    scenario: &Scenario,
-    result: &RunResult,
-    names: &[String],
-    k: usize,
-    ns: u64,
-) -> FrameTransforms {
-    let (t, target) = (result.target.t[k], &result.target);
+/// What logging a run sample by sample carries from one sample to the next: the path's lines
+/// (drawn once), when the next scene and trail are due, and the trails' stride.
+#[derive(Clone, Debug)]
+pub struct LogState {
+    path_lines: Vec<crate::draw::Polyline>,
+    stride: usize,
+    next_scene: f64,
+    next_trail: f64,
+}
+
+impl LogState {
+    /// Before the first sample of a run of `scenario`.
+    pub fn new(scenario: &Scenario) -> Self {
+        let log_dt = scenario.log_every() as f64 * scenario.dt();
+        Self {
+            path_lines: crate::draw::path_polylines(scenario),
+            stride: ((TRAIL_SPACING_S / log_dt).round() as usize).max(1),
+            next_scene: 0.0,
+            next_trail: 0.0,
+        }
+    }
+}
+
+fn transforms(scenario: &Scenario, vehicles: &[&[Sample]], k: usize, ns: u64) -> FrameTransforms {
+    let t = vehicles[0][k].t;
+    let target = scenario.target().state_at(t);
     let mut tf = vec![transform(
         ns,
         TARGET.to_string(),
-        target.x[k],
-        target.y[k],
-        target.heading[k],
+        target.position.x,
+        target.position.y,
+        target.heading,
     )];
-    for (o, name) in scenario.obstacles().iter().zip(names) {
+    for (o, name) in scenario.obstacles().iter().zip(scenario.obstacle_names()) {
         let c = o.center_at(t);
         tf.push(transform(ns, obstacle_frame(name), c.x, c.y, 0.0));
     }
-    for v in &result.vehicles {
-        let s = &v.samples[k];
+    for (s, v) in vehicles.iter().zip(scenario.vehicles()) {
+        let s = &s[k];
         tf.push(transform(ns, v.name.clone(), s.x, s.y, s.psi));
     }
     FrameTransforms { transforms: tf }
 }
 
-fn static_scene(
-    scenario: &Scenario,
-    names: &[String],
-    path_lines: &[crate::draw::Polyline],
-    ns: u64,
-) -> SceneUpdate {
+fn static_scene(scenario: &Scenario, path_lines: &[crate::draw::Polyline], ns: u64) -> SceneUpdate {
     let mut path = entity(ns, TARGET, "path".to_string(), true);
     for pl in path_lines {
         path.lines
             .push(line(pl.points.iter().copied(), pl.closed, PATH_COLOR, 0.15));
     }
     let mut entities = vec![path];
-    for (o, name) in scenario.obstacles().iter().zip(names) {
+    for (o, name) in scenario.obstacles().iter().zip(scenario.obstacle_names()) {
         let mut e = entity(ns, &obstacle_frame(name), obstacle_frame(name), true);
         e.lines
             .push(circle(o.reactive_radius(), 96, REACTIVE_COLOR, 0.1));
@@ -275,7 +294,7 @@ fn static_scene(
             .push(circle(o.repulsive_radius(), 64, REPULSIVE_COLOR, 0.15));
         entities.push(e);
     }
-    for (i, v) in scenario.file.vehicles.iter().enumerate() {
+    for (i, v) in scenario.vehicles().iter().enumerate() {
         let mut e = entity(ns, &v.name, format!("vehicle/{}", v.name), true);
         e.arrows.push(ArrowPrimitive {
             pose: Some(Pose {
@@ -323,7 +342,7 @@ pub fn record(
     mcap.write_metadata(
         "scenario",
         BTreeMap::from([
-            ("name".to_string(), scenario.file.name.clone()),
+            ("name".to_string(), scenario.name().to_string()),
             ("toml".to_string(), scenario.source.clone()),
             (
                 "generator".to_string(),

@@ -1,7 +1,7 @@
 //! Metrics of a run and the paper's objectives O1 and O2 as pass/fail (definitions in
 //! `scenarios/README.md`, "Report").
 
-use gvf_core::{Evaluation, ObstacleEval, Region};
+use gvf_core::{Evaluation, Obstacle, ObstacleEval, Region};
 use serde::Serialize;
 
 /// The verdicts on the paper's objectives.
@@ -103,10 +103,7 @@ pub(crate) struct MetricsAcc {
 
 #[derive(Clone, Debug)]
 struct ObsAcc {
-    /// `R1²`, m².
-    r1_sq: f64,
-    /// `R2`, m.
-    r2: f64,
+    obstacle: Obstacle<f64>,
     min_clearance: f64,
     entries: u32,
     exits: u32,
@@ -116,9 +113,8 @@ struct ObsAcc {
 }
 
 impl MetricsAcc {
-    /// Metrics with convergence tolerance `tol` (m), step `dt` (s) and each obstacle's radii
-    /// `(R1, R2)` (m).
-    pub(crate) fn new(tol: f64, dt: f64, radii: &[(f64, f64)]) -> Self {
+    /// Metrics with convergence tolerance `tol` (m) and step `dt` (s) about `obstacles`.
+    pub(crate) fn new(tol: f64, dt: f64, obstacles: &[Obstacle<f64>]) -> Self {
         Self {
             tol,
             dt,
@@ -131,11 +127,10 @@ impl MetricsAcc {
             singular: 0,
             infeasible: 0,
             started_in_repulsive: false,
-            obstacles: radii
+            obstacles: obstacles
                 .iter()
-                .map(|&(r1, r2)| ObsAcc {
-                    r1_sq: r1 * r1,
-                    r2,
+                .map(|&obstacle| ObsAcc {
+                    obstacle,
                     min_clearance: f64::INFINITY,
                     entries: 0,
                     exits: 0,
@@ -181,9 +176,7 @@ impl MetricsAcc {
             self.switch_times.push(t);
         }
         for (acc, o) in self.obstacles.iter_mut().zip(obs) {
-            // ‖η − c_i‖ = √(φ_o + R1²), from the evaluation itself.
-            let clearance = (o.phi_o + acc.r1_sq).max(0.0).sqrt() - acc.r2;
-            acc.min_clearance = acc.min_clearance.min(clearance);
+            acc.min_clearance = acc.min_clearance.min(acc.obstacle.clearance(o.phi_o));
             match acc.region {
                 None => {
                     if o.region == Region::Repulsive {
@@ -277,7 +270,7 @@ mod tests {
             r_pd: 0.5,
             r_od: 0.0,
             dominant: None,
-            s_p: 1.0,
+            w_p: 1.0,
             phi,
             grad_norm: 1.0,
             m_pd: Vec2::new(1.0, 0.0),
@@ -297,7 +290,8 @@ mod tests {
     /// covers that run only; regions count entries, exits and a deadlock at the end.
     #[test]
     fn convergence_time_is_start_of_final_run_within_tolerance() {
-        let mut acc = MetricsAcc::new(0.1, 1.0, &[(2.0, 1.0)]);
+        let o = Obstacle::new(Vec2::zeros(), 2.0, 1.0).unwrap();
+        let mut acc = MetricsAcc::new(0.1, 1.0, &[o]);
         let phis = [5.0, 0.05, 2.0, 0.08, 0.01, 0.0];
         let regions = [
             Region::Safe,

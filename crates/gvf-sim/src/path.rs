@@ -129,21 +129,22 @@ impl SimPath {
             _ => Ok(Self::Builtin(place(p, builtin_shape(p)?)?)),
         }
     }
+}
 
-    /// Checks `φ`, `∇φ`, `∇²φ` are finite at target-frame point `p`; the message says why not.
-    pub fn check_at(&self, p: &Vec2<f64>) -> Result<(), String> {
-        let e = self.eval(p);
-        let ok = e.value.is_finite()
-            && e.gradient.iter().all(|x| x.is_finite())
-            && e.hessian.iter().all(|x| x.is_finite());
-        if ok {
-            Ok(())
-        } else {
-            Err(format!(
-                "not finite at target-frame point ({}, {})",
-                p.x, p.y
-            ))
-        }
+/// Checks that `φ`, `∇φ`, `∇²φ` of `path` are finite at target-frame point `p`; the message
+/// says where not.
+pub fn check_finite_at(path: &impl LevelSet<f64>, p: &Vec2<f64>) -> Result<(), String> {
+    let e = path.eval(p);
+    let ok = e.value.is_finite()
+        && e.gradient.iter().all(|x| x.is_finite())
+        && e.hessian.iter().all(|x| x.is_finite());
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "not finite at target-frame point ({}, {})",
+            p.x, p.y
+        ))
     }
 }
 

@@ -1,65 +1,71 @@
-//! Recording a trajectory stepped elsewhere (the Python stepper, a loop with one's own
-//! controller) as [`run`](crate::run::run) records its own: metrics at every step, samples at
-//! the log rate, and a [`RunResult`] whose report and MCAP log are what `run` gives for the
-//! same trajectory.
+//! Recording one vehicle's run step by step: the metrics at every step, the samples at the log
+//! rate, and the stop at the first quantity that is not finite. [`run`](crate::run::run) records
+//! its own steps with it, and so does a loop that steps elsewhere (the Python stepper, one's own
+//! controller), so that the same trajectory gives the same report and MCAP log.
 
 use gvf_core::{Evaluation, ObstacleEval, VehicleState};
 
 use crate::metrics::MetricsAcc;
-use crate::run::{Report, RunResult, TargetSeries, VehicleReport, VehicleRun};
+use crate::run::{VehicleReport, VehicleRun};
 use crate::sample::Sample;
 use crate::scenario::Scenario;
 
-/// One vehicle's recording, fed one step at a time.
+/// One vehicle's recording, fed one step at a time (time `t = steps · dt`).
 #[derive(Clone, Debug)]
 pub struct Recorder {
     vehicle: usize,
-    names: Vec<String>,
+    dt: f64,
     every: usize,
+    /// Keep the samples (`false`: the report only).
+    keep: bool,
     steps: usize,
     acc: MetricsAcc,
     samples: Vec<Sample>,
+    /// Why the recording stopped, if it did.
+    stopped: Option<String>,
+    /// Once stopped: the last finite sample, which the later samples repeat.
+    held: Option<Sample>,
+}
+
+/// The first quantity of the evaluation that is not finite (NaN or infinite), if any: these
+/// become the log's numbers and the metrics, where a NaN would be `null` or a wrong number
+/// (`min_clearance_m -1`).
+fn non_finite(ev: &Evaluation<f64>, out: &[ObstacleEval<f64>]) -> Option<&'static str> {
+    let scalars = [
+        ("r", ev.rate),
+        ("r_pd", ev.r_pd),
+        ("r_od", ev.r_od),
+        ("w_p", ev.w_p),
+        ("phi", ev.phi),
+        ("m_pd", ev.m_pd.x + ev.m_pd.y),
+        ("m_pr", ev.m_pr.x + ev.m_pr.y),
+    ];
+    if let Some((what, _)) = scalars.iter().find(|(_, x)| !x.is_finite()) {
+        return Some(what);
+    }
+    out.iter()
+        .find(|o| !(o.phi_o.is_finite() && o.s_p.is_finite() && o.r_od.is_finite()))
+        .map(|_| "an obstacle's phi_o, s_p or r_od")
 }
 
 impl Recorder {
-    /// An empty recording of vehicle `vehicle` of `scenario`.
-    pub fn new(scenario: &Scenario, vehicle: usize) -> Self {
-        let obstacles = scenario.obstacles();
-        let radii: Vec<(f64, f64)> = obstacles
-            .iter()
-            .map(|o| (o.reactive_radius(), o.repulsive_radius()))
-            .collect();
+    /// An empty recording of vehicle `vehicle` of `scenario`; `keep`: keep the samples.
+    pub fn new(scenario: &Scenario, vehicle: usize, keep: bool) -> Self {
         Self {
             vehicle,
-            names: (0..obstacles.len())
-                .map(|j| scenario.obstacle_name(j))
-                .collect(),
+            dt: scenario.dt(),
             every: scenario.log_every(),
+            keep,
             steps: 0,
             acc: MetricsAcc::new(
-                scenario.file.metrics.convergence_tolerance,
-                scenario.file.simulation.dt,
-                &radii,
+                scenario.convergence_tolerance(),
+                scenario.dt(),
+                scenario.obstacles(),
             ),
             samples: Vec::new(),
+            stopped: None,
+            held: None,
         }
-    }
-
-    /// Records the next step: the state `s` at its start (time `t`) and the law's evaluation
-    /// there, `ev` with the obstacles' parts `out` (what `Unicycle::step` returns).
-    pub fn step(
-        &mut self,
-        scenario: &Scenario,
-        t: f64,
-        s: &VehicleState<f64>,
-        ev: &Evaluation<f64>,
-        out: &[ObstacleEval<f64>],
-    ) {
-        self.acc.record(t, ev, out, true);
-        if self.steps.is_multiple_of(self.every) {
-            self.samples.push(self.sample(scenario, t, s, ev, out));
-        }
-        self.steps += 1;
     }
 
     /// Steps recorded.
@@ -67,59 +73,120 @@ impl Recorder {
         self.steps
     }
 
-    fn sample(
-        &self,
+    /// The time of the next step, `steps · dt`, s.
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * self.dt
+    }
+
+    /// The samples recorded so far.
+    pub fn samples(&self) -> &[Sample] {
+        &self.samples
+    }
+
+    /// Why the recording stopped (the first quantity of the state or of the guidance that was
+    /// not finite, and when), if it did.
+    pub fn stopped(&self) -> Option<&str> {
+        self.stopped.as_deref()
+    }
+
+    fn logs_now(&self) -> bool {
+        self.keep && self.steps.is_multiple_of(self.every)
+    }
+
+    /// Stops when a quantity of the evaluation at time `t` is not finite (the later samples
+    /// repeat the last logged one); whether it did.
+    fn stops_at(&mut self, t: f64, ev: &Evaluation<f64>, out: &[ObstacleEval<f64>]) -> bool {
+        let Some(what) = non_finite(ev, out) else {
+            return false;
+        };
+        self.stopped = Some(format!("{what} not finite at t = {t} s"));
+        self.held = self.samples.last().cloned();
+        true
+    }
+
+    /// Records the next step: the state `s` at its start, the law's evaluation there, `ev`
+    /// with the obstacles' parts `out` (what `Unicycle::step` returns), and the state `next`
+    /// it reached. Returns whether the recording goes on: once a quantity is not finite it
+    /// stops (the metrics end there, later samples repeat the last finite one, O1 fails).
+    pub fn step(
+        &mut self,
         scenario: &Scenario,
-        t: f64,
         s: &VehicleState<f64>,
         ev: &Evaluation<f64>,
         out: &[ObstacleEval<f64>],
-    ) -> Sample {
-        Sample::new(t, s, ev, out, &self.names, scenario.obstacles())
+        next: &VehicleState<f64>,
+    ) -> bool {
+        let t = self.time();
+        if self.stopped.is_none() && !self.stops_at(t, ev, out) {
+            self.acc.record(t, ev, out, true);
+            let finite = next.position.x.is_finite()
+                && next.position.y.is_finite()
+                && next.heading.is_finite();
+            if self.logs_now() || (self.keep && !finite) {
+                let sample = Sample::new(t, s, ev, out, scenario);
+                if self.logs_now() {
+                    self.samples.push(sample.clone());
+                }
+                self.held = Some(sample);
+            }
+            if !finite {
+                self.stopped = Some(format!("the state not finite at t = {} s", t + self.dt));
+            }
+            self.steps += 1;
+            return finite;
+        }
+        self.hold();
+        false
     }
 
-    /// The run of this one vehicle, ended at the state `s` reached after the last step (time
-    /// `t`, the law's evaluation there `ev`, `out`; not a step), as `run` ends a vehicle.
+    /// Records a step of a stopped vehicle: at a log time, the last finite sample again.
+    pub fn hold(&mut self) {
+        if self.logs_now()
+            && let Some(h) = &self.held
+        {
+            self.samples.push(Sample {
+                t: self.time(),
+                ..h.clone()
+            });
+        }
+        self.steps += 1;
+    }
+
+    /// The run of this one vehicle, ended at the state `s` reached after the last step (the
+    /// law's evaluation there `ev`, `out`; not a step, and ignored once stopped).
     pub fn finish(
         mut self,
         scenario: &Scenario,
-        t: f64,
         s: &VehicleState<f64>,
         ev: &Evaluation<f64>,
         out: &[ObstacleEval<f64>],
-    ) -> RunResult {
-        self.acc.record(t, ev, out, false);
-        if self.steps.is_multiple_of(self.every) {
-            let last = self.sample(scenario, t, s, ev, out);
-            self.samples.push(last);
+    ) -> (VehicleRun, VehicleReport) {
+        let t = self.time();
+        if self.stopped.is_none() && !self.stops_at(t, ev, out) {
+            self.acc.record(t, ev, out, false);
+            if self.logs_now() {
+                self.samples.push(Sample::new(t, s, ev, out, scenario));
+            }
         }
-        let (objectives, metrics) = self.acc.finish(&self.names);
-        let name = scenario.file.vehicles[self.vehicle].name.clone();
-        let mut target = TargetSeries::default();
-        for s in &self.samples {
-            let f = scenario.target().state_at(s.t);
-            target.t.push(s.t);
-            target.x.push(f.position.x);
-            target.y.push(f.position.y);
-            target.heading.push(f.heading);
+        if self.stopped.is_some() {
+            self.hold();
         }
-        RunResult {
-            vehicles: vec![VehicleRun {
+        let (mut objectives, metrics) = self.acc.finish(scenario.obstacle_names());
+        if self.stopped.is_some() {
+            objectives.o1 = false;
+        }
+        let name = scenario.vehicles()[self.vehicle].name.clone();
+        (
+            VehicleRun {
                 name: name.clone(),
                 samples: self.samples,
-            }],
-            target,
-            report: Report {
-                scenario: scenario.file.name.clone(),
-                vehicles: vec![VehicleReport {
-                    name,
-                    objectives,
-                    metrics,
-                    // The caller drives the steps; the runner's non-finite stop does not apply.
-                    stopped: None,
-                }],
-                warnings: scenario.warnings().to_vec(),
             },
-        }
+            VehicleReport {
+                name,
+                objectives,
+                metrics,
+                stopped: self.stopped,
+            },
+        )
     }
 }

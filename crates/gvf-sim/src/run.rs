@@ -3,11 +3,12 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use gvf_core::{Evaluation, Latch, ObstacleEval, Vec2, VehicleState};
+use gvf_core::{Latch, ObstacleEval};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::metrics::{Metrics, MetricsAcc, Objectives};
+use crate::metrics::{Metrics, Objectives};
+use crate::record::Recorder;
 use crate::sample::Sample;
 use crate::scenario::Scenario;
 
@@ -38,27 +39,6 @@ pub struct VehicleReport {
     /// its later samples hold the last finite one, and O1 fails.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stopped: Option<String>,
-}
-
-/// The first quantity of the evaluation at a state that is not finite (NaN or infinite), if
-/// any: these become the log's numbers and the metrics, where a NaN would be `null` or a wrong
-/// number (`min_clearance_m -1`).
-fn non_finite_eval(ev: &Evaluation<f64>, out: &[ObstacleEval<f64>]) -> Option<&'static str> {
-    let scalars = [
-        ("r", ev.rate),
-        ("r_pd", ev.r_pd),
-        ("r_od", ev.r_od),
-        ("s_p", ev.s_p),
-        ("phi", ev.phi),
-        ("m_pd", ev.m_pd.x + ev.m_pd.y),
-        ("m_pr", ev.m_pr.x + ev.m_pr.y),
-    ];
-    if let Some((what, _)) = scalars.iter().find(|(_, x)| !x.is_finite()) {
-        return Some(what);
-    }
-    out.iter()
-        .find(|o| !(o.phi_o.is_finite() && o.s_p.is_finite() && o.r_od.is_finite()))
-        .map(|_| "an obstacle's phi_o, s_p or r_od")
 }
 
 /// The report of a whole run (the CLI's `--report` JSON).
@@ -132,8 +112,8 @@ pub fn run(scenario: &Scenario) -> RunResult {
 
 /// [`run`] with options; `None` when cancelled.
 pub fn run_with(scenario: &Scenario, options: RunOptions<'_>) -> Option<RunResult> {
-    let n = scenario.file.vehicles.len();
-    let results: Vec<(VehicleRun, VehicleReport)> = if n == 1 {
+    let n = scenario.vehicles().len();
+    let vehicles: Vec<(VehicleRun, VehicleReport)> = if n == 1 {
         vec![run_vehicle(scenario, 0, options)?]
     } else {
         (0..n)
@@ -141,26 +121,34 @@ pub fn run_with(scenario: &Scenario, options: RunOptions<'_>) -> Option<RunResul
             .map(|i| run_vehicle(scenario, i, options))
             .collect::<Option<Vec<_>>>()?
     };
-    let mut target = TargetSeries::default();
-    if let Some((v, _)) = results.first() {
-        for s in &v.samples {
-            let f = scenario.target().state_at(s.t);
-            target.t.push(s.t);
-            target.x.push(f.position.x);
-            target.y.push(f.position.y);
-            target.heading.push(f.heading);
+    Some(RunResult::new(scenario, vehicles))
+}
+
+impl RunResult {
+    /// The result of the vehicles' runs and reports `vehicles` of `scenario` (the target frame
+    /// at the first one's sample times).
+    pub fn new(scenario: &Scenario, vehicles: Vec<(VehicleRun, VehicleReport)>) -> Self {
+        let mut target = TargetSeries::default();
+        if let Some((v, _)) = vehicles.first() {
+            for s in &v.samples {
+                let f = scenario.target().state_at(s.t);
+                target.t.push(s.t);
+                target.x.push(f.position.x);
+                target.y.push(f.position.y);
+                target.heading.push(f.heading);
+            }
+        }
+        let (vehicles, reports) = vehicles.into_iter().unzip();
+        Self {
+            vehicles,
+            target,
+            report: Report {
+                scenario: scenario.name().to_string(),
+                vehicles: reports,
+                warnings: scenario.warnings().to_vec(),
+            },
         }
     }
-    let (vehicles, reports) = results.into_iter().unzip();
-    Some(RunResult {
-        vehicles,
-        target,
-        report: Report {
-            scenario: scenario.file.name.clone(),
-            vehicles: reports,
-            warnings: scenario.warnings().to_vec(),
-        },
-    })
 }
 
 fn run_vehicle(
@@ -168,113 +156,31 @@ fn run_vehicle(
     i: usize,
     options: RunOptions<'_>,
 ) -> Option<(VehicleRun, VehicleReport)> {
-    let spec = &scenario.file.vehicles[i];
     let guidance = scenario.guidance(i);
     let vehicle = scenario.unicycle(i);
-    let obstacles = scenario.obstacles();
-    let n_obs = obstacles.len();
-    let names: Vec<String> = (0..n_obs).map(|j| scenario.obstacle_name(j)).collect();
-    let dt = scenario.file.simulation.dt;
-    let steps = scenario.steps();
-    let every = scenario.log_every();
+    let n_obs = scenario.obstacles().len();
     let mut latches = vec![Latch::Free; n_obs];
     let mut out = vec![ObstacleEval::default(); n_obs];
-    let radii: Vec<(f64, f64)> = obstacles
-        .iter()
-        .map(|o| (o.reactive_radius(), o.repulsive_radius()))
-        .collect();
-    let mut acc = MetricsAcc::new(scenario.file.metrics.convergence_tolerance, dt, &radii);
-    let mut samples = Vec::new();
-    let mut state = VehicleState {
-        position: Vec2::new(spec.position[0], spec.position[1]),
-        heading: spec.heading,
-    };
-    let sample = |t: f64, s: &VehicleState<f64>, ev: &_, out: &[ObstacleEval<f64>]| {
-        Sample::new(t, s, ev, out, &names, obstacles)
-    };
-
-    let keep = options.signals;
-    // Once a quantity is not finite the vehicle stops: later samples hold the last finite
-    // one, so every vehicle keeps one sample per log time and the log stays valid.
-    let mut stopped = None;
-    let mut held: Option<Sample> = None;
-    for k in 0..steps {
+    let mut rec = Recorder::new(scenario, i, options.signals);
+    let mut state = scenario.vehicles()[i].start;
+    for k in 0..scenario.steps() {
         if k % CANCEL_EVERY == 0 && options.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return None;
         }
-        let t = k as f64 * dt;
-        if stopped.is_none() {
-            let (next, ev) = vehicle.step(&guidance, t, dt, &state, &mut latches, &mut out);
-            if let Some(what) = non_finite_eval(&ev, &out) {
-                stopped = Some(format!("{what} not finite at t = {t} s"));
-                held = samples.last().cloned();
-            } else {
-                acc.record(t, &ev, &out, true);
-                let finite_next = next.position.x.is_finite()
-                    && next.position.y.is_finite()
-                    && next.heading.is_finite();
-                if keep && (k.is_multiple_of(every) || !finite_next) {
-                    let s = sample(t, &state, &ev, &out);
-                    if k.is_multiple_of(every) {
-                        samples.push(s.clone());
-                    }
-                    held = Some(s);
-                }
-                if finite_next {
-                    state = next;
-                } else {
-                    stopped = Some(format!("the state not finite at t = {} s", t + dt));
-                }
-                continue;
-            }
+        if rec.stopped().is_some() {
+            rec.hold();
+            continue;
         }
-        if keep
-            && k.is_multiple_of(every)
-            && let Some(h) = &held
-        {
-            samples.push(Sample { t, ..h.clone() });
+        let t = rec.time();
+        let (next, ev) = vehicle.step(&guidance, t, scenario.dt(), &state, &mut latches, &mut out);
+        if rec.step(scenario, &state, &ev, &out, &next) {
+            state = next;
         }
     }
-    let t_end = steps as f64 * dt;
-    if stopped.is_none() {
-        guidance.update_latches(t_end, &state, &mut latches);
-        let ev = guidance.evaluate(t_end, &state, &latches, &mut out);
-        if let Some(what) = non_finite_eval(&ev, &out) {
-            stopped = Some(format!("{what} not finite at t = {t_end} s"));
-            held = samples.last().cloned();
-        } else {
-            acc.record(t_end, &ev, &out, false);
-            if keep && steps.is_multiple_of(every) {
-                samples.push(sample(t_end, &state, &ev, &out));
-            }
-        }
-    }
-    if stopped.is_some()
-        && keep
-        && steps.is_multiple_of(every)
-        && let Some(h) = &held
-    {
-        samples.push(Sample {
-            t: t_end,
-            ..h.clone()
-        });
-    }
-    let (mut objectives, metrics) = acc.finish(&names);
-    if stopped.is_some() {
-        objectives.o1 = false;
-    }
-    Some((
-        VehicleRun {
-            name: spec.name.clone(),
-            samples,
-        },
-        VehicleReport {
-            name: spec.name.clone(),
-            objectives,
-            metrics,
-            stopped,
-        },
-    ))
+    let t_end = rec.time();
+    guidance.update_latches(t_end, &state, &mut latches);
+    let ev = guidance.evaluate(t_end, &state, &latches, &mut out);
+    Some(rec.finish(scenario, &state, &ev, &out))
 }
 
 fn fmt_opt(x: Option<f64>, unit: &str) -> String {

@@ -2,10 +2,12 @@
 //! state channel serialises it (`#[derive(foxglove::Encode)]`: protobuf, its schema derived from
 //! these types; `Region` and `Mode` as their index) and the Python signals are its columns.
 
-use gvf_core::{Evaluation, Obstacle, ObstacleEval, Vec2, VehicleState};
+use gvf_core::{Evaluation, ObstacleEval, Vec2, VehicleState};
 pub use gvf_core::{Mode, Region};
 use schemars::{JsonSchema, Schema, SchemaGenerator, json_schema};
 use serde::{Serialize, Serializer};
+
+use crate::scenario::Scenario;
 
 /// A planar vector `{x, y}`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, JsonSchema, foxglove::Encode)]
@@ -48,7 +50,7 @@ pub struct Sample {
     pub dominant: i64,
     /// The path weight `W_p = Π_i S_p,i` (`S_p` with one obstacle).
     #[schemars(range(min = 0, max = 1))]
-    pub s_p: f64,
+    pub w_p: f64,
     /// `φ` at the vehicle.
     pub phi: f64,
     /// Distance estimate `|φ| / ‖∇φ‖`, m; null where `∇φ = 0`.
@@ -95,7 +97,8 @@ pub struct ObstacleSample {
     pub sign: f64,
     /// The centre `c_i` (in `I`), m.
     pub center: Xy,
-    /// Distance from the vehicle to the repulsive circle, `‖η − c_i‖ − R2`, m (negative inside).
+    /// Distance from the vehicle to the repulsive circle, `‖η − c_i‖ − R2`, m (negative inside;
+    /// `Obstacle::clearance`, as the report's `min_clearance_m`).
     pub clearance_m: f64,
     /// The avoidance mode (`circulate` only for a circulating `hybrid` obstacle).
     #[serde(serialize_with = "mode_name")]
@@ -127,14 +130,13 @@ fn sign_schema(_: &mut SchemaGenerator) -> Schema {
 
 impl Sample {
     /// The row of vehicle state `s` and its evaluation `ev` (with the parts `out` of the
-    /// obstacles `obstacles`, named `names`) at time `t`.
+    /// obstacles of `scenario`) at time `t`.
     pub fn new(
         t: f64,
         s: &VehicleState<f64>,
         ev: &Evaluation<f64>,
         out: &[ObstacleEval<f64>],
-        names: &[String],
-        obstacles: &[Obstacle<f64>],
+        scenario: &Scenario,
     ) -> Self {
         Self {
             t,
@@ -146,7 +148,7 @@ impl Sample {
             r_pd: ev.r_pd,
             r_od: ev.r_od,
             dominant: ev.dominant.map_or(-1, |d| d as i64),
-            s_p: ev.s_p,
+            w_p: ev.w_p,
             phi: ev.phi,
             distance: ev.distance(),
             heading_error: ev.heading_error(),
@@ -159,18 +161,17 @@ impl Sample {
             switched: ev.flags.switched,
             obstacles: out
                 .iter()
-                .zip(names)
-                .zip(obstacles)
-                .map(|((o, name), ob)| (o, name, ob, ob.center_at(t)))
-                .map(|(o, name, ob, c)| ObstacleSample {
+                .zip(scenario.obstacle_names())
+                .zip(scenario.obstacles())
+                .map(|((o, name), ob)| ObstacleSample {
                     name: name.clone(),
                     phi_o: o.phi_o,
                     region: o.region,
                     s_p: o.s_p,
                     r_od: o.r_od,
                     sign: o.sign,
-                    center: c.into(),
-                    clearance_m: (s.position - c).norm() - ob.repulsive_radius(),
+                    center: ob.center_at(t).into(),
+                    clearance_m: ob.clearance(o.phi_o),
                     mode: o.mode,
                 })
                 .collect(),

@@ -4,7 +4,10 @@
 
 use std::path::Path;
 
-use gvf_core::{Blend, Circulation, Gains, Guidance, Obstacle, TargetMotion, Unicycle, Vec2};
+use gvf_core::guidance::outpaced_by;
+use gvf_core::{
+    Blend, Circulation, Gains, Guidance, Obstacle, TargetMotion, Unicycle, Vec2, VehicleState,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{ScenarioError, finite, finite2, positive};
@@ -121,47 +124,11 @@ impl Default for WindSpec {
     }
 }
 
-/// `[gains]`; defaults are the paper's case 2.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields, default)]
-pub struct GainsSpec {
-    /// `k_p1` (default 0.1).
-    pub k_p1: f64,
-    /// `k_p2`, 1/s (default 1).
-    pub k_p2: f64,
-    /// `k_o1`, 1/m² (default 0.1).
-    pub k_o1: f64,
-    /// `k_o2`, 1/s (default 1).
-    pub k_o2: f64,
-}
-impl Default for GainsSpec {
-    fn default() -> Self {
-        Self {
-            k_p1: 0.1,
-            k_p2: 1.0,
-            k_o1: 0.1,
-            k_o2: 1.0,
-        }
-    }
-}
+/// `[gains]`: `k_p1 k_p2 k_o1 k_o2`, each defaulting to the paper's case 2 (`Gains::default`).
+pub type GainsSpec = Gains<f64>;
 
-/// `[blend]`; defaults are the paper's.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields, default)]
-pub struct BlendSpec {
-    /// `l_p`, m² (default 100).
-    pub l_p: f64,
-    /// `l_o`, m² (default 1).
-    pub l_o: f64,
-}
-impl Default for BlendSpec {
-    fn default() -> Self {
-        Self {
-            l_p: 100.0,
-            l_o: 1.0,
-        }
-    }
-}
+/// `[blend]`: `l_p l_o`, each defaulting to the paper's (`Blend::default`).
+pub type BlendSpec = Blend<f64>;
 
 /// `[[vehicles]]`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -200,7 +167,7 @@ pub struct ObstacleSpec {
     pub repulsive_radius: f64,
     /// `"ccw"` (default, the paper's), `"cw"`, `"auto"` or `"hybrid"`.
     #[serde(default)]
-    pub circulation: CirculationSpec,
+    pub circulation: Circulation,
     /// Own `k_o1` (default: `gains.k_o1`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub k_o1: Option<f64>,
@@ -209,20 +176,8 @@ pub struct ObstacleSpec {
     pub k_o2: Option<f64>,
 }
 
-/// `circulation = "ccw" | "cw" | "auto" | "hybrid"`.
-#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum CirculationSpec {
-    /// Counter-clockwise.
-    #[default]
-    Ccw,
-    /// Clockwise.
-    Cw,
-    /// Per encounter.
-    Auto,
-    /// Per encounter, with a circulate mode and a barrier filter (`docs/hybrid-avoidance.md`).
-    Hybrid,
-}
+/// `circulation = "ccw" | "cw" | "auto" | "hybrid"`: the core's [`Circulation`].
+pub type CirculationSpec = Circulation;
 
 /// `[view]`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Default)]
@@ -254,23 +209,39 @@ impl Default for MetricsSpec {
     }
 }
 
-/// A validated scenario, ready to run.
+/// A vehicle of a validated scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Vehicle {
+    /// Its unique name.
+    pub name: String,
+    /// The state at `t = 0`: `η(0)` (m) and `ψ(0)` (rad).
+    pub start: VehicleState<f64>,
+    /// Airspeed `u`, m/s: faster than the target and every obstacle relative to the air.
+    pub speed: f64,
+    /// Turn-rate limit `r_max`, rad/s.
+    pub max_turn_rate: Option<f64>,
+}
+
+/// A validated scenario, ready to run: its accessors are what everything downstream reads.
 #[derive(Clone, Debug)]
 pub struct Scenario {
-    /// The parsed file.
+    /// The parsed file (validated). Read the accessors; [`spec`](Self::spec) to serialise it.
+    #[doc(hidden)]
     pub file: ScenarioFile,
     /// The text it came from (TOML; for a dict, its TOML rendering).
     pub source: String,
     path: SimPath,
     target: TargetMotion<f64>,
     obstacles: Vec<Obstacle<f64>>,
+    obstacle_names: Vec<String>,
+    vehicles: Vec<Vehicle>,
     gains: Gains<f64>,
     blend: Blend<f64>,
+    /// The true wind, m/s, and whether the guidance knows it.
+    wind: (Vec2<f64>, bool),
+    steps: usize,
+    log_every: usize,
     warnings: Vec<String>,
-}
-
-fn v2(a: [f64; 2]) -> Vec2<f64> {
-    Vec2::new(a[0], a[1])
 }
 
 /// The dotted key of a structural error at `path`; a missing or unknown field named by the
@@ -289,61 +260,28 @@ fn error_key(path: &serde_path_to_error::Path, message: &str) -> String {
     }
 }
 
-/// Every number of the file, with its key, for the magnitude check that the core's own
-/// validation (finite, positive, ordered) does not make.
-fn numbers(file: &ScenarioFile) -> Vec<(String, f64)> {
-    let mut v: Vec<(String, f64)> = Vec::new();
-    let mut put = |k: String, x: f64| v.push((k, x));
-    let p = &file.path;
-    for (k, x) in [
-        ("radius", p.radius),
-        ("amplitude", p.amplitude),
-        ("wavelength", p.wavelength),
-        ("wavenumber", p.wavenumber),
-        ("phase", p.phase),
-        ("angle", p.angle),
-        ("rotation", Some(p.rotation)),
-    ] {
-        if let Some(x) = x {
-            put(format!("path.{k}"), x);
-        }
+/// Checks every number under `key` of the file as a TOML value (its dotted key, tables in
+/// arrays indexed): the magnitude check that the core's own validation (finite, positive,
+/// ordered) does not make.
+fn check_numbers(key: &str, v: &toml::Value) -> Result<(), ScenarioError> {
+    match v {
+        toml::Value::Float(x) => finite(key, *x).map(drop),
+        toml::Value::Table(t) => t.iter().try_for_each(|(k, v)| {
+            check_numbers(
+                &if key.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{key}.{k}")
+                },
+                v,
+            )
+        }),
+        toml::Value::Array(a) => a.iter().enumerate().try_for_each(|(i, v)| match v {
+            toml::Value::Table(_) => check_numbers(&format!("{key}[{i}]"), v),
+            _ => check_numbers(key, v),
+        }),
+        _ => Ok(()),
     }
-    for (k, a) in [
-        ("semi_axes", p.semi_axes),
-        ("point", p.point),
-        ("offset", Some(p.offset)),
-    ] {
-        for x in a.into_iter().flatten() {
-            put(format!("path.{k}"), x);
-        }
-    }
-    for (k, x) in p.params.iter().flatten() {
-        put(format!("path.params.{k}"), *x);
-    }
-    let g = &file.gains;
-    for (k, x) in [
-        ("k_p1", g.k_p1),
-        ("k_p2", g.k_p2),
-        ("k_o1", g.k_o1),
-        ("k_o2", g.k_o2),
-    ] {
-        put(format!("gains.{k}"), x);
-    }
-    put("blend.l_p".into(), file.blend.l_p);
-    put("blend.l_o".into(), file.blend.l_o);
-    for (i, o) in file.obstacles.iter().enumerate() {
-        for (k, x) in [
-            ("reactive_radius", Some(o.reactive_radius)),
-            ("repulsive_radius", Some(o.repulsive_radius)),
-            ("k_o1", o.k_o1),
-            ("k_o2", o.k_o2),
-        ] {
-            if let Some(x) = x {
-                put(format!("obstacles[{i}].{k}"), x);
-            }
-        }
-    }
-    v
 }
 
 /// A name is a frame id, a topic and a report line: not blank, no control characters (a
@@ -475,7 +413,13 @@ impl Scenario {
         Self::from_toml(&text)
     }
 
-    /// Validates a parsed file.
+    /// Validates a parsed file (a dict's, say), its TOML rendering as the source.
+    pub fn from_spec(file: ScenarioFile) -> Result<Self, ScenarioError> {
+        let source = toml::to_string(&file).unwrap_or_default();
+        Self::from_file_spec(file, source)
+    }
+
+    /// Validates a parsed file whose text is `source`.
     pub fn from_file_spec(file: ScenarioFile, source: String) -> Result<Self, ScenarioError> {
         check_names(&file)?;
         let sim = &file.simulation;
@@ -532,9 +476,9 @@ impl Scenario {
                 ),
             ));
         }
-        for (key, x) in numbers(&file) {
-            finite(&key, x)?;
-        }
+        let value =
+            toml::Value::try_from(&file).map_err(|e| ScenarioError::new("", e.to_string()))?;
+        check_numbers("", &value)?;
         let path = SimPath::from_spec(&file.path)?;
         let t = &file.target;
         let target = TargetMotion::new(
@@ -561,12 +505,7 @@ impl Scenario {
             .map_err(|e| ScenarioError::core(&pre, e))?
             .with_velocity(finite2(&format!("{pre}.velocity"), o.velocity)?)
             .map_err(|e| ScenarioError::core(&pre, e))?
-            .with_circulation(match o.circulation {
-                CirculationSpec::Ccw => Circulation::Ccw,
-                CirculationSpec::Cw => Circulation::Cw,
-                CirculationSpec::Auto => Circulation::Auto,
-                CirculationSpec::Hybrid => Circulation::Hybrid,
-            });
+            .with_circulation(o.circulation);
             if o.k_o1.is_some() || o.k_o2.is_some() {
                 ob = ob
                     .with_gains(o.k_o1.unwrap_or(g.k_o1), o.k_o2.unwrap_or(g.k_o2))
@@ -580,41 +519,44 @@ impl Scenario {
                 "at least one [[vehicles]] entry is needed",
             ));
         }
+        let mut vehicles = Vec::with_capacity(file.vehicles.len());
         for (i, v) in file.vehicles.iter().enumerate() {
             let pre = format!("vehicles[{i}]");
-            finite2(&format!("{pre}.position"), v.position)?;
-            finite(&format!("{pre}.heading"), v.heading)?;
+            let start = VehicleState {
+                position: finite2(&format!("{pre}.position"), v.position)?,
+                heading: finite(&format!("{pre}.heading"), v.heading)?,
+            };
             let u = positive(&format!("{pre}.speed"), v.speed)?;
             if let Some(r) = v.max_turn_rate {
                 positive(&format!("{pre}.max_turn_rate"), r)?;
             }
-            let rel = (wind - target.velocity).norm();
-            if u <= rel {
-                return Err(ScenarioError::new(
-                    format!("{pre}.speed"),
-                    format!(
-                        "{} m/s is not faster than the target relative to the air (|wind - target.velocity| = {} m/s); the path law needs u > |w - v_T|",
-                        short(u),
-                        short(rel)
-                    ),
-                ));
-            }
-            for (j, o) in obstacles.iter().enumerate() {
-                let rel = (wind - o.velocity()).norm();
-                if u <= rel {
+            // The path law (19) needs u > |w - v_T|, the avoidance law (24) u > |w - v_i|.
+            let frames = std::iter::once(("the target".to_string(), target.velocity, "v_T"));
+            let obstacle_frames = obstacles.iter().enumerate();
+            let frames = frames.chain(
+                obstacle_frames.map(|(j, o)| (format!("obstacles[{j}]"), o.velocity(), "v_i")),
+            );
+            for (what, velocity, v) in frames {
+                if let Some(rel) = outpaced_by(u, &wind, &velocity) {
                     return Err(ScenarioError::new(
                         format!("{pre}.speed"),
                         format!(
-                            "{} m/s is not faster than obstacles[{j}] relative to the air (|wind - velocity| = {} m/s); the avoidance law needs u > |w - v_i|",
+                            "{} m/s is not faster than {what} relative to the air (|w - {v}| = {} m/s); the guidance needs u > |w - {v}|",
                             short(u),
                             short(rel)
                         ),
                     ));
                 }
             }
-            let p = target.state_at(0.0).to_frame(&v2(v.position));
-            path.check_at(&p)
+            let p = target.state_at(0.0).to_frame(&start.position);
+            crate::path::check_finite_at(&path, &p)
                 .map_err(|m| ScenarioError::new("path.phi", format!("{m} (at {pre}.position)")))?;
+            vehicles.push(Vehicle {
+                name: v.name.clone(),
+                start,
+                speed: u,
+                max_turn_rate: v.max_turn_rate,
+            });
         }
         if let Some(b) = file.view.bounds {
             for x in b {
@@ -658,17 +600,63 @@ impl Scenario {
                 overlaps - MAX_OVERLAP_WARNINGS
             ));
         }
-        warnings.extend(hybrid_warnings(&file, &obstacles, wind, &names));
+        warnings.extend(hybrid_warnings(&vehicles, &obstacles, wind, &names));
         Ok(Self {
-            file,
             source,
             path,
             target,
             obstacles,
+            obstacle_names: names,
+            vehicles,
             gains,
             blend,
+            wind: (wind, file.wind.known),
+            steps: (sim.duration / sim.dt).round().max(1.0) as usize,
+            log_every: (1.0 / (sim.log_rate * sim.dt)).round().max(1.0) as usize,
             warnings,
+            file,
         })
+    }
+
+    /// The scenario with vehicle `i` alone (its run's report and log then describe that
+    /// vehicle only).
+    pub fn single_vehicle(&self, i: usize) -> Self {
+        let mut file = self.file.clone();
+        file.vehicles = vec![file.vehicles[i].clone()];
+        Self::from_spec(file).expect("one vehicle of a valid scenario is valid")
+    }
+
+    /// The file as parsed (defaults filled in), for serialising and comparing it.
+    pub fn spec(&self) -> &ScenarioFile {
+        &self.file
+    }
+    /// Its name.
+    pub fn name(&self) -> &str {
+        &self.file.name
+    }
+    /// Its description.
+    pub fn description(&self) -> &str {
+        &self.file.description
+    }
+    /// The path's kind.
+    pub fn path_kind(&self) -> PathKind {
+        self.file.path.kind
+    }
+    /// The vehicles, in order.
+    pub fn vehicles(&self) -> &[Vehicle] {
+        &self.vehicles
+    }
+    /// Simulated time, s.
+    pub fn duration(&self) -> f64 {
+        self.file.simulation.duration
+    }
+    /// Integration step `dt`, s.
+    pub fn dt(&self) -> f64 {
+        self.file.simulation.dt
+    }
+    /// Distance to the path below which a vehicle counts as converged, m.
+    pub fn convergence_tolerance(&self) -> f64 {
+        self.file.metrics.convergence_tolerance
     }
 
     /// Warnings found while validating (e.g. overlapping reactive areas).
@@ -687,30 +675,28 @@ impl Scenario {
     pub fn obstacles(&self) -> &[Obstacle<f64>] {
         &self.obstacles
     }
-    /// Obstacle `i`'s name (`O1`, `O2`, ... when unnamed).
-    pub fn obstacle_name(&self, i: usize) -> String {
-        obstacle_name(&self.file, i)
+    /// The obstacles' names (`O1`, `O2`, ... when unnamed), in order.
+    pub fn obstacle_names(&self) -> &[String] {
+        &self.obstacle_names
     }
-    /// Number of integration steps, `round(duration / dt)`.
+    /// Obstacle `i`'s name.
+    pub fn obstacle_name(&self, i: usize) -> String {
+        self.obstacle_names[i].clone()
+    }
+    /// Number of integration steps, `max(1, round(duration / dt))`.
     pub fn steps(&self) -> usize {
-        (self.file.simulation.duration / self.file.simulation.dt)
-            .round()
-            .max(1.0) as usize
+        self.steps
     }
     /// Steps between logged samples, `max(1, round(1 / (log_rate dt)))`.
     pub fn log_every(&self) -> usize {
-        let s = &self.file.simulation;
-        (1.0 / (s.log_rate * s.dt)).round().max(1.0) as usize
+        self.log_every
     }
 
     /// The guidance law for vehicle `i` (validated at load, so this cannot fail).
     pub fn guidance(&self, i: usize) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
-        let v = &self.file.vehicles[i];
-        let w = if self.file.wind.known {
-            v2(self.file.wind.velocity)
-        } else {
-            Vec2::zeros()
-        };
+        let v = &self.vehicles[i];
+        let (wind, known) = self.wind;
+        let w = if known { wind } else { Vec2::zeros() };
         let mut g = Guidance::new(
             &self.path,
             self.target,
@@ -730,8 +716,7 @@ impl Scenario {
 
     /// The true dynamics of vehicle `i`.
     pub fn unicycle(&self, i: usize) -> Unicycle<f64> {
-        Unicycle::new(self.file.vehicles[i].speed, v2(self.file.wind.velocity))
-            .expect("validated at load")
+        Unicycle::new(self.vehicles[i].speed, self.wind.0).expect("validated at load")
     }
 
     /// The box `[xmin, xmax, ymin, ymax]` (target frame, m) over which the path is drawn:
@@ -742,8 +727,8 @@ impl Scenario {
             return b;
         }
         let f0 = self.target.state_at(0.0);
-        let mut pts: Vec<Vec2<f64>> = self.file.vehicles.iter().map(|v| v2(v.position)).collect();
-        let dur = self.file.simulation.duration;
+        let mut pts: Vec<Vec2<f64>> = self.vehicles.iter().map(|v| v.start.position).collect();
+        let dur = self.duration();
         for o in &self.obstacles {
             for t in [0.0, dur] {
                 let c = o.center_at(t);
@@ -778,7 +763,7 @@ fn obstacle_name(file: &ScenarioFile, i: usize) -> String {
 /// the barrier assumes; with `d = 0` it is `ρ ≤ (R1² − R2²) / (2 R2)`), and a drift `d ≠ 0`, for
 /// which the barrier is best effort only.
 fn hybrid_warnings(
-    file: &ScenarioFile,
+    vehicles: &[Vehicle],
     obstacles: &[Obstacle<f64>],
     wind: Vec2<f64>,
     names: &[String],
@@ -791,7 +776,7 @@ fn hybrid_warnings(
         }
         let (r1, r2) = (o.reactive_radius(), o.repulsive_radius());
         let drift = (wind - o.velocity()).norm();
-        for v in &file.vehicles {
+        for v in vehicles {
             let r_max = v
                 .max_turn_rate
                 .unwrap_or(gvf_core::hybrid::DEFAULT_TURN_RATE);

@@ -8,6 +8,13 @@ use crate::{GvfError, LevelSet, LevelSetEval};
 /// the field (14) with `s = +1` travels the line against its direction angle; `s = −1` along it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: crate::Real + serde::Serialize",
+        deserialize = "T: crate::Real + serde::Deserialize<'de>"
+    ))
+)]
 pub struct Line<T> {
     point: Vec2<T>,
     normal: Vec2<T>,

@@ -5,6 +5,13 @@ use crate::{LevelSet, LevelSetEval};
 /// One of the built-in paths, chosen at run time (a scenario file, a Python call).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: crate::Real + serde::Serialize",
+        deserialize = "T: crate::Real + serde::Deserialize<'de>"
+    ))
+)]
 pub enum Shape<T> {
     /// A [`Line`].
     Line(Line<T>),

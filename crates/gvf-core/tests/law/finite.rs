@@ -144,7 +144,7 @@ fn finite_eval<T: Real>(ev: &Evaluation<T>, out: &[ObstacleEval<T>]) -> Result<(
         ev.rate_unlimited,
         ev.r_pd,
         ev.r_od,
-        ev.s_p,
+        ev.w_p,
         ev.phi,
         ev.m_pd.x,
         ev.m_pd.y,
@@ -156,7 +156,7 @@ fn finite_eval<T: Real>(ev: &Evaluation<T>, out: &[ObstacleEval<T>]) -> Result<(
         "non-finite evaluation {ev:?}"
     );
     prop_assert!(f(ev.heading_error()).is_finite());
-    prop_assert!(ev.s_p >= T::zero() && ev.s_p <= T::one());
+    prop_assert!(ev.w_p >= T::zero() && ev.w_p <= T::one());
     for o in out {
         let s = [o.phi_o, o.s_p, o.r_od, o.sign, o.m_od.x, o.m_od.y];
         prop_assert!(s.iter().all(T::is_finite), "non-finite obstacle part {o:?}");

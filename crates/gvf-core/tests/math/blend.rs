@@ -119,7 +119,7 @@ fn check_composite<T: Real>(x: f64, y: f64, psi: f64, tol: f64) -> Result<(), Te
     prop_assert_eq!(out[0].region, o.region(phi_o));
     if out[0].region == Region::Safe {
         prop_assert_eq!(ev.rate, pt.r_pd);
-        prop_assert_eq!(ev.s_p, T::one());
+        prop_assert_eq!(ev.w_p, T::one());
         prop_assert_eq!(ev.dominant, None);
         return Ok(());
     }
@@ -137,7 +137,7 @@ fn check_composite<T: Real>(x: f64, y: f64, psi: f64, tol: f64) -> Result<(), Te
     let s_p = blend.path_weight(phi_o, o.repulsive_level());
     prop_assert_eq!(out[0].r_od, av.r_od);
     prop_assert_eq!(out[0].s_p, s_p);
-    prop_assert_eq!(ev.s_p, s_p);
+    prop_assert_eq!(ev.w_p, s_p);
     prop_assert_eq!(ev.dominant, Some(0));
     let want = f(s_p) * f(pt.r_pd) + (1.0 - f(s_p)) * f(av.r_od);
     let scale = 1.0 + f(pt.r_pd).abs() + f(av.r_od).abs();

@@ -100,15 +100,15 @@ macro_rules! level_set_tests {
             #[test]
             fn circle_case_2_values() {
                 let c = Circle::<T>::new(lit(6.0)).unwrap();
-                assert_eq!(c.value(&v2(6.0, 0.0)), lit(0.0));
-                assert_eq!(c.value(&v2(0.0, 0.0)), lit(-36.0));
+                assert_eq!(c.value(&v2(6.0, 0.0)), lit::<T>(0.0));
+                assert_eq!(c.value(&v2(0.0, 0.0)), lit::<T>(-36.0));
                 assert_eq!(c.gradient(&v2(3.0, -1.0)), v2(6.0, -2.0));
                 assert_eq!(c.hessian(&v2(3.0, -1.0)), Mat2::identity() * lit::<T>(2.0));
             }
 
             #[test]
             fn ellipse_with_equal_axes_is_the_circle() {
-                let e = Ellipse::<T>::new(lit(4.0), lit(4.0)).unwrap();
+                let e = Ellipse::<T>::new(lit(4.0), lit::<T>(4.0)).unwrap();
                 let c = Circle::<T>::new(lit(4.0)).unwrap();
                 for p in [v2::<T>(1.0, 2.0), v2(-7.0, 3.5), v2(0.0, 0.0)] {
                     assert_eq!(e.eval(&p), c.eval(&p));
@@ -117,9 +117,9 @@ macro_rules! level_set_tests {
 
             #[test]
             fn line_is_signed_distance_positive_to_the_left() {
-                let l = Line::<T>::new(v2(1.0, 1.0), lit(0.0)).unwrap();
-                assert_eq!(l.value(&v2(5.0, 3.0)), lit(2.0));
-                assert_eq!(l.value(&v2(-5.0, -1.0)), lit(-2.0));
+                let l = Line::<T>::new(v2(1.0, 1.0), lit::<T>(0.0)).unwrap();
+                assert_eq!(l.value(&v2(5.0, 3.0)), lit::<T>(2.0));
+                assert_eq!(l.value(&v2(-5.0, -1.0)), lit::<T>(-2.0));
                 assert_eq!(l.normal(), v2(0.0, 1.0));
             }
 

@@ -175,7 +175,7 @@ fn assert_same(ffi: &GvfEvaluation<f64>, core: &gvf_core::Evaluation<f64>) {
     assert_eq!(ffi.rate_unlimited.to_bits(), core.rate_unlimited.to_bits());
     assert_eq!(ffi.r_pd.to_bits(), core.r_pd.to_bits());
     assert_eq!(ffi.r_od.to_bits(), core.r_od.to_bits());
-    assert_eq!(ffi.s_p.to_bits(), core.s_p.to_bits());
+    assert_eq!(ffi.s_p.to_bits(), core.w_p.to_bits());
     assert_eq!(ffi.phi.to_bits(), core.phi.to_bits());
     assert_eq!(ffi.grad_norm.to_bits(), core.grad_norm.to_bits());
     assert_eq!(ffi.m_pd, [core.m_pd.x, core.m_pd.y]);
@@ -308,7 +308,7 @@ fn float_law_is_the_core_law_bit_for_bit() {
         let got = f32::evaluate(&law, t, &cs, &states, &mut []).unwrap();
         assert_eq!(got.rate.to_bits(), expected.rate.to_bits());
         assert_eq!(got.phi.to_bits(), expected.phi.to_bits());
-        assert_eq!(got.s_p.to_bits(), expected.s_p.to_bits());
+        assert_eq!(got.s_p.to_bits(), expected.w_p.to_bits());
         assert_eq!(
             got.flags & gvf_ffi::GVF_FLAG_SATURATED != 0,
             expected.flags.saturated

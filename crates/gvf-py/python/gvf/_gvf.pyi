@@ -316,7 +316,7 @@ class Evaluation:
     def dominant(self) -> Optional[int]:
         """Index of the active obstacle with the largest ``S_o,i``, or ``None``."""
     @property
-    def s_p(self) -> float:
+    def w_p(self) -> float:
         """The path weight ``W_p = Π S_p,i``."""
     @property
     def phi(self) -> float:
@@ -391,7 +391,7 @@ class Guidance:
         """The law for many states at once: ``x``, ``y``, ``psi`` (and ``t``, a scalar or an
         array) broadcast together to a shape ``S``; returns a dict of arrays of shape ``S``:
         ``rate``, ``rate_unlimited``, ``r_pd``, ``r_od``, ``dominant`` (int64, -1 for none),
-        ``s_p``, ``phi``, ``heading_error``, ``m_pd_x``, ``m_pd_y``, ``m_pr_x``, ``m_pr_y``,
+        ``w_p`` (``W_p``), ``phi``, ``heading_error``, ``m_pd_x``, ``m_pd_y``, ``m_pr_x``, ``m_pr_y``,
         ``singular``, ``infeasible``, ``saturated`` (bool); the field to draw: ``psi_d`` (rad),
         the heading the composite field points to (each law's zero-heading-error heading blended
         with the law's weights; where only the path law acts, flying ``psi_d`` makes
@@ -492,11 +492,11 @@ class VehicleResult:
         """Every logged signal as a 1-D NumPy array, one entry per sample: the fields of the
         log's sample row (the MCAP state message) flattened: ``t``, ``x``, ``y``, ``psi``,
         ``rate``, ``rate_unlimited``, ``r_pd``, ``r_od``, ``dominant`` (int64, -1 none),
-        ``s_p``, ``phi``, ``distance`` (NaN where the log has null), ``heading_error``,
+        ``w_p`` (``W_p``), ``phi``, ``distance`` (NaN where the log has null), ``heading_error``,
         ``m_pd_x``, ``m_pd_y``, ``m_pr_x``, ``m_pr_y``, ``singular``, ``infeasible``,
         ``saturated``, ``filtered``, ``switched`` (bool), and per obstacle ``O`` (named as in
         ``Scenario.obstacle_names``): ``phi_o[O]``, ``region[O]`` (str: ``"safe"``,
-        ``"reactive"``, ``"repulsive"``), ``s_p[O]``, ``r_od[O]``, ``sign[O]``, ``center_x[O]``,
+        ``"reactive"``, ``"repulsive"``), ``s_p[O]`` (``S_p,i``), ``r_od[O]``, ``sign[O]``, ``center_x[O]``,
         ``center_y[O]``, ``clearance_m[O]`` (m to the repulsive circle), ``mode[O]`` (str:
         ``"blend"``, ``"circulate"``). All 1-D, so
         ``pandas.DataFrame(signals)`` works."""
@@ -563,10 +563,17 @@ class Simulator:
     RK4 with the law evaluated again at every stage (continuous feedback; the target and the
     obstacles move inside the step). With no argument the trajectory is ``Scenario.run()``'s bit
     for bit. ``rate=`` replaces the commanded turn rate for the whole step (held over the
-    stages); ``add=`` adds a term to the law's rate at every stage."""
+    stages); ``add=`` adds a term to the law's rate at every stage. ``live=port`` also serves
+    the run as it goes over the Foxglove WebSocket protocol on 127.0.0.1 (the log's channels,
+    each sample as it is recorded; port 0: any free port, see ``live_port``)."""
 
     def __new__(
-        cls, scenario: Scenario, vehicle: Union[int, str, None] = None) -> Self: ...
+        cls,
+        scenario: Scenario,
+        vehicle: Union[int, str, None] = None,
+        *,
+        live: Optional[int] = None,
+    ) -> Self: ...
     def step(self, rate: Optional[float] = None, *, add: Optional[float] = None) -> Evaluation:
         """Advances one step ``dt`` and returns the law's evaluation at the step's start.
         ``rate`` (rad/s): the turn rate applied during the whole step instead of the law's;
@@ -587,6 +594,13 @@ class Simulator:
         exactly."""
     def guidance(self) -> Guidance:
         """The vehicle's guidance law (for your own evaluations)."""
+    @property
+    def live_port(self) -> Optional[int]:
+        """The TCP port of the live view (``live=``), or ``None`` when not serving."""
+    def wait_for_viewer(self, timeout: Optional[float] = None) -> bool:
+        """Waits until a client of the live view subscribes (so that it sees the run from its
+        start), at most ``timeout`` seconds (``None``: for ever; Ctrl-C interrupts); whether
+        one did. Without ``live=``: ``ValueError``."""
     def trajectory(self) -> Dict[str, npt.NDArray[np.float64]]:
         """The steps taken so far: ``t``, ``x``, ``y``, ``psi`` (the state at each step's start,
         then the current state) and ``rate`` (the rate applied at each step's start; one entry

@@ -138,7 +138,7 @@ fn exercise(text: &str) {
         return;
     };
     let _ = s.warnings();
-    let work = s.steps().saturating_mul(s.file.vehicles.len().max(1));
+    let work = s.steps().saturating_mul(s.vehicles().len().max(1));
     let obstacles = s.obstacles().len();
     if work <= 2_000 && obstacles <= 8 {
         let r = gvf_sim::run(&s);

@@ -17,17 +17,19 @@ step "cargo clippy (all targets, default and all features, warnings are errors)"
 cargo clippy --workspace --all-targets --release -- -D warnings
 cargo clippy --workspace --all-targets --all-features --release -- -D warnings
 
-step "MSRV (rust-version 1.88): no dependency declares a newer one"
-# A 1.88 toolchain cannot be installed everywhere; where rustup has it, it also builds the tree.
+step "MSRV (the workspace's rust-version): no dependency declares a newer one"
+# A toolchain of that version cannot be installed everywhere; where rustup has it, it builds the tree.
 cargo metadata --format-version 1 --locked | python3 -c '
 import json, sys
-msrv = (1, 88)
+packages = json.load(sys.stdin)["packages"]
 version = lambda v: tuple(int(x) for x in (v.split(".") + ["0"])[:2])
-newer = ["%s %s needs %s" % (p["name"], p["version"], p["rust_version"]) for p in json.load(sys.stdin)["packages"]
+msrv = version(next(p["rust_version"] for p in packages if p["name"] == "gvf-core"))
+newer = ["%s %s needs %s" % (p["name"], p["version"], p["rust_version"]) for p in packages
          if p.get("rust_version") and version(p["rust_version"]) > msrv]
 sys.exit("\n".join(newer) if newer else 0)'
-if rustup run 1.88 rustc --version >/dev/null 2>&1; then
-  cargo +1.88 check --workspace --all-targets --locked
+msrv=$(sed -n 's/^rust-version = "\(.*\)"/\1/p' Cargo.toml)
+if rustup run "$msrv" rustc --version >/dev/null 2>&1; then
+  cargo +"$msrv" check --workspace --all-targets --locked
 fi
 
 step "cargo doc (warnings are errors)"

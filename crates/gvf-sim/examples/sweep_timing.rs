@@ -10,24 +10,20 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use gvf_core::{Latch, ObstacleEval, Vec2, VehicleState};
+use gvf_core::{Latch, ObstacleEval};
 use gvf_sim::{Scenario, Sweep};
 use rayon::prelude::*;
 
 /// The runner's loop without metrics, checks or samples; returns the final x (kept so that the
 /// loop is not optimised away).
 fn bare(s: &Scenario) -> f64 {
-    let v = &s.file.vehicles[0];
     let guidance = s.guidance(0);
     let vehicle = s.unicycle(0);
     let n_obs = s.obstacles().len();
     let mut latches = vec![Latch::Free; n_obs];
     let mut out = vec![ObstacleEval::default(); n_obs];
-    let dt = s.file.simulation.dt;
-    let mut state = VehicleState {
-        position: Vec2::new(v.position[0], v.position[1]),
-        heading: v.heading,
-    };
+    let dt = s.dt();
+    let mut state = s.vehicles()[0].start;
     for k in 0..s.steps() {
         let t = k as f64 * dt;
         state = vehicle

@@ -225,9 +225,9 @@ pub struct Vehicle {
 /// A validated scenario, ready to run: its accessors are what everything downstream reads.
 #[derive(Clone, Debug)]
 pub struct Scenario {
-    /// The parsed file (validated). Read the accessors; [`spec`](Self::spec) to serialise it.
-    #[doc(hidden)]
-    pub file: ScenarioFile,
+    /// The parsed file (validated): read through the accessors, [`spec`](Self::spec) to
+    /// serialise it.
+    pub(crate) file: ScenarioFile,
     /// The text it came from (TOML; for a dict, its TOML rendering).
     pub source: String,
     path: SimPath,
@@ -674,6 +674,11 @@ impl Scenario {
     /// The obstacles.
     pub fn obstacles(&self) -> &[Obstacle<f64>] {
         &self.obstacles
+    }
+    /// The true wind (or current) `w`, m/s: what the vehicles drift in (the guidance assumes
+    /// it only with `wind.known`).
+    pub fn wind(&self) -> Vec2<f64> {
+        self.wind.0
     }
     /// The obstacles' names (`O1`, `O2`, ... when unnamed), in order.
     pub fn obstacle_names(&self) -> &[String] {

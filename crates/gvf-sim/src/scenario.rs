@@ -227,7 +227,7 @@ pub struct Vehicle {
 pub struct Scenario {
     /// The parsed file (validated): read through the accessors, [`spec`](Self::spec) to
     /// serialise it.
-    pub(crate) file: ScenarioFile,
+    file: ScenarioFile,
     /// The text it came from (TOML; for a dict, its TOML rendering).
     pub source: String,
     path: SimPath,

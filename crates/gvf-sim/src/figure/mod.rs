@@ -166,16 +166,15 @@ fn extend_by(b: &mut Bounds, obstacles: &[ObstacleCircles], path: &[Polyline]) {
 impl Figure {
     /// The figure of `result`, a run of `scenario`.
     pub fn new(scenario: &Scenario, result: &RunResult) -> Self {
-        let file = &scenario.file;
         let duration = result
             .target
             .t
             .last()
             .copied()
             .filter(|t| t.is_finite() && *t > 0.0)
-            .unwrap_or(file.simulation.duration);
-        let spec = &file.target;
-        let target_moves = spec.velocity != [0.0, 0.0] || spec.turn_rate != 0.0;
+            .unwrap_or(scenario.duration());
+        let target = scenario.target();
+        let target_moves = target.velocity.iter().any(|c| *c != 0.0) || target.turn_rate != 0.0;
         let any_obstacle_moves = scenario
             .obstacles()
             .iter()
@@ -271,11 +270,8 @@ impl Figure {
             bounds.extend([(vb[0], vb[2]), (vb[1], vb[3])]);
         }
 
-        let description = file.description.trim();
-        let timing = format!(
-            "{:.0} s, dt = {} s",
-            file.simulation.duration, file.simulation.dt
-        );
+        let description = scenario.description().trim();
+        let timing = format!("{:.0} s, dt = {} s", scenario.duration(), scenario.dt());
         let subtitle = if description.is_empty() {
             timing
         } else {
@@ -283,7 +279,7 @@ impl Figure {
         };
 
         Self {
-            title: file.name.clone(),
+            title: scenario.name().to_string(),
             subtitle,
             instants,
             target_moves,
@@ -292,7 +288,7 @@ impl Figure {
             target_track,
             vehicles,
             obstacles,
-            tolerance: file.metrics.convergence_tolerance,
+            tolerance: scenario.convergence_tolerance(),
             duration,
             bounds,
         }

@@ -92,7 +92,7 @@ impl SweepFigure {
         let start_axes = start_keys.map(|k| keys.iter().position(|&key| key == k));
         let axis = keys.iter().position(|k| !start_keys.contains(k));
         let s = sweep.scenario(0)?;
-        let v = &s.file.vehicles[0];
+        let v = &s.vehicles()[0].start;
         let view = match axis {
             None => {
                 let lines = crate::draw::path_polylines(&s);
@@ -124,7 +124,7 @@ impl SweepFigure {
             counts: [0; 5],
             view,
             start_axes,
-            base: [v.position[0], v.position[1], v.heading],
+            base: [v.position.x, v.position.y, v.heading],
             axis: axis.unwrap_or(0),
         })
     }

@@ -26,11 +26,10 @@ pub fn clears_head_on(d: f64, r2: f64, rho: f64) -> bool {
 
 /// Per obstacle of `scenario`, whether the start of vehicle `vehicle` is avoidable.
 pub fn avoidable(scenario: &Scenario, vehicle: usize) -> Vec<bool> {
-    let v = &scenario.file.vehicles[vehicle];
+    let v = &scenario.vehicles()[vehicle];
     let r_max = v.max_turn_rate.unwrap_or(DEFAULT_TURN_RATE);
-    let start = gvf_core::Vec2::new(v.position[0], v.position[1]);
-    let [wx, wy] = scenario.file.wind.velocity;
-    let wind = gvf_core::Vec2::new(wx, wy);
+    let start = v.start.position;
+    let wind = scenario.wind();
     scenario
         .obstacles()
         .iter()

@@ -74,12 +74,12 @@ impl Sweep {
                 ScenarioError::new(key, e.into_inner().to_string().trim().replace('\n', " "))
             })?;
         let scenario = Scenario::from_toml(&base.to_string())?;
-        if scenario.file.vehicles.len() != 1 {
+        if scenario.vehicles().len() != 1 {
             return Err(ScenarioError::new(
                 "vehicles",
                 format!(
                     "a sweep runs one vehicle per run; this file has {} [[vehicles]] entries",
-                    scenario.file.vehicles.len()
+                    scenario.vehicles().len()
                 ),
             ));
         }
@@ -91,7 +91,7 @@ impl Sweep {
             mode: spec.mode,
             seed: spec.seed.unwrap_or(0),
             runs,
-            name: scenario.file.name.clone(),
+            name: scenario.name().to_string(),
             obstacles: (0..scenario.obstacles().len())
                 .map(|j| scenario.obstacle_name(j))
                 .collect(),

@@ -170,6 +170,9 @@ const VEHICLE: &[(&str, Kind, Get<VehicleReport>)] = &[
     ("infeasible_steps", Kind::Int, |r| {
         n(r.metrics.infeasible_steps as i64)
     }),
+    ("switches", Kind::Int, |r| {
+        n(r.metrics.switch_times_s.len() as i64)
+    }),
 ];
 
 /// An obstacle's cell from its metrics and whether the start was avoidable for it.

@@ -371,3 +371,34 @@ fn diverged_is_the_runners_non_finite_stop() {
         all.len()
     );
 }
+
+#[test]
+fn switches_column_counts_the_hybrid_modes_switches() {
+    // Starts east of O2 heading west: the hybrid mode circulates round it and leaves again.
+    let spec = r#"
+[sweep]
+[sweep.start]
+x = [60.0, 100.0, 3]
+y = [-20.0, 0.0, 2]
+heading = [3.14159]
+[[sweep.vary]]
+key = "obstacles[1].circulation"
+values = ["ccw", "hybrid"]
+"#;
+    let s = Sweep::from_toml(&case1(spec)).unwrap();
+    let header: Vec<String> = s.columns().into_iter().map(|c| c.name).collect();
+    let col = header.iter().position(|c| c == "switches").unwrap();
+    let mut switched = 0;
+    for r in rows(&s, 2) {
+        let gvf_sim::sweep::Cell::Int(n) = r.cells()[col] else {
+            panic!("switches is an integer column")
+        };
+        assert_eq!(n, r.report.metrics.switch_times_s.len() as i64);
+        let hybrid = r.levels[3] == gvf_sim::sweep::Level::Str("hybrid".into());
+        if !hybrid {
+            assert_eq!(n, 0, "run {}: only the hybrid mode switches", r.index);
+        }
+        switched += usize::from(hybrid && n > 0);
+    }
+    assert!(switched > 0, "no hybrid run switched");
+}

@@ -242,3 +242,16 @@ def test_no_plot_when_the_sweep_is_invalid(tmp_path: Path):
     p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), "--plot", str(tmp_path / "m.svg"))
     assert p.returncode == 2
     assert sorted(x.name for x in tmp_path.iterdir()) == ["s.toml"]
+
+
+def test_outputs_get_the_permissions_of_a_new_file(tmp_path: Path):
+    # 0666 less the umask (the CLI runs with umask 022 here), like every other output.
+    f = case1(tmp_path, SMALL)
+    table, summary = tmp_path / "t.csv", tmp_path / "s.json"
+    p = subprocess.run(
+        ["sh", "-c", 'umask 022 && exec "$0" "$@"', CLI, "sweep", str(f), "--out", str(table),
+         "--summary", str(summary)],
+        capture_output=True, text=True, timeout=300,
+    )
+    assert p.returncode == 0, p.stderr
+    assert [oct(os.stat(x).st_mode & 0o777) for x in (table, summary)] == ["0o644", "0o644"]

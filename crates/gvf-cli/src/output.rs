@@ -20,8 +20,6 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::{Mutex, PoisonError};
 
-use tempfile::NamedTempFile;
-
 /// One file a command writes: the option that named it (`--output`) and its path.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Output<'a> {
@@ -162,7 +160,7 @@ fn stage_and_commit(files: &[(Output<'_>, &[u8])]) -> Result<(), OutputError> {
         }
         let mut tmp = {
             let mut list = pending();
-            let tmp = new_temporary(dir).map_err(io)?;
+            let tmp = gvf_sim::log::new_temporary(dir).map_err(io)?;
             list.push(tmp.path().to_path_buf());
             tmp
         };
@@ -180,19 +178,6 @@ fn stage_and_commit(files: &[(Output<'_>, &[u8])]) -> Result<(), OutputError> {
     }
     list.clear();
     Ok(())
-}
-
-/// A temporary file in `dir`, named `.gvf` and six random characters, with the permissions a
-/// new file gets (0666 less the umask, not tempfile's private 0600).
-fn new_temporary(dir: &Path) -> io::Result<NamedTempFile> {
-    let mut b = tempfile::Builder::new();
-    b.prefix(".gvf");
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        b.permissions(fs::Permissions::from_mode(0o666));
-    }
-    b.tempfile_in(dir)
 }
 
 /// Installs the handlers: SIGINT, SIGTERM and SIGHUP remove the pending temporaries and then end

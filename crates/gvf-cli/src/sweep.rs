@@ -60,7 +60,7 @@ impl Table {
             .parent()
             .filter(|p| !p.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
-        let mut csv = csv::Writer::from_writer(tempfile::NamedTempFile::new_in(dir)?);
+        let mut csv = csv::Writer::from_writer(gvf_sim::log::new_temporary(dir)?);
         csv.write_record(header)?;
         Ok(Self { csv })
     }

@@ -1,6 +1,8 @@
 """Scenarios from Python: load, errors, run, signals, report and MCAP identical to the CLI's."""
 
 import json
+import os
+import stat
 import subprocess
 
 import numpy as np
@@ -241,3 +243,14 @@ def test_signal_columns_are_the_sample_rows_and_the_stub_names_them(case2_result
     named = set(re.findall(r"``([a-z_]+)(?:\[O\])?``", doc))
     bases = {k.split("[")[0] for k in sig}
     assert bases <= named, bases - named
+
+
+def test_write_mcap_gives_the_permissions_of_a_new_file(case2_result, tmp_path):
+    # 0666 less the umask, as `open()` would give (not the 0600 of a private temporary).
+    umask = os.umask(0o022)
+    try:
+        out = tmp_path / "perm.mcap"
+        case2_result.write_mcap(out)
+        assert stat.S_IMODE(out.stat().st_mode) == 0o644
+    finally:
+        os.umask(umask)

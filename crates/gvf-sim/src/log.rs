@@ -375,11 +375,25 @@ pub fn write_mcap(scenario: &Scenario, result: &RunResult, path: &Path) -> Resul
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    tempfile::NamedTempFile::new_in(dir)
+    new_temporary(dir)
         .and_then(|mut tmp| {
             tmp.write_all(&bytes)?;
             tmp.persist(path).map_err(|e| e.error)
         })
         .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
     Ok(bytes.len() as u64)
+}
+
+/// A temporary file in `dir` for an output that is renamed into place when complete: named
+/// `.gvf` and six random characters (short, so a 255-byte output name still fits), with the
+/// permissions a new file gets (0666 less the umask, not tempfile's private 0600).
+pub fn new_temporary(dir: &Path) -> std::io::Result<tempfile::NamedTempFile> {
+    let mut b = tempfile::Builder::new();
+    b.prefix(".gvf");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        b.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    b.tempfile_in(dir)
 }

@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-use gvf_core::{GvfError, Vec2};
+use gvf_core::GvfError;
 
 /// A scenario that cannot be read or run: `key: problem`.
 ///
@@ -23,6 +23,12 @@ impl ScenarioError {
             message: message.into(),
         }
     }
+
+    /// A core error about a parameter of the table `prefix` (`obstacles[1]`): the key is
+    /// `prefix.parameter`.
+    pub fn core(prefix: &str, e: GvfError) -> Self {
+        Self::new(dotted(prefix, e.parameter()), e.problem())
+    }
 }
 
 impl fmt::Display for ScenarioError {
@@ -37,46 +43,81 @@ impl fmt::Display for ScenarioError {
 
 impl std::error::Error for ScenarioError {}
 
-impl ScenarioError {
-    /// A core error about a parameter of the table `prefix` (`obstacles[1]`): the key is
-    /// `prefix.parameter`.
-    pub fn core(prefix: &str, e: GvfError) -> Self {
-        let key = if prefix.is_empty() {
-            e.parameter().to_string()
-        } else {
-            format!("{prefix}.{}", e.parameter())
-        };
-        Self::new(key, e.problem())
+/// `key` under the table `prefix` (`obstacles[1].center`; `key` alone at the top).
+pub(crate) fn dotted(prefix: &str, key: &str) -> String {
+    if prefix.is_empty() {
+        key.to_string()
+    } else {
+        format!("{prefix}.{key}")
     }
 }
 
-/// `x` if it is finite, else an error about `key`.
+/// An error about `key` unless `ok`.
+pub(crate) fn ensure(
+    ok: bool,
+    key: impl Into<String>,
+    message: impl Into<String>,
+) -> Result<(), ScenarioError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(ScenarioError::new(key, message))
+    }
+}
+
+/// A parser's message on one line.
+pub(crate) fn one_line(message: &str) -> String {
+    message.trim().replace('\n', " ")
+}
+
+/// Deserialises a `T` from any serde data format (a TOML value or document, a Python dict,
+/// JSON), naming the dotted key of a structural error. `message` turns the format's error into
+/// one line.
+pub fn deserialize_named<'de, T: serde::Deserialize<'de>, D: serde::Deserializer<'de>>(
+    d: D,
+    message: impl FnOnce(&D::Error) -> String,
+) -> Result<T, ScenarioError> {
+    serde_path_to_error::deserialize(d).map_err(|e| {
+        let m = message(e.inner());
+        ScenarioError::new(error_key(e.path(), &m), m)
+    })
+}
+
+/// The dotted key of a structural error at `path`; a missing or unknown field named by the
+/// message is appended (serde reports those at their table).
+fn error_key(path: &serde_path_to_error::Path, message: &str) -> String {
+    let table = path.to_string();
+    let table = if table == "." { "" } else { table.as_str() };
+    let field = ["missing field `", "unknown field `"]
+        .iter()
+        .find_map(|p| message.strip_prefix(p)?.split_once('`'))
+        .map(|(f, _)| f);
+    match field {
+        Some(f) if !table.ends_with(f) => dotted(table, f),
+        _ => table.to_string(),
+    }
+}
+
+/// `x` if it is finite and not too large, else an error about `key`.
 pub(crate) fn finite(key: &str, x: f64) -> Result<f64, ScenarioError> {
     use crate::scenario::MAX_MAGNITUDE;
-    if !x.is_finite() {
-        Err(ScenarioError::new(key, GvfError::NonFinite("").problem()))
-    } else if x.abs() > MAX_MAGNITUDE {
-        Err(ScenarioError::new(
-            key,
-            format!(
-                "{x:e} is too large (at most {MAX_MAGNITUDE:e} in magnitude, so that its square is finite)"
-            ),
-        ))
-    } else {
-        Ok(x)
-    }
-}
-
-/// `[x, y]` as a vector if both are finite, else an error about `key`.
-pub(crate) fn finite2(key: &str, a: [f64; 2]) -> Result<Vec2<f64>, ScenarioError> {
-    Ok(Vec2::new(finite(key, a[0])?, finite(key, a[1])?))
+    ensure(x.is_finite(), key, GvfError::NonFinite("").problem())?;
+    ensure(
+        x.abs() <= MAX_MAGNITUDE,
+        key,
+        format!(
+            "{x:e} is too large (at most {MAX_MAGNITUDE:e} in magnitude, so that its square is finite)"
+        ),
+    )?;
+    Ok(x)
 }
 
 /// `x` if it is finite and greater than zero, else an error about `key`.
 pub(crate) fn positive(key: &str, x: f64) -> Result<f64, ScenarioError> {
-    if finite(key, x)? > 0.0 {
-        Ok(x)
-    } else {
-        Err(ScenarioError::new(key, GvfError::NotPositive("").problem()))
-    }
+    ensure(
+        finite(key, x)? > 0.0,
+        key,
+        GvfError::NotPositive("").problem(),
+    )?;
+    Ok(x)
 }

@@ -8,7 +8,7 @@ use gvf_core::{Circle, Ellipse, LevelSet, LevelSetEval, Line, Placed, Shape, Sin
 use gvf_expr::ExprPath;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{ScenarioError, finite, finite2, positive};
+use crate::error::{ScenarioError, ensure, positive};
 
 /// The kinds of path.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq)]
@@ -109,14 +109,53 @@ pub enum SimPath {
 }
 
 impl SimPath {
-    /// Builds the path of `[path]`.
+    /// Builds the path of `[path]` (its numbers checked by the scenario: finite, not too large).
     pub fn from_spec(p: &PathSpec) -> Result<Self, ScenarioError> {
-        match p.kind {
+        check_path_keys(p)?;
+        let kind = p.kind.name();
+        let need = |k: &str| {
+            ScenarioError::new(
+                format!("path.{k}"),
+                format!("required for kind = \"{kind}\""),
+            )
+        };
+        let core = |e| ScenarioError::core("path", e);
+        let shape = match p.kind {
+            PathKind::Line => Shape::Line(
+                Line::new(p.point.unwrap_or([0.0, 0.0]).into(), p.angle.unwrap_or(0.0))
+                    .map_err(core)?,
+            ),
+            PathKind::Circle => {
+                Shape::Circle(Circle::new(p.radius.ok_or_else(|| need("radius"))?).map_err(core)?)
+            }
+            PathKind::Ellipse => {
+                let [a, b] = p.semi_axes.ok_or_else(|| need("semi_axes"))?;
+                positive("path.semi_axes", a)?;
+                positive("path.semi_axes", b)?;
+                Shape::Ellipse(Ellipse::new(a, b).map_err(core)?)
+            }
+            PathKind::Sinusoid => {
+                let k = match (p.wavelength, p.wavenumber) {
+                    (Some(l), None) => std::f64::consts::TAU / positive("path.wavelength", l)?,
+                    (None, Some(k)) => k,
+                    (Some(_), Some(_)) => {
+                        return Err(ScenarioError::new(
+                            "path.wavenumber",
+                            "give wavelength or wavenumber, not both",
+                        ));
+                    }
+                    (None, None) => {
+                        return Err(ScenarioError::new(
+                            "path.wavelength",
+                            "required for kind = \"sinusoid\" (or wavenumber)",
+                        ));
+                    }
+                };
+                let a = p.amplitude.ok_or_else(|| need("amplitude"))?;
+                Shape::Sinusoid(Sinusoid::new(a, k, p.phase.unwrap_or(0.0)).map_err(core)?)
+            }
             PathKind::Expr => {
-                check_path_keys(p)?;
-                let phi = p.phi.as_deref().ok_or_else(|| {
-                    ScenarioError::new("path.phi", "required for kind = \"expr\"")
-                })?;
+                let phi = p.phi.as_deref().ok_or_else(|| need("phi"))?;
                 let params = p.params.clone().unwrap_or_default();
                 let expr = ExprPath::with_parameters(phi, params).map_err(|e| match e {
                     gvf_expr::ExprError::InvalidParameter { name, reason } => {
@@ -124,10 +163,10 @@ impl SimPath {
                     }
                     other => ScenarioError::new("path.phi", other.to_string()),
                 })?;
-                Ok(Self::Formula(place(p, expr)?))
+                return Ok(Self::Formula(place(p, expr)?));
             }
-            _ => Ok(Self::Builtin(place(p, builtin_shape(p)?)?)),
-        }
+        };
+        Ok(Self::Builtin(place(p, shape)?))
     }
 }
 
@@ -180,94 +219,24 @@ fn check_path_keys(p: &PathSpec) -> Result<(), ScenarioError> {
         ("params", p.params.is_some()),
     ];
     let kind = p.kind.name();
-    for (k, is) in present {
-        if is && !used.contains(&k) {
-            return Err(ScenarioError::new(
-                format!("path.{k}"),
-                format!(
-                    "not a key of kind = \"{kind}\" (its keys: {})",
-                    used.join(", ")
-                ),
-            ));
-        }
-    }
-    Ok(())
-}
-
-/// Builds a built-in shape from `[path]` (keys checked against the kind).
-fn builtin_shape(p: &PathSpec) -> Result<Shape<f64>, ScenarioError> {
-    check_path_keys(p)?;
-    let kind = p.kind.name();
-    let need = |k: &str, v: Option<f64>| {
-        v.ok_or_else(|| {
-            ScenarioError::new(
-                format!("path.{k}"),
-                format!("required for kind = \"{kind}\""),
-            )
-        })
-    };
-    let shape = match p.kind {
-        PathKind::Line => {
-            let point = p.point.unwrap_or([0.0, 0.0]);
-            Shape::Line(
-                Line::new(
-                    finite2("path.point", point)?,
-                    finite("path.angle", p.angle.unwrap_or(0.0))?,
-                )
-                .map_err(|e| ScenarioError::core("path", e))?,
-            )
-        }
-        PathKind::Circle => Shape::Circle(
-            Circle::new(need("radius", p.radius)?).map_err(|e| ScenarioError::core("path", e))?,
-        ),
-        PathKind::Ellipse => {
-            let [a, b] = p.semi_axes.ok_or_else(|| {
-                ScenarioError::new("path.semi_axes", "required for kind = \"ellipse\"")
-            })?;
-            positive("path.semi_axes", a)?;
-            positive("path.semi_axes", b)?;
-            Shape::Ellipse(Ellipse::new(a, b).map_err(|e| ScenarioError::core("path", e))?)
-        }
-        PathKind::Sinusoid => {
-            let k = match (p.wavelength, p.wavenumber) {
-                (Some(l), None) => std::f64::consts::TAU / positive("path.wavelength", l)?,
-                (None, Some(k)) => finite("path.wavenumber", k)?,
-                (Some(_), Some(_)) => {
-                    return Err(ScenarioError::new(
-                        "path.wavenumber",
-                        "give wavelength or wavenumber, not both",
-                    ));
-                }
-                (None, None) => {
-                    return Err(ScenarioError::new(
-                        "path.wavelength",
-                        "required for kind = \"sinusoid\" (or wavenumber)",
-                    ));
-                }
-            };
-            Shape::Sinusoid(
-                Sinusoid::new(
-                    finite("path.amplitude", need("amplitude", p.amplitude)?)?,
-                    k,
-                    finite("path.phase", p.phase.unwrap_or(0.0))?,
-                )
-                .map_err(|e| ScenarioError::core("path", e))?,
-            )
-        }
-        PathKind::Expr => unreachable!("formula paths are built by SimPath"),
-    };
-    Ok(shape)
+    present.iter().try_for_each(|&(k, is)| {
+        ensure(
+            !is || used.contains(&k),
+            format!("path.{k}"),
+            format!(
+                "not a key of kind = \"{kind}\" (its keys: {})",
+                used.join(", ")
+            ),
+        )
+    })
 }
 
 /// Places a shape with `[path] offset, rotation`.
 fn place<L>(p: &PathSpec, shape: L) -> Result<Placed<L, f64>, ScenarioError> {
-    if !(p.direction == 1 || p.direction == -1) {
-        return Err(ScenarioError::new("path.direction", "must be 1 or -1"));
-    }
-    Placed::new(
-        shape,
-        finite2("path.offset", p.offset)?,
-        finite("path.rotation", p.rotation)?,
-    )
-    .map_err(|e| ScenarioError::core("path", e))
+    ensure(
+        p.direction == 1 || p.direction == -1,
+        "path.direction",
+        "must be 1 or -1",
+    )?;
+    Placed::new(shape, p.offset.into(), p.rotation).map_err(|e| ScenarioError::core("path", e))
 }

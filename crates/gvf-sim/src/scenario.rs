@@ -10,7 +10,8 @@ use gvf_core::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::error::{ScenarioError, finite, finite2, positive};
+pub use crate::error::deserialize_named;
+use crate::error::{ScenarioError, dotted, ensure, finite, one_line, positive};
 use crate::exact;
 pub use crate::path::{PathKind, PathSpec, SimPath};
 
@@ -244,38 +245,15 @@ pub struct Scenario {
     warnings: Vec<String>,
 }
 
-/// The dotted key of a structural error at `path`; a missing or unknown field named by the
-/// message is appended (serde reports those at their table).
-fn error_key(path: &serde_path_to_error::Path, message: &str) -> String {
-    let table = path.to_string();
-    let table = if table == "." { "" } else { table.as_str() };
-    let field = ["missing field `", "unknown field `"]
-        .iter()
-        .find_map(|p| message.strip_prefix(p)?.split_once('`'))
-        .map(|(f, _)| f);
-    match field {
-        Some(f) if !table.ends_with(f) && table.is_empty() => f.to_string(),
-        Some(f) if !table.ends_with(f) => format!("{table}.{f}"),
-        _ => table.to_string(),
-    }
-}
-
 /// Checks every number under `key` of the file as a TOML value (its dotted key, tables in
 /// arrays indexed): the magnitude check that the core's own validation (finite, positive,
 /// ordered) does not make.
 fn check_numbers(key: &str, v: &toml::Value) -> Result<(), ScenarioError> {
     match v {
         toml::Value::Float(x) => finite(key, *x).map(drop),
-        toml::Value::Table(t) => t.iter().try_for_each(|(k, v)| {
-            check_numbers(
-                &if key.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{key}.{k}")
-                },
-                v,
-            )
-        }),
+        toml::Value::Table(t) => t
+            .iter()
+            .try_for_each(|(k, v)| check_numbers(&dotted(key, k), v)),
         toml::Value::Array(a) => a.iter().enumerate().try_for_each(|(i, v)| match v {
             toml::Value::Table(_) => check_numbers(&format!("{key}[{i}]"), v),
             _ => check_numbers(key, v),
@@ -368,23 +346,10 @@ fn check_names(file: &ScenarioFile) -> Result<(), ScenarioError> {
 }
 
 impl ScenarioFile {
-    /// Deserialises a scenario file from any serde data format (a TOML value, a Python dict,
-    /// JSON), naming the key of a structural error. `message` turns the format's error into
-    /// one line.
-    pub fn deserialize_named<'de, D: serde::Deserializer<'de>>(
-        d: D,
-        message: impl FnOnce(&D::Error) -> String,
-    ) -> Result<Self, ScenarioError> {
-        serde_path_to_error::deserialize(d).map_err(|e| {
-            let m = message(e.inner());
-            ScenarioError::new(error_key(e.path(), &m), m)
-        })
-    }
-
     /// Parses TOML text; an error names its key and line.
     pub fn from_toml(text: &str) -> Result<Self, ScenarioError> {
         let message = |e: &toml::de::Error| {
-            let m = e.message().trim().replace('\n', " ");
+            let m = one_line(e.message());
             match e.span() {
                 Some(span) => {
                     let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
@@ -395,7 +360,7 @@ impl ScenarioFile {
         };
         let de =
             toml::Deserializer::parse(text).map_err(|e| ScenarioError::new("", message(&e)))?;
-        Self::deserialize_named(de, message)
+        deserialize_named(de, message)
     }
 }
 
@@ -424,71 +389,59 @@ impl Scenario {
         check_names(&file)?;
         let sim = &file.simulation;
         positive("simulation.duration", sim.duration)?;
-        if sim.duration > MAX_DURATION {
-            return Err(ScenarioError::new(
-                "simulation.duration",
-                format!("{:e} s; at most {MAX_DURATION:e} s", sim.duration),
-            ));
-        }
+        ensure(
+            sim.duration <= MAX_DURATION,
+            "simulation.duration",
+            format!("{:e} s; at most {MAX_DURATION:e} s", sim.duration),
+        )?;
         positive("simulation.dt", sim.dt)?;
-        if sim.dt > sim.duration {
-            return Err(ScenarioError::new(
-                "simulation.dt",
-                "must not exceed simulation.duration",
-            ));
-        }
+        ensure(
+            sim.dt <= sim.duration,
+            "simulation.dt",
+            "must not exceed simulation.duration",
+        )?;
         positive("simulation.log_rate", sim.log_rate)?;
-        if sim.log_rate * sim.dt > 1.0 + 1e-9 {
-            return Err(ScenarioError::new(
-                "simulation.log_rate",
-                "must not exceed 1 / simulation.dt",
-            ));
-        }
-        if file.obstacles.len() > MAX_OBSTACLES {
-            return Err(ScenarioError::new(
-                "obstacles",
-                format!(
-                    "{} obstacles; at most {MAX_OBSTACLES}",
-                    file.obstacles.len()
-                ),
-            ));
-        }
+        ensure(
+            sim.log_rate * sim.dt <= 1.0 + 1e-9,
+            "simulation.log_rate",
+            "must not exceed 1 / simulation.dt",
+        )?;
+        let n_obstacles = file.obstacles.len();
+        ensure(
+            n_obstacles <= MAX_OBSTACLES,
+            "obstacles",
+            format!("{n_obstacles} obstacles; at most {MAX_OBSTACLES}"),
+        )?;
         let vehicles = file.vehicles.len().max(1) as f64;
-        let per_step = 1.0 + file.obstacles.len() as f64;
-        let work = vehicles * (sim.duration / sim.dt).round() * per_step;
-        if work > MAX_WORK {
-            return Err(ScenarioError::new(
-                "simulation.duration",
-                format!(
-                    "{work:.3e} steps of work (vehicles × duration/dt × (1 + obstacles)); at most {MAX_WORK:.0e} per run (raise dt, lower duration)"
-                ),
-            ));
-        }
+        let work = vehicles * (sim.duration / sim.dt).round() * (1.0 + n_obstacles as f64);
+        ensure(
+            work <= MAX_WORK,
+            "simulation.duration",
+            format!(
+                "{work:.3e} steps of work (vehicles × duration/dt × (1 + obstacles)); at most {MAX_WORK:.0e} per run (raise dt, lower duration)"
+            ),
+        )?;
         let samples = vehicles * (sim.duration * sim.log_rate).max(1.0);
-        let bytes = samples * (500.0 + 90.0 * file.obstacles.len() as f64);
-        if bytes > MAX_LOG_BYTES {
-            return Err(ScenarioError::new(
-                "simulation.log_rate",
-                format!(
-                    "{samples:.3e} logged samples (all vehicles) would take about {:.1} GB; at most {:.1} GB (lower log_rate or duration)",
-                    bytes / 1e9,
-                    MAX_LOG_BYTES / 1e9
-                ),
-            ));
-        }
+        let bytes = samples * (500.0 + 90.0 * n_obstacles as f64);
+        ensure(
+            bytes <= MAX_LOG_BYTES,
+            "simulation.log_rate",
+            format!(
+                "{samples:.3e} logged samples (all vehicles) would take about {:.1} GB; at most {:.1} GB (lower log_rate or duration)",
+                bytes / 1e9,
+                MAX_LOG_BYTES / 1e9
+            ),
+        )?;
+        // Every number of the file is finite and not too large from here on.
         let value =
             toml::Value::try_from(&file).map_err(|e| ScenarioError::new("", e.to_string()))?;
         check_numbers("", &value)?;
         let path = SimPath::from_spec(&file.path)?;
         let t = &file.target;
-        let target = TargetMotion::new(
-            finite2("target.position", t.position)?,
-            finite2("target.velocity", t.velocity)?,
-            finite("target.heading", t.heading)?,
-            finite("target.turn_rate", t.turn_rate)?,
-        )
-        .map_err(|e| ScenarioError::core("", e))?;
-        let wind = finite2("wind.velocity", file.wind.velocity)?;
+        let target =
+            TargetMotion::new(t.position.into(), t.velocity.into(), t.heading, t.turn_rate)
+                .map_err(|e| ScenarioError::core("", e))?;
+        let wind: Vec2<f64> = file.wind.velocity.into();
         let g = &file.gains;
         let gains = Gains::new(g.k_p1, g.k_p2, g.k_o1, g.k_o2)
             .map_err(|e| ScenarioError::core("gains", e))?;
@@ -497,15 +450,11 @@ impl Scenario {
         let mut obstacles = Vec::with_capacity(file.obstacles.len());
         for (i, o) in file.obstacles.iter().enumerate() {
             let pre = format!("obstacles[{i}]");
-            let mut ob = Obstacle::new(
-                finite2(&format!("{pre}.center"), o.center)?,
-                o.reactive_radius,
-                o.repulsive_radius,
-            )
-            .map_err(|e| ScenarioError::core(&pre, e))?
-            .with_velocity(finite2(&format!("{pre}.velocity"), o.velocity)?)
-            .map_err(|e| ScenarioError::core(&pre, e))?
-            .with_circulation(o.circulation);
+            let mut ob = Obstacle::new(o.center.into(), o.reactive_radius, o.repulsive_radius)
+                .map_err(|e| ScenarioError::core(&pre, e))?
+                .with_velocity(o.velocity.into())
+                .map_err(|e| ScenarioError::core(&pre, e))?
+                .with_circulation(o.circulation);
             if o.k_o1.is_some() || o.k_o2.is_some() {
                 ob = ob
                     .with_gains(o.k_o1.unwrap_or(g.k_o1), o.k_o2.unwrap_or(g.k_o2))
@@ -513,18 +462,17 @@ impl Scenario {
             }
             obstacles.push(ob);
         }
-        if file.vehicles.is_empty() {
-            return Err(ScenarioError::new(
-                "vehicles",
-                "at least one [[vehicles]] entry is needed",
-            ));
-        }
+        ensure(
+            !file.vehicles.is_empty(),
+            "vehicles",
+            "at least one [[vehicles]] entry is needed",
+        )?;
         let mut vehicles = Vec::with_capacity(file.vehicles.len());
         for (i, v) in file.vehicles.iter().enumerate() {
             let pre = format!("vehicles[{i}]");
             let start = VehicleState {
-                position: finite2(&format!("{pre}.position"), v.position)?,
-                heading: finite(&format!("{pre}.heading"), v.heading)?,
+                position: v.position.into(),
+                heading: v.heading,
             };
             let u = positive(&format!("{pre}.speed"), v.speed)?;
             if let Some(r) = v.max_turn_rate {
@@ -559,15 +507,11 @@ impl Scenario {
             });
         }
         if let Some(b) = file.view.bounds {
-            for x in b {
-                finite("view.bounds", x)?;
-            }
-            if b[0] >= b[1] || b[2] >= b[3] {
-                return Err(ScenarioError::new(
-                    "view.bounds",
-                    "must be [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax",
-                ));
-            }
+            ensure(
+                b[0] < b[1] && b[2] < b[3],
+                "view.bounds",
+                "must be [xmin, xmax, ymin, ymax] with xmin < xmax and ymin < ymax",
+            )?;
         }
         positive(
             "metrics.convergence_tolerance",

@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use gvf_sim::{RunResult, Scenario, run};
 
+mod contour;
 mod fuzz;
 mod hostile;
 

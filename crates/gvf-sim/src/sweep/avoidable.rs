@@ -39,20 +39,3 @@ pub fn avoidable(scenario: &Scenario, vehicle: usize) -> Vec<bool> {
         })
         .collect()
 }
-
-#[cfg(test)]
-mod tests {
-    use super::clears_head_on;
-
-    /// The boundary: `R2 = 3`, `ρ = 2` gives `d = √21`; a turn from there just touches the
-    /// circle, closest approach `√(21 + 4) − 2 = 3`.
-    #[test]
-    fn boundary_is_where_the_turning_circle_touches() {
-        let d = 21.0_f64.sqrt();
-        assert!(((d * d + 4.0).sqrt() - 2.0 - 3.0).abs() < 1e-12);
-        assert!(clears_head_on(d + 1e-9, 3.0, 2.0));
-        assert!(!clears_head_on(d - 1e-9, 3.0, 2.0));
-        assert!(!clears_head_on(2.9, 3.0, 0.0));
-        assert!(clears_head_on(3.0, 3.0, 0.0));
-    }
-}

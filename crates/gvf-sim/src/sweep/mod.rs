@@ -17,8 +17,9 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use toml_edit::DocumentMut;
 
+use crate::error::{deserialize_named, one_line};
 use crate::run::{RunOptions, run_with};
-use crate::{Scenario, ScenarioError, ScenarioFile};
+use crate::{Scenario, ScenarioError};
 pub use avoidable::{avoidable, clears_head_on};
 use spec::{Axis, SweepSpec};
 pub use spec::{Level, MAX_RUNS, Mode};
@@ -43,17 +44,19 @@ pub struct Sweep {
     obstacles: Vec<String>,
 }
 
-fn toml_syntax(e: &toml::de::Error) -> ScenarioError {
-    ScenarioError::new("", e.message().trim().replace('\n', " "))
+/// The `[sweep]` table alone.
+#[derive(serde::Deserialize)]
+struct SweepTable {
+    sweep: SweepSpec,
 }
 
 impl Sweep {
     /// Parses a scenario file with a `[sweep]` table and checks the sweep and its base scenario
     /// (not yet every run: see [`Sweep::validate`]).
     pub fn from_toml(text: &str) -> Result<Self, ScenarioError> {
-        let mut base: DocumentMut = text.parse().map_err(|e: toml_edit::TomlError| {
-            ScenarioError::new("", e.message().trim().replace('\n', " "))
-        })?;
+        let mut base: DocumentMut = text
+            .parse()
+            .map_err(|e: toml_edit::TomlError| ScenarioError::new("", one_line(e.message())))?;
         let Some(item) = base.remove("sweep") else {
             return Err(ScenarioError::new(
                 "sweep",
@@ -62,16 +65,9 @@ impl Sweep {
         };
         let mut only = DocumentMut::new();
         only.insert("sweep", item);
-        let table: toml::Table = toml::from_str(&only.to_string()).map_err(|e| toml_syntax(&e))?;
-        let spec: SweepSpec =
-            serde_path_to_error::deserialize(table["sweep"].clone()).map_err(|e| {
-                let path = e.path().to_string();
-                let key = if path == "." {
-                    "sweep".to_string()
-                } else {
-                    format!("sweep.{path}")
-                };
-                ScenarioError::new(key, e.into_inner().to_string().trim().replace('\n', " "))
+        let SweepTable { sweep: spec } =
+            deserialize_named(toml_edit::de::Deserializer::from(only), |e| {
+                one_line(e.message())
             })?;
         let scenario = Scenario::from_toml(&base.to_string())?;
         if scenario.vehicles().len() != 1 {
@@ -150,11 +146,6 @@ impl Sweep {
         &self.obstacles
     }
 
-    /// The base scenario (the file without `[sweep]`), as TOML.
-    pub fn base_toml(&self) -> String {
-        self.base.to_string()
-    }
-
     /// The values run `i` gives the varied keys.
     pub fn levels(&self, i: u64) -> Vec<Level> {
         assert!(i < self.runs, "run {i} of a sweep of {}", self.runs);
@@ -213,8 +204,8 @@ impl Sweep {
     ) -> Result<Scenario, ScenarioError> {
         let doc = self.document(i);
         let text = source(&doc);
-        ScenarioFile::deserialize_named(toml_edit::de::Deserializer::from(doc), |e| {
-            e.message().trim().replace('\n', " ")
+        deserialize_named(toml_edit::de::Deserializer::from(doc), |e| {
+            one_line(e.message())
         })
         .and_then(|file| Scenario::from_file_spec(file, text))
         .map_err(|e| {
@@ -255,15 +246,12 @@ impl Sweep {
                 return Ok(false);
             }
             let end = (start + 16 * CHUNK).min(self.runs);
-            (start..end)
+            if let Some(e) = (start..end)
                 .into_par_iter()
-                .try_for_each(|i| self.scenario_to_run(i).map(|_| ()))
-                .map_err(|_| {
-                    // The first failure in index order, whichever thread saw one first.
-                    (start..end)
-                        .find_map(|i| self.scenario_to_run(i).err())
-                        .expect("a run failed")
-                })?;
+                .find_map_first(|i| self.scenario_to_run(i).err())
+            {
+                return Err(e);
+            }
             start = end;
         }
         Ok(true)

@@ -368,26 +368,3 @@ impl SummaryAcc {
         }
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Reference values of the Wilson interval (Newcombe 1998, Table I: 81/263 → 0.2553–0.3662;
-    /// 0/10 → 0–0.2775).
-    #[test]
-    fn wilson_matches_published_values() {
-        let [lo, hi] = wilson(81, 263, Z95);
-        assert!(
-            (lo - 0.2553).abs() < 1e-4 && (hi - 0.3662).abs() < 1e-4,
-            "{lo} {hi}"
-        );
-        let [lo, hi] = wilson(0, 10, Z95);
-        assert!(lo.abs() < 1e-12 && (hi - 0.2775).abs() < 1e-4, "{hi}");
-        let [lo, hi] = wilson(10, 10, Z95);
-        assert!(
-            (lo - 0.7225).abs() < 1e-4 && (hi - 1.0).abs() < 1e-12,
-            "{lo} {hi}"
-        );
-    }
-}

@@ -1,7 +1,7 @@
 //! Sweeps: the same table whatever the thread count, rows equal to the run done alone, and bad
 //! sweep specs named by their key.
 
-use gvf_sim::sweep::{Outcome, Row};
+use gvf_sim::sweep::{Outcome, Row, clears_head_on, wilson};
 use gvf_sim::{Scenario, Sweep, run};
 
 /// Paper case 1, shortened (60 s) so that a sweep of a few dozen runs takes a moment.
@@ -401,4 +401,34 @@ values = ["ccw", "hybrid"]
         switched += usize::from(hybrid && n > 0);
     }
     assert!(switched > 0, "no hybrid run switched");
+}
+
+/// Reference values of the Wilson interval (Newcombe 1998, Table I: 81/263 → 0.2553–0.3662;
+/// 0/10 → 0–0.2775).
+#[test]
+fn wilson_matches_published_values() {
+    let [lo, hi] = wilson(81, 263, 1.959_963_984_540_054);
+    assert!(
+        (lo - 0.2553).abs() < 1e-4 && (hi - 0.3662).abs() < 1e-4,
+        "{lo} {hi}"
+    );
+    let [lo, hi] = wilson(0, 10, 1.959_963_984_540_054);
+    assert!(lo.abs() < 1e-12 && (hi - 0.2775).abs() < 1e-4, "{hi}");
+    let [lo, hi] = wilson(10, 10, 1.959_963_984_540_054);
+    assert!(
+        (lo - 0.7225).abs() < 1e-4 && (hi - 1.0).abs() < 1e-12,
+        "{lo} {hi}"
+    );
+}
+
+/// The boundary: `R2 = 3`, `ρ = 2` gives `d = √21`; a turn from there just touches the
+/// circle, closest approach `√(21 + 4) − 2 = 3`.
+#[test]
+fn boundary_is_where_the_turning_circle_touches() {
+    let d = 21.0_f64.sqrt();
+    assert!(((d * d + 4.0).sqrt() - 2.0 - 3.0).abs() < 1e-12);
+    assert!(clears_head_on(d + 1e-9, 3.0, 2.0));
+    assert!(!clears_head_on(d - 1e-9, 3.0, 2.0));
+    assert!(!clears_head_on(2.9, 3.0, 0.0));
+    assert!(clears_head_on(3.0, 3.0, 0.0));
 }

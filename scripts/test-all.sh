@@ -35,8 +35,12 @@ fi
 step "cargo doc (warnings are errors)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --release
 
-step "cargo test (workspace, release)"
-cargo test --workspace --release
+step "cargo build + test (workspace, release, the CLI with its live view)"
+# One feature set for everything (tests, examples, the CLI binary, the static library), so
+# the steps below run what this step built instead of compiling the crates again.
+built=(--workspace --release --features gvf-cli/live)
+cargo build "${built[@]}" --lib --bins --examples --tests
+cargo test "${built[@]}"
 
 step "no_std check: gvf-core without std, linked into a #![no_std] staticlib (host)"
 cargo build --manifest-path crates/gvf-nostd-check/Cargo.toml --release
@@ -51,16 +55,11 @@ fi
 
 step "C ABI: include/gvf.h as C++, examples/c/case2.c with the system cc, vs the Rust runner"
 # The header's freshness is checked by cargo test (gvf-ffi, test `header`).
-cargo build --release -p gvf-ffi
 "${CXX:-c++}" -std=c++11 -fsyntax-only -Wall -Werror -x c++ include/gvf.h
 "${CC:-cc}" -std=c99 -O2 -ffp-contract=off -Wall -Wextra -Werror -pedantic -Iinclude \
   examples/c/case2.c target/release/libgvf_ffi.a -lm -lpthread -ldl -o target/case2-c
 target/case2-c > target/case2-c.txt
-cargo run --release -p gvf-ffi --example c_matches_runner -- \
-  scenarios/paper-case2-moving-circle.toml target/case2-c.txt 1e-12
-
-step "CLI binary (release) for the end-to-end tests"
-cargo build --release -p gvf-cli --features live
+target/release/examples/c_matches_runner scenarios/paper-case2-moving-circle.toml target/case2-c.txt 1e-12
 
 step "Python: fresh virtualenv .venv, wheel built from crates/gvf-py"
 python3 -m venv .venv
@@ -69,7 +68,8 @@ python3 -m venv .venv
 # The log checker decodes with Foxglove's published protobuf descriptors, pinned to the version
 # that matches the SDK's (foxglove 0.30.3); `websockets` is the live-view test's client.
 .venv/bin/python -m pip install --quiet pytest numpy pandas xarray matplotlib mypy \
-  mcap==1.6.0 mcap-protobuf-support==0.6.0 foxglove-schemas-protobuf==0.4.0 websockets==17.4 dask distributed
+  mcap==1.6.0 mcap-protobuf-support==0.6.0 foxglove-schemas-protobuf==0.4.0 websockets==17.4 dask distributed pytest-xdist
 
 step "pytest: Python module and end-to-end tests"
-GVF_CLI="$PWD/target/release/gvf-cli" .venv/bin/python -m pytest -q crates/gvf-py/tests tests
+# Two workers, a test file each at a time (a file's tests share its fixtures and never race).
+GVF_CLI="$PWD/target/release/gvf-cli" .venv/bin/python -m pytest -q -n 2 --dist loadfile crates/gvf-py/tests tests

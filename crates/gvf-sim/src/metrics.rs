@@ -5,7 +5,7 @@ use gvf_core::{Evaluation, Obstacle, ObstacleEval, Region};
 use serde::Serialize;
 
 /// The verdicts on the paper's objectives.
-#[derive(Clone, Debug, Serialize, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, Serialize, PartialEq, Eq)]
 pub struct Objectives {
     /// O1: `|φ|` stays finite, the vehicle converges to the path (distance `|φ|/‖∇φ‖` within the
     /// tolerance from some time to the end) and ends outside every reactive area.
@@ -18,7 +18,7 @@ pub struct Objectives {
 }
 
 /// Per-obstacle metrics.
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
 pub struct ObstacleMetrics {
     /// The obstacle's name.
     pub name: String,
@@ -38,7 +38,7 @@ pub struct ObstacleMetrics {
 }
 
 /// The metrics of one vehicle's run. Field names are the report's JSON keys.
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
 pub struct Metrics {
     /// `|φ|` at the end.
     pub final_abs_phi: f64,
@@ -255,76 +255,5 @@ impl MetricsAcc {
             switch_times_s: self.switch_times,
         };
         (Objectives { o1, o2 }, metrics)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use gvf_core::{Flags, Vec2};
-
-    fn ev(phi: f64) -> Evaluation<f64> {
-        Evaluation {
-            rate: 0.5,
-            rate_unlimited: 0.5,
-            r_pd: 0.5,
-            r_od: 0.0,
-            dominant: None,
-            w_p: 1.0,
-            phi,
-            grad_norm: 1.0,
-            m_pd: Vec2::new(1.0, 0.0),
-            m_pr: Vec2::new(1.0, 0.0),
-            flags: Flags::default(),
-        }
-    }
-
-    fn obs(region: Region) -> ObstacleEval<f64> {
-        ObstacleEval {
-            region,
-            ..ObstacleEval::default()
-        }
-    }
-
-    /// Convergence is the start of the last run within tolerance, and "after convergence"
-    /// covers that run only; regions count entries, exits and a deadlock at the end.
-    #[test]
-    fn convergence_time_is_start_of_final_run_within_tolerance() {
-        let o = Obstacle::new(Vec2::zeros(), 2.0, 1.0).unwrap();
-        let mut acc = MetricsAcc::new(0.1, 1.0, &[o]);
-        let phis = [5.0, 0.05, 2.0, 0.08, 0.01, 0.0];
-        let regions = [
-            Region::Safe,
-            Region::Reactive,
-            Region::Repulsive,
-            Region::Reactive,
-            Region::Safe,
-            Region::Reactive,
-        ];
-        for (k, (&phi, &reg)) in phis.iter().zip(&regions).enumerate() {
-            acc.record(k as f64, &ev(phi), &[obs(reg)], k + 1 < phis.len());
-        }
-        let (obj, m) = acc.finish(&["A".to_string()]);
-        assert_eq!(m.convergence_time_s, Some(3.0));
-        assert_eq!(m.max_abs_phi_after_convergence, Some(0.08));
-        assert_eq!(
-            (m.reactive_entries, m.reactive_exits, m.repulsive_entries),
-            (2, 1, 1)
-        );
-        assert_eq!(m.ended_in_reactive, vec!["A".to_string()]);
-        assert!((m.control_effort - 5.0 * 0.25).abs() < 1e-12);
-        assert!(!obj.o1 && !obj.o2);
-    }
-
-    #[test]
-    fn never_converged_is_null() {
-        let mut acc = MetricsAcc::new(0.1, 1.0, &[]);
-        for k in 0..3 {
-            acc.record(f64::from(k), &ev(1.0), &[], true);
-        }
-        let (obj, m) = acc.finish(&[]);
-        assert_eq!(m.convergence_time_s, None);
-        assert_eq!(m.max_abs_phi_after_convergence, None);
-        assert!(!obj.o1 && obj.o2);
     }
 }

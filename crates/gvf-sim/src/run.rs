@@ -26,7 +26,7 @@ pub struct TargetSeries {
 }
 
 /// One vehicle's report: the objectives and the metrics.
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
 pub struct VehicleReport {
     /// Vehicle name.
     pub name: String,

@@ -10,6 +10,7 @@ mod fuzz;
 mod hostile;
 
 mod hybrid;
+mod metrics;
 mod sweep;
 
 fn scenario_path(name: &str) -> PathBuf {

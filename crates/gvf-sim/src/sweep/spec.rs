@@ -3,10 +3,11 @@
 
 use rand::Rng as _;
 use rand_chacha::ChaCha8Rng;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use super::key::KeyPath;
 use crate::ScenarioError;
+use crate::error::ensure;
 
 /// Most runs one sweep may have.
 pub const MAX_RUNS: u64 = 100_000_000;
@@ -70,7 +71,8 @@ pub(crate) struct VarySpec {
 }
 
 /// One value a run gives a key.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
 pub enum Level {
     /// A number.
     Float(f64),
@@ -80,17 +82,6 @@ pub enum Level {
     Str(String),
     /// A boolean.
     Bool(bool),
-}
-
-impl serde::Serialize for Level {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        match self {
-            Self::Float(x) => s.serialize_f64(*x),
-            Self::Int(i) => s.serialize_i64(*i),
-            Self::Str(t) => s.serialize_str(t),
-            Self::Bool(b) => s.serialize_bool(*b),
-        }
-    }
 }
 
 impl Level {
@@ -165,54 +156,55 @@ impl Axis {
     }
 }
 
-fn err(key: impl Into<String>, message: impl Into<String>) -> ScenarioError {
-    ScenarioError::new(key, message)
+fn finite_all(key: &str, v: &[f64]) -> Result<(), ScenarioError> {
+    ensure(
+        v.iter().all(|x| x.is_finite()),
+        key,
+        "must hold finite numbers",
+    )
 }
 
-fn finite_all(key: &str, v: &[f64]) -> Result<(), ScenarioError> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(err(key, "must hold finite numbers"))
-    }
+/// `lo < hi`.
+fn ordered(key: &str, lo: f64, hi: f64) -> Result<(), ScenarioError> {
+    ensure(
+        lo < hi,
+        key,
+        format!("empty range: lo = {lo} must be less than hi = {hi}"),
+    )
 }
 
 fn range(key: &str, v: &[f64]) -> Result<Values, ScenarioError> {
     finite_all(key, v)?;
-    let [lo, hi, n] = v else {
-        return Err(err(key, "must be [lo, hi, n]"));
+    let &[lo, hi, n] = v else {
+        return Err(ScenarioError::new(key, "must be [lo, hi, n]"));
     };
-    if n.fract() != 0.0 || *n < 1.0 {
-        return Err(err(key, format!("n = {n} must be a whole number >= 1")));
-    }
-    if *n > 1.0 && lo >= hi {
-        return Err(err(
-            key,
-            format!("empty range: lo = {lo} must be less than hi = {hi}"),
-        ));
+    ensure(
+        n.fract() == 0.0 && n >= 1.0,
+        key,
+        format!("n = {n} must be a whole number >= 1"),
+    )?;
+    if n > 1.0 {
+        ordered(key, lo, hi)?;
     }
     Ok(Values::Range {
-        lo: *lo,
-        hi: *hi,
-        n: *n as u64,
+        lo,
+        hi,
+        n: n as u64,
     })
 }
 
 fn uniform(key: &str, v: &[f64], mode: Mode) -> Result<Values, ScenarioError> {
     finite_all(key, v)?;
-    if mode != Mode::Random {
-        return Err(err(key, "uniform draws need mode = \"random\""));
-    }
-    let [lo, hi] = v else {
-        return Err(err(key, "must be [lo, hi]"));
+    ensure(
+        mode == Mode::Random,
+        key,
+        "uniform draws need mode = \"random\"",
+    )?;
+    let &[lo, hi] = v else {
+        return Err(ScenarioError::new(key, "must be [lo, hi]"));
     };
-    if lo >= hi {
-        return Err(err(
-            key,
-            format!("empty range: lo = {lo} must be less than hi = {hi}"),
-        ));
-    }
-    Ok(Values::Uniform { lo: *lo, hi: *hi })
+    ordered(key, lo, hi)?;
+    Ok(Values::Uniform { lo, hi })
 }
 
 fn level(key: &str, v: &toml::Value) -> Result<Level, ScenarioError> {
@@ -222,7 +214,7 @@ fn level(key: &str, v: &toml::Value) -> Result<Level, ScenarioError> {
         toml::Value::String(s) => Level::Str(s.clone()),
         toml::Value::Boolean(b) => Level::Bool(*b),
         _ => {
-            return Err(err(
+            return Err(ScenarioError::new(
                 key,
                 format!("{v} is not a finite number, a string or a boolean"),
             ));
@@ -242,11 +234,12 @@ fn one_type(key: &str, mut v: Vec<Level>) -> Result<Vec<Level>, ScenarioError> {
     let same = v
         .windows(2)
         .all(|w| std::mem::discriminant(&w[0]) == std::mem::discriminant(&w[1]));
-    if same {
-        Ok(v)
-    } else {
-        Err(err(key, "must all be numbers, all strings or all booleans"))
-    }
+    ensure(
+        same,
+        key,
+        "must all be numbers, all strings or all booleans",
+    )?;
+    Ok(v)
 }
 
 /// A start coordinate: grid `[lo, hi, n]`, random `[lo, hi]`.
@@ -264,10 +257,12 @@ impl SweepSpec {
         let mode = self.mode;
         let mut axes = Vec::new();
         let mut push = |key: String, values: Values| -> Result<(), ScenarioError> {
-            let key = KeyPath::parse(&key).map_err(|m| err("sweep.vary", m))?;
-            if axes.iter().any(|a: &Axis| a.key == key) {
-                return Err(err("sweep", format!("{} is varied twice", key.as_str())));
-            }
+            let key = KeyPath::parse(&key).map_err(|m| ScenarioError::new("sweep.vary", m))?;
+            ensure(
+                !axes.iter().any(|a: &Axis| a.key == key),
+                "sweep",
+                format!("{} is varied twice", key.as_str()),
+            )?;
             axes.push(Axis { key, values });
             Ok(())
         };
@@ -288,21 +283,18 @@ impl SweepSpec {
                 None => {}
                 Some(HeadingSpec::List(h)) => {
                     finite_all("sweep.start.heading", h)?;
-                    if h.is_empty() {
-                        return Err(err("sweep.start.heading", "must not be empty"));
-                    }
+                    ensure(!h.is_empty(), "sweep.start.heading", "must not be empty")?;
                     push(
                         format!("{vehicle}.heading"),
                         Values::List(h.iter().map(|&x| Level::Float(x)).collect()),
                     )?;
                 }
                 Some(HeadingSpec::Word(w)) if w == "uniform" => {
-                    if mode != Mode::Random {
-                        return Err(err(
-                            "sweep.start.heading",
-                            "\"uniform\" needs mode = \"random\"",
-                        ));
-                    }
+                    ensure(
+                        mode == Mode::Random,
+                        "sweep.start.heading",
+                        "\"uniform\" needs mode = \"random\"",
+                    )?;
                     push(
                         format!("{vehicle}.heading"),
                         Values::Uniform {
@@ -312,7 +304,7 @@ impl SweepSpec {
                     )?;
                 }
                 Some(HeadingSpec::Word(w)) => {
-                    return Err(err(
+                    return Err(ScenarioError::new(
                         "sweep.start.heading",
                         format!("{w:?}: give a list of headings (rad) or \"uniform\""),
                     ));
@@ -321,13 +313,11 @@ impl SweepSpec {
         }
         for (i, v) in self.vary.iter().enumerate() {
             let pre = format!("sweep.vary[{i}]");
-            KeyPath::parse(&v.key).map_err(|m| err(format!("{pre}.key"), m))?;
+            KeyPath::parse(&v.key).map_err(|m| ScenarioError::new(format!("{pre}.key"), m))?;
             let values = match (&v.values, &v.range, &v.uniform) {
                 (Some(list), None, None) => {
                     let key = format!("{pre}.values");
-                    if list.is_empty() {
-                        return Err(err(key, "must not be empty"));
-                    }
+                    ensure(!list.is_empty(), &key, "must not be empty")?;
                     Values::List(one_type(
                         &key,
                         list.iter()
@@ -338,20 +328,20 @@ impl SweepSpec {
                 (None, Some(r), None) => range(&format!("{pre}.range"), r)?,
                 (None, None, Some(u)) => uniform(&format!("{pre}.uniform"), u, mode)?,
                 _ => {
-                    return Err(err(
+                    return Err(ScenarioError::new(
                         pre,
                         "give exactly one of values = [...], range = [lo, hi, n], uniform = [lo, hi]",
                     ));
                 }
             };
-            push(v.key.clone(), values).map_err(|e| err(format!("{pre}.key"), e.message))?;
+            push(v.key.clone(), values)
+                .map_err(|e| ScenarioError::new(format!("{pre}.key"), e.message))?;
         }
-        if axes.is_empty() {
-            return Err(err(
-                "sweep",
-                "varies nothing: add [sweep.start] or [[sweep.vary]]",
-            ));
-        }
+        ensure(
+            !axes.is_empty(),
+            "sweep",
+            "varies nothing: add [sweep.start] or [[sweep.vary]]",
+        )?;
         Ok(axes)
     }
 
@@ -359,18 +349,13 @@ impl SweepSpec {
     pub(crate) fn runs(&self, axes: &[Axis]) -> Result<u64, ScenarioError> {
         match self.mode {
             Mode::Grid => {
-                for k in ["samples", "seed"] {
-                    let given = if k == "samples" {
-                        self.samples.is_some()
-                    } else {
-                        self.seed.is_some()
-                    };
-                    if given {
-                        return Err(err(
-                            format!("sweep.{k}"),
-                            "only for mode = \"random\" (a grid runs every combination)",
-                        ));
-                    }
+                let given = [("samples", self.samples), ("seed", self.seed)];
+                for (k, v) in given {
+                    ensure(
+                        v.is_none(),
+                        format!("sweep.{k}"),
+                        "only for mode = \"random\" (a grid runs every combination)",
+                    )?;
                 }
                 let mut n: u64 = 1;
                 for a in axes {
@@ -378,15 +363,24 @@ impl SweepSpec {
                         .checked_mul(a.len().expect("grid axes are finite"))
                         .filter(|&n| n <= MAX_RUNS)
                         .ok_or_else(|| {
-                            err("sweep", format!("more than {MAX_RUNS} combinations"))
+                            ScenarioError::new(
+                                "sweep",
+                                format!("more than {MAX_RUNS} combinations"),
+                            )
                         })?;
                 }
                 Ok(n)
             }
             Mode::Random => match self.samples {
-                None => Err(err("sweep.samples", "required for mode = \"random\"")),
-                Some(0) => Err(err("sweep.samples", "must be at least 1")),
-                Some(n) if n > MAX_RUNS => Err(err("sweep.samples", format!("at most {MAX_RUNS}"))),
+                None => Err(ScenarioError::new(
+                    "sweep.samples",
+                    "required for mode = \"random\"",
+                )),
+                Some(0) => Err(ScenarioError::new("sweep.samples", "must be at least 1")),
+                Some(n) if n > MAX_RUNS => Err(ScenarioError::new(
+                    "sweep.samples",
+                    format!("at most {MAX_RUNS}"),
+                )),
                 Some(n) => Ok(n),
             },
         }

@@ -117,6 +117,27 @@ impl Cell {
             Self::Str(s) => s.clone(),
         }
     }
+
+    /// The type of its column.
+    pub fn kind(&self) -> Kind {
+        match self {
+            Self::Float(_) => Kind::Float,
+            Self::Int(_) => Kind::Int,
+            Self::Bool(_) => Kind::Bool,
+            Self::Str(_) => Kind::Str,
+        }
+    }
+}
+
+impl From<&Level> for Cell {
+    fn from(l: &Level) -> Self {
+        match l {
+            Level::Float(x) => Self::Float(Some(*x)),
+            Level::Int(i) => Self::Int(*i),
+            Level::Str(s) => Self::Str(s.clone()),
+            Level::Bool(b) => Self::Bool(*b),
+        }
+    }
 }
 
 type Get<T> = fn(&T) -> Cell;
@@ -128,73 +149,49 @@ fn n(x: impl Into<i64>) -> Cell {
     Cell::Int(x.into())
 }
 
-/// The report's columns: name, type, value.
-const VEHICLE: &[(&str, Kind, Get<VehicleReport>)] = &[
-    ("stopped", Kind::Str, |r| {
+/// The report's columns: name, value (whose type is the column's).
+const VEHICLE: &[(&str, Get<VehicleReport>)] = &[
+    ("stopped", |r| {
         Cell::Str(r.stopped.clone().unwrap_or_default())
     }),
-    ("O1", Kind::Bool, |r| Cell::Bool(r.objectives.o1)),
-    ("O2", Kind::Bool, |r| Cell::Bool(r.objectives.o2)),
-    ("final_abs_phi", Kind::Float, |r| f(r.metrics.final_abs_phi)),
-    ("final_distance_m", Kind::Float, |r| {
-        f(r.metrics.final_distance_m)
-    }),
-    ("max_abs_phi_after_convergence", Kind::Float, |r| {
+    ("O1", |r| Cell::Bool(r.objectives.o1)),
+    ("O2", |r| Cell::Bool(r.objectives.o2)),
+    ("final_abs_phi", |r| f(r.metrics.final_abs_phi)),
+    ("final_distance_m", |r| f(r.metrics.final_distance_m)),
+    ("max_abs_phi_after_convergence", |r| {
         Cell::Float(r.metrics.max_abs_phi_after_convergence)
     }),
-    ("convergence_time_s", Kind::Float, |r| {
+    ("convergence_time_s", |r| {
         Cell::Float(r.metrics.convergence_time_s)
     }),
-    ("reactive_entries", Kind::Int, |r| {
-        n(r.metrics.reactive_entries)
-    }),
-    ("reactive_exits", Kind::Int, |r| n(r.metrics.reactive_exits)),
-    ("repulsive_entries", Kind::Int, |r| {
-        n(r.metrics.repulsive_entries)
-    }),
-    ("started_in_repulsive", Kind::Bool, |r| {
+    ("reactive_entries", |r| n(r.metrics.reactive_entries)),
+    ("reactive_exits", |r| n(r.metrics.reactive_exits)),
+    ("repulsive_entries", |r| n(r.metrics.repulsive_entries)),
+    ("started_in_repulsive", |r| {
         Cell::Bool(r.metrics.started_in_repulsive)
     }),
-    ("max_abs_turn_rate", Kind::Float, |r| {
-        f(r.metrics.max_abs_turn_rate)
-    }),
-    ("control_effort", Kind::Float, |r| {
-        f(r.metrics.control_effort)
-    }),
-    ("saturated_fraction", Kind::Float, |r| {
-        f(r.metrics.saturated_fraction)
-    }),
-    ("singular_steps", Kind::Int, |r| {
-        n(r.metrics.singular_steps as i64)
-    }),
-    ("infeasible_steps", Kind::Int, |r| {
-        n(r.metrics.infeasible_steps as i64)
-    }),
-    ("switches", Kind::Int, |r| {
-        n(r.metrics.switch_times_s.len() as i64)
-    }),
+    ("max_abs_turn_rate", |r| f(r.metrics.max_abs_turn_rate)),
+    ("control_effort", |r| f(r.metrics.control_effort)),
+    ("saturated_fraction", |r| f(r.metrics.saturated_fraction)),
+    ("singular_steps", |r| n(r.metrics.singular_steps as i64)),
+    ("infeasible_steps", |r| n(r.metrics.infeasible_steps as i64)),
+    ("switches", |r| n(r.metrics.switch_times_s.len() as i64)),
 ];
 
 /// An obstacle's cell from its metrics and whether the start was avoidable for it.
 type ObstacleGet = fn(&ObstacleMetrics, bool) -> Cell;
 
 /// Each obstacle's columns, named `obstacles[j].NAME`.
-const OBSTACLE: &[(&str, Kind, ObstacleGet)] = &[
-    ("avoidable", Kind::Bool, |_, a| Cell::Bool(a)),
-    ("min_clearance_m", Kind::Float, |o, _| f(o.min_clearance_m)),
-    ("reactive_entries", Kind::Int, |o, _| n(o.reactive_entries)),
-    ("reactive_exits", Kind::Int, |o, _| n(o.reactive_exits)),
-    (
-        "repulsive_entries",
-        Kind::Int,
-        |o, _| n(o.repulsive_entries),
-    ),
-    ("final_region", Kind::Str, |o, _| {
+const OBSTACLE: &[(&str, ObstacleGet)] = &[
+    ("avoidable", |_, a| Cell::Bool(a)),
+    ("min_clearance_m", |o, _| f(o.min_clearance_m)),
+    ("reactive_entries", |o, _| n(o.reactive_entries)),
+    ("reactive_exits", |o, _| n(o.reactive_exits)),
+    ("repulsive_entries", |o, _| n(o.repulsive_entries)),
+    ("final_region", |o, _| {
         Cell::Str(o.final_region.as_str().to_string())
     }),
-    ("time_in_reactive_s", Kind::Float, |o, _| {
-        f(o.time_in_reactive_s)
-    }),
+    ("time_in_reactive_s", |o, _| f(o.time_in_reactive_s)),
 ];
 
 /// A column of the table.
@@ -206,32 +203,31 @@ pub struct Column {
     pub kind: Kind,
 }
 
-fn level_kind(l: &Level) -> Kind {
-    match l {
-        Level::Float(_) => Kind::Float,
-        Level::Int(_) => Kind::Int,
-        Level::Str(_) => Kind::Str,
-        Level::Bool(_) => Kind::Bool,
-    }
-}
-
 /// The columns: `index`, one per axis (named by its key), `outcome`, the report's, then each
 /// obstacle's. `first` is any level set of the sweep (all share their types).
 pub(crate) fn columns(keys: &[&str], first: &[Level], n_obstacles: usize) -> Vec<Column> {
-    let col = |name: String, kind| Column { name, kind };
-    let mut c = vec![col("index".into(), Kind::Int)];
+    let col = |name: String, cell: Cell| Column {
+        name,
+        kind: cell.kind(),
+    };
+    let (report, obstacle) = (VehicleReport::default(), ObstacleMetrics::default());
+    let mut c = vec![col("index".into(), Cell::Int(0))];
     c.extend(
         keys.iter()
             .zip(first)
-            .map(|(k, l)| col((*k).to_string(), level_kind(l))),
+            .map(|(k, l)| col((*k).to_string(), l.into())),
     );
-    c.push(col("outcome".into(), Kind::Str));
-    c.extend(VEHICLE.iter().map(|(k, t, _)| col((*k).to_string(), *t)));
+    c.push(col("outcome".into(), Cell::Str(String::new())));
+    c.extend(
+        VEHICLE
+            .iter()
+            .map(|(k, g)| col((*k).to_string(), g(&report))),
+    );
     for j in 0..n_obstacles {
         c.extend(
             OBSTACLE
                 .iter()
-                .map(|(k, t, _)| col(format!("obstacles[{j}].{k}"), *t)),
+                .map(|(k, g)| col(format!("obstacles[{j}].{k}"), g(&obstacle, false))),
         );
     }
     c
@@ -241,16 +237,11 @@ impl Row {
     /// The cells, in the order of the columns.
     pub fn cells(&self) -> Vec<Cell> {
         let mut c = vec![Cell::Int(self.index as i64)];
-        c.extend(self.levels.iter().map(|l| match l {
-            Level::Float(x) => Cell::Float(Some(*x)),
-            Level::Int(i) => Cell::Int(*i),
-            Level::Str(s) => Cell::Str(s.clone()),
-            Level::Bool(b) => Cell::Bool(*b),
-        }));
+        c.extend(self.levels.iter().map(Cell::from));
         c.push(Cell::Str(self.outcome.as_str().to_string()));
-        c.extend(VEHICLE.iter().map(|(_, _, g)| g(&self.report)));
+        c.extend(VEHICLE.iter().map(|(_, g)| g(&self.report)));
         for (o, &a) in self.report.metrics.obstacles.iter().zip(&self.avoidable) {
-            c.extend(OBSTACLE.iter().map(|(_, _, g)| g(o, a)));
+            c.extend(OBSTACLE.iter().map(|(_, g)| g(o, a)));
         }
         c
     }

@@ -432,3 +432,41 @@ fn boundary_is_where_the_turning_circle_touches() {
     assert!(!clears_head_on(2.9, 3.0, 0.0));
     assert!(clears_head_on(3.0, 3.0, 0.0));
 }
+
+/// A varied key is set in the document: nested keys, array entries, a table that is missing;
+/// an index out of range, a table, or a malformed path is an error that says so.
+#[test]
+fn keys_are_set_in_the_document() {
+    let vary = |keys: &[(&str, f64)]| {
+        let vary = keys
+            .iter()
+            .map(|(k, v)| format!("key = \"{k}\"\nvalues = [{v:?}]"));
+        let vary = vary.collect::<Vec<_>>().join("\n[[sweep.vary]]\n");
+        case1(&format!(
+            "[wind]\nvelocity = [0.1, 0.2]\n[sweep]\n[[sweep.vary]]\n{vary}"
+        ))
+    };
+    let s = Sweep::from_toml(&vary(&[
+        ("wind.velocity[1]", 0.5),
+        ("obstacles[0].reactive_radius", 9.5),
+        ("metrics.convergence_tolerance", 0.2),
+    ]))
+    .unwrap();
+    let t: toml::Table = toml::from_str(&s.scenario_toml(0)).unwrap();
+    assert_eq!(t["wind"]["velocity"][1].as_float(), Some(0.5));
+    assert_eq!(t["obstacles"][0]["reactive_radius"].as_float(), Some(9.5));
+    assert_eq!(t["metrics"]["convergence_tolerance"].as_float(), Some(0.2));
+    for (key, says) in [
+        (
+            "obstacles[2].reactive_radius",
+            "out of range: obstacles has 2 entries",
+        ),
+        ("wind", "wind is a table"),
+        ("obstacles[x].center", "an index is a whole number"),
+        ("gains..k_o1", "not a key path"),
+        ("", "not a key path"),
+    ] {
+        let e = Sweep::from_toml(&vary(&[(key, 1.0)])).unwrap_err();
+        assert!(e.message.contains(says), "{key}: {e}");
+    }
+}

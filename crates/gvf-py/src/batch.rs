@@ -117,15 +117,6 @@ columns! {
     m_od_y: f64, true;
 }
 
-/// The region as a number: 0 safe, 1 reactive, 2 repulsive (its order in `Region::ALL`).
-fn region_code(r: gvf_core::Region) -> u8 {
-    match r {
-        gvf_core::Region::Safe => 0,
-        gvf_core::Region::Reactive => 1,
-        gvf_core::Region::Repulsive => 2,
-    }
-}
-
 /// Writes `value` into slot `k` of a wanted column (an unwanted column is empty).
 #[inline]
 fn put<T>(col: &mut [T], k: usize, value: T) {
@@ -233,7 +224,8 @@ fn fill<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(
         for (j, o) in parts.iter().enumerate() {
             let slot = k * m + j;
             put(out.phi_o, slot, o.phi_o);
-            put(out.region, slot, region_code(o.region));
+            // 0 safe, 1 reactive, 2 repulsive: the order of `Region`, inward.
+            put(out.region, slot, o.region as u8);
             put(out.obstacle_s_p, slot, o.s_p);
             put(out.m_od_x, slot, o.m_od.x);
             put(out.m_od_y, slot, o.m_od.y);
@@ -261,12 +253,11 @@ where
     } else {
         threads.clamp(1, n.div_ceil(PARALLEL_MIN / 2))
     };
+    let per_obstacle = cols.any_per_obstacle();
     if threads == 1 {
-        let per_obstacle = cols.any_per_obstacle();
         fill(g, inp, 0, cols.view(n), per_obstacle);
         return Ok(cols);
     }
-    let per_obstacle = cols.any_per_obstacle();
     let chunk = n.div_ceil(threads);
     std::thread::scope(|scope| {
         let mut rest = cols.view(n);

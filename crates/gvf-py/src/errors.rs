@@ -67,6 +67,23 @@ pub(crate) fn real(o: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
         .map_err(|_| type_error(name, "a real number", o))
 }
 
+/// A finite real number: [`real`], then [`finite`].
+pub(crate) fn finite_real(o: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
+    finite(name, real(o, name)?)
+}
+
+/// A vehicle state: position `(x, y)` (m) and heading `psi` (rad), each a finite real number.
+pub(crate) fn state(
+    x: &Bound<'_, PyAny>,
+    y: &Bound<'_, PyAny>,
+    psi: &Bound<'_, PyAny>,
+) -> PyResult<gvf_core::VehicleState<f64>> {
+    Ok(gvf_core::VehicleState {
+        position: gvf_core::Vec2::new(finite_real(x, "x")?, finite_real(y, "y")?),
+        heading: finite_real(psi, "psi")?,
+    })
+}
+
 /// `real` or `default` when absent (`None` counts as absent).
 pub(crate) fn real_or(o: Option<&Bound<'_, PyAny>>, name: &str, default: f64) -> PyResult<f64> {
     match o {
@@ -139,6 +156,33 @@ pub(crate) fn int(o: &Bound<'_, PyAny>, name: &str) -> PyResult<i64> {
     }
     o.extract::<i64>()
         .map_err(|_| value_error(name, "out of range"))
+}
+
+/// A thread count: an int of at least 1, or `None` (absent: the default).
+pub(crate) fn threads(o: Option<&Bound<'_, PyAny>>) -> PyResult<Option<usize>> {
+    match o {
+        Some(t) if !t.is_none() => usize::try_from(int(t, "threads")?)
+            .ok()
+            .filter(|&n| n >= 1)
+            .map(Some)
+            .ok_or_else(|| value_error("threads", "must be at least 1")),
+        _ => Ok(None),
+    }
+}
+
+/// The items of a sequence (a str is not one here), or `TypeError("name: expected what, ...")`.
+pub(crate) fn sequence<'py>(
+    o: &Bound<'py, PyAny>,
+    name: &str,
+    what: &str,
+) -> PyResult<Vec<Bound<'py, PyAny>>> {
+    if o.is_instance_of::<PyString>() {
+        return Err(type_error(name, what, o));
+    }
+    let seq = o
+        .cast::<pyo3::types::PySequence>()
+        .map_err(|_| type_error(name, what, o))?;
+    (0..seq.len()?).map(|i| seq.get_item(i)).collect()
 }
 
 /// `o` as a `T` pyclass instance, or `TypeError("name: expected gvf.What, got ...")`.

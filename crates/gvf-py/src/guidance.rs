@@ -4,16 +4,17 @@
 use std::sync::Arc;
 
 use gvf_core::obstacle::Latch;
-use gvf_core::{Blend, Gains, ObstacleEval, TargetMotion, Vec2, VehicleState};
+use gvf_core::{Blend, Gains, ObstacleEval, TargetMotion, Vec2};
 use gvf_sim::Scenario;
+use pyo3::IntoPyObjectExt;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyInt, PySequence, PyString};
+use pyo3::types::{PyDict, PyInt, PyString};
 
 use crate::arrays::{broadcast, check_finite, float_array};
 use crate::batch;
 use crate::errors::{
-    core_error, finite, instance, int, pair_or, real, real_opt, real_or, string, type_error,
+    core_error, finite_real, instance, int, pair_or, real_opt, real_or, sequence, state, string,
     value_error,
 };
 use crate::evaluation::{PyEvaluation, evaluation};
@@ -21,7 +22,6 @@ use crate::law::{Law, LawParts, with_law};
 use crate::params::{PyBlend, PyGains, PyObstacle, PyTarget, tuple};
 use crate::paths::PyPath;
 use crate::value::{self, NewArgs};
-use pyo3::IntoPyObjectExt;
 
 /// The composite guidance law for one vehicle: `path` in the frame of `target`, avoiding
 /// `obstacles`, for airspeed `speed` (m/s) in the wind `wind` (m/s) the guidance assumes,
@@ -36,24 +36,18 @@ fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>
     let Some(obj) = obj.filter(|o| !o.is_none()) else {
         return Ok(vec![Latch::Free; n]);
     };
-    if obj.is_instance_of::<PyString>() {
-        return Err(PyTypeError::new_err(
-            "latches: expected a sequence of -1, 0, 1 or None, got str",
-        ));
-    }
-    let seq = obj
-        .cast::<PySequence>()
-        .map_err(|_| type_error("latches", "a sequence of -1, 0, 1 or None", obj))?;
-    let len = seq.len()?;
-    if len != n {
+    let items = sequence(obj, "latches", "a sequence of -1, 0, 1 or None")?;
+    if items.len() != n {
         return Err(value_error(
             "latches",
-            format!("expected {n} entries (one per obstacle), got {len}"),
+            format!(
+                "expected {n} entries (one per obstacle), got {}",
+                items.len()
+            ),
         ));
     }
     let mut out = Vec::with_capacity(n);
-    for i in 0..n {
-        let item = seq.get_item(i)?;
+    for (i, item) in items.iter().enumerate() {
         let latch = if item.is_none() {
             Latch::Free
         } else if item.is_instance_of::<PyInt>() {
@@ -94,26 +88,12 @@ fn obstacle_list(o: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<PyObstacle>> {
     let Some(o) = o.filter(|o| !o.is_none()) else {
         return Ok(Vec::new());
     };
-    let what = "a sequence of gvf.Obstacle";
-    if o.is_instance_of::<PyString>() {
-        return Err(PyTypeError::new_err(format!(
-            "obstacles: expected {what}, got str"
-        )));
-    }
-    let seq = o
-        .cast::<PySequence>()
-        .map_err(|_| type_error("obstacles", what, o))?;
-    (0..seq.len()?)
-        .map(|i| {
-            Ok(instance::<PyObstacle>(
-                &seq.get_item(i)?,
-                &format!("obstacles[{i}]"),
-                "a gvf.Obstacle",
-            )?
-            .borrow()
-            .clone())
-        })
-        .collect()
+    let items = sequence(o, "obstacles", "a sequence of gvf.Obstacle")?;
+    let obstacle = |(i, o)| {
+        let o = instance::<PyObstacle>(o, &format!("obstacles[{i}]"), "a gvf.Obstacle")?;
+        Ok(o.get().clone())
+    };
+    items.iter().enumerate().map(obstacle).collect()
 }
 
 /// The columns `fields` names (a str or a sequence of str; `None`: all).
@@ -125,11 +105,12 @@ fn wanted_fields(fields: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<&'static str
     let names: Vec<String> = if f.is_instance_of::<PyString>() {
         vec![string(f, "fields")?]
     } else {
-        let seq = f
-            .cast::<PySequence>()
-            .map_err(|_| PyTypeError::new_err("fields: expected a str or a sequence of str"))?;
-        (0..seq.len()?)
-            .map(|i| string(&seq.get_item(i)?, &format!("fields[{i}]")))
+        let items = sequence(f, "fields", "a str or a sequence of str")?;
+        let name = |(i, item)| string(item, &format!("fields[{i}]"));
+        items
+            .iter()
+            .enumerate()
+            .map(name)
             .collect::<PyResult<_>>()?
     };
     names
@@ -143,13 +124,6 @@ fn wanted_fields(fields: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<&'static str
             })
         })
         .collect()
-}
-
-fn state(x: f64, y: f64, psi: f64) -> PyResult<VehicleState<f64>> {
-    Ok(VehicleState {
-        position: Vec2::new(finite("x", x)?, finite("y", y)?),
-        heading: finite("psi", psi)?,
-    })
 }
 
 impl PyGuidance {
@@ -232,8 +206,7 @@ impl PyGuidance {
         psi: &Bound<'_, PyAny>,
         latches: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyEvaluation> {
-        let t = finite("t", real(t, "t")?)?;
-        let s = state(real(x, "x")?, real(y, "y")?, real(psi, "psi")?)?;
+        let (t, s) = (finite_real(t, "t")?, state(x, y, psi)?);
         with_law!(&self.law, |g| {
             let n = g.obstacles().len();
             let latches = latches_from(latches, n)?;
@@ -258,8 +231,7 @@ impl PyGuidance {
         psi: &Bound<'_, PyAny>,
         latches: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Vec<i8>> {
-        let t = finite("t", real(t, "t")?)?;
-        let s = state(real(x, "x")?, real(y, "y")?, real(psi, "psi")?)?;
+        let (t, s) = (finite_real(t, "t")?, state(x, y, psi)?);
         with_law!(&self.law, |g| {
             let mut l = latches_from(latches, g.obstacles().len())?;
             g.update_latches(t, &s, &mut l);
@@ -302,16 +274,7 @@ impl PyGuidance {
             float_array("psi", psi)?,
         ];
         let wanted = wanted_fields(fields)?;
-        let threads = match threads {
-            Some(t) if !t.is_none() => Some(
-                usize::try_from(int(t, "threads")?)
-                    .map_err(|_| value_error("threads", "must be at least 1"))?,
-            ),
-            _ => None,
-        };
-        if threads == Some(0) {
-            return Err(value_error("threads", "must be at least 1"));
-        }
+        let threads = crate::errors::threads(threads)?;
         let b = broadcast(
             &["t", "x", "y", "psi"],
             &arrays,
@@ -395,63 +358,37 @@ impl PyGuidance {
     }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<NewArgs<'py>> {
-        with_law!(&self.law, |g| {
-            let obstacles: Vec<PyObstacle> =
-                g.obstacles().iter().map(PyObstacle::from_core).collect();
-            let kw = value::kwargs(
-                py,
-                &[
-                    (
-                        "target",
-                        value::unless(
-                            py,
-                            PyTarget { inner: *g.target() },
-                            &PyTarget {
-                                inner: TargetMotion::fixed(),
-                            },
-                        )?,
-                    ),
-                    (
-                        "obstacles",
-                        if obstacles.is_empty() {
-                            None
-                        } else {
-                            Some(obstacles.into_bound_py_any(py)?)
-                        },
-                    ),
-                    (
-                        "gains",
-                        value::unless(
-                            py,
-                            PyGains { inner: *g.gains() },
-                            &PyGains {
-                                inner: Gains::default(),
-                            },
-                        )?,
-                    ),
-                    (
-                        "blend",
-                        value::unless(
-                            py,
-                            PyBlend { inner: *g.blend() },
-                            &PyBlend {
-                                inner: Blend::default(),
-                            },
-                        )?,
-                    ),
-                    ("speed", value::unless(py, g.speed(), &1.0)?),
-                    ("wind", value::unless(py, tuple(&g.wind()), &(0.0, 0.0))?),
-                    (
-                        "direction",
-                        value::unless(py, if g.direction() < 0.0 { -1 } else { 1 }, &1)?,
-                    ),
-                    (
-                        "max_turn_rate",
-                        value::unless(py, g.max_turn_rate(), &None)?,
-                    ),
-                ],
-            )?;
-            Ok(((self.path.clone_ref(py),).into_pyobject(py)?, kw))
-        })
+        let obstacles = self.obstacles();
+        let kw = value::kwargs(
+            py,
+            &[
+                (
+                    "target",
+                    value::unless(py, self.target(), &PyTarget::default())?,
+                ),
+                (
+                    "obstacles",
+                    (!obstacles.is_empty())
+                        .then(|| obstacles.into_bound_py_any(py))
+                        .transpose()?,
+                ),
+                (
+                    "gains",
+                    value::unless(py, self.gains(), &PyGains::default())?,
+                ),
+                (
+                    "blend",
+                    value::unless(py, self.blend(), &PyBlend::default())?,
+                ),
+                ("speed", value::unless(py, self.speed(), &1.0)?),
+                ("wind", value::unless(py, self.wind(), &(0.0, 0.0))?),
+                ("direction", value::unless(py, self.direction(), &1)?),
+                (
+                    "max_turn_rate",
+                    value::unless(py, self.max_turn_rate(), &None)?,
+                ),
+            ],
+        )?;
+        Ok(((self.path.clone_ref(py),).into_pyobject(py)?, kw))
     }
 }

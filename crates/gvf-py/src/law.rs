@@ -91,31 +91,14 @@ impl Law {
 /// Runs `$body` with `$g` bound to the law's `Guidance` (whatever its type parameters).
 macro_rules! with_law {
     ($law:expr, |$g:ident| $body:expr) => {
+        $crate::law::with_law!(@ $law, $g, $body, Line Circle Ellipse Sinusoid Expr Placed)
+    };
+    (@ $law:expr, $g:ident, $body:expr, $($kind:ident)*) => {
         match $law {
-            Law::Line(own) => {
+            $(Law::$kind(own) => {
                 let $g = &**own;
                 $body
-            }
-            Law::Circle(own) => {
-                let $g = &**own;
-                $body
-            }
-            Law::Ellipse(own) => {
-                let $g = &**own;
-                $body
-            }
-            Law::Sinusoid(own) => {
-                let $g = &**own;
-                $body
-            }
-            Law::Expr(own) => {
-                let $g = &**own;
-                $body
-            }
-            Law::Placed(own) => {
-                let $g = &**own;
-                $body
-            }
+            })*
         }
     };
 }

@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::errors::{
-    core_error, finite, pair, pair_or, real, real_opt, real_or, string, value_error,
+    core_error, finite_real, pair, pair_or, real, real_opt, real_or, string, value_error,
 };
 use crate::value::{self, NewArgs};
 
@@ -20,6 +20,14 @@ pub(crate) fn tuple(v: &Vec2<f64>) -> (f64, f64) {
 #[derive(Clone, PartialEq)]
 pub(crate) struct PyTarget {
     pub(crate) inner: TargetMotion<f64>,
+}
+
+impl Default for PyTarget {
+    fn default() -> Self {
+        Self {
+            inner: TargetMotion::fixed(),
+        }
+    }
 }
 
 #[pymethods]
@@ -47,7 +55,7 @@ impl PyTarget {
     }
     /// The exact state of the frame at time `t` (s).
     fn state_at(&self, t: &Bound<'_, PyAny>) -> PyResult<PyFrameState> {
-        let f = self.inner.state_at(finite("t", real(t, "t")?)?);
+        let f = self.inner.state_at(finite_real(t, "t")?);
         Ok(PyFrameState {
             position: tuple(&f.position),
             velocity: tuple(&f.velocity),
@@ -132,7 +140,11 @@ impl PyFrameState {
 pub(crate) struct PyObstacle {
     /// Without its own gains: they are resolved against the guidance's gains.
     inner: Obstacle<f64>,
+    /// Own `k_o1`, if given.
+    #[pyo3(get)]
     k_o1: Option<f64>,
+    /// Own `k_o2`, if given.
+    #[pyo3(get)]
     k_o2: Option<f64>,
 }
 
@@ -221,8 +233,7 @@ impl PyObstacle {
     }
     /// `c(t) = c(0) + v t`, m.
     fn center_at(&self, t: &Bound<'_, PyAny>) -> PyResult<(f64, f64)> {
-        let t = real(t, "t")?;
-        Ok(tuple(&self.inner.center_at(finite("t", t)?)))
+        Ok(tuple(&self.inner.center_at(finite_real(t, "t")?)))
     }
     /// `v`, m/s.
     #[getter]
@@ -243,16 +254,6 @@ impl PyObstacle {
     #[getter]
     fn circulation(&self) -> &'static str {
         self.inner.circulation().as_str()
-    }
-    /// Own `k_o1`, if given.
-    #[getter]
-    fn k_o1(&self) -> Option<f64> {
-        self.k_o1
-    }
-    /// Own `k_o2`, if given.
-    #[getter]
-    fn k_o2(&self) -> Option<f64> {
-        self.k_o2
     }
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         value::repr(slf.as_any())
@@ -292,7 +293,7 @@ impl PyObstacle {
 /// `k_o1` (avoidance field convergence, 1/m², ≥ 0), `k_o2` (1/s, > 0). Defaults: the paper's
 /// case 2.
 #[pyclass(name = "Gains", module = "gvf", frozen, from_py_object)]
-#[derive(Clone, PartialEq)]
+#[derive(Clone, Default, PartialEq)]
 pub(crate) struct PyGains {
     pub(crate) inner: Gains<f64>,
 }
@@ -364,7 +365,7 @@ impl PyGains {
 
 /// The bump constants `l_p`, `l_o` (m², > 0) of the blending (27)–(29). Defaults: the paper's.
 #[pyclass(name = "Blend", module = "gvf", frozen, from_py_object)]
-#[derive(Clone, PartialEq)]
+#[derive(Clone, Default, PartialEq)]
 pub(crate) struct PyBlend {
     pub(crate) inner: Blend<f64>,
 }
@@ -392,10 +393,8 @@ impl PyBlend {
     }
     /// The path weight `S_p` (28) for `phi_o` and the repulsive level `c = R2² − R1²`.
     fn path_weight(&self, phi_o: &Bound<'_, PyAny>, c: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let (phi_o, c) = (real(phi_o, "phi_o")?, real(c, "c")?);
-        Ok(self
-            .inner
-            .path_weight(finite("phi_o", phi_o)?, finite("c", c)?))
+        let (phi_o, c) = (finite_real(phi_o, "phi_o")?, finite_real(c, "c")?);
+        Ok(self.inner.path_weight(phi_o, c))
     }
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         value::repr(slf.as_any())

@@ -6,7 +6,6 @@ use std::f64::consts::TAU;
 use gvf_core::{Circle, Ellipse, LevelSet, Line, Placed, Shape, Sinusoid, Vec2};
 use gvf_expr::{ExprError, ExprPath};
 use gvf_sim::SimPath;
-use numpy::{PyArray1, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
@@ -16,16 +15,6 @@ use crate::arrays::{at, broadcast, filled, float_array, to_array};
 use crate::errors::{
     core_error, finite, pair_or, real, real_opt, real_or, string, type_error, value_error,
 };
-
-fn placement(
-    offset: Option<&Bound<'_, PyAny>>,
-    rotation: Option<&Bound<'_, PyAny>>,
-) -> PyResult<((f64, f64), f64)> {
-    Ok((
-        pair_or(offset, "offset", (0.0, 0.0))?,
-        real_or(rotation, "rotation", 0.0)?,
-    ))
-}
 
 fn expr_params(params: Option<&Bound<'_, PyAny>>) -> PyResult<BTreeMap<String, f64>> {
     let mut out = BTreeMap::new();
@@ -43,26 +32,40 @@ fn expr_params(params: Option<&Bound<'_, PyAny>>) -> PyResult<BTreeMap<String, f
     Ok(out)
 }
 
-fn placed<L>(shape: L, offset: (f64, f64), rotation: f64) -> PyResult<Placed<L, f64>> {
-    Placed::new(shape, Vec2::new(offset.0, offset.1), rotation).map_err(|e| core_error(e, &[]))
-}
-
 /// The base class of every path: a C² level-set function `φ(p)` (target-frame coordinates, m)
 /// whose zero set is the path, placed by `offset` (m) and `rotation` (rad).
 #[pyclass(name = "Path", module = "gvf", subclass, frozen)]
 pub(crate) struct PyPath {
     pub(crate) path: SimPath,
+    /// Offset of the shape's origin in the target frame, m.
+    #[pyo3(get)]
     offset: (f64, f64),
+    /// Rotation of the shape's axes in the target frame, rad.
+    #[pyo3(get)]
     rotation: f64,
 }
 
 impl PyPath {
-    fn new(path: SimPath, offset: (f64, f64), rotation: f64) -> Self {
-        Self {
+    /// A kind's initializer: `shape` placed by `offset` and `rotation` (absent: none), with
+    /// the kind's own fields `kind`.
+    fn kind<L, K: pyo3::PyClass<BaseType = Self>>(
+        shape: L,
+        wrap: fn(Placed<L, f64>) -> SimPath,
+        offset: Option<&Bound<'_, PyAny>>,
+        rotation: Option<&Bound<'_, PyAny>>,
+        kind: K,
+    ) -> PyResult<PyClassInitializer<K>> {
+        let offset = pair_or(offset, "offset", (0.0, 0.0))?;
+        let rotation = real_or(rotation, "rotation", 0.0)?;
+        let placed = Placed::new(shape, Vec2::new(offset.0, offset.1), rotation)
+            .map_err(|e| core_error(e, &[]))?;
+        let path = wrap(placed);
+        Ok(PyClassInitializer::from(Self {
             path,
             offset,
             rotation,
-        }
+        })
+        .add_subclass(kind))
     }
 
     /// A kind's `__getnewargs_ex__`: `args`, its keyword arguments `kw`, then `offset` and
@@ -93,33 +96,10 @@ impl PyPath {
         y: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyTuple>> {
         let arrays = [float_array("x", x)?, float_array("y", y)?];
-        let scalar = arrays.iter().all(|a| a.ndim() == 0);
         // Inputs are not checked for finiteness here: φ of a non-finite point is NaN, not an
         // error; but the values must be copied in logical order and the outputs must fit.
         let b = broadcast(&["x", "y"], &arrays, 7 * size_of::<f64>())?;
         let (xs, ys, n) = (&b.data[0], &b.data[1], b.len);
-        if scalar {
-            let e = self.path.eval(&Vec2::new(xs[0], ys[0]));
-            let grad = PyArray1::from_vec(py, vec![e.gradient.x, e.gradient.y]);
-            let h = to_array(
-                py,
-                vec![
-                    e.hessian[(0, 0)],
-                    e.hessian[(0, 1)],
-                    e.hessian[(1, 0)],
-                    e.hessian[(1, 1)],
-                ],
-                &[2, 2],
-            )?;
-            return PyTuple::new(
-                py,
-                [
-                    e.value.into_pyobject(py)?.into_any(),
-                    grad.into_any(),
-                    h.into_any(),
-                ],
-            );
-        }
         let path = &self.path;
         let (mut phi, mut grad, mut hess) =
             (filled(n, 0.0)?, filled(2 * n, 0.0)?, filled(4 * n, 0.0)?);
@@ -127,40 +107,31 @@ impl PyPath {
             for i in 0..n {
                 let e = path.eval(&Vec2::new(at(xs, i), at(ys, i)));
                 phi[i] = e.value;
-                grad[2 * i..2 * i + 2].copy_from_slice(&[e.gradient.x, e.gradient.y]);
-                hess[4 * i..4 * i + 4].copy_from_slice(&[
-                    e.hessian[(0, 0)],
-                    e.hessian[(0, 1)],
-                    e.hessian[(1, 0)],
-                    e.hessian[(1, 1)],
-                ]);
+                grad[2 * i..2 * i + 2].copy_from_slice(e.gradient.as_slice());
+                // Row-major, as NumPy's (2, 2) (the matrix is symmetric anyway).
+                hess[4 * i..4 * i + 4].copy_from_slice(e.hessian.transpose().as_slice());
             }
         });
+        // Scalars broadcast to the shape `()`: then φ is a float, ∇φ (2,) and ∇²φ (2, 2).
         let mut gs = b.shape.clone();
         gs.push(2);
         let mut hs = gs.clone();
         hs.push(2);
+        let phi = if b.shape.is_empty() {
+            phi[0].into_pyobject(py)?.into_any()
+        } else {
+            to_array(py, phi, &b.shape)?.into_any()
+        };
         PyTuple::new(
             py,
             [
-                to_array(py, phi, &b.shape)?.into_any(),
+                phi,
                 to_array(py, grad, &gs)?.into_any(),
                 to_array(py, hess, &hs)?.into_any(),
             ],
         )
     }
 
-    /// Offset of the shape's origin in the target frame, m.
-    #[getter]
-    fn offset(&self) -> (f64, f64) {
-        self.offset
-    }
-
-    /// Rotation of the shape's axes in the target frame, rad.
-    #[getter]
-    fn rotation(&self) -> f64 {
-        self.rotation
-    }
     // Every kind's, from its `__getnewargs_ex__`.
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         value::repr(slf.as_any())
@@ -175,7 +146,11 @@ impl PyPath {
 /// field travels it against its angle.
 #[pyclass(name = "Line", module = "gvf", extends = PyPath, frozen)]
 pub(crate) struct PyLine {
+    /// A point on the line, m.
+    #[pyo3(get)]
     point: (f64, f64),
+    /// Direction angle, rad.
+    #[pyo3(get)]
     angle: f64,
 }
 
@@ -191,23 +166,9 @@ impl PyLine {
     ) -> PyResult<PyClassInitializer<Self>> {
         let point = pair_or(point, "point", (0.0, 0.0))?;
         let angle = real_or(angle, "angle", 0.0)?;
-        let (offset, rotation) = placement(offset, rotation)?;
         let line = Line::new(Vec2::new(point.0, point.1), angle).map_err(|e| core_error(e, &[]))?;
-        let path = SimPath::Builtin(placed(Shape::Line(line), offset, rotation)?);
-        Ok(
-            PyClassInitializer::from(PyPath::new(path, offset, rotation))
-                .add_subclass(Self { point, angle }),
-        )
-    }
-    /// A point on the line, m.
-    #[getter]
-    fn point(&self) -> (f64, f64) {
-        self.point
-    }
-    /// Direction angle, rad.
-    #[getter]
-    fn angle(&self) -> f64 {
-        self.angle
+        let kind = Self { point, angle };
+        PyPath::kind(Shape::Line(line), SimPath::Builtin, offset, rotation, kind)
     }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
@@ -224,6 +185,8 @@ impl PyLine {
 /// case-2 path. Direction `+1` circulates counter-clockwise.
 #[pyclass(name = "Circle", module = "gvf", extends = PyPath, frozen)]
 pub(crate) struct PyCircle {
+    /// Radius, m.
+    #[pyo3(get)]
     radius: f64,
 }
 
@@ -237,18 +200,14 @@ impl PyCircle {
         rotation: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let radius = real(radius, "radius")?;
-        let (offset, rotation) = placement(offset, rotation)?;
         let c = Circle::new(radius).map_err(|e| core_error(e, &[]))?;
-        let path = SimPath::Builtin(placed(Shape::Circle(c), offset, rotation)?);
-        Ok(
-            PyClassInitializer::from(PyPath::new(path, offset, rotation))
-                .add_subclass(Self { radius }),
+        PyPath::kind(
+            Shape::Circle(c),
+            SimPath::Builtin,
+            offset,
+            rotation,
+            Self { radius },
         )
-    }
-    /// Radius, m.
-    #[getter]
-    fn radius(&self) -> f64 {
-        self.radius
     }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
@@ -261,7 +220,11 @@ impl PyCircle {
 /// `φ = (b/a) x² + (a/b) y² − a b` (m²; equals the circle's `φ` when `a = b`).
 #[pyclass(name = "Ellipse", module = "gvf", extends = PyPath, frozen)]
 pub(crate) struct PyEllipse {
+    /// Semi-axis along x, m.
+    #[pyo3(get)]
     a: f64,
+    /// Semi-axis along y, m.
+    #[pyo3(get)]
     b: f64,
 }
 
@@ -276,24 +239,15 @@ impl PyEllipse {
         rotation: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let (a, b) = (real(a, "a")?, real(b, "b")?);
-        let (offset, rotation) = placement(offset, rotation)?;
         let e = Ellipse::new(a, b)
             .map_err(|e| core_error(e, &[("semi_major", "a"), ("semi_minor", "b")]))?;
-        let path = SimPath::Builtin(placed(Shape::Ellipse(e), offset, rotation)?);
-        Ok(
-            PyClassInitializer::from(PyPath::new(path, offset, rotation))
-                .add_subclass(Self { a, b }),
+        PyPath::kind(
+            Shape::Ellipse(e),
+            SimPath::Builtin,
+            offset,
+            rotation,
+            Self { a, b },
         )
-    }
-    /// Semi-axis along x, m.
-    #[getter]
-    fn a(&self) -> f64 {
-        self.a
-    }
-    /// Semi-axis along y, m.
-    #[getter]
-    fn b(&self) -> f64 {
-        self.b
     }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
@@ -306,8 +260,14 @@ impl PyEllipse {
 /// wavelength 25 m). Give exactly one of `wavenumber` (rad/m) and `wavelength` (m, `k = 2π/λ`).
 #[pyclass(name = "Sinusoid", module = "gvf", extends = PyPath, frozen)]
 pub(crate) struct PySinusoid {
+    /// Amplitude `A`, m.
+    #[pyo3(get)]
     amplitude: f64,
+    /// Wavenumber `k`, rad/m.
+    #[pyo3(get)]
     wavenumber: f64,
+    /// Phase `ϕ`, rad.
+    #[pyo3(get)]
     phase: f64,
 }
 
@@ -327,7 +287,6 @@ impl PySinusoid {
         let wavenumber = real_opt(wavenumber, "wavenumber")?;
         let wavelength = real_opt(wavelength, "wavelength")?;
         let phase = real_or(phase, "phase", 0.0)?;
-        let (offset, rotation) = placement(offset, rotation)?;
         let k = match (wavenumber, wavelength) {
             (Some(k), None) => k,
             (None, Some(l)) => {
@@ -345,34 +304,17 @@ impl PySinusoid {
             (None, None) => return Err(value_error("wavelength", "give wavelength or wavenumber")),
         };
         let s = Sinusoid::new(amplitude, k, phase).map_err(|e| core_error(e, &[]))?;
-        let path = SimPath::Builtin(placed(Shape::Sinusoid(s), offset, rotation)?);
-        Ok(
-            PyClassInitializer::from(PyPath::new(path, offset, rotation)).add_subclass(Self {
-                amplitude,
-                wavenumber: k,
-                phase,
-            }),
-        )
-    }
-    /// Amplitude `A`, m.
-    #[getter]
-    fn amplitude(&self) -> f64 {
-        self.amplitude
-    }
-    /// Wavenumber `k`, rad/m.
-    #[getter]
-    fn wavenumber(&self) -> f64 {
-        self.wavenumber
+        let kind = Self {
+            amplitude,
+            wavenumber: k,
+            phase,
+        };
+        PyPath::kind(Shape::Sinusoid(s), SimPath::Builtin, offset, rotation, kind)
     }
     /// Wavelength `2π/k`, m (infinite when `k = 0`).
     #[getter]
     fn wavelength(&self) -> f64 {
         TAU / self.wavenumber
-    }
-    /// Phase `ϕ`, rad.
-    #[getter]
-    fn phase(&self) -> f64 {
-        self.phase
     }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
@@ -393,7 +335,11 @@ impl PySinusoid {
 /// tanh exp ln sqrt atan2 hypot pow`, constants `pi`, `e`).
 #[pyclass(name = "Expr", module = "gvf", extends = PyPath, frozen)]
 pub(crate) struct PyExpr {
+    /// The formula, as given.
+    #[pyo3(get)]
     phi: String,
+    /// The parameters, by name.
+    #[pyo3(get)]
     params: BTreeMap<String, f64>,
 }
 
@@ -416,23 +362,14 @@ impl PyExpr {
     ) -> PyResult<PyClassInitializer<Self>> {
         let phi = string(phi, "phi")?;
         let params = expr_params(params)?;
-        let (offset, rotation) = placement(offset, rotation)?;
         let expr = ExprPath::with_parameters(&phi, params.clone()).map_err(|e| expr_error(&e))?;
-        let path = SimPath::Formula(placed(expr, offset, rotation)?);
-        Ok(
-            PyClassInitializer::from(PyPath::new(path, offset, rotation))
-                .add_subclass(Self { phi, params }),
+        PyPath::kind(
+            expr,
+            SimPath::Formula,
+            offset,
+            rotation,
+            Self { phi, params },
         )
-    }
-    /// The formula, as given.
-    #[getter]
-    fn phi(&self) -> String {
-        self.phi.clone()
-    }
-    /// The parameters, by name.
-    #[getter]
-    fn params(&self) -> BTreeMap<String, f64> {
-        self.params.clone()
     }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {

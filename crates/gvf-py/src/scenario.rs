@@ -197,38 +197,25 @@ impl PyScenario {
         signals: bool,
         threads: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyRunResult> {
-        let threads = match threads {
-            Some(t) if !t.is_none() => Some(
-                usize::try_from(crate::errors::int(t, "threads")?)
-                    .ok()
-                    .filter(|&n| n >= 1)
-                    .ok_or_else(|| value_error("threads", "must be at least 1"))?,
-            ),
-            _ => None,
-        };
-        let s = Arc::clone(&self.inner);
+        let threads = crate::errors::threads(threads)?;
+        let pool = threads.map(|n| crate::sweep::pool(Some(n))).transpose()?;
+        let s = &self.inner;
         // Ctrl-C cancels the run (through its flag) and raises KeyboardInterrupt.
         let result = crate::sweep::interruptible(
             py,
             || Ok(()),
-            |cancel| -> PyResult<_> {
+            |cancel| {
                 let options = gvf_sim::run::RunOptions {
                     signals,
                     cancel: Some(cancel),
                 };
-                let run = || gvf_sim::run::run_with(&s, options);
-                match threads {
-                    None => Ok(run()),
-                    Some(n) => rayon::ThreadPoolBuilder::new()
-                        .num_threads(n)
-                        .build()
-                        .map(|pool| pool.install(run))
-                        .map_err(|e| {
-                            PyOSError::new_err(format!("threads: cannot start the pool ({e})"))
-                        }),
+                let run = || gvf_sim::run::run_with(s, options);
+                match &pool {
+                    None => run(),
+                    Some(pool) => pool.install(run),
                 }
             },
-        )??;
+        )?;
         // Cancelled only by a signal, which raised above.
         let result = result.ok_or_else(|| PyOSError::new_err("the run was cancelled"))?;
         PyRunResult::new(py, Arc::clone(&self.inner), result, signals)

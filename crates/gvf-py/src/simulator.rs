@@ -5,14 +5,14 @@
 use std::sync::Arc;
 
 use gvf_core::obstacle::Latch;
-use gvf_core::{ObstacleEval, Vec2, VehicleState};
+use gvf_core::{Evaluation, ObstacleEval, VehicleState};
 use gvf_sim::record::Recorder;
 use gvf_sim::{RunResult, Scenario};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::errors::{finite, real, real_opt, value_error};
+use crate::errors::{finite, real_opt, value_error};
 use crate::evaluation::{PyEvaluation, evaluation};
 use crate::guidance::PyGuidance;
 use crate::scenario::{PyRunResult, PyScenario, vehicle_index};
@@ -53,6 +53,14 @@ impl PySimulator {
     }
     fn t(&self) -> f64 {
         self.step as f64 * self.dt()
+    }
+    /// The law at the current state with the latches the next step will use, the simulator
+    /// unchanged.
+    fn peek(&self) -> (Evaluation<f64>, Vec<ObstacleEval<f64>>) {
+        let g = self.scenario.guidance(0);
+        let (mut latches, mut out) = (self.latches.clone(), self.out.clone());
+        g.update_latches(self.t(), &self.state, &mut latches);
+        (g.evaluate(self.t(), &self.state, &latches, &mut out), out)
     }
 }
 
@@ -130,28 +138,24 @@ impl PySimulator {
         let (next, ev) = py.detach(|| {
             let g = scenario.guidance(0);
             let vehicle = scenario.unicycle(0);
-            match (rate, add) {
-                (None, None) => vehicle.step(&g, t, dt, &state, latches, out),
-                (Some(r), _) => {
-                    let switched = g.update_latches(t, &state, latches);
-                    let mut ev = g.evaluate(t, &state, latches, out);
-                    ev.flags.switched = switched;
-                    (vehicle.rk4_step(t, dt, &state, |_, _| r), ev)
-                }
-                (None, Some(a)) => {
-                    let switched = g.update_latches(t, &state, latches);
-                    let mut ev = g.evaluate(t, &state, latches, out);
-                    ev.flags.switched = switched;
-                    let mut first = Some(ev.rate);
-                    let next = vehicle.rk4_step(t, dt, &state, |tau, s| {
-                        first
-                            .take()
-                            .unwrap_or_else(|| g.evaluate(tau, s, latches, &mut []).rate)
-                            + a
-                    });
-                    (next, ev)
-                }
+            if rate.is_none() && add.is_none() {
+                return vehicle.step(&g, t, dt, &state, latches, out);
             }
+            let switched = g.update_latches(t, &state, latches);
+            let mut ev = g.evaluate(t, &state, latches, out);
+            ev.flags.switched = switched;
+            let next = if let Some(r) = rate {
+                vehicle.rk4_step(t, dt, &state, |_, _| r)
+            } else {
+                let (mut first, a) = (Some(ev.rate), add.unwrap_or(0.0));
+                vehicle.rk4_step(t, dt, &state, |tau, s| {
+                    first
+                        .take()
+                        .unwrap_or_else(|| g.evaluate(tau, s, latches, &mut []).rate)
+                        + a
+                })
+            };
+            (next, ev)
         });
         let applied = rate.unwrap_or(ev.rate + add.unwrap_or(0.0));
         // The recording logs the rate flown (yours when overridden or added to).
@@ -178,11 +182,7 @@ impl PySimulator {
     /// The law at the current state, with the latches the next `step()` will use (the
     /// simulator is not changed).
     fn evaluate(&self) -> PyEvaluation {
-        let g = self.scenario.guidance(0);
-        let mut latches = self.latches.clone();
-        let mut out = self.out.clone();
-        g.update_latches(self.t(), &self.state, &mut latches);
-        let ev = g.evaluate(self.t(), &self.state, &latches, &mut out);
+        let (ev, out) = self.peek();
         evaluation(&ev, &out)
     }
 
@@ -194,10 +194,7 @@ impl PySimulator {
         y: &Bound<'_, PyAny>,
         psi: &Bound<'_, PyAny>,
     ) -> PyResult<()> {
-        self.state = VehicleState {
-            position: Vec2::new(finite("x", real(x, "x")?)?, finite("y", real(y, "y")?)?),
-            heading: finite("psi", real(psi, "psi")?)?,
-        };
+        self.state = crate::errors::state(x, y, psi)?;
         Ok(())
     }
 
@@ -215,10 +212,7 @@ impl PySimulator {
     /// the MCAP log (`write_mcap`), for this one vehicle, ended at the current state. With
     /// plain `step()` calls to the end it equals `Scenario.run()` of that vehicle exactly.
     fn result(&self, py: Python<'_>) -> PyResult<PyRunResult> {
-        let g = self.scenario.guidance(0);
-        let (mut latches, mut out) = (self.latches.clone(), self.out.clone());
-        g.update_latches(self.t(), &self.state, &mut latches);
-        let ev = g.evaluate(self.t(), &self.state, &latches, &mut out);
+        let (ev, out) = self.peek();
         let vehicle = self
             .rec
             .clone()

@@ -61,7 +61,7 @@ pub(crate) fn interruptible<T: Send>(
     })
 }
 
-fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
+pub(crate) fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
     if threads == Some(0) {
         return Err(pyo3::exceptions::PyValueError::new_err(
             "threads: must be at least 1 (None: every core)",

@@ -1,25 +1,12 @@
 //! `gvf-cli run --live`: the run served over the Foxglove WebSocket protocol while its log is
 //! recorded (gvf-sim's `live` module; this crate's `live` feature).
 
-/// The `--live` options.
-#[cfg_attr(not(feature = "live"), allow(dead_code))] // read only by the live view
-pub(crate) struct Live {
-    /// Simulated seconds per wall-clock second; 0 is as fast as possible.
-    pub(crate) speed: f64,
-    /// TCP port on 127.0.0.1; 0 lets the system choose.
-    pub(crate) port: u16,
-}
-
-impl Live {
-    /// `--speed` must be 0 or between 0.001 and 10⁶.
-    pub(crate) fn new(speed: f64, port: u16) -> Result<Self, String> {
-        if speed == 0.0 || (1e-3..=1e6).contains(&speed) {
-            Ok(Self { speed, port })
-        } else {
-            Err(format!(
-                "--speed {speed}: must be 0 (as fast as possible) or between 0.001 and 1e6"
-            ))
-        }
+/// Parses `--speed`: 0 (as fast as possible) or between 0.001 and 10⁶ simulated seconds per
+/// wall-clock second.
+pub(crate) fn speed(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(v) if v == 0.0 || (1e-3..=1e6).contains(&v) => Ok(v),
+        _ => Err("must be 0 (as fast as possible) or between 0.001 and 1e6".to_string()),
     }
 }
 
@@ -28,12 +15,10 @@ impl Live {
 pub(crate) fn log_bytes(
     scenario: &gvf_sim::Scenario,
     result: &gvf_sim::RunResult,
-    live: &Live,
+    speed: f64,
+    port: u16,
 ) -> Result<Vec<u8>, String> {
-    let options = gvf_sim::live::LiveOptions {
-        port: live.port,
-        speed: live.speed,
-    };
+    let options = gvf_sim::live::LiveOptions { port, speed };
     gvf_sim::live::serve(scenario, result, options, |port| {
         crate::say(format_args!(
             "live: ws://{}:{port} (Foxglove app: Open connection, Foxglove WebSocket); the run starts when a client subscribes",
@@ -48,7 +33,8 @@ pub(crate) fn log_bytes(
 pub(crate) fn log_bytes(
     _scenario: &gvf_sim::Scenario,
     _result: &gvf_sim::RunResult,
-    _live: &Live,
+    _speed: f64,
+    _port: u16,
 ) -> Result<Vec<u8>, String> {
     Err("--live: this gvf-cli was built without the `live` feature".to_string())
 }

@@ -17,7 +17,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use gvf_sim::Scenario;
 
-use output::Output;
+use output::OutputError;
 
 #[derive(Parser)]
 #[command(
@@ -33,35 +33,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Run a scenario: write the MCAP log, print the report.
-    Run {
-        /// The scenario file (TOML).
-        scenario: PathBuf,
-        /// The MCAP log to write (default: `<scenario stem>.mcap` in the current directory).
-        #[arg(long, short)]
-        output: Option<PathBuf>,
-        /// Also write the report as JSON here.
-        #[arg(long)]
-        report: Option<PathBuf>,
-        /// Also draw trajectories and φ(t) here (`.svg` or `.png`).
-        #[arg(long)]
-        plot: Option<PathBuf>,
-        /// Exit with status 3 when an objective (O1, O2) fails.
-        #[arg(long)]
-        strict: bool,
-        /// Print nothing but errors.
-        #[arg(long, short)]
-        quiet: bool,
-        /// Also serve the run live over the Foxglove WebSocket protocol on 127.0.0.1 (open it
-        /// in the Foxglove app); the run starts when a client subscribes.
-        #[arg(long)]
-        live: bool,
-        /// With --live: simulated seconds per second (0: as fast as possible).
-        #[arg(long, default_value_t = 1.0, requires = "live")]
-        speed: f64,
-        /// With --live: the TCP port (0: any free port, printed).
-        #[arg(long, default_value_t = 8765, requires = "live")]
-        port: u16,
-    },
+    Run(RunArgs),
     /// Run a scenario's `[sweep]`: one CSV row per run, outcome rates in a summary.
     Sweep(sweep::Args),
     /// Validate a scenario (or every run of a sweep) without running it and print what would
@@ -70,6 +42,38 @@ enum Command {
         /// The scenario file (TOML).
         scenario: PathBuf,
     },
+}
+
+/// `gvf-cli run` arguments.
+#[derive(clap::Args)]
+struct RunArgs {
+    /// The scenario file (TOML).
+    scenario: PathBuf,
+    /// The MCAP log to write (default: `<scenario stem>.mcap` in the current directory).
+    #[arg(long, short)]
+    output: Option<PathBuf>,
+    /// Also write the report as JSON here.
+    #[arg(long)]
+    report: Option<PathBuf>,
+    /// Also draw trajectories and φ(t) here (`.svg` or `.png`).
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Exit with status 3 when an objective (O1, O2) fails.
+    #[arg(long)]
+    strict: bool,
+    /// Print nothing but errors.
+    #[arg(long, short)]
+    quiet: bool,
+    /// Also serve the run live over the Foxglove WebSocket protocol on 127.0.0.1 (open it
+    /// in the Foxglove app); the run starts when a client subscribes.
+    #[arg(long)]
+    live: bool,
+    /// With --live: simulated seconds per second (0: as fast as possible).
+    #[arg(long, default_value_t = 1.0, requires = "live", value_parser = live::speed)]
+    speed: f64,
+    /// With --live: the TCP port (0: any free port, printed).
+    #[arg(long, default_value_t = 8765, requires = "live")]
+    port: u16,
 }
 
 /// The largest scenario file read, in bytes: a scenario is a few kB, and `check /dev/zero` must
@@ -93,6 +97,12 @@ fn print_out(text: &str) -> Result<(), ExitCode> {
         })
 }
 
+/// Says `error: {e}` on stderr and returns the exit status `code`.
+fn error(code: u8, e: impl std::fmt::Display) -> ExitCode {
+    say(format_args!("error: {e}"));
+    ExitCode::from(code)
+}
+
 /// Reads at most [`MAX_SCENARIO_BYTES`] of UTF-8 text from `path`.
 fn read_scenario(path: &Path) -> io::Result<String> {
     let mut bytes = Vec::new();
@@ -107,15 +117,14 @@ fn read_scenario(path: &Path) -> io::Result<String> {
     String::from_utf8(bytes).map_err(|_| io::Error::other("not UTF-8 text"))
 }
 
-fn load(path: &Path) -> Result<Scenario, ExitCode> {
-    let text = read_scenario(path).map_err(|e| {
-        say(format_args!("error: {}: cannot read: {e}", path.display()));
-        ExitCode::from(2)
-    })?;
-    Scenario::from_toml(&text).map_err(|e| {
-        say(format_args!("error: {}: {e}", path.display()));
-        ExitCode::from(2)
-    })
+/// Reads `path` and parses it with `parse` (a scenario or a sweep); exit 2 on error.
+fn load<T, E: std::fmt::Display>(
+    path: &Path,
+    parse: impl FnOnce(&str) -> Result<T, E>,
+) -> Result<T, ExitCode> {
+    let text = read_scenario(path)
+        .map_err(|e| error(2, format_args!("{}: cannot read: {e}", path.display())))?;
+    parse(&text).map_err(|e| error(2, format_args!("{}: {e}", path.display())))
 }
 
 fn warn(s: &Scenario) {
@@ -153,127 +162,78 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         // The sweep handles SIGINT itself (it writes the runs that completed).
-        Command::Sweep(args) => Ok(sweep::main(&args)),
+        Command::Sweep(args) => sweep::run(&args),
         Command::Check { scenario } => sweep::check(&scenario).unwrap_or_else(|| check(&scenario)),
-        Command::Run {
-            scenario,
-            output,
-            report,
-            plot,
-            strict,
-            quiet,
-            live,
-            speed,
-            port,
-        } => match live.then(|| live::Live::new(speed, port)).transpose() {
-            Err(e) => {
-                say(format_args!("error: {e}"));
-                Err(ExitCode::from(2))
-            }
-            Ok(live) => run(
-                &scenario,
-                output,
-                report.as_deref(),
-                plot.as_deref(),
-                strict,
-                quiet,
-                live.as_ref(),
-            ),
-        },
+        Command::Run(args) => run(&args),
     };
     result.unwrap_or_else(|code| code)
 }
 
 fn check(scenario: &Path) -> Result<ExitCode, ExitCode> {
-    let s = load(scenario)?;
+    let s = load(scenario, Scenario::from_toml)?;
     warn(&s);
     print_out(&format!("ok: {}\n", summary(&s)))?;
     Ok(ExitCode::SUCCESS)
 }
 
-fn run(
-    scenario: &Path,
-    output: Option<PathBuf>,
-    report: Option<&Path>,
-    plot: Option<&Path>,
-    strict: bool,
-    quiet: bool,
-    live: Option<&live::Live>,
-) -> Result<ExitCode, ExitCode> {
+fn run(a: &RunArgs) -> Result<ExitCode, ExitCode> {
     output::clean_up_on_signals();
-    let s = load(scenario)?;
-    let format = plot.map(plot::Format::parse).transpose().map_err(|e| {
-        say(format_args!("error: {e}"));
-        ExitCode::from(2)
-    })?;
-    let log_path = output.unwrap_or_else(|| {
-        let stem = scenario
+    let s = load(&a.scenario, Scenario::from_toml)?;
+    let plot = a.plot.as_deref();
+    let format = plot
+        .map(plot::Format::parse)
+        .transpose()
+        .map_err(|e| error(2, e))?;
+    let log_path = a.output.clone().unwrap_or_else(|| {
+        let stem = a
+            .scenario
             .file_stem()
             .map_or_else(|| "run".into(), |s| s.to_string_lossy().into_owned());
         PathBuf::from(format!("{stem}.mcap"))
     });
-    let mut outputs = vec![Output {
-        option: "--output",
-        path: &log_path,
-    }];
-    outputs.extend(report.map(|path| Output {
-        option: "--report",
-        path,
-    }));
-    outputs.extend(plot.map(|path| Output {
-        option: "--plot",
-        path,
-    }));
-    output::check(scenario, &outputs).map_err(|e| {
-        say(format_args!("error: {e}"));
-        e.exit_code()
-    })?;
+    let outputs = output::given(&[
+        ("--output", Some(&log_path)),
+        ("--report", a.report.as_deref()),
+        ("--plot", plot),
+    ]);
+    output::check(&a.scenario, &outputs).map_err(OutputError::report)?;
     warn(&s);
 
     let result = gvf_sim::run(&s);
-    let fail = |e: String| {
-        say(format_args!("error: {e}"));
-        ExitCode::from(1)
+    let log = if a.live {
+        live::log_bytes(&s, &result, a.speed, a.port)
+    } else {
+        gvf_sim::log::mcap_bytes(&s, &result).map_err(|e| format!("building the log: {e}"))
     };
-    let log = match live {
-        Some(l) => live::log_bytes(&s, &result, l),
-        None => gvf_sim::log::mcap_bytes(&s, &result).map_err(|e| format!("building the log: {e}")),
-    };
-    let mut files = vec![log.map_err(fail)?];
-    if report.is_some() {
+    let mut files = vec![log.map_err(|e| error(1, e))?];
+    if a.report.is_some() {
         let json = serde_json::to_string_pretty(&result.report).expect("report serialises");
         files.push(format!("{json}\n").into_bytes());
     }
     if let (Some(path), Some(format)) = (plot, format) {
+        let drawn = plot::render(&s, &result, format);
         files.push(
-            plot::render(&s, &result, format)
-                .map_err(|e| fail(format!("{}: cannot draw: {e}", path.display())))?,
+            drawn.map_err(|e| error(1, format_args!("{}: cannot draw: {e}", path.display())))?,
         );
     }
     let size = files[0].len();
+    // The files are in the order of the outputs given.
     let staged: Vec<_> = outputs
         .iter()
         .copied()
         .zip(files.iter().map(Vec::as_slice))
         .collect();
-    output::commit(&staged).map_err(|e| {
-        say(format_args!("error: {e}"));
-        e.exit_code()
-    })?;
-    if !quiet {
+    output::commit(&staged).map_err(OutputError::report)?;
+    if !a.quiet {
         let mut lines = vec![format!("log: {} ({size} bytes)", log_path.display())];
-        lines.extend(
-            outputs[1..]
-                .iter()
-                .map(|o| format!("{}: {}", &o.option[2..], o.path.display())),
-        );
+        lines.extend(output::listed(&outputs[1..]));
         print_out(&format!(
             "{}{}\n",
             result.report.to_text(),
             lines.join("\n")
         ))?;
     }
-    Ok(if strict && !result.report.all_objectives_met() {
+    Ok(if a.strict && !result.report.all_objectives_met() {
         ExitCode::from(3)
     } else {
         ExitCode::SUCCESS

@@ -43,12 +43,13 @@ pub(crate) enum OutputError {
 }
 
 impl OutputError {
-    /// The exit status: 2 for bad usage, 1 for a failure to write.
-    pub(crate) fn exit_code(&self) -> ExitCode {
-        match self {
-            Self::IsScenario(_) | Self::Same(..) => ExitCode::from(2),
-            Self::NotRegular(_) | Self::Io(..) => ExitCode::from(1),
-        }
+    /// Says the error; returns the exit status: 2 for bad usage, 1 for a failure to write.
+    pub(crate) fn report(self) -> ExitCode {
+        let code = match self {
+            Self::IsScenario(_) | Self::Same(..) => 2,
+            Self::NotRegular(_) | Self::Io(..) => 1,
+        };
+        crate::error(code, self)
     }
 }
 
@@ -65,12 +66,30 @@ impl fmt::Display for OutputError {
     }
 }
 
+/// The outputs among `options`, `(option, path)`, that were given.
+pub(crate) fn given<'a>(options: &[(&'static str, Option<&'a Path>)]) -> Vec<Output<'a>> {
+    let output = |&(option, path): &(_, Option<_>)| {
+        Some(Output {
+            option,
+            path: path?,
+        })
+    };
+    options.iter().filter_map(output).collect()
+}
+
+/// A line `report: r.json` for each of `outputs`, for the summary on stdout.
+pub(crate) fn listed<'a>(outputs: &'a [Output<'_>]) -> impl Iterator<Item = String> + 'a {
+    outputs
+        .iter()
+        .map(|o| format!("{}: {}", &o.option[2..], o.path.display()))
+}
+
 fn label(o: &Output<'_>) -> String {
     format!("{} {}", o.option, o.path.display())
 }
 
 /// The directory a file at `path` is in (`.` for a bare name).
-fn directory(path: &Path) -> &Path {
+pub(crate) fn directory(path: &Path) -> &Path {
     path.parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."))

@@ -1,7 +1,7 @@
 //! `gvf-cli sweep`: run a scenario's `[sweep]` on every core, one CSV row per run, a summary
 //! with outcome rates and their 95 % Wilson intervals.
 
-use std::io::{IsTerminal as _, Write as _};
+use std::io::IsTerminal as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -13,7 +13,8 @@ use gvf_sim::sweep::{Outcome, Row, Summary};
 use gvf_sim::{Sweep, log};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::output::{self, Output};
+use crate::output::{self, OutputError};
+use crate::{error, say};
 
 /// Exit status when interrupted (128 + SIGINT).
 const INTERRUPTED: u8 = 130;
@@ -56,11 +57,8 @@ struct Table {
 
 impl Table {
     fn create(path: &Path, header: &[String]) -> std::io::Result<Self> {
-        let dir = path
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        let mut csv = csv::Writer::from_writer(gvf_sim::log::new_temporary(dir)?);
+        let tmp = gvf_sim::log::new_temporary(output::directory(path))?;
+        let mut csv = csv::Writer::from_writer(tmp);
         csv.write_record(header)?;
         Ok(Self { csv })
     }
@@ -82,9 +80,9 @@ impl Table {
     }
 }
 
+/// Says `error: what: e`; exit status 1.
 fn fail(what: &Path, e: impl std::fmt::Display) -> ExitCode {
-    eprintln!("error: {}: {e}", what.display());
-    ExitCode::FAILURE
+    error(1, format_args!("{}: {e}", what.display()))
 }
 
 fn progress(n: u64, quiet: bool) -> ProgressBar {
@@ -124,18 +122,6 @@ fn one_line(s: &Summary) -> String {
     )
 }
 
-/// Reads and parses a sweep file (at most the size of a scenario file); exit 2 on error.
-fn load(path: &Path) -> Result<Sweep, ExitCode> {
-    let text = crate::read_scenario(path).map_err(|e| {
-        crate::say(format_args!("error: {}: cannot read: {e}", path.display()));
-        ExitCode::from(2)
-    })?;
-    Sweep::from_toml(&text).map_err(|e| {
-        crate::say(format_args!("error: {}: {e}", path.display()));
-        ExitCode::from(2)
-    })
-}
-
 /// `gvf-cli check` of a file with a `[sweep]` table: every run validated, none run. `None`
 /// when the file has no `[sweep]` table (or is not TOML: the scenario check says why).
 pub(crate) fn check(path: &Path) -> Option<Result<ExitCode, ExitCode>> {
@@ -144,11 +130,8 @@ pub(crate) fn check(path: &Path) -> Option<Result<ExitCode, ExitCode>> {
 }
 
 fn check_sweep(path: &Path) -> Result<ExitCode, ExitCode> {
-    let sweep = load(path)?;
-    let invalid = |e: gvf_sim::ScenarioError| {
-        crate::say(format_args!("error: {}: {e}", path.display()));
-        ExitCode::from(2)
-    };
+    let sweep = crate::load(path, Sweep::from_toml)?;
+    let invalid = |e: gvf_sim::ScenarioError| error(2, format_args!("{}: {e}", path.display()));
     // Every run is valid or the first invalid one is named; the scenario of run 0 stands for
     // the rest in the description.
     sweep.validate(None).map_err(invalid)?;
@@ -168,83 +151,49 @@ fn check_sweep(path: &Path) -> Result<ExitCode, ExitCode> {
 }
 
 /// Runs the sweep.
-pub(crate) fn main(a: &Args) -> ExitCode {
-    let sweep = match load(&a.file) {
-        Ok(s) => s,
-        Err(code) => return code,
-    };
-    let plot = match a
+pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
+    let sweep = crate::load(&a.file, Sweep::from_toml)?;
+    let format = a.plot.as_deref().map(crate::plot::Format::parse);
+    let plot = a
         .plot
         .as_deref()
-        .map(crate::plot::Format::parse)
-        .transpose()
-    {
-        Ok(p) => a.plot.as_deref().zip(p),
-        Err(e) => {
-            eprintln!("error: {e}");
-            return ExitCode::from(2);
-        }
-    };
+        .zip(format.transpose().map_err(|e| error(2, e))?);
     // Bad output paths are refused before any work (the sweep file itself, twice the same
     // file, a FIFO or a device).
-    let mut outputs = vec![Output {
-        option: "--out",
-        path: &a.out,
-    }];
-    outputs.extend(a.summary.as_deref().map(|path| Output {
-        option: "--summary",
-        path,
-    }));
-    outputs.extend(a.plot.as_deref().map(|path| Output {
-        option: "--plot",
-        path,
-    }));
-    if let Err(e) = output::check(&a.file, &outputs) {
-        eprintln!("error: {e}");
-        return e.exit_code();
-    }
-    let pool = match rayon::ThreadPoolBuilder::new()
+    let outputs = output::given(&[
+        ("--out", Some(&a.out)),
+        ("--summary", a.summary.as_deref()),
+        ("--plot", a.plot.as_deref()),
+    ]);
+    output::check(&a.file, &outputs).map_err(OutputError::report)?;
+    let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(a.threads.map_or(0, usize::from))
         .build()
-    {
-        Ok(p) => p,
-        Err(e) => return fail(Path::new("--threads"), e),
-    };
+        .map_err(|e| fail(Path::new("--threads"), e))?;
     let cancel = Arc::new(AtomicBool::new(false));
-    {
-        let cancel = Arc::clone(&cancel);
-        if let Err(e) = ctrlc::set_handler(move || cancel.store(true, Ordering::Relaxed)) {
-            return fail(Path::new("SIGINT handler"), e);
-        }
-    }
+    let flag = Arc::clone(&cancel);
+    ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed))
+        .map_err(|e| fail(Path::new("SIGINT handler"), e))?;
     let n = sweep.len();
+    let invalid = |e: gvf_sim::ScenarioError| error(2, format_args!("{}: {e}", a.file.display()));
     // Every run is checked before any runs.
-    let checked = match pool.install(|| sweep.validate(Some(&cancel))) {
-        Ok(checked) => checked,
-        Err(e) => {
-            eprintln!("error: {}: {e}", a.file.display());
-            return ExitCode::from(2);
-        }
-    };
+    let checked = pool
+        .install(|| sweep.validate(Some(&cancel)))
+        .map_err(invalid)?;
     if checked && !a.quiet {
-        eprintln!(
+        say(format_args!(
             "{}: {n} runs checked, running on {} threads",
             sweep.name(),
             pool.current_num_threads()
-        );
+        ));
     }
-    let mut figure = match plot.map(|_| SweepFigure::new(&sweep)).transpose() {
-        Ok(f) => f,
-        Err(e) => {
-            eprintln!("error: {}: {e}", a.file.display());
-            return ExitCode::from(2);
-        }
-    };
+    let mut figure = plot
+        .map(|_| SweepFigure::new(&sweep))
+        .transpose()
+        .map_err(invalid)?;
     let header: Vec<String> = sweep.columns().into_iter().map(|c| c.name).collect();
-    let mut table = match Table::create(&a.out, &header) {
-        Ok(t) => t,
-        Err(e) => return fail(&a.out, format!("cannot write: {e}")),
-    };
+    let cannot_write = |e| fail(&a.out, format_args!("cannot write: {e}"));
+    let mut table = Table::create(&a.out, &header).map_err(cannot_write)?;
     let bar = progress(n, a.quiet);
     bar.set_prefix(sweep.name().to_string());
     let started = Instant::now();
@@ -270,85 +219,65 @@ pub(crate) fn main(a: &Args) -> ExitCode {
         })
     });
     bar.finish_and_clear();
-    let complete = match complete {
-        Ok(c) => c && checked,
-        Err(e) => {
-            eprintln!("error: {}: {e}", a.file.display());
-            return ExitCode::FAILURE;
-        }
-    };
+    let complete = complete.map_err(|e| fail(&a.file, e))? && checked;
     let elapsed = started.elapsed().as_secs_f64();
     if let Some(e) = write_error {
-        return fail(&a.out, format!("cannot write: {e}"));
+        return Err(cannot_write(e));
     }
-    // Drawn before anything is written, and written after the summary.
+    // Drawn before anything is written, and written after the table.
     let drawn = match (&figure, plot) {
-        (Some(f), Some((path, format))) => match crate::plot::sweep::render(f, format) {
-            Ok(bytes) => Some((path, bytes)),
-            Err(e) => return fail(path, format!("cannot draw: {e}")),
-        },
+        (Some(f), Some((path, format))) => Some(
+            crate::plot::sweep::render(f, format)
+                .map_err(|e| fail(path, format_args!("cannot draw: {e}")))?,
+        ),
         _ => None,
     };
-    if let Err(e) = table.persist(&a.out) {
-        return fail(&a.out, format!("cannot write: {e}"));
-    }
+    table.persist(&a.out).map_err(cannot_write)?;
     let summary = sweep.summary(&acc);
-    if let Some(path) = &a.summary {
+    let json = a.summary.as_ref().map(|_| {
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
-        let file = crate::output::Output {
-            option: "--summary",
-            path,
-        };
-        if let Err(e) = crate::output::commit(&[(file, format!("{json}\n").as_bytes())]) {
-            eprintln!("error: {e}");
-            return e.exit_code();
-        }
-    }
-    let plot_file = |path| Output {
-        option: "--plot",
-        path,
-    };
-    if let Some((path, bytes)) = &drawn
-        && let Err(e) = output::commit(&[(plot_file(path), bytes)])
-    {
-        eprintln!("error: {e}");
-        return e.exit_code();
-    }
+        format!("{json}\n").into_bytes()
+    });
+    // The summary and the plot, in the order of the outputs given after the table.
+    let files: Vec<_> = outputs[1..]
+        .iter()
+        .copied()
+        .zip([json.as_deref(), drawn.as_deref()].into_iter().flatten())
+        .collect();
+    output::commit(&files).map_err(OutputError::report)?;
     if !complete {
-        eprintln!(
+        say(format_args!(
             "interrupted: {} of {n} runs completed and written to {}",
             acc.completed(),
             a.out.display()
-        );
-        return ExitCode::from(INTERRUPTED);
+        ));
+        return Ok(ExitCode::from(INTERRUPTED));
     }
-    if let Some(dir) = &a.log_failures
-        && let Err(code) = write_logs(&sweep, &failures, dir, &cancel)
-    {
-        return code;
+    if let Some(dir) = &a.log_failures {
+        write_logs(&sweep, &failures, dir, &cancel)?;
     }
     if !a.quiet {
-        let mut out = std::io::stdout().lock();
-        let _ = writeln!(
-            out,
-            "{}: {n} runs in {elapsed:.2} s ({:.0} runs/s, {} threads): {}",
-            sweep.name(),
-            n as f64 / elapsed.max(1e-9),
-            pool.current_num_threads(),
-            one_line(&summary)
-        );
-        let _ = writeln!(out, "table: {}", a.out.display());
-        if let Some(p) = &a.summary {
-            let _ = writeln!(out, "summary: {}", p.display());
-        }
-        if let Some((p, _)) = &drawn {
-            let _ = writeln!(out, "plot: {}", p.display());
-        }
+        let mut lines = vec![
+            format!(
+                "{}: {n} runs in {elapsed:.2} s ({:.0} runs/s, {} threads): {}",
+                sweep.name(),
+                n as f64 / elapsed.max(1e-9),
+                pool.current_num_threads(),
+                one_line(&summary)
+            ),
+            format!("table: {}", a.out.display()),
+        ];
+        lines.extend(output::listed(&outputs[1..]));
         if let Some(d) = &a.log_failures {
-            let _ = writeln!(out, "logs: {} run(s) in {}", failures.len(), d.display());
+            lines.push(format!(
+                "logs: {} run(s) in {}",
+                failures.len(),
+                d.display()
+            ));
         }
+        crate::print_out(&(lines.join("\n") + "\n"))?;
     }
-    ExitCode::SUCCESS
+    Ok(ExitCode::SUCCESS)
 }
 
 /// Re-runs `runs` with signals and writes their MCAP logs into `dir`.
@@ -358,7 +287,7 @@ fn write_logs(
     dir: &Path,
     cancel: &AtomicBool,
 ) -> Result<(), ExitCode> {
-    std::fs::create_dir_all(dir).map_err(|e| fail(dir, format!("cannot create: {e}")))?;
+    std::fs::create_dir_all(dir).map_err(|e| fail(dir, format_args!("cannot create: {e}")))?;
     for &i in runs {
         let s = sweep.scenario(i).map_err(|e| fail(dir, e))?;
         let Some(result) = gvf_sim::run_with(
@@ -368,7 +297,7 @@ fn write_logs(
                 cancel: Some(cancel),
             },
         ) else {
-            eprintln!("interrupted while writing the logs");
+            say("interrupted while writing the logs");
             return Err(ExitCode::from(INTERRUPTED));
         };
         let width = sweep.len().saturating_sub(1).to_string().len();

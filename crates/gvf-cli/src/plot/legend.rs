@@ -4,7 +4,7 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::{FONT, INK, MARGIN};
+use super::{Drawn, FONT, Failed, INK, MARGIN};
 
 /// Half the side of the square marking a `hybrid` mode switch, layout pixels.
 pub(super) const SQUARE: i32 = 4;
@@ -35,85 +35,57 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     entries: &[LegendEntry],
     k: u32,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+) -> Drawn<DB> {
     let style = TextStyle::from((FONT, 14 * k).into_font()).color(&INK);
     let ki = k as i32;
     let (x0, mut y) = (6 * ki, (MARGIN as i32 + 6) * ki);
     let (kx0, kx1) = (x0, x0 + 34 * ki);
     let max_w = area.dim_in_pixel().0 as i32 - (kx1 + 8 * ki) - 4 * ki;
     for e in entries {
-        let cy = y + 9 * ki;
+        // The key's centre.
+        let (x, cy) = (i32::midpoint(kx0, kx1), y + 9 * ki);
+        let line = vec![(kx0, cy), (kx1, cy)];
         match e.key {
-            Key::Gap => {
-                if e.label.is_empty() {
-                    y += 10 * ki;
-                } else {
-                    area.draw_text(
-                        &fit(area, &e.label, &style, max_w + 40 * ki)?,
-                        &style,
-                        (x0, y + 2 * ki),
-                    )?;
-                    y += 24 * ki;
-                }
+            Key::Gap if e.label.is_empty() => {
+                y += 10 * ki;
                 continue;
             }
-            Key::Line(c, w) => area.draw(&PathElement::new(
-                vec![(kx0, cy), (kx1, cy)],
-                c.stroke_width(w * k),
-            ))?,
-            Key::Dashed(c, w) => area.draw(&DashedPathElement::new(
-                vec![(kx0, cy), (kx1, cy)],
-                6 * k,
-                4 * k,
-                c.stroke_width(w * k),
-            ))?,
-            Key::VLine(c) => area.draw(&PathElement::new(
-                vec![
-                    (i32::midpoint(kx0, kx1), cy - 9 * ki),
-                    (i32::midpoint(kx0, kx1), cy + 9 * ki),
-                ],
-                c.stroke_width(k),
-            ))?,
+            Key::Gap => {
+                let label = fit(area, &e.label, &style, max_w + 40 * ki)?;
+                area.draw_text(&label, &style, (x0, y + 2 * ki))?;
+                y += 24 * ki;
+                continue;
+            }
+            Key::Line(c, w) => area.draw(&PathElement::new(line, c.stroke_width(w * k)))?,
+            Key::Dashed(c, w) => {
+                area.draw(&DashedPathElement::new(
+                    line,
+                    6 * k,
+                    4 * k,
+                    c.stroke_width(w * k),
+                ))?;
+            }
+            Key::VLine(c) => {
+                let line = vec![(x, cy - 9 * ki), (x, cy + 9 * ki)];
+                area.draw(&PathElement::new(line, c.stroke_width(k)))?;
+            }
             Key::Patch(c) => {
-                area.draw(&Rectangle::new(
-                    [(kx0 + 4 * ki, cy - 8 * ki), (kx1 - 4 * ki, cy + 8 * ki)],
-                    c.filled(),
-                ))?;
+                let corners = [(kx0 + 4 * ki, cy - 8 * ki), (kx1 - 4 * ki, cy + 8 * ki)];
+                area.draw(&Rectangle::new(corners, c.filled()))?;
             }
-            Key::Ring(c) => {
-                area.draw(&Circle::new(
-                    (i32::midpoint(kx0, kx1), cy),
-                    7 * k,
-                    c.stroke_width(3 * k),
-                ))?;
-            }
-            Key::Dot(c) => area.draw(&Circle::new(
-                (i32::midpoint(kx0, kx1), cy),
-                5 * k,
-                c.filled(),
-            ))?,
-            Key::Triangle(c) => area.draw(&TriangleMarker::new(
-                (i32::midpoint(kx0, kx1), cy),
-                7 * k,
-                c.filled(),
-            ))?,
+            Key::Ring(c) => area.draw(&Circle::new((x, cy), 7 * k, c.stroke_width(3 * k)))?,
+            Key::Dot(c) => area.draw(&Circle::new((x, cy), 5 * k, c.filled()))?,
+            Key::Triangle(c) => area.draw(&TriangleMarker::new((x, cy), 7 * k, c.filled()))?,
             Key::Square(c) => {
-                let (x, r) = (i32::midpoint(kx0, kx1), SQUARE * ki);
+                let r = SQUARE * ki;
                 let corners = [(x - r, cy - r), (x + r, cy + r)];
                 area.draw(&Rectangle::new(corners, WHITE.filled()))?;
                 area.draw(&Rectangle::new(corners, c.stroke_width(2 * k)))?;
             }
-            Key::Cross(c) => area.draw(&Cross::new(
-                (i32::midpoint(kx0, kx1), cy),
-                5 * k,
-                c.stroke_width(2 * k),
-            ))?,
+            Key::Cross(c) => area.draw(&Cross::new((x, cy), 5 * k, c.stroke_width(2 * k)))?,
         }
-        area.draw_text(
-            &fit(area, &e.label, &style, max_w)?,
-            &style,
-            (kx1 + 8 * ki, y + 2 * ki),
-        )?;
+        let label = fit(area, &e.label, &style, max_w)?;
+        area.draw_text(&label, &style, (kx1 + 8 * ki, y + 2 * ki))?;
         y += 24 * ki;
     }
     Ok(())
@@ -128,7 +100,7 @@ fn fit<DB: DrawingBackend>(
     text: &str,
     style: &TextStyle,
     max_w: i32,
-) -> Result<String, DrawingAreaErrorKind<DB::ErrorType>> {
+) -> Result<String, Failed<DB>> {
     let fits = |s: &str| {
         area.estimate_text_size(s, style)
             .map(|(w, _)| w as i32 <= max_w)
@@ -152,16 +124,11 @@ fn fit<DB: DrawingBackend>(
     Ok(shortened(lo))
 }
 
-/// Blends a translucent colour over white into an opaque one (for legend patches).
-pub(super) trait OverWhite {
-    fn into_rgb_over_white(self) -> RGBColor;
-}
-impl OverWhite for RGBAColor {
-    fn into_rgb_over_white(self) -> RGBColor {
-        let RGBAColor(r, g, b, a) = self;
-        let mix = |c: u8| (f64::from(c) * a + 255.0 * (1.0 - a)).round() as u8;
-        RGBColor(mix(r), mix(g), mix(b))
-    }
+/// A translucent colour blended over white into an opaque one (for legend patches).
+pub(super) fn over_white(c: RGBAColor) -> RGBColor {
+    let RGBAColor(r, g, b, a) = c;
+    let mix = |c: u8| (f64::from(c) * a + 255.0 * (1.0 - a)).round() as u8;
+    RGBColor(mix(r), mix(g), mix(b))
 }
 
 /// An entry (a `Key::Gap` with an empty label is a small vertical space).

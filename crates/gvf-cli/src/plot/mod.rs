@@ -21,7 +21,9 @@ use std::sync::OnceLock;
 
 use gvf_sim::figure::{Figure, Point};
 use gvf_sim::{RunResult, Scenario};
+use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
+use plotters::coord::ranged1d::{AsRangedCoord, Ranged};
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
@@ -95,14 +97,82 @@ const Y_LABEL_AREA: u32 = 72;
 const MIN_PLOT_H: f64 = 420.0;
 const MAX_PLOT_H: f64 = 1000.0;
 
-/// Something drawn at a size in layout pixels, `k` device pixels each.
+/// A failure to draw on a plotters backend `DB`.
+type Failed<DB> = DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>;
+/// What drawing on `DB` gives.
+type Drawn<DB> = Result<(), Failed<DB>>;
+
+/// A figure laid out: a title block over its charts, with their legends in a column on the
+/// right. Sizes in layout pixels, `k` device pixels each.
 trait Drawing {
     /// The size, layout pixels.
     fn size(&self) -> (u32, u32);
-    /// Draws on `root`, `k` device pixels per layout pixel.
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, k: u32) -> Result<(), String>
-    where
-        DB::ErrorType: 'static;
+    /// The title's pieces, each with its colour, and the subtitle.
+    fn title(&self) -> (Vec<(String, RGBColor)>, String);
+    /// Draws the charts on `charts` and their legends on `legend`, the column on their right.
+    fn draw<DB: DrawingBackend>(
+        &self,
+        charts: &DrawingArea<DB, Shift>,
+        legend: &DrawingArea<DB, Shift>,
+        k: u32,
+    ) -> Drawn<DB>;
+}
+
+/// Draws `d` on `root`: a white page, the title block, the charts and the legend column.
+fn draw_page<DB: DrawingBackend>(
+    d: &impl Drawing,
+    root: &DrawingArea<DB, Shift>,
+    k: u32,
+) -> Drawn<DB> {
+    root.fill(&WHITE)?;
+    let (title, body) = root.split_vertically(TITLE_H * k);
+    let (pieces, subtitle) = d.title();
+    draw_title(&title, &pieces, &subtitle, k)?;
+    let (charts, legend) = body.split_horizontally(body.dim_in_pixel().0 - LEGEND_W * k);
+    d.draw(&charts, &legend, k)
+}
+
+/// A chart over the ranges `X × Y`.
+type Chart<'a, DB, X, Y> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<<X as AsRangedCoord>::CoordDescType, <Y as AsRangedCoord>::CoordDescType>,
+>;
+
+/// A chart on `area` over `x × y` with the figure's margins (`top`: the top one) and label
+/// areas.
+fn chart<DB: DrawingBackend, X: AsRangedCoord, Y: AsRangedCoord>(
+    area: &DrawingArea<DB, Shift>,
+    (x, y): (X, Y),
+    top: u32,
+    k: u32,
+) -> Result<Chart<'_, DB, X, Y>, Failed<DB>> {
+    ChartBuilder::on(area)
+        .margin(MARGIN * k)
+        .margin_top(top * k)
+        .x_label_area_size(X_LABEL_AREA * k)
+        .y_label_area_size(Y_LABEL_AREA * k)
+        .build_cartesian_2d(x, y)
+}
+
+/// The grid of a chart in the figure's style: tick labels as [`tick`] at `size` pixels, axis
+/// descriptions at `desc_size`.
+fn grid<'m, 'a, 'b, X, Y, DB>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+    (size, desc_size): (u32, u32),
+    k: u32,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+    DB: DrawingBackend,
+{
+    mesh.x_label_formatter(&tick_label)
+        .y_label_formatter(&tick_label)
+        .label_style((FONT, size * k))
+        .axis_desc_style((FONT, desc_size * k))
+        .light_line_style(GRID_LIGHT)
+        .bold_line_style(GRID_BOLD)
 }
 
 /// Renders the figure of a run into the bytes of a file of `format`.
@@ -126,29 +196,8 @@ struct RunPlot {
 
 impl RunPlot {
     fn new(fig: Figure) -> Self {
-        let (xr, yr, plot_h) = fig.bounds.equal_aspect(
-            f64::from(WIDTH - LEGEND_W - 2 * MARGIN - Y_LABEL_AREA),
-            (MIN_PLOT_H, MAX_PLOT_H),
-        );
-        let top_h = plot_h + 2 * MARGIN + X_LABEL_AREA;
+        let (xr, yr, top_h) = world::world_box(&fig.bounds);
         Self { fig, top_h, xr, yr }
-    }
-
-    /// The title: the scenario's name and each vehicle's verdicts, each piece with its colour.
-    fn title(&self) -> Vec<(String, RGBColor)> {
-        let verdict = |o: &str, pass: bool| {
-            let (word, colour) = if pass { ("PASS", PASS) } else { ("FAIL", FAIL) };
-            (format!("{o} {word}"), colour)
-        };
-        let mut pieces = vec![(self.fig.title.clone(), INK)];
-        for (i, v) in self.fig.vehicles.iter().enumerate() {
-            let sep = if i == 0 { "   —   " } else { ";   " };
-            pieces.push((format!("{sep}{}: ", v.name), INK));
-            pieces.push(verdict("O1", v.o1));
-            pieces.push((", ".to_string(), INK));
-            pieces.push(verdict("O2", v.o2));
-        }
-        pieces
     }
 }
 
@@ -158,7 +207,7 @@ fn draw_title<DB: DrawingBackend>(
     pieces: &[(String, RGBColor)],
     subtitle: &str,
     k: u32,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+) -> Drawn<DB> {
     let ki = k as i32;
     let big = TextStyle::from((FONT, 26 * k).into_font()).color(&INK);
     let small = TextStyle::from((FONT, 15 * k).into_font()).color(&TARGET_INK);
@@ -181,23 +230,35 @@ impl Drawing for RunPlot {
         (WIDTH, TITLE_H + self.top_h + BOTTOM_H)
     }
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, k: u32) -> Result<(), String>
-    where
-        DB::ErrorType: 'static,
-    {
-        let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("drawing the plot: {e}");
-        root.fill(&WHITE).map_err(e)?;
-        let (title, rest) = root.split_vertically(TITLE_H * k);
-        let (top, bottom) = rest.split_vertically(self.top_h * k);
-        draw_title(&title, &self.title(), &self.fig.subtitle, k).map_err(e)?;
-        let chart_w = top.dim_in_pixel().0 - LEGEND_W * k;
-        let (top_chart, top_legend) = top.split_horizontally(chart_w);
-        self.draw_world(&top_chart, k).map_err(e)?;
-        draw_legend(&top_legend, &self.world_legend(), k).map_err(e)?;
-        let (bottom_chart, bottom_legend) = bottom.split_horizontally(chart_w);
-        self.draw_phi(&bottom_chart, k).map_err(e)?;
-        draw_legend(&bottom_legend, &self.phi_legend(), k).map_err(e)?;
-        Ok(())
+    /// The scenario's name and each vehicle's verdicts, each piece with its colour.
+    fn title(&self) -> (Vec<(String, RGBColor)>, String) {
+        let verdict = |o: &str, pass: bool| {
+            let (word, colour) = if pass { ("PASS", PASS) } else { ("FAIL", FAIL) };
+            (format!("{o} {word}"), colour)
+        };
+        let mut pieces = vec![(self.fig.title.clone(), INK)];
+        for (i, v) in self.fig.vehicles.iter().enumerate() {
+            let sep = if i == 0 { "   —   " } else { ";   " };
+            pieces.push((format!("{sep}{}: ", v.name), INK));
+            pieces.push(verdict("O1", v.o1));
+            pieces.push((", ".to_string(), INK));
+            pieces.push(verdict("O2", v.o2));
+        }
+        (pieces, self.fig.subtitle.clone())
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        charts: &DrawingArea<DB, Shift>,
+        legend: &DrawingArea<DB, Shift>,
+        k: u32,
+    ) -> Drawn<DB> {
+        let (top, bottom) = charts.split_vertically(self.top_h * k);
+        let (top_legend, bottom_legend) = legend.split_vertically(self.top_h * k);
+        self.draw_world(&top, k)?;
+        draw_legend(&top_legend, &self.world_legend(), k)?;
+        self.draw_phi(&bottom, k)?;
+        draw_legend(&bottom_legend, &self.phi_legend(), k)
     }
 }
 
@@ -208,6 +269,12 @@ fn tick(v: f64) -> String {
     }
     let s = format!("{v:.4}");
     s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+/// [`tick`] as a plotters label formatter.
+#[allow(clippy::trivially_copy_pass_by_ref)] // the formatter's signature
+fn tick_label(v: &f64) -> String {
+    tick(*v)
 }
 
 #[cfg(test)]

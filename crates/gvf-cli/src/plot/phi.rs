@@ -6,27 +6,19 @@ use gvf_sim::sample::Region;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::legend::{Key, LegendEntry, OverWhite as _, entry};
-use super::{
-    FONT, GRID_BOLD, GRID_LIGHT, MARGIN, REACTIVE, REPULSIVE, RunPlot, TARGET_INK, X_LABEL_AREA,
-    Y_LABEL_AREA, tick, vehicle_colour,
-};
+use super::legend::{Key, LegendEntry, entry, over_white};
+use super::{Drawn, FONT, REACTIVE, REPULSIVE, RunPlot, TARGET_INK, chart, grid, vehicle_colour};
 
 impl RunPlot {
     pub(super) fn draw_phi<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
         k: u32,
-    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    ) -> Drawn<DB> {
         let (f, ki) = (&self.fig, k as i32);
         let (lo, hi) = self.phi_range();
         let t1 = if f.duration > 0.0 { f.duration } else { 1.0 };
-        let mut chart = ChartBuilder::on(area)
-            .margin(MARGIN * k)
-            .margin_top(6 * k)
-            .x_label_area_size(X_LABEL_AREA * k)
-            .y_label_area_size(Y_LABEL_AREA * k)
-            .build_cartesian_2d(0.0..t1, (lo..hi).log_scale())?;
+        let mut chart = chart(area, (0.0..t1, (lo..hi).log_scale()), 6, k)?;
         // Background: time inside a reactive / repulsive area (one vehicle only: with several
         // it would be ambiguous).
         if let [v] = f.vehicles.as_slice() {
@@ -39,16 +31,10 @@ impl RunPlot {
                 chart.draw_series([Rectangle::new([(s.t0, lo), (s.t1, hi)], style.filled())])?;
             }
         }
-        chart
-            .configure_mesh()
+        grid(&mut chart.configure_mesh(), (15, 17), k)
             .x_desc("t (s)")
-            .x_label_formatter(&|v| tick(*v))
             .y_desc("|φ|,  distance (m)")
             .y_label_formatter(&|v| decade_label(*v))
-            .label_style((FONT, 15 * k))
-            .axis_desc_style((FONT, 17 * k))
-            .light_line_style(GRID_LIGHT)
-            .bold_line_style(GRID_BOLD)
             .draw()?;
         let (pw, _) = chart.plotting_area().dim_in_pixel();
         let spp = t1 / f64::from(pw.max(1));
@@ -60,40 +46,31 @@ impl RunPlot {
         ))?;
         for (i, v) in f.vehicles.iter().enumerate() {
             let colour = vehicle_colour(i);
-            let clamp = |x: f64| x.abs().clamp(lo, hi);
-            let phi: Vec<Point> =
-                v.t.iter()
-                    .zip(&v.phi)
-                    .filter(|(t, p)| t.is_finite() && p.is_finite())
-                    .map(|(&t, &p)| (t, clamp(p)))
-                    .collect();
-            let dist: Vec<Point> =
-                v.t.iter()
-                    .zip(&v.distance)
-                    .filter(|(t, d)| t.is_finite() && d.is_finite())
-                    .map(|(&t, &d)| (t, clamp(d)))
-                    .collect();
-            chart.draw_series([PathElement::new(
-                thin_log(&phi, spp),
-                colour.stroke_width(2 * k),
-            )])?;
+            // The finite samples of `values`, clamped into the axis and thinned to its pixels.
+            let series = |values: &[f64]| {
+                let pts: Vec<Point> =
+                    v.t.iter()
+                        .zip(values)
+                        .filter(|(t, x)| t.is_finite() && x.is_finite())
+                        .map(|(&t, &x)| (t, x.abs().clamp(lo, hi)))
+                        .collect();
+                thin_log(&pts, spp)
+            };
+            let phi = PathElement::new(series(&v.phi), colour.stroke_width(2 * k));
+            chart.draw_series([phi])?;
+            let style = colour.mix(0.8).stroke_width(2 * k);
             chart.draw_series(DashedLineSeries::new(
-                thin_log(&dist, spp),
+                series(&v.distance),
                 6 * k,
                 4 * k,
-                colour.mix(0.8).stroke_width(2 * k),
+                style,
             ))?;
             if let Some(tc) = v.convergence_time {
-                chart.draw_series([PathElement::new(
-                    vec![(tc, lo), (tc, hi)],
-                    colour.mix(0.7).stroke_width(k),
-                )])?;
-                chart.draw_series([EmptyElement::at((tc, hi))
-                    + Text::new(
-                        "converged",
-                        (4 * ki, 4 * ki),
-                        TextStyle::from((FONT, 13 * k).into_font()).color(&colour),
-                    )])?;
+                let style = colour.mix(0.7).stroke_width(k);
+                chart.draw_series([PathElement::new(vec![(tc, lo), (tc, hi)], style)])?;
+                let style = TextStyle::from((FONT, 13 * k).into_font()).color(&colour);
+                let text = Text::new("converged", (4 * ki, 4 * ki), style);
+                chart.draw_series([EmptyElement::at((tc, hi)) + text])?;
             }
         }
         Ok(())
@@ -122,7 +99,7 @@ impl RunPlot {
                 (Region::Repulsive, REPULSIVE.mix(0.35), "repulsive"),
             ] {
                 if v.inside.iter().any(|s| s.region == region) {
-                    let key = Key::Patch(colour.into_rgb_over_white());
+                    let key = Key::Patch(over_white(colour));
                     out.push(entry(format!("inside a {what} area"), key));
                 }
             }
@@ -130,25 +107,22 @@ impl RunPlot {
         out
     }
 
-    /// The log axis range of `|φ|` and the distance: whole decades around the data.
+    /// The log axis range of `|φ|` and the distance: whole decades around the data and the
+    /// tolerance.
     fn phi_range(&self) -> (f64, f64) {
         let f = &self.fig;
-        let mut lo = f64::INFINITY;
-        let mut hi = 0.0_f64;
-        for v in &f.vehicles {
-            for &x in v.phi.iter().chain(&v.distance) {
-                let a = x.abs();
-                if a.is_finite() && a > 0.0 {
-                    lo = lo.min(a);
-                    hi = hi.max(a);
-                }
-            }
-        }
-        if f.tolerance.is_finite() && f.tolerance > 0.0 {
-            lo = lo.min(f.tolerance);
-            hi = hi.max(f.tolerance);
-        }
-        if hi <= 0.0 || !hi.is_finite() || !lo.is_finite() {
+        let values = f
+            .vehicles
+            .iter()
+            .flat_map(|v| v.phi.iter().chain(&v.distance));
+        let (lo, hi) = values
+            .chain([&f.tolerance])
+            .map(|x| x.abs())
+            .filter(|a| a.is_finite() && *a > 0.0)
+            .fold((f64::INFINITY, 0.0_f64), |(lo, hi), a| {
+                (lo.min(a), hi.max(a))
+            });
+        if hi <= 0.0 {
             return (1e-3, 1.0);
         }
         let hi = 10_f64.powf(hi.log10().ceil().max(lo.log10().floor() + 1.0));

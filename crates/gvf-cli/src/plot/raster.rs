@@ -4,7 +4,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::{Drawing, register_font};
+use super::{Drawing, draw_page, register_font};
 
 /// Output formats, by file extension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,9 +45,9 @@ pub(super) fn render(d: &impl Drawing, format: Format) -> Result<Vec<u8>, String
             let mut text = String::new();
             {
                 let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
-                d.draw(&root, 1)?;
-                root.present()
-                    .map_err(|e| format!("drawing the plot: {e}"))?;
+                draw_page(d, &root, 1)
+                    .and_then(|()| root.present())
+                    .map_err(drawing)?;
             }
             Ok(text.into_bytes())
         }
@@ -58,13 +58,17 @@ pub(super) fn render(d: &impl Drawing, format: Format) -> Result<Vec<u8>, String
             let mut big = vec![0_u8; bw as usize * bh as usize * 3];
             {
                 let root = BitMapBackend::with_buffer(&mut big, (bw, bh)).into_drawing_area();
-                d.draw(&root, SUPERSAMPLE)?;
-                root.present()
-                    .map_err(|e| format!("drawing the plot: {e}"))?;
+                draw_page(d, &root, SUPERSAMPLE)
+                    .and_then(|()| root.present())
+                    .map_err(drawing)?;
             }
             encode_png(&downsample(&big, w, h, SUPERSAMPLE), w, h)
         }
     }
+}
+
+fn drawing(e: impl std::fmt::Display) -> String {
+    format!("drawing the plot: {e}")
 }
 
 /// Supersampling factor of the PNG.
@@ -98,14 +102,11 @@ fn encode_png(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, String> {
     enc.set_color(png::ColorType::Rgb);
     enc.set_depth(png::BitDepth::Eight);
     enc.set_compression(png::Compression::Best);
-    let mut writer = enc
-        .write_header()
-        .map_err(|e| format!("encoding the PNG: {e}"))?;
-    writer
-        .write_image_data(rgb)
-        .map_err(|e| format!("encoding the PNG: {e}"))?;
-    writer
-        .finish()
+    enc.write_header()
+        .and_then(|mut writer| {
+            writer.write_image_data(rgb)?;
+            writer.finish()
+        })
         .map_err(|e| format!("encoding the PNG: {e}"))?;
     Ok(out)
 }

@@ -1,16 +1,16 @@
 //! The plot of a sweep: the outcome map of a start sweep, or each metric against the varied
 //! parameter, from [`gvf_sim::figure::SweepFigure`].
 
-use gvf_sim::figure::{METRICS, ParameterRun, Point, Start, SweepFigure, SweepView};
+use gvf_sim::figure::{METRICS, ParameterRun, Point, Start, SweepFigure, SweepView, number};
 use gvf_sim::sweep::{Level, Outcome};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::legend::{Key, LegendEntry, draw_legend, entry};
-use super::world::{draw_obstacles, draw_path, obstacle_legend, world_chart};
+use super::world::{draw_obstacles, draw_path, obstacle_legend, world_box, world_chart};
 use super::{
-    Drawing, FONT, GRID_BOLD, GRID_LIGHT, INK, LEGEND_W, MARGIN, MAX_PLOT_H, MIN_PLOT_H, PATH_INK,
-    REACTIVE, REPULSIVE, TITLE_H, WIDTH, X_LABEL_AREA, Y_LABEL_AREA, draw_title, raster, tick,
+    Drawing, Drawn, FONT, INK, PATH_INK, REACTIVE, REPULSIVE, TITLE_H, WIDTH, X_LABEL_AREA, chart,
+    grid, raster, tick,
 };
 
 /// Height of one metric's panel, layout pixels.
@@ -51,14 +51,6 @@ enum XAxis {
     Categories(Vec<Level>),
     /// A numeric axis over `lo..hi`.
     Numeric(f64, f64),
-}
-
-fn number(l: &Level) -> Option<f64> {
-    match l {
-        Level::Float(x) => Some(*x),
-        Level::Int(i) => Some(*i as f64),
-        _ => None,
-    }
 }
 
 impl XAxis {
@@ -122,39 +114,17 @@ impl XAxis {
 /// A sweep's figure laid out.
 struct SweepPlot<'a> {
     fig: &'a SweepFigure,
-    /// The map's world box and plot height, when it is a map.
+    /// The map's world box and panel height, when it is a map.
     map: Option<(Point, Point, u32)>,
 }
 
 impl<'a> SweepPlot<'a> {
     fn new(fig: &'a SweepFigure) -> Self {
         let map = match &fig.view {
-            SweepView::Map { bounds, .. } => Some(bounds.equal_aspect(
-                f64::from(WIDTH - LEGEND_W - 2 * MARGIN - Y_LABEL_AREA),
-                (MIN_PLOT_H, MAX_PLOT_H),
-            )),
+            SweepView::Map { bounds, .. } => Some(world_box(bounds)),
             SweepView::Parameter { .. } => None,
         };
         Self { fig, map }
-    }
-
-    fn title(&self) -> (Vec<(String, RGBColor)>, String) {
-        let f = &self.fig;
-        let (what, others) = match &f.view {
-            SweepView::Map { .. } => ("outcome of each start".to_string(), String::new()),
-            SweepView::Parameter { key, others, .. } => (
-                format!("metrics against {key}"),
-                if others.is_empty() {
-                    String::new()
-                } else {
-                    format!("; also varied: {}", others.join(", "))
-                },
-            ),
-        };
-        let pieces = vec![(f.title.clone(), INK), (format!("   —   {what}"), INK)];
-        let done = f.completed();
-        let sub = format!("{done} of {} runs{others}", f.runs);
-        (pieces, sub)
     }
 
     /// Each class with its count and share.
@@ -168,11 +138,7 @@ impl<'a> SweepPlot<'a> {
         out
     }
 
-    fn draw_map<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        k: u32,
-    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    fn draw_map<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, k: u32) -> Drawn<DB> {
         let SweepView::Map {
             starts,
             path,
@@ -183,9 +149,9 @@ impl<'a> SweepPlot<'a> {
             return Ok(());
         };
         let (xr, yr, _) = self.map.expect("a map");
-        let (mut chart, mpp) = world_chart(area, xr, yr, k)?;
+        let mut chart = world_chart(area, xr, yr, k)?;
         draw_obstacles(&mut chart, obstacles, k)?;
-        draw_path(&mut chart, path, (xr, yr), 1.0, mpp, k)?;
+        draw_path(&mut chart, path, 1.0, k)?;
         let len = ARROW * f64::from(k);
         for class in DRAW_ORDER {
             let colour = outcome_colour(class);
@@ -235,7 +201,7 @@ impl<'a> SweepPlot<'a> {
         m: usize,
         last: bool,
         k: u32,
-    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    ) -> Drawn<DB> {
         let SweepView::Parameter { key, runs, .. } = &self.fig.view else {
             return Ok(());
         };
@@ -262,21 +228,12 @@ impl<'a> SweepPlot<'a> {
             hi + pad
         };
         let (x0, x1) = x.range();
-        let mut chart = ChartBuilder::on(area)
-            .margin(MARGIN * k)
-            .margin_top(6 * k)
-            .x_label_area_size(X_LABEL_AREA * k)
-            .y_label_area_size(Y_LABEL_AREA * k)
-            .build_cartesian_2d(x0..x1, (lo - pad)..y_hi)?;
-        let (x_label, y_label) = (|v: &f64| x.label(*v), |v: &f64| tick(*v));
+        let mut chart = chart(area, (x0..x1, (lo - pad)..y_hi), 6, k)?;
+        let x_label = |v: &f64| x.label(*v);
         let mut mesh = chart.configure_mesh();
-        mesh.y_desc(METRICS[m].1)
-            .x_label_formatter(&x_label)
-            .y_label_formatter(&y_label)
-            .label_style((FONT, 14 * k))
-            .axis_desc_style((FONT, 15 * k))
-            .light_line_style(GRID_LIGHT)
-            .bold_line_style(GRID_BOLD);
+        grid(&mut mesh, (14, 15), k)
+            .y_desc(METRICS[m].1)
+            .x_label_formatter(&x_label);
         if let XAxis::Categories(c) = x {
             mesh.x_labels(c.len());
         }
@@ -352,46 +309,56 @@ impl<'a> SweepPlot<'a> {
 impl Drawing for SweepPlot<'_> {
     fn size(&self) -> (u32, u32) {
         let body = match self.map {
-            Some((_, _, plot_h)) => plot_h + 2 * MARGIN + X_LABEL_AREA,
+            Some((_, _, panel_h)) => panel_h,
             None => METRICS.len() as u32 * PANEL_H + X_LABEL_AREA,
         };
         (WIDTH, TITLE_H + body)
     }
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, k: u32) -> Result<(), String>
-    where
-        DB::ErrorType: 'static,
-    {
-        let e = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("drawing the plot: {e}");
-        root.fill(&WHITE).map_err(e)?;
-        let (title, body) = root.split_vertically(TITLE_H * k);
-        let (pieces, subtitle) = self.title();
-        draw_title(&title, &pieces, &subtitle, k).map_err(e)?;
-        let chart_w = body.dim_in_pixel().0 - LEGEND_W * k;
-        let (charts, legend) = body.split_horizontally(chart_w);
-        match &self.fig.view {
-            SweepView::Map { .. } => {
-                self.draw_map(&charts, k).map_err(e)?;
-                draw_legend(&legend, &self.map_legend(), k).map_err(e)?;
-            }
-            SweepView::Parameter { runs, .. } => {
-                let x = XAxis::of(runs);
-                let mut rest = charts;
-                for m in 0..METRICS.len() {
-                    let last = m + 1 == METRICS.len();
-                    let h = if last {
-                        rest.dim_in_pixel().1
-                    } else {
-                        PANEL_H * k
-                    };
-                    let (panel, below) = rest.split_vertically(h);
-                    self.draw_metric(&panel, &x, m, last, k).map_err(e)?;
-                    rest = below;
-                }
-                draw_legend(&legend, &self.parameter_legend(), k).map_err(e)?;
-            }
+    /// The title: the scenario's name and what is shown; the runs drawn and the other keys.
+    fn title(&self) -> (Vec<(String, RGBColor)>, String) {
+        let f = &self.fig;
+        let (what, others) = match &f.view {
+            SweepView::Map { .. } => ("outcome of each start".to_string(), String::new()),
+            SweepView::Parameter { key, others, .. } => (
+                format!("metrics against {key}"),
+                if others.is_empty() {
+                    String::new()
+                } else {
+                    format!("; also varied: {}", others.join(", "))
+                },
+            ),
+        };
+        let pieces = vec![(f.title.clone(), INK), (format!("   —   {what}"), INK)];
+        let done = f.completed();
+        let sub = format!("{done} of {} runs{others}", f.runs);
+        (pieces, sub)
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        charts: &DrawingArea<DB, Shift>,
+        legend: &DrawingArea<DB, Shift>,
+        k: u32,
+    ) -> Drawn<DB> {
+        let SweepView::Parameter { runs, .. } = &self.fig.view else {
+            self.draw_map(charts, k)?;
+            return draw_legend(legend, &self.map_legend(), k);
+        };
+        let x = XAxis::of(runs);
+        let mut rest = charts.clone();
+        for m in 0..METRICS.len() {
+            let last = m + 1 == METRICS.len();
+            let h = if last {
+                rest.dim_in_pixel().1
+            } else {
+                PANEL_H * k
+            };
+            let (panel, below) = rest.split_vertically(h);
+            self.draw_metric(&panel, &x, m, last, k)?;
+            rest = below;
         }
-        Ok(())
+        draw_legend(legend, &self.parameter_legend(), k)
     }
 }
 

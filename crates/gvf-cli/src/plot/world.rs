@@ -3,7 +3,7 @@
 
 use gvf_sim::draw::Polyline;
 use gvf_sim::figure::{
-    ObstacleCircles, Point, circle_points, clip, finite_pt, finite_runs, sample_at, thin,
+    Bounds, ObstacleCircles, Point, circle_points, clip, finite_pt, finite_runs, sample_at, thin,
 };
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
@@ -12,41 +12,44 @@ use plotters::prelude::*;
 
 use super::legend::{Key, LegendEntry, SQUARE, entry};
 use super::{
-    FONT, GRID_BOLD, GRID_LIGHT, INK, MARGIN, PATH_INK, REACTIVE, REPULSIVE, RunPlot, TARGET_INK,
-    X_LABEL_AREA, Y_LABEL_AREA, instant_alpha, tick, vehicle_colour,
+    Drawn, FONT, Failed, INK, LEGEND_W, MARGIN, MAX_PLOT_H, MIN_PLOT_H, PATH_INK, REACTIVE,
+    REPULSIVE, RunPlot, TARGET_INK, WIDTH, X_LABEL_AREA, Y_LABEL_AREA, chart, grid, instant_alpha,
+    vehicle_colour,
 };
 
 /// A chart in the world frame, m.
 pub(super) type World<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
-type Drawn<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+/// The world box `(x, y)` of `bounds` at equal scale for the width of a figure's charts, and
+/// the height of its panel, layout pixels.
+pub(super) fn world_box(bounds: &Bounds) -> (Point, Point, u32) {
+    let plot_w = WIDTH - LEGEND_W - 2 * MARGIN - Y_LABEL_AREA;
+    let (xr, yr, plot_h) = bounds.equal_aspect(f64::from(plot_w), (MIN_PLOT_H, MAX_PLOT_H));
+    (xr, yr, plot_h + 2 * MARGIN + X_LABEL_AREA)
+}
 
-/// The world chart over `xr × yr` with its grid, and its metres per pixel.
+/// The world chart over `xr × yr` with its grid.
 pub(super) fn world_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     xr: Point,
     yr: Point,
     k: u32,
-) -> Result<(World<'_, DB>, f64), DrawingAreaErrorKind<DB::ErrorType>> {
-    let mut chart = ChartBuilder::on(area)
-        .margin(MARGIN * k)
-        .x_label_area_size(X_LABEL_AREA * k)
-        .y_label_area_size(Y_LABEL_AREA * k)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)?;
-    chart
-        .configure_mesh()
+) -> Result<World<'_, DB>, Failed<DB>> {
+    let mut chart = chart(area, (xr.0..xr.1, yr.0..yr.1), MARGIN, k)?;
+    grid(&mut chart.configure_mesh(), (15, 17), k)
         .x_desc("x (m)")
         .y_desc("y (m)")
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
-        .label_style((FONT, 15 * k))
-        .axis_desc_style((FONT, 17 * k))
-        .light_line_style(GRID_LIGHT)
-        .bold_line_style(GRID_BOLD)
         .draw()?;
+    Ok(chart)
+}
+
+/// The parts of the polyline `pts` inside the chart, thinned to its pixels.
+fn visible<DB: DrawingBackend>(chart: &World<'_, DB>, pts: &[Point]) -> Vec<Vec<Point>> {
+    let (x, y) = (chart.x_range(), chart.y_range());
     let (pw, _) = chart.plotting_area().dim_in_pixel();
-    let mpp = (xr.1 - xr.0) / f64::from(pw.max(1));
-    Ok((chart, mpp))
+    let mpp = (x.end - x.start) / f64::from(pw.max(1));
+    let runs = clip(pts, (x.start, x.end), (y.start, y.end));
+    runs.iter().map(|run| thin(run, mpp)).collect()
 }
 
 /// Each obstacle's reactive (light fill, dashed edge) and repulsive (red) circles, at each of
@@ -61,52 +64,44 @@ pub(super) fn draw_obstacles<DB: DrawingBackend>(
     for o in obstacles {
         let n = o.centres.len();
         if o.moving {
+            let track = TARGET_INK.stroke_width(k);
             chart.draw_series(DashedLineSeries::new(
                 o.centres.clone(),
                 4 * k,
                 5 * k,
-                TARGET_INK.stroke_width(k),
+                track,
             ))?;
         }
         for (j, &c) in o.centres.iter().enumerate() {
             let a = if o.moving { instant_alpha(j, n) } else { 1.0 };
             let reactive = circle_points(c, o.reactive);
             let repulsive = circle_points(c, o.repulsive);
+            let edge = REACTIVE.mix(a).stroke_width(2 * k);
             chart.draw_series([Polygon::new(
                 reactive.clone(),
                 REACTIVE.mix(0.10 * a).filled(),
             )])?;
-            chart.draw_series([DashedPathElement::new(
-                reactive,
-                7 * k,
-                5 * k,
-                REACTIVE.mix(a).stroke_width(2 * k),
-            )])?;
+            chart.draw_series([DashedPathElement::new(reactive, 7 * k, 5 * k, edge)])?;
+            let edge = REPULSIVE.mix(a).stroke_width(2 * k);
             chart.draw_series([Polygon::new(
                 repulsive.clone(),
                 REPULSIVE.mix(0.28 * a).filled(),
             )])?;
-            chart.draw_series([PathElement::new(
-                repulsive,
-                REPULSIVE.mix(a).stroke_width(2 * k),
-            )])?;
+            chart.draw_series([PathElement::new(repulsive, edge)])?;
             if j + 1 == n {
-                let name = o.name.clone();
-                chart.draw_series([EmptyElement::at((c.0, c.1 + o.reactive))
-                    + Text::new(name, (4 * ki, -20 * ki), label.color(&REPULSIVE))])?;
+                let name = Text::new(o.name.clone(), (4 * ki, -20 * ki), label.color(&REPULSIVE));
+                chart.draw_series([EmptyElement::at((c.0, c.1 + o.reactive)) + name])?;
             }
         }
     }
     Ok(())
 }
 
-/// The path's polylines `set` at opacity `a`, clipped to `xr × yr` and thinned to `mpp`.
+/// The path's polylines `set` at opacity `a`, the closed ones closed.
 pub(super) fn draw_path<DB: DrawingBackend>(
     chart: &mut World<'_, DB>,
     set: &[Polyline],
-    (xr, yr): (Point, Point),
     a: f64,
-    mpp: f64,
     k: u32,
 ) -> Drawn<DB> {
     for l in set {
@@ -116,12 +111,12 @@ pub(super) fn draw_path<DB: DrawingBackend>(
         {
             pts.push(first);
         }
-        for run in clip(&pts, xr, yr) {
-            chart.draw_series([PathElement::new(
-                thin(&run, mpp),
-                PATH_INK.mix(a).stroke_width(2 * k),
-            )])?;
-        }
+        let style = PATH_INK.mix(a).stroke_width(2 * k);
+        chart.draw_series(
+            visible(chart, &pts)
+                .into_iter()
+                .map(|run| PathElement::new(run, style)),
+        )?;
     }
     Ok(())
 }
@@ -139,23 +134,19 @@ impl RunPlot {
         k: u32,
     ) -> Drawn<DB> {
         let (f, ki) = (&self.fig, k as i32);
-        let (mut chart, mpp) = world_chart(area, self.xr, self.yr, k)?;
+        let mut chart = world_chart(area, self.xr, self.yr, k)?;
         let label = TextStyle::from((FONT, 14 * k).into_font());
         draw_obstacles(&mut chart, &f.obstacles, k)?;
 
         // Target track and the path.
-        for run in clip(&f.target_track, self.xr, self.yr) {
-            chart.draw_series(DashedLineSeries::new(
-                thin(&run, mpp),
-                3 * k,
-                5 * k,
-                TARGET_INK.stroke_width(2 * k),
-            ))?;
+        for run in visible(&chart, &f.target_track) {
+            let style = TARGET_INK.stroke_width(2 * k);
+            chart.draw_series(DashedLineSeries::new(run, 3 * k, 5 * k, style))?;
         }
         let n_paths = f.paths.len();
         for (j, set) in f.paths.iter().enumerate() {
             let a = instant_alpha(j, n_paths);
-            draw_path(&mut chart, set, (self.xr, self.yr), a, mpp, k)?;
+            draw_path(&mut chart, set, a, k)?;
             if f.target_moves {
                 let m = f.target_marks[j];
                 chart.draw_series([Cross::new(m, 5 * k, PATH_INK.mix(a).stroke_width(2 * k))])?;
@@ -173,12 +164,9 @@ impl RunPlot {
                 } else {
                     (m, 9 * ki)
                 };
-                chart.draw_series([EmptyElement::at(at)
-                    + Text::new(
-                        text,
-                        (-(tw as i32) / 2, dy),
-                        label.color(&PATH_INK.mix(a.max(0.6))),
-                    )])?;
+                let colour = PATH_INK.mix(a.max(0.6));
+                let text = Text::new(text, (-(tw as i32) / 2, dy), label.color(&colour));
+                chart.draw_series([EmptyElement::at(at) + text])?;
             }
         }
 
@@ -186,15 +174,14 @@ impl RunPlot {
         for (i, v) in f.vehicles.iter().enumerate() {
             let colour = vehicle_colour(i);
             for seg in finite_runs(&v.xy) {
-                for run in clip(seg, self.xr, self.yr) {
-                    chart.draw_series([PathElement::new(
-                        thin(&run, mpp),
-                        colour.stroke_width(2 * k),
-                    )])?;
-                }
+                let runs = visible(&chart, seg).into_iter();
+                chart.draw_series(
+                    runs.map(|run| PathElement::new(run, colour.stroke_width(2 * k))),
+                )?;
             }
-            let pts: Vec<Point> = v.xy.iter().copied().filter(|&p| finite_pt(p)).collect();
-            if let (Some(&s), Some(&e)) = (pts.first(), pts.last()) {
+            let mut finite = v.xy.iter().copied().filter(|&p| finite_pt(p));
+            if let Some(s) = finite.next() {
+                let e = finite.next_back().unwrap_or(s);
                 chart.draw_series([Circle::new(s, 7 * k, colour.stroke_width(3 * k))])?;
                 chart.draw_series([Circle::new(s, 5 * k, WHITE.filled())])?;
                 chart.draw_series([TriangleMarker::new(e, 7 * k, colour.filled())])?;

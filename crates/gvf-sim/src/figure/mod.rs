@@ -10,7 +10,7 @@ pub use geom::{
     Bounds, Point, circle_points, clip, finite_pt, finite_runs, sample_at, thin, thin_log,
 };
 
-pub use sweep::{METRICS, ParameterRun, Start, SweepFigure, SweepView};
+pub use sweep::{METRICS, ParameterRun, Start, SweepFigure, SweepView, number};
 
 use crate::contour::Polyline;
 use crate::sample::Region;

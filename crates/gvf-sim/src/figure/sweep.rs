@@ -15,6 +15,15 @@ pub const METRICS: [(&str, &str); 4] = [
     ("max_abs_turn_rate", "max |r| (rad/s)"),
 ];
 
+/// The value of a numeric level (`None` for a word or a boolean).
+pub fn number(level: &Level) -> Option<f64> {
+    match level {
+        Level::Float(x) => Some(*x),
+        Level::Int(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
 /// One run on the outcome map.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Start {
@@ -135,12 +144,10 @@ impl SweepFigure {
         self.counts[class.expect("every outcome is in ALL")] += 1;
         match &mut self.view {
             SweepView::Map { starts, bounds, .. } => {
-                let [x, y, heading] =
-                    std::array::from_fn(|i| match self.start_axes[i].map(|a| &row.levels[a]) {
-                        Some(Level::Float(v)) => *v,
-                        Some(Level::Int(v)) => *v as f64,
-                        _ => self.base[i],
-                    });
+                let [x, y, heading] = std::array::from_fn(|i| {
+                    let level = self.start_axes[i].map(|a| &row.levels[a]);
+                    level.and_then(number).unwrap_or(self.base[i])
+                });
                 bounds.extend([(x, y)]);
                 starts.push(Start {
                     position: (x, y),

@@ -25,7 +25,7 @@ use spec::{Axis, SweepSpec};
 pub use spec::{Level, MAX_RUNS, Mode};
 pub use summary::{
     AvoidableEntries, ClassSummary, Counts, EXAMPLES, Extreme, KeySummary, LevelSummary,
-    MAX_GROUPS, Rate, Summary, SummaryAcc, wilson,
+    MAX_GROUPS, Rate, Summary, SummaryAcc, Tally, wilson,
 };
 pub use table::{Cell, Column, Kind, Outcome, Row};
 

@@ -88,12 +88,16 @@ pub struct Counts {
 }
 
 impl Counts {
-    fn merge(&mut self, o: &Self) {
-        self.diverged += o.diverged;
-        self.repulsive += o.repulsive;
-        self.circling += o.circling;
-        self.converged += o.converged;
-        self.rejoining += o.rejoining;
+    /// The runs of class `o`.
+    pub fn get(&self, o: Outcome) -> u64 {
+        let all = [
+            self.diverged,
+            self.repulsive,
+            self.circling,
+            self.converged,
+            self.rejoining,
+        ];
+        all[o as usize]
     }
 
     fn add(&mut self, o: Outcome) {
@@ -105,14 +109,20 @@ impl Counts {
             Outcome::Rejoining => &mut self.rejoining,
         } += 1;
     }
+
+    fn merge(&mut self, o: &Self) {
+        self.diverged += o.diverged;
+        self.repulsive += o.repulsive;
+        self.circling += o.circling;
+        self.converged += o.converged;
+        self.rejoining += o.rejoining;
+    }
 }
 
-/// The runs that gave one key one value.
-#[derive(Clone, Debug, Serialize, PartialEq)]
-pub struct LevelSummary {
-    /// The value.
-    pub value: Level,
-    /// Completed runs with it.
+/// Completed runs (of one value of a key, or of the whole sweep).
+#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
+pub struct Tally {
+    /// Completed runs.
     pub runs: u64,
     /// Their outcomes.
     pub outcomes: Counts,
@@ -120,6 +130,29 @@ pub struct LevelSummary {
     pub least_clearance_m: Option<f64>,
     /// Their avoidable entries, as [`Summary::avoidable_entries`].
     pub avoidable_entries: u64,
+}
+
+impl Tally {
+    /// Adds the runs of `o`.
+    fn merge(&mut self, o: &Self) {
+        self.runs += o.runs;
+        self.outcomes.merge(&o.outcomes);
+        self.least_clearance_m = match (self.least_clearance_m, o.least_clearance_m) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
+        self.avoidable_entries += o.avoidable_entries;
+    }
+}
+
+/// The runs that gave one key one value.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct LevelSummary {
+    /// The value.
+    pub value: Level,
+    /// Its completed runs.
+    #[serde(flatten)]
+    pub tally: Tally,
 }
 
 /// One varied key, value by value.
@@ -169,20 +202,10 @@ pub struct Summary {
     pub by_key: Vec<KeySummary>,
 }
 
-/// The runs of one value of a broken-down key.
-#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
-struct LevelAcc {
-    runs: u64,
-    outcomes: Counts,
-    least: Option<f64>,
-    avoidable_entries: u64,
-}
-
-fn least_of(a: Option<f64>, b: Option<f64>) -> Option<f64> {
-    match (a, b) {
-        (Some(a), Some(b)) => Some(a.min(b)),
-        (a, b) => a.or(b),
-    }
+/// The first few runs of a kind (indices), [`EXAMPLES`] at most.
+fn keep_examples(examples: &mut Vec<u64>, more: &[u64]) {
+    let room = EXAMPLES.saturating_sub(examples.len());
+    examples.extend(more.iter().take(room));
 }
 
 /// Builds a [`Summary`] row by row. Rows in index order, or accumulators of consecutive index
@@ -194,15 +217,15 @@ pub struct SummaryAcc {
     #[serde(skip)]
     keys: Vec<(usize, String, Vec<Level>)>,
     /// Per broken-down key, per value.
-    by_key: Vec<Vec<LevelAcc>>,
-    completed: u64,
-    counts: [u64; 5],
+    by_key: Vec<Vec<Tally>>,
+    /// Every run (its least clearance unused: `least` says where it was).
+    all: Tally,
+    /// Per class, in the order of [`Outcome::ALL`].
     examples: [Vec<u64>; 5],
     o1: u64,
     o2: u64,
     started_in_repulsive: u64,
     avoidable_starts: u64,
-    avoidable_entries: u64,
     avoidable_examples: Vec<u64>,
     least: Option<Extreme>,
 }
@@ -214,7 +237,7 @@ impl SummaryAcc {
         Self {
             by_key: keys
                 .iter()
-                .map(|(_, _, v)| vec![LevelAcc::default(); v.len()])
+                .map(|(_, _, v)| vec![Tally::default(); v.len()])
                 .collect(),
             keys,
             ..Self::default()
@@ -223,86 +246,71 @@ impl SummaryAcc {
 
     /// Adds a row.
     pub fn add(&mut self, row: &Row) {
-        self.completed += 1;
-        // A start inside a repulsive circle says nothing of the law's clearance.
         let m = &row.report.metrics;
-        let least = if m.started_in_repulsive {
-            self.started_in_repulsive += 1;
-            None
-        } else {
-            m.min_clearance_m.iter().copied().reduce(f64::min)
-        };
         let entry = row.avoidable_entry();
-        self.avoidable_starts += u64::from(row.avoidable.iter().all(|&a| a));
-        if entry {
-            self.avoidable_entries += 1;
-            if self.avoidable_examples.len() < EXAMPLES {
-                self.avoidable_examples.push(row.index);
-            }
-        }
+        let mut one = Tally {
+            runs: 1,
+            // A start inside a repulsive circle says nothing of the law's clearance.
+            least_clearance_m: (!m.started_in_repulsive)
+                .then(|| m.min_clearance_m.iter().copied().reduce(f64::min))
+                .flatten(),
+            avoidable_entries: u64::from(entry),
+            ..Tally::default()
+        };
+        one.outcomes.add(row.outcome);
+        self.all.merge(&one);
         for ((axis, _, values), acc) in self.keys.iter().zip(&mut self.by_key) {
             if let Some(j) = values.iter().position(|v| *v == row.levels[*axis]) {
-                let l = &mut acc[j];
-                l.runs += 1;
-                l.outcomes.add(row.outcome);
-                l.least = least_of(l.least, least);
-                l.avoidable_entries += u64::from(entry);
+                acc[j].merge(&one);
             }
         }
-        let c = Outcome::ALL
-            .iter()
-            .position(|&o| o == row.outcome)
-            .expect("every class is listed");
-        self.counts[c] += 1;
-        if self.examples[c].len() < EXAMPLES {
-            self.examples[c].push(row.index);
+        keep_examples(&mut self.examples[row.outcome as usize], &[row.index]);
+        if entry {
+            keep_examples(&mut self.avoidable_examples, &[row.index]);
         }
         self.o1 += u64::from(row.report.objectives.o1);
         self.o2 += u64::from(row.report.objectives.o2);
-        if let Some(v) = least
-            && self.least.as_ref().is_none_or(|l| v < l.value)
-        {
-            self.least = Some(Extreme {
-                value: v,
+        self.started_in_repulsive += u64::from(m.started_in_repulsive);
+        self.avoidable_starts += u64::from(row.avoidable.iter().all(|&a| a));
+        if let Some(value) = one.least_clearance_m {
+            self.lower(&Extreme {
+                value,
                 run: row.index,
             });
         }
     }
 
+    /// Keeps `e` if it is the least clearance so far.
+    fn lower(&mut self, e: &Extreme) {
+        if self.least.as_ref().is_none_or(|l| e.value < l.value) {
+            self.least = Some(e.clone());
+        }
+    }
+
     /// Adds the runs of `later`, an accumulator of the index range that follows this one's.
     pub fn merge(&mut self, later: &Self) {
-        self.completed += later.completed;
-        for c in 0..Outcome::ALL.len() {
-            self.counts[c] += later.counts[c];
-            let room = EXAMPLES.saturating_sub(self.examples[c].len());
-            self.examples[c].extend(later.examples[c].iter().take(room));
+        self.all.merge(&later.all);
+        for (mine, theirs) in self.examples.iter_mut().zip(&later.examples) {
+            keep_examples(mine, theirs);
         }
         self.o1 += later.o1;
         self.o2 += later.o2;
         self.started_in_repulsive += later.started_in_repulsive;
         self.avoidable_starts += later.avoidable_starts;
-        self.avoidable_entries += later.avoidable_entries;
-        let room = EXAMPLES.saturating_sub(self.avoidable_examples.len());
-        self.avoidable_examples
-            .extend(later.avoidable_examples.iter().take(room));
-        if let Some(l) = &later.least
-            && self.least.as_ref().is_none_or(|m| l.value < m.value)
-        {
-            self.least = Some(l.clone());
+        keep_examples(&mut self.avoidable_examples, &later.avoidable_examples);
+        if let Some(l) = &later.least {
+            self.lower(l);
         }
         for (mine, theirs) in self.by_key.iter_mut().zip(&later.by_key) {
             for (a, b) in mine.iter_mut().zip(theirs) {
-                a.runs += b.runs;
-                a.outcomes.merge(&b.outcomes);
-                a.least = least_of(a.least, b.least);
-                a.avoidable_entries += b.avoidable_entries;
+                a.merge(b);
             }
         }
     }
 
     /// Runs added so far.
     pub fn completed(&self) -> u64 {
-        self.completed
+        self.all.runs
     }
 
     /// The summary of `runs` runs of which those added completed.
@@ -314,7 +322,7 @@ impl SummaryAcc {
         keys: Vec<String>,
         runs: u64,
     ) -> Summary {
-        let n = self.completed;
+        let n = self.all.runs;
         let rate = |k: u64| Rate {
             count: k,
             rate: if n > 0 { k as f64 / n as f64 } else { 0.0 },
@@ -330,11 +338,10 @@ impl SummaryAcc {
             complete: n == runs,
             outcomes: Outcome::ALL
                 .iter()
-                .enumerate()
-                .map(|(c, &outcome)| ClassSummary {
+                .map(|&outcome| ClassSummary {
                     outcome,
-                    rate: rate(self.counts[c]),
-                    examples: self.examples[c].clone(),
+                    rate: rate(self.all.outcomes.get(outcome)),
+                    examples: self.examples[outcome as usize].clone(),
                 })
                 .collect(),
             o1: rate(self.o1),
@@ -342,7 +349,7 @@ impl SummaryAcc {
             started_in_repulsive: self.started_in_repulsive,
             avoidable_starts: self.avoidable_starts,
             avoidable_entries: AvoidableEntries {
-                rate: rate(self.avoidable_entries),
+                rate: rate(self.all.avoidable_entries),
                 examples: self.avoidable_examples.clone(),
             },
             least_clearance_m: self.least.clone(),
@@ -355,12 +362,9 @@ impl SummaryAcc {
                     values: values
                         .iter()
                         .zip(acc)
-                        .map(|(value, l)| LevelSummary {
+                        .map(|(value, tally)| LevelSummary {
                             value: value.clone(),
-                            runs: l.runs,
-                            outcomes: l.outcomes.clone(),
-                            least_clearance_m: l.least,
-                            avoidable_entries: l.avoidable_entries,
+                            tally: tally.clone(),
                         })
                         .collect(),
                 })

@@ -254,14 +254,14 @@ fn merged_pieces_give_the_whole_summary() {
         .unwrap();
     assert_eq!(circ.values.len(), 2);
     for v in &circ.values {
-        assert_eq!(v.runs, 18);
-        let o = &v.outcomes;
+        assert_eq!(v.tally.runs, 18);
+        let o = &v.tally.outcomes;
         assert_eq!(
             o.diverged + o.repulsive + o.circling + o.converged + o.rejoining,
             18
         );
     }
-    let converged: u64 = circ.values.iter().map(|v| v.outcomes.converged).sum();
+    let converged: u64 = circ.values.iter().map(|v| v.tally.outcomes.converged).sum();
     assert_eq!(
         converged,
         all.iter()

@@ -80,7 +80,7 @@ pub struct Metrics {
 }
 
 /// Accumulates metrics step by step.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub(crate) struct MetricsAcc {
     tol: f64,
     dt: f64,
@@ -118,15 +118,7 @@ impl MetricsAcc {
         Self {
             tol,
             dt,
-            steps: 0,
             finite: true,
-            within: None,
-            max_rate: 0.0,
-            effort: 0.0,
-            saturated: 0,
-            singular: 0,
-            infeasible: 0,
-            started_in_repulsive: false,
             obstacles: obstacles
                 .iter()
                 .map(|&obstacle| ObsAcc {
@@ -139,8 +131,7 @@ impl MetricsAcc {
                     time_in: 0.0,
                 })
                 .collect(),
-            last: None,
-            switch_times: Vec::new(),
+            ..Self::default()
         }
     }
 

@@ -88,20 +88,11 @@ impl Sweep {
             seed: spec.seed.unwrap_or(0),
             runs,
             name: scenario.name().to_string(),
-            obstacles: (0..scenario.obstacles().len())
-                .map(|j| scenario.obstacle_name(j))
-                .collect(),
+            obstacles: scenario.obstacle_names().to_vec(),
         };
-        // Each key must be settable (an index in range, not a table); its value is checked
-        // with every run.
-        for (i, a) in sweep.axes.iter().enumerate() {
-            let mut doc = sweep.base.clone();
-            a.key
-                .set(&mut doc, sweep.levels(0)[i].to_toml())
-                .map_err(|m| {
-                    ScenarioError::new(a.key.as_str(), format!("cannot be varied: {m}"))
-                })?;
-        }
+        // Each key must be settable (an index in range, not a table), which does not depend on
+        // the values; the values are checked with every run.
+        sweep.document(0)?;
         Ok(sweep)
     }
 
@@ -178,20 +169,22 @@ impl Sweep {
             .join(", ")
     }
 
-    /// The base document with run `i`'s values set.
-    fn document(&self, i: u64) -> DocumentMut {
+    /// The base document with run `i`'s values set; an error names a key that cannot be set.
+    fn document(&self, i: u64) -> Result<DocumentMut, ScenarioError> {
         let mut doc = self.base.clone();
         for (a, l) in self.axes.iter().zip(self.levels(i)) {
-            a.key
-                .set(&mut doc, l.to_toml())
-                .expect("every key was set at load");
+            a.key.set(&mut doc, l.to_toml()).map_err(|m| {
+                ScenarioError::new(a.key.as_str(), format!("cannot be varied: {m}"))
+            })?;
         }
-        doc
+        Ok(doc)
     }
 
     /// The scenario text of run `i` (TOML).
     pub fn scenario_toml(&self, i: u64) -> String {
-        self.document(i).to_string()
+        self.document(i)
+            .expect("every key was set at load")
+            .to_string()
     }
 
     /// Run `i`'s scenario, validated, deserialised from its document (no TOML text is written
@@ -202,7 +195,7 @@ impl Sweep {
         i: u64,
         source: impl FnOnce(&DocumentMut) -> String,
     ) -> Result<Scenario, ScenarioError> {
-        let doc = self.document(i);
+        let doc = self.document(i)?;
         let text = source(&doc);
         deserialize_named(toml_edit::de::Deserializer::from(doc), |e| {
             one_line(e.message())

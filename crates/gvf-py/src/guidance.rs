@@ -4,8 +4,8 @@
 use std::sync::Arc;
 
 use gvf_core::obstacle::Latch;
-use gvf_core::{Blend, Gains, ObstacleEval, TargetMotion, Vec2};
-use gvf_sim::Scenario;
+use gvf_core::{Guidance, GvfError, Obstacle, ObstacleEval, Vec2};
+use gvf_sim::{Scenario, SimPath};
 use pyo3::IntoPyObjectExt;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -18,7 +18,6 @@ use crate::errors::{
     value_error,
 };
 use crate::evaluation::{PyEvaluation, evaluation};
-use crate::law::{Law, LawParts, with_law};
 use crate::params::{PyBlend, PyGains, PyObstacle, PyTarget, tuple};
 use crate::paths::PyPath;
 use crate::value::{self, NewArgs};
@@ -30,6 +29,24 @@ use crate::value::{self, NewArgs};
 pub(crate) struct PyGuidance {
     law: Law,
     path: Py<PyPath>,
+}
+
+/// The law a `gvf.Guidance` owns.
+type Law = Guidance<f64, SimPath, Vec<Obstacle<f64>>>;
+
+/// The law `g` travelling its path in `direction` (`+1` or `−1`), with the optional turn-rate
+/// limit `max_turn_rate` (rad/s).
+fn with_limits(
+    g: Result<Law, GvfError>,
+    direction: i8,
+    max_turn_rate: Option<f64>,
+) -> PyResult<Law> {
+    let g = g.and_then(|g| g.with_direction(direction));
+    let g = match max_turn_rate {
+        Some(r) => g.and_then(|g| g.with_max_turn_rate(r)),
+        None => g,
+    };
+    g.map_err(|e| core_error(e, &[]))
 }
 
 fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>> {
@@ -128,8 +145,20 @@ fn wanted_fields(fields: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<&'static str
 
 impl PyGuidance {
     pub(crate) fn from_scenario(py: Python<'_>, s: &Arc<Scenario>, i: usize) -> PyResult<Self> {
+        let g = s.guidance(i);
+        let (path, obstacles) = (s.path().clone(), g.obstacles().to_vec());
+        let law = Guidance::new(
+            path,
+            *g.target(),
+            obstacles,
+            *g.gains(),
+            *g.blend(),
+            g.speed(),
+            g.wind(),
+        );
+        let direction = if g.direction() < 0.0 { -1 } else { 1 };
         Ok(Self {
-            law: Law::from_scenario(s, i).map_err(|e| core_error(e, &[]))?,
+            law: with_limits(law, direction, g.max_turn_rate())?,
             path: crate::paths::from_sim(py, s.path())?,
         })
     }
@@ -166,28 +195,29 @@ impl PyGuidance {
             _ => 1,
         };
         let max_turn_rate = real_opt(max_turn_rate, "max_turn_rate")?;
-        let gains = gains.map_or_else(Gains::default, |g| g.inner);
-        let blend = blend.map_or_else(Blend::default, |b| b.inner);
-        let target = target.map_or_else(TargetMotion::fixed, |t| t.inner);
+        let (gains, blend) = (
+            gains.unwrap_or_default().inner,
+            blend.unwrap_or_default().inner,
+        );
+        let target = target.unwrap_or_default().inner;
         let obs = obstacles
             .iter()
             .map(|o| o.resolve(&gains))
             .collect::<PyResult<Vec<_>>>()?;
         let direction =
             i8::try_from(direction).map_err(|_| value_error("direction", "must be +1 or -1"))?;
-        let parts = LawParts {
+        let wind = Vec2::new(wind.0, wind.1);
+        let law = Guidance::new(
+            path.get().path.clone(),
             target,
-            obstacles: obs,
+            obs,
             gains,
             blend,
             speed,
-            wind: Vec2::new(wind.0, wind.1),
-            direction,
-            max_turn_rate,
-        };
-        let law = Law::new(&path.get().path, parts).map_err(|e| core_error(e, &[]))?;
+            wind,
+        );
         Ok(Self {
-            law,
+            law: with_limits(law, direction, max_turn_rate)?,
             path: path.clone().unbind(),
         })
     }
@@ -207,16 +237,14 @@ impl PyGuidance {
         latches: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyEvaluation> {
         let (t, s) = (finite_real(t, "t")?, state(x, y, psi)?);
-        with_law!(&self.law, |g| {
-            let n = g.obstacles().len();
-            let latches = latches_from(latches, n)?;
-            let frame = g.target().state_at(t);
-            let p = frame.to_frame(&s.position);
-            gvf_sim::path::check_finite_at(g.path(), &p).map_err(|m| value_error("path", m))?;
-            let mut out = vec![ObstacleEval::default(); n];
-            let ev = g.evaluate(t, &s, &latches, &mut out);
-            Ok(evaluation(&ev, &out))
-        })
+        let g = &self.law;
+        let n = g.obstacles().len();
+        let latches = latches_from(latches, n)?;
+        let p = g.target().state_at(t).to_frame(&s.position);
+        gvf_sim::path::check_finite_at(g.path(), &p).map_err(|m| value_error("path", m))?;
+        let mut out = vec![ObstacleEval::default(); n];
+        let ev = g.evaluate(t, &s, &latches, &mut out);
+        Ok(evaluation(&ev, &out))
     }
 
     /// The `"auto"` circulation latches after a step boundary at `(t, x, y, psi)`: inside a
@@ -232,11 +260,9 @@ impl PyGuidance {
         latches: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Vec<i8>> {
         let (t, s) = (finite_real(t, "t")?, state(x, y, psi)?);
-        with_law!(&self.law, |g| {
-            let mut l = latches_from(latches, g.obstacles().len())?;
-            g.update_latches(t, &s, &mut l);
-            Ok(l.iter().map(|l| l.sign().unwrap_or(0)).collect())
-        })
+        let mut l = latches_from(latches, self.law.obstacles().len())?;
+        self.law.update_latches(t, &s, &mut l);
+        Ok(l.iter().map(|l| l.sign().unwrap_or(0)).collect())
     }
 
     /// The law for many states at once: `x`, `y`, `psi` (and `t`, a scalar or an array)
@@ -278,7 +304,7 @@ impl PyGuidance {
         let b = broadcast(
             &["t", "x", "y", "psi"],
             &arrays,
-            batch::Columns::bytes_per_state(&wanted, with_law!(&self.law, |g| g.obstacles().len())),
+            batch::Columns::bytes_per_state(&wanted, self.law.obstacles().len()),
         )?;
         for (name, d) in ["t", "x", "y", "psi"].iter().zip(&b.data) {
             check_finite(name, d, &b.shape)?;
@@ -293,11 +319,7 @@ impl PyGuidance {
             y: &b.data[2],
             psi: &b.data[3],
         };
-        let cols = py.detach(|| {
-            with_law!(&self.law, |g| batch::evaluate(
-                g, &inputs, n, threads, wanted
-            ))
-        })?;
+        let cols = py.detach(|| batch::evaluate(&self.law, &inputs, n, threads, wanted))?;
         cols.into_dict(py, &b.shape)
     }
 
@@ -309,46 +331,49 @@ impl PyGuidance {
     /// The target motion.
     #[getter]
     fn target(&self) -> PyTarget {
-        with_law!(&self.law, |g| PyTarget { inner: *g.target() })
+        PyTarget {
+            inner: *self.law.target(),
+        }
     }
     /// The obstacles; `k_o1` and `k_o2` are `None` where the guidance's gains apply.
     #[getter]
     fn obstacles(&self) -> Vec<PyObstacle> {
-        with_law!(&self.law, |g| g
-            .obstacles()
-            .iter()
-            .map(PyObstacle::from_core)
-            .collect())
+        let obstacles = self.law.obstacles().iter();
+        obstacles.map(PyObstacle::from_core).collect()
     }
     /// The gains.
     #[getter]
     fn gains(&self) -> PyGains {
-        with_law!(&self.law, |g| PyGains { inner: *g.gains() })
+        PyGains {
+            inner: *self.law.gains(),
+        }
     }
     /// The bump constants.
     #[getter]
     fn blend(&self) -> PyBlend {
-        with_law!(&self.law, |g| PyBlend { inner: *g.blend() })
+        PyBlend {
+            inner: *self.law.blend(),
+        }
     }
     /// Airspeed `u`, m/s.
     #[getter]
     fn speed(&self) -> f64 {
-        with_law!(&self.law, |g| g.speed())
+        self.law.speed()
     }
     /// The wind the guidance assumes, m/s.
     #[getter]
     fn wind(&self) -> (f64, f64) {
-        with_law!(&self.law, |g| tuple(&g.wind()))
+        tuple(&self.law.wind())
     }
     /// Direction of travel `s`, `1` or `-1`.
     #[getter]
     fn direction(&self) -> i8 {
-        with_law!(&self.law, |g| if g.direction() < 0.0 { -1 } else { 1 })
+        if self.law.direction() < 0.0 { -1 } else { 1 }
     }
     /// Turn-rate limit, rad/s, or `None`.
     #[getter]
     fn max_turn_rate(&self) -> Option<f64> {
-        with_law!(&self.law, |g| g.max_turn_rate())
+        self.law.max_turn_rate()
     }
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         value::repr(slf.as_any())

@@ -16,7 +16,7 @@ pub(crate) fn tuple(v: &Vec2<f64>) -> (f64, f64) {
 
 /// How the target frame moves: position `η_T(0)` (m), velocity `v_T(0)` (m/s), frame heading
 /// `ψ_T(0)` (rad) and constant turn rate `ω_T` (rad/s); the velocity turns with the frame.
-#[pyclass(name = "Target", module = "gvf", frozen, from_py_object)]
+#[pyclass(name = "Target", module = "gvf", frozen, eq, from_py_object)]
 #[derive(Clone, PartialEq)]
 pub(crate) struct PyTarget {
     pub(crate) inner: TargetMotion<f64>,
@@ -87,9 +87,6 @@ impl PyTarget {
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         value::repr(slf.as_any())
     }
-    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, Self>) -> PyResult<bool> {
-        value::eq(slf.as_any(), other.as_any())
-    }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<NewArgs<'py>> {
         let t = &self.inner;
@@ -135,8 +132,8 @@ impl PyFrameState {
 /// A circular obstacle: centre `c(0)` (m) moving at constant `velocity` (m/s), reactive radius
 /// `R1` > repulsive radius `R2` > 0 (m), circulation `"ccw"` (the paper's), `"cw"` or `"auto"`
 /// (chosen per encounter), and optionally its own `k_o1`, `k_o2` (else the guidance's).
-#[pyclass(name = "Obstacle", module = "gvf", frozen, from_py_object)]
-#[derive(Clone)]
+#[pyclass(name = "Obstacle", module = "gvf", frozen, eq, from_py_object)]
+#[derive(Clone, PartialEq)]
 pub(crate) struct PyObstacle {
     /// Without its own gains: they are resolved against the guidance's gains.
     inner: Obstacle<f64>,
@@ -258,9 +255,6 @@ impl PyObstacle {
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         value::repr(slf.as_any())
     }
-    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, Self>) -> PyResult<bool> {
-        value::eq(slf.as_any(), other.as_any())
-    }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<NewArgs<'py>> {
         let o = &self.inner;
@@ -292,7 +286,7 @@ impl PyObstacle {
 /// The gains: `k_p1` (path field convergence, ≥ 0), `k_p2` (heading-error decay, 1/s, > 0),
 /// `k_o1` (avoidance field convergence, 1/m², ≥ 0), `k_o2` (1/s, > 0). Defaults: the paper's
 /// case 2.
-#[pyclass(name = "Gains", module = "gvf", frozen, from_py_object)]
+#[pyclass(name = "Gains", module = "gvf", frozen, eq, from_py_object)]
 #[derive(Clone, Default, PartialEq)]
 pub(crate) struct PyGains {
     pub(crate) inner: Gains<f64>,
@@ -344,9 +338,6 @@ impl PyGains {
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         value::repr(slf.as_any())
     }
-    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, Self>) -> PyResult<bool> {
-        value::eq(slf.as_any(), other.as_any())
-    }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<NewArgs<'py>> {
         let (g, d) = (&self.inner, &Gains::default());
@@ -364,7 +355,7 @@ impl PyGains {
 }
 
 /// The bump constants `l_p`, `l_o` (m², > 0) of the blending (27)–(29). Defaults: the paper's.
-#[pyclass(name = "Blend", module = "gvf", frozen, from_py_object)]
+#[pyclass(name = "Blend", module = "gvf", frozen, eq, from_py_object)]
 #[derive(Clone, Default, PartialEq)]
 pub(crate) struct PyBlend {
     pub(crate) inner: Blend<f64>,
@@ -398,9 +389,6 @@ impl PyBlend {
     }
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         value::repr(slf.as_any())
-    }
-    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, Self>) -> PyResult<bool> {
-        value::eq(slf.as_any(), other.as_any())
     }
     /// The arguments that rebuild it (pickling, `copy`), defaults left out.
     fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<NewArgs<'py>> {

@@ -164,14 +164,8 @@ impl PyScenario {
         let t = crate::errors::finite("t", t)?;
         let lines = gvf_sim::draw::path_polylines(&self.inner);
         let world = gvf_sim::draw::path_polylines_at(&self.inner, &lines, t);
-        let arrays = world
-            .iter()
-            .map(|l| {
-                let flat: Vec<f64> = l.points.iter().flatten().copied().collect();
-                crate::arrays::to_array(py, flat, &[l.points.len(), 2])
-            })
-            .collect::<PyResult<Vec<_>>>()?;
-        PyList::new(py, arrays)
+        let arrays = world.iter().map(|l| crate::figure::polyline(py, l));
+        PyList::new(py, arrays.collect::<PyResult<Vec<_>>>()?)
     }
 
     /// The guidance law of one vehicle (by index or name), for `course_rate(s)`.
@@ -572,6 +566,14 @@ impl PyRunResult {
     /// the per-obstacle ones as `metric[obstacle]` (needs pandas).
     fn report_to_pandas<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
         tables(slf.py(), "report_frame", slf.as_any())
+    }
+    /// The figure of the run as data (what `gvf-cli run --plot` draws and `gvf.plot` draws
+    /// with matplotlib): a dict of the title, the instants, the path at each instant, the
+    /// target's marks and track, per vehicle its track and φ series, per obstacle its circles,
+    /// and the box that holds them.
+    fn figure<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let f = gvf_sim::figure::Figure::new(&self.scenario, &self.result);
+        crate::figure::to_dict(py, &f)
     }
     /// A vehicle by name (or index).
     fn __getitem__(&self, py: Python<'_>, key: &Bound<'_, PyAny>) -> PyResult<Py<PyVehicleResult>> {

@@ -1,6 +1,8 @@
 //! Value semantics for the parameter classes, from one source: each class's
 //! `__getnewargs_ex__` (the constructor arguments that rebuild it, defaults left out) gives its
-//! pickling and copying, its `__eq__` and its `__repr__` in Python syntax (`Gains(k_p1=0.5)`).
+//! pickling and copying and its `__repr__` in Python syntax (`Gains(k_p1=0.5)`); and the
+//! `__eq__` of the classes that hold Python objects (paths, `Guidance`; the others compare
+//! their fields, `#[pyclass(eq)]`).
 
 use pyo3::IntoPyObjectExt;
 use pyo3::prelude::*;

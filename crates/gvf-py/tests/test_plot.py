@@ -22,6 +22,22 @@ def test_path_polylines_are_the_path_in_the_world(case2_path):
         assert np.array_equal(lines[0][0], lines[0][-1])  # closed
 
 
+def test_figure_model(case2_result):
+    """The figure model is the run's: tracks are the signals, the moving target's path is shown
+    at four instants, the obstacles are the scenario's and the box holds every track."""
+    f = case2_result.figure()
+    v, s = f["vehicles"][0], case2_result["uav1"].signals
+    assert v["name"] == "uav1" and np.array_equal(v["xy"][:, 0], s["x"]) and np.array_equal(v["t"], s["t"])
+    assert np.array_equal(v["distance"], s["distance"], equal_nan=True)
+    assert f["target_moves"] and len(f["paths"]) == len(f["instants"]) == 4 and f["instants"][0] == 0.0
+    assert [o["name"] for o in f["obstacles"]] == case2_result.scenario.obstacle_names
+    assert [o["reactive"] for o in f["obstacles"]] == [o.reactive_radius for o in case2_result.scenario.guidance().obstacles]
+    x0, x1, y0, y1 = f["bounds"]
+    assert x0 <= s["x"].min() and s["x"].max() <= x1 and y0 <= s["y"].min() and s["y"].max() <= y1
+    assert (v["o1"], v["o2"]) == (case2_result.report["vehicles"][0]["objectives"]["O1"], case2_result.report["vehicles"][0]["objectives"]["O2"])
+    assert all(t0 <= t1 and region in ("reactive", "repulsive") for t0, t1, region in v["inside"])
+
+
 def test_plot_figure(case2_result, tmp_path):
     fig = gvf.plot(case2_result)
     world, phi = fig.axes[:2]

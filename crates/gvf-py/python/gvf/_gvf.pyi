@@ -543,6 +543,14 @@ class RunResult:
     def report_to_pandas(self) -> Any:
         """The report as a ``pandas.DataFrame``, one row per vehicle: ``O1``, ``O2`` and every
         metric, the per-obstacle ones as ``metric[obstacle]`` (needs pandas)."""
+    def figure(self) -> Dict[str, Any]:
+        """The figure of the run as data, the model ``gvf-cli run --plot`` draws (and ``gvf.plot``
+        with matplotlib): ``title``, ``subtitle``, ``instants`` (s), ``target_moves``, ``paths``
+        (per instant a list of ``(N, 2)`` arrays, m), ``target_marks`` and ``target_track``
+        (``(N, 2)``), ``vehicles`` (dicts: ``name``, ``xy``, ``t``, ``phi``, ``distance``,
+        ``convergence_time``, ``inside`` as ``(t0, t1, region)``, ``switches``, ``o1``, ``o2``),
+        ``obstacles`` (dicts: ``name``, ``moving``, ``centres``, ``reactive``, ``repulsive``),
+        ``tolerance``, ``duration`` and ``bounds`` (``[x0, x1, y0, y1]`` or ``None``)."""
     def __getitem__(self, key: Union[str, int], /) -> VehicleResult:
         """A vehicle by name (or index)."""
     def __len__(self) -> int: ...

@@ -1,14 +1,15 @@
 """``gvf.plot``: the figure of ``gvf-cli run --plot`` drawn with matplotlib (optional).
 
-The same content as the CLI's figure, from the same data: the world panel at equal scale
-(trajectories with their start, the path at a few instants when the target or an obstacle
-moves, the target's track, each obstacle's reactive and repulsive circles) and the φ panel
-(``|φ|`` and the distance estimate ``|φ| / ‖∇φ‖`` over time on a log scale).
+It draws ``RunResult.figure()``, the figure model the CLI draws (gvf-sim's): the world panel at
+equal scale (trajectories with their start and any hybrid-mode switches, the path at a few
+instants when the target moves, the target's track, each obstacle's reactive and repulsive
+circles) and the φ panel (``|φ|`` and the distance estimate ``|φ| / ‖∇φ‖`` over time on a log
+scale, the tolerance, each convergence time and, for one vehicle, the time inside an area).
 """
 
 from __future__ import annotations
 
-from typing import Any, Optional, Sequence
+from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
 
@@ -16,48 +17,45 @@ import numpy as np
 COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22"]
 
 
-def _instants(result: Any) -> Sequence[float]:
-    """Four instants over the run when the target or an obstacle moves, else only ``t = 0``."""
-    t = result.target["t"]
-    g = result.scenario.guidance()
-    target = g.target
-    moves = target.velocity != (0.0, 0.0) or target.turn_rate != 0.0
-    moves = moves or any(o.velocity != (0.0, 0.0) for o in g.obstacles)
-    end = float(t[-1]) if len(t) else 0.0
-    return [end * k / 3.0 for k in range(4)] if moves and end > 0.0 else [0.0]
+def _fading(n: int) -> Sequence[float]:
+    """Opacities for ``n`` instants, the latest darkest."""
+    return [0.35 + 0.65 * (k + 1) / n for k in range(n)]
 
 
-def world(result: Any, ax: Any, instants: Optional[Sequence[float]] = None) -> Any:
+def world(result: Any, ax: Any, instants: Optional[Sequence[float]] = None, fig: Optional[Dict[str, Any]] = None) -> Any:
     """Draws the world panel of ``result`` into the matplotlib axes ``ax``; returns ``ax``."""
     import matplotlib.patches as patches
 
-    scenario = result.scenario
-    instants = list(_instants(result) if instants is None else instants)
-    n = len(instants)
-    alpha = [0.35 + 0.65 * (k + 1) / n for k in range(n)]
-    g = scenario.guidance()
-    target = g.target
-    if target.velocity != (0.0, 0.0) or target.turn_rate != 0.0:
-        ax.plot(result.target["x"], result.target["y"], color="black", ls="--", lw=0.8, label="target track")
-    for k, t in enumerate(instants):
-        for j, line in enumerate(scenario.path_polylines(t)):
-            label = (f"path at t = {t:g} s" if n > 1 else "path") if j == 0 else None
-            ax.plot(line[:, 0], line[:, 1], color="green", alpha=alpha[k], lw=1.0, label=label)
-    for o, name in zip(g.obstacles, scenario.obstacle_names):
-        times = instants if o.velocity != (0.0, 0.0) else [0.0]
-        for k, t in enumerate(times):
-            c = o.center_at(t)
-            a = alpha[k] if len(times) > 1 else 1.0
-            ax.add_patch(patches.Circle(c, o.reactive_radius, fill=False, color="orange", alpha=a))
-            ax.add_patch(patches.Circle(c, o.repulsive_radius, color="red", alpha=0.25 * a, lw=0))
-        ax.annotate(name, o.center_at(times[-1]), ha="center", va="center", fontsize=8)
+    fig = result.figure() if fig is None else fig
+    if fig["target_moves"]:
+        track = fig["target_track"]
+        ax.plot(track[:, 0], track[:, 1], color="black", ls="--", lw=0.8, label="target track")
+    if instants is None:
+        instants, paths = fig["instants"] if fig["target_moves"] else [0.0], fig["paths"]
+    else:  # the path and the moving obstacles at other instants than the model's
+        paths = [result.scenario.path_polylines(t) for t in instants]
+        for o, core in zip(fig["obstacles"], result.scenario.guidance().obstacles):
+            o["centres"] = [core.center_at(t) for t in instants] if o["moving"] else o["centres"]
+    for (t, lines), a in zip(zip(instants, paths), _fading(len(paths))):
+        for j, line in enumerate(lines):
+            label = (f"path at t = {t:g} s" if len(paths) > 1 else "path") if j == 0 else None
+            ax.plot(line[:, 0], line[:, 1], color="green", alpha=a, lw=1.0, label=label)
+    for o in fig["obstacles"]:
+        centres = o["centres"]
+        for c, a in zip(centres, _fading(len(centres)) if o["moving"] else [1.0]):
+            ax.add_patch(patches.Circle(c, o["reactive"], fill=False, color="orange", alpha=a))
+            ax.add_patch(patches.Circle(c, o["repulsive"], color="red", alpha=0.25 * a, lw=0))
+        ax.annotate(o["name"], tuple(centres[-1]), ha="center", va="center", fontsize=8)
     ax.plot([], [], color="orange", label="reactive circle R1")
     ax.plot([], [], color="red", alpha=0.4, lw=6, label="repulsive disc R2")
-    for i, v in enumerate(result.vehicles):
-        s = v.signals
-        colour = COLOURS[i % len(COLOURS)]
-        ax.plot(s["x"], s["y"], color=colour, lw=1.2, label=f"vehicle {v.name}")
-        ax.plot(s["x"][:1], s["y"][:1], "o", color=colour, ms=4)
+    for i, v in enumerate(fig["vehicles"]):
+        xy, colour = v["xy"], COLOURS[i % len(COLOURS)]
+        ax.plot(xy[:, 0], xy[:, 1], color=colour, lw=1.2, label=f"vehicle {v['name']}")
+        ax.plot(xy[:1, 0], xy[:1, 1], "o", color=colour, ms=4)
+        s, first = v["switches"], not any(v["switches"].size for v in fig["vehicles"][:i])
+        if len(s):
+            label = "hybrid mode switch" if first else None
+            ax.plot(s[:, 0], s[:, 1], "s", mfc="none", color="black", ms=5, label=label)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
@@ -65,13 +63,21 @@ def world(result: Any, ax: Any, instants: Optional[Sequence[float]] = None) -> A
     return ax
 
 
-def phi(result: Any, ax: Any) -> Any:
+def phi(result: Any, ax: Any, fig: Optional[Dict[str, Any]] = None) -> Any:
     """Draws ``|φ|`` and the distance estimate over time (log scale) into ``ax``; returns it."""
-    for i, v in enumerate(result.vehicles):
-        s = v.signals
+    fig = result.figure() if fig is None else fig
+    vehicles = fig["vehicles"]
+    if len(vehicles) == 1:  # with several vehicles the spans would overlap
+        for t0, t1, region in vehicles[0]["inside"]:
+            colour = "red" if region == "repulsive" else "orange"
+            ax.axvspan(t0, t1, color=colour, alpha=0.12, lw=0)
+    ax.axhline(fig["tolerance"], color="black", ls="--", lw=0.8, label=f"tolerance {fig['tolerance']:g} m")
+    for i, v in enumerate(vehicles):
         colour = COLOURS[i % len(COLOURS)]
-        ax.semilogy(s["t"], np.abs(s["phi"]), color=colour, lw=1.0, label=f"|phi| {v.name}")
-        ax.semilogy(s["t"], s["distance"], color=colour, lw=1.0, ls=":", label=f"distance {v.name} (m)")
+        ax.semilogy(v["t"], np.abs(v["phi"]), color=colour, lw=1.0, label=f"|phi| {v['name']}")
+        ax.semilogy(v["t"], v["distance"], color=colour, lw=1.0, ls=":", label=f"distance {v['name']} (m)")
+        if v["convergence_time"] is not None:
+            ax.axvline(v["convergence_time"], color=colour, lw=0.8, alpha=0.6)
     ax.set_xlabel("t (s)")
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
@@ -92,13 +98,13 @@ def plot(result: Any, ax: Any = None, instants: Optional[Sequence[float]] = None
         raise ImportError("gvf.plot needs matplotlib (pip install matplotlib)") from e
     if ax is not None:
         return world(result, ax, instants)
+    model = result.figure()
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 10), gridspec_kw={"height_ratios": [3, 1]})
-    world(result, top, instants)
-    phi(result, bottom)
-    verdicts = ", ".join(
-        f"{v['name']}: O1 {'PASS' if v['objectives']['O1'] else 'FAIL'} O2 {'PASS' if v['objectives']['O2'] else 'FAIL'}"
-        for v in result.report["vehicles"]
-    )
-    fig.suptitle(f"{result.scenario.name} ({verdicts})")
+    world(result, top, instants, model)
+    phi(result, bottom, model)
+    verdict = lambda ok: "PASS" if ok else "FAIL"  # noqa: E731
+    verdicts = ", ".join(f"{v['name']}: O1 {verdict(v['o1'])} O2 {verdict(v['o2'])}" for v in model["vehicles"])
+    fig.suptitle(f"{model['title']} ({verdicts})")
+    top.set_title(model["subtitle"], fontsize=9, wrap=True)
     fig.tight_layout()
     return fig

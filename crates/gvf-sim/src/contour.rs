@@ -16,7 +16,6 @@
 
 use gvf_core::{LevelSet, Vec2};
 use std::collections::HashMap;
-use std::fmt;
 
 /// The most cells accepted along the longer side of the box.
 pub const MAX_CELLS: usize = 20_000;
@@ -41,27 +40,16 @@ impl Polyline {
 }
 
 /// What was wrong with the arguments of [`zero_level_set`].
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ContourError {
     /// A bound is not finite, or `min ≥ max` on an axis.
+    #[error("contour box: bounds must be finite with min < max")]
     Bounds,
     /// `cells` is zero or above [`MAX_CELLS`].
+    #[error("contour cells: {0} (must be between 1 and {MAX_CELLS})")]
     Cells(usize),
 }
-
-impl fmt::Display for ContourError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Bounds => write!(f, "contour box: bounds must be finite with min < max"),
-            Self::Cells(n) => {
-                write!(f, "contour cells: {n} (must be between 1 and {MAX_CELLS})")
-            }
-        }
-    }
-}
-
-impl std::error::Error for ContourError {}
 
 /// A grid edge: horizontal from node `(i, j)` to `(i + 1, j)`, or vertical from `(i, j)` to
 /// `(i, j + 1)`.

@@ -1,13 +1,12 @@
 //! Scenario errors: one line naming the key and the problem.
 
-use std::fmt;
-
 use gvf_core::GvfError;
 
 /// A scenario that cannot be read or run: `key: problem`.
 ///
 /// `key` is the dotted TOML key (`obstacles[1].repulsive_radius`), or the file for I/O errors.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{key}{}{message}", if .key.is_empty() { "" } else { ": " })]
 pub struct ScenarioError {
     /// The offending key, e.g. `obstacles[1].repulsive_radius`; empty when none applies.
     pub key: String,
@@ -30,18 +29,6 @@ impl ScenarioError {
         Self::new(dotted(prefix, e.parameter()), e.problem())
     }
 }
-
-impl fmt::Display for ScenarioError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.key.is_empty() {
-            write!(f, "{}", self.message)
-        } else {
-            write!(f, "{}: {}", self.key, self.message)
-        }
-    }
-}
-
-impl std::error::Error for ScenarioError {}
 
 /// `key` under the table `prefix` (`obstacles[1].center`; `key` alone at the top).
 pub(crate) fn dotted(prefix: &str, key: &str) -> String {

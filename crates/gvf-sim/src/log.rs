@@ -171,18 +171,6 @@ impl Channels {
         }
     }
 
-    /// Logs `result` (a run of `scenario`) in log-time order. `pace(ns)` is called before the
-    /// messages of each sample, with its log time (a live view waits there).
-    pub fn log_run(&self, scenario: &Scenario, result: &RunResult, mut pace: impl FnMut(u64)) {
-        let mut state = LogState::new(scenario);
-        let vehicles: Vec<&[Sample]> = result.vehicles.iter().map(|v| &v.samples[..]).collect();
-        let n = vehicles.first().map_or(0, |s| s.len());
-        for k in 0..n {
-            pace(nanos(vehicles[0][k].t));
-            self.log_sample(scenario, &vehicles, k, k + 1 == n, &mut state);
-        }
-    }
-
     /// Logs the `k`-th sample of every vehicle (`vehicles[i]`, vehicle `i`'s samples so far):
     /// the transforms, the state rows, and the scene and the trails when due (the trails
     /// always at the `last` sample of a run).
@@ -320,14 +308,15 @@ fn static_scene(scenario: &Scenario, path_lines: &[crate::draw::Polyline], ns: u
 
 /// Records `result` (a run of `scenario`) on `ctx`, whose channels `channels` are, into an MCAP
 /// file in memory: zstd chunks, metadata records `scenario` (name, TOML text, generator) and
-/// `report` (the JSON report). `pace` as in [`Channels::log_run`]. Every other sink of `ctx`
-/// receives the same messages.
+/// `report` (the JSON report), then the messages in log-time order; `pace(ns)` is called
+/// before those of each sample, with its log time (a live view waits there). Every other sink
+/// of `ctx` receives the same messages.
 pub fn record(
     ctx: &Arc<Context>,
     channels: &Channels,
     scenario: &Scenario,
     result: &RunResult,
-    pace: impl FnMut(u64),
+    mut pace: impl FnMut(u64),
 ) -> Result<Vec<u8>, FoxgloveError> {
     let options = McapWriteOptions::new()
         .compression(Some(McapCompression::Zstd))
@@ -353,7 +342,13 @@ pub fn record(
     let report = serde_json::to_string_pretty(&result.report)
         .map_err(|e| FoxgloveError::EncodeError(e.to_string()))?;
     mcap.write_metadata("report", BTreeMap::from([("json".to_string(), report)]))?;
-    channels.log_run(scenario, result, pace);
+    let vehicles: Vec<&[Sample]> = result.vehicles.iter().map(|v| &v.samples[..]).collect();
+    let mut state = LogState::new(scenario);
+    let n = vehicles.first().map_or(0, |s| s.len());
+    for k in 0..n {
+        pace(nanos(vehicles[0][k].t));
+        channels.log_sample(scenario, &vehicles, k, k + 1 == n, &mut state);
+    }
     Ok(mcap.close()?.into_inner())
 }
 

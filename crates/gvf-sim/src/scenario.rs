@@ -236,8 +236,6 @@ pub struct Scenario {
     obstacles: Vec<Obstacle<f64>>,
     obstacle_names: Vec<String>,
     vehicles: Vec<Vehicle>,
-    gains: Gains<f64>,
-    blend: Blend<f64>,
     /// The true wind, m/s, and whether the guidance knows it.
     wind: (Vec2<f64>, bool),
     steps: usize,
@@ -443,10 +441,9 @@ impl Scenario {
                 .map_err(|e| ScenarioError::core("", e))?;
         let wind: Vec2<f64> = file.wind.velocity.into();
         let g = &file.gains;
-        let gains = Gains::new(g.k_p1, g.k_p2, g.k_o1, g.k_o2)
-            .map_err(|e| ScenarioError::core("gains", e))?;
-        let blend = Blend::new(file.blend.l_p, file.blend.l_o)
-            .map_err(|e| ScenarioError::core("blend", e))?;
+        // Checked here, read from the file (the same types) after.
+        Gains::new(g.k_p1, g.k_p2, g.k_o1, g.k_o2).map_err(|e| ScenarioError::core("gains", e))?;
+        Blend::new(file.blend.l_p, file.blend.l_o).map_err(|e| ScenarioError::core("blend", e))?;
         let mut obstacles = Vec::with_capacity(file.obstacles.len());
         for (i, o) in file.obstacles.iter().enumerate() {
             let pre = format!("obstacles[{i}]");
@@ -552,8 +549,6 @@ impl Scenario {
             obstacles,
             obstacle_names: names,
             vehicles,
-            gains,
-            blend,
             wind: (wind, file.wind.known),
             steps: (sim.duration / sim.dt).round().max(1.0) as usize,
             log_every: (1.0 / (sim.log_rate * sim.dt)).round().max(1.0) as usize,
@@ -650,8 +645,8 @@ impl Scenario {
             &self.path,
             self.target,
             self.obstacles.as_slice(),
-            self.gains,
-            self.blend,
+            self.file.gains,
+            self.file.blend,
             v.speed,
             w,
         )

@@ -158,23 +158,12 @@ pub fn zero_level_set<L: LevelSet<f64> + ?Sized>(
     let mut points: HashMap<Edge, [f64; 2]> = HashMap::with_capacity(touching.len());
     let max_step = hx.hypot(hy);
     for &edge in touching.keys() {
-        let (a, b, fa, fb, on_boundary) = match edge {
-            Edge::H(i, j) => (
-                node(i, j),
-                node(i + 1, j),
-                v(i, j),
-                v(i + 1, j),
-                j == 0 || j == ny,
-            ),
-            Edge::V(i, j) => (
-                node(i, j),
-                node(i, j + 1),
-                v(i, j),
-                v(i, j + 1),
-                i == 0 || i == nx,
-            ),
+        let ((i, j), (k, l), on_boundary) = match edge {
+            Edge::H(i, j) => ((i, j), (i + 1, j), j == 0 || j == ny),
+            Edge::V(i, j) => ((i, j), (i, j + 1), i == 0 || i == nx),
         };
-        let t = fa / (fa - fb);
+        let (a, b) = (node(i, j), node(k, l));
+        let t = v(i, j) / (v(i, j) - v(k, l));
         let mut p = a + (b - a) * t;
         if refine {
             let e = phi.eval(&p);
@@ -241,13 +230,8 @@ pub fn zero_level_set<L: LevelSet<f64> + ?Sized>(
     Ok(out
         .into_iter()
         .map(|(edges, closed)| {
-            let mut pts: Vec<[f64; 2]> = Vec::with_capacity(edges.len());
-            for e in &edges {
-                let p = points[e];
-                if pts.last() != Some(&p) {
-                    pts.push(p);
-                }
-            }
+            let mut pts: Vec<[f64; 2]> = edges.iter().map(|e| points[e]).collect();
+            pts.dedup();
             if closed && pts.first() != pts.last() {
                 pts.push(pts[0]);
             }

@@ -55,18 +55,13 @@ impl ServerListener for Subscribed {
 }
 
 impl Subscribed {
-    /// Waits until a client subscribes, at most `timeout` (`None`: for ever); whether one did.
+    /// Waits until a client subscribes, at most `timeout` (`None`: for ever, a wait whose
+    /// deadline is past any clock's); whether one did.
     fn wait(&self, timeout: Option<Duration>) -> bool {
         let yes = self.yes.lock().unwrap_or_else(PoisonError::into_inner);
-        let not_yet = |yes: &mut bool| !*yes;
-        let yes = match timeout {
-            None => (self.changed.wait_while(yes, not_yet)).unwrap_or_else(PoisonError::into_inner),
-            Some(d) => {
-                let waited = self.changed.wait_timeout_while(yes, d, not_yet);
-                waited.unwrap_or_else(PoisonError::into_inner).0
-            }
-        };
-        *yes
+        let timeout = timeout.unwrap_or(Duration::MAX);
+        let waited = self.changed.wait_timeout_while(yes, timeout, |yes| !*yes);
+        *waited.unwrap_or_else(PoisonError::into_inner).0
     }
 }
 

@@ -236,10 +236,6 @@ pub struct Scenario {
     obstacles: Vec<Obstacle<f64>>,
     obstacle_names: Vec<String>,
     vehicles: Vec<Vehicle>,
-    /// The true wind, m/s, and whether the guidance knows it.
-    wind: (Vec2<f64>, bool),
-    steps: usize,
-    log_every: usize,
     warnings: Vec<String>,
 }
 
@@ -300,15 +296,18 @@ fn shortened(s: &str) -> String {
 }
 
 /// Names must not collide with the log's frames: `world`, `target`, `obstacle/NAME` (the
-/// obstacles' frames) and each other.
-fn check_names(file: &ScenarioFile) -> Result<(), ScenarioError> {
+/// obstacles' frames) and each other. Returns the obstacles' names (`O1`, `O2`, ... by
+/// position when unnamed).
+fn check_names(file: &ScenarioFile) -> Result<Vec<String>, ScenarioError> {
     check_name("name", &file.name)?;
+    let names: Vec<String> = (file.obstacles.iter().enumerate())
+        .map(|(i, o)| o.name.clone().unwrap_or_else(|| format!("O{}", i + 1)))
+        .collect();
     let mut obstacles = std::collections::BTreeMap::new();
-    for i in 0..file.obstacles.len() {
+    for (i, name) in names.iter().enumerate() {
         let key = format!("obstacles[{i}].name");
-        let name = obstacle_name(file, i);
-        check_name(&key, &name)?;
-        if let Some(j) = obstacles.insert(name.clone(), i) {
+        check_name(&key, name)?;
+        if let Some(j) = obstacles.insert(name, i) {
             return Err(ScenarioError::new(
                 key,
                 format!(
@@ -340,7 +339,7 @@ fn check_names(file: &ScenarioFile) -> Result<(), ScenarioError> {
             ));
         }
     }
-    Ok(())
+    Ok(names)
 }
 
 impl ScenarioFile {
@@ -384,7 +383,7 @@ impl Scenario {
 
     /// Validates a parsed file whose text is `source`.
     pub fn from_file_spec(file: ScenarioFile, source: String) -> Result<Self, ScenarioError> {
-        check_names(&file)?;
+        let names = check_names(&file)?;
         let sim = &file.simulation;
         positive("simulation.duration", sim.duration)?;
         ensure(
@@ -516,9 +515,6 @@ impl Scenario {
         )?;
 
         let mut warnings = Vec::new();
-        let names: Vec<String> = (0..obstacles.len())
-            .map(|i| obstacle_name(&file, i))
-            .collect();
         let mut overlaps = 0usize;
         for i in 0..obstacles.len() {
             for j in i + 1..obstacles.len() {
@@ -549,9 +545,6 @@ impl Scenario {
             obstacles,
             obstacle_names: names,
             vehicles,
-            wind: (wind, file.wind.known),
-            steps: (sim.duration / sim.dt).round().max(1.0) as usize,
-            log_every: (1.0 / (sim.log_rate * sim.dt)).round().max(1.0) as usize,
             warnings,
             file,
         })
@@ -617,30 +610,30 @@ impl Scenario {
     /// The true wind (or current) `w`, m/s: what the vehicles drift in (the guidance assumes
     /// it only with `wind.known`).
     pub fn wind(&self) -> Vec2<f64> {
-        self.wind.0
+        self.file.wind.velocity.into()
     }
     /// The obstacles' names (`O1`, `O2`, ... when unnamed), in order.
     pub fn obstacle_names(&self) -> &[String] {
         &self.obstacle_names
     }
-    /// Obstacle `i`'s name.
-    pub fn obstacle_name(&self, i: usize) -> String {
-        self.obstacle_names[i].clone()
-    }
     /// Number of integration steps, `max(1, round(duration / dt))`.
     pub fn steps(&self) -> usize {
-        self.steps
+        (self.duration() / self.dt()).round().max(1.0) as usize
     }
     /// Steps between logged samples, `max(1, round(1 / (log_rate dt)))`.
     pub fn log_every(&self) -> usize {
-        self.log_every
+        let sim = &self.file.simulation;
+        (1.0 / (sim.log_rate * sim.dt)).round().max(1.0) as usize
     }
 
     /// The guidance law for vehicle `i` (validated at load, so this cannot fail).
     pub fn guidance(&self, i: usize) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
         let v = &self.vehicles[i];
-        let (wind, known) = self.wind;
-        let w = if known { wind } else { Vec2::zeros() };
+        let w = if self.file.wind.known {
+            self.wind()
+        } else {
+            Vec2::zeros()
+        };
         let mut g = Guidance::new(
             &self.path,
             self.target,
@@ -660,7 +653,7 @@ impl Scenario {
 
     /// The true dynamics of vehicle `i`.
     pub fn unicycle(&self, i: usize) -> Unicycle<f64> {
-        Unicycle::new(self.vehicles[i].speed, self.wind.0).expect("validated at load")
+        Unicycle::new(self.vehicles[i].speed, self.wind()).expect("validated at load")
     }
 
     /// The box `[xmin, xmax, ymin, ymax]` (target frame, m) over which the path is drawn:
@@ -691,13 +684,6 @@ impl Scenario {
             * 1.2;
         [-half, half, -half, half]
     }
-}
-
-fn obstacle_name(file: &ScenarioFile, i: usize) -> String {
-    file.obstacles[i]
-        .name
-        .clone()
-        .unwrap_or_else(|| format!("O{}", i + 1))
 }
 
 /// The assumptions of the `hybrid` mode's no-entry guarantee (`docs/hybrid-avoidance.md`) that

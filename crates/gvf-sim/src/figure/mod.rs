@@ -132,7 +132,7 @@ fn obstacle_circles(scenario: &Scenario, instants: &[f64]) -> Vec<ObstacleCircle
             let moving = o.velocity().norm() > 0.0 && instants.len() > 1;
             let times: &[f64] = if moving { instants } else { &[0.0] };
             ObstacleCircles {
-                name: scenario.obstacle_name(i),
+                name: scenario.obstacle_names()[i].clone(),
                 moving,
                 centres: times
                     .iter()

@@ -26,13 +26,19 @@ pub enum GvfError {
     SlowerThanObstacle,
     /// The path direction `s` must be `+1` or `−1`.
     Direction,
+    /// The parameter's value needs a cargo feature this build of the core was made without
+    /// (`circulation = hybrid` without `hybrid`).
+    Unsupported(&'static str),
 }
 
 impl GvfError {
     /// The name of the offending parameter.
     pub fn parameter(&self) -> &'static str {
         match self {
-            Self::NonFinite(p) | Self::NotPositive(p) | Self::Negative(p) => p,
+            Self::NonFinite(p)
+            | Self::NotPositive(p)
+            | Self::Negative(p)
+            | Self::Unsupported(p) => p,
             Self::RadiiOrder => "repulsive_radius",
             Self::SlowerThanTarget | Self::SlowerThanObstacle => "speed",
             Self::Direction => "direction",
@@ -53,6 +59,7 @@ impl GvfError {
                 "the vehicle must be faster than every obstacle relative to the air (u > |w - v_i|)"
             }
             Self::Direction => "must be +1 or -1",
+            Self::Unsupported(_) => "needs a feature this build of gvf-core was made without",
         }
     }
 }

@@ -107,7 +107,7 @@ impl<T: Real> TargetMotion<T> {
             };
         }
         let wt = w * t;
-        let (s, c) = wt.sin_cos();
+        let (s, c) = wt.sincos();
         // sin(ωt)/ω and (1 − cos ωt)/ω, by series where ωt is tiny to avoid cancellation.
         let (a, b) = if wt.abs() < lit(1e-4) {
             let t2 = t * t;

@@ -86,11 +86,12 @@ pub struct Flags {
 
 /// One obstacle's part of an evaluation.
 #[derive(Clone, Copy, Debug, PartialEq)]
+// The layout of the C ABI's `GvfObstacleEval` (gvf-ffi), so that the law writes the caller's
+// array in place.
+#[repr(C)]
 pub struct ObstacleEval<T> {
     /// `φ_o = ‖η − c_i‖² − R1²` (7), m².
     pub phi_o: T,
-    /// The region `φ_o` falls in.
-    pub region: Region,
     /// `S_p,i` (28): 1 when safe, 0 inside the repulsive circle.
     pub s_p: T,
     /// `r_od,i` (24), rad/s; 0 when the obstacle is not active (safe).
@@ -99,6 +100,8 @@ pub struct ObstacleEval<T> {
     pub sign: T,
     /// The field `m_od,i` (21) in `I`; zero when safe.
     pub m_od: Vec2<T>,
+    /// The region `φ_o` falls in.
+    pub region: Region,
     /// The avoidance mode ([`Mode::Circulate`] only for a circulating `hybrid` obstacle).
     pub mode: Mode,
 }
@@ -219,6 +222,15 @@ pub fn outpaced_by<T: Real>(speed: T, wind: &Vec2<T>, velocity: &Vec2<T>) -> Opt
     (relative >= speed).then_some(relative)
 }
 
+/// Whether obstacle `o` flies the hybrid mode: `circulation = hybrid` in a build with the
+/// feature `hybrid` (on with `std`). Without it this is `false` for every obstacle
+/// ([`Guidance::new`] refuses a `hybrid` one), so that the mode's switching and barrier
+/// filter are not linked into a firmware that does not fly them.
+#[inline]
+fn hybrid_mode<T: Real>(o: &Obstacle<T>) -> bool {
+    cfg!(feature = "hybrid") && o.circulation() == Circulation::Hybrid
+}
+
 /// The composite guidance law for one vehicle: a path `L` (any [`LevelSet`]) in a moving target
 /// frame, obstacles `O` (any `AsRef<[Obstacle<T>]>`: a fixed array on firmware, a `Vec` in
 /// simulation), gains and bump constants, and what the law knows of the vehicle (airspeed `u`,
@@ -243,7 +255,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// guidance). Direction `s = +1`, no turn-rate limit, `ε = √(machine ε)`.
     ///
     /// Fails when `u ≤ ‖w − v_T‖` or `u ≤ ‖w − v_i‖` for an obstacle (the denominators of (19)
-    /// and (24) could vanish), or on a non-finite value.
+    /// and (24) could vanish), on a non-finite value, and for a `hybrid` obstacle in a build
+    /// without the feature `hybrid` ([`GvfError::Unsupported`]).
     pub fn new(
         path: L,
         target: TargetMotion<T>,
@@ -274,6 +287,14 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
             .any(|o| outpaced_by(speed, &wind, &o.velocity()).is_some())
         {
             return Err(GvfError::SlowerThanObstacle);
+        }
+        if !cfg!(feature = "hybrid")
+            && obstacles
+                .as_ref()
+                .iter()
+                .any(|o| o.circulation() == Circulation::Hybrid)
+        {
+            return Err(GvfError::Unsupported("circulation"));
         }
         Ok(Self {
             path,
@@ -374,6 +395,11 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// `r_d = W_p r_pd + (1 − W_p) Σ S_o,i r_od,i / Σ S_o,i`,
     ///
     /// which is (27) exactly with one active obstacle; `r = clamp(r_d, ±r_max)`.
+    // Inlined with its parts into the caller (a C ABI entry point, a control loop): the
+    // evaluation is written where the caller keeps it, not copied out of a chain of calls
+    // (gvf-ffi's `benches/instructions.sh` counts the difference).
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
     pub fn evaluate(
         &self,
         t: T,
@@ -400,7 +426,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     }
 
     /// The path law (19) at `(t, state)`.
-    #[inline]
+    #[allow(clippy::inline_always)] // as for `evaluate`
+    #[inline(always)]
     fn path_terms(&self, t: T, state: &VehicleState<T>) -> PathPart<T> {
         let frame = self.target.state_at(t);
         let m = heading_vector(state.heading);
@@ -426,7 +453,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     }
 
     /// [`evaluate`](Self::evaluate) given the path terms at `(t, state)`.
-    #[inline]
+    #[allow(clippy::inline_always)] // as for `evaluate`
+    #[inline(always)]
     fn evaluate_path(
         &self,
         t: T,
@@ -469,10 +497,12 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// is evaluated only if an unlatched obstacle needs it for its sign). The integrator's
     /// stages call this.
     pub fn rate(&self, t: T, state: &VehicleState<T>, latches: &[Latch]) -> T {
-        let circulating =
-            self.obstacles.as_ref().iter().zip(latches).any(|(o, l)| {
-                o.circulation() == Circulation::Hybrid && l.mode() == Mode::Circulate
-            });
+        let circulating = self
+            .obstacles
+            .as_ref()
+            .iter()
+            .zip(latches)
+            .any(|(o, l)| hybrid_mode(o) && l.mode() == Mode::Circulate);
         if !circulating {
             return self.evaluate(t, state, latches, &mut []).rate;
         }
@@ -490,7 +520,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// `m_pd` gives the path field `R(ψ_T) m_pd` for the sign of an unlatched obstacle.
     // The law's inputs, one each.
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[allow(clippy::inline_always)] // as for `evaluate`
+    #[inline(always)]
     fn blend_obstacles<F: FnMut() -> Vec2<T>>(
         &self,
         t: T,
@@ -521,7 +552,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                     None => Self::auto_sign(&q, &m_pd()),
                 },
             };
-            let mode = if o.circulation() == Circulation::Hybrid {
+            let mode = if hybrid_mode(o) {
                 any_hybrid = true;
                 latch.mode()
             } else {
@@ -588,7 +619,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// `r = clamp(r_d, ±r_max)`, then the barrier filter when an obstacle is `hybrid`.
     // The law's inputs, one each.
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[allow(clippy::inline_always)] // as for `evaluate`
+    #[inline(always)]
     fn limit_and_filter(
         &self,
         t: T,
@@ -816,7 +848,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     ) -> bool {
         let mut switched = false;
         for (o, latch) in self.obstacles.as_ref().iter().zip(latches.iter_mut()) {
-            if o.circulation() == Circulation::Hybrid {
+            if hybrid_mode(o) {
                 switched |= self.update_hybrid(t, state, o, latch, &mut m_pd);
                 continue;
             }

@@ -21,6 +21,9 @@ use crate::math::{Real, Vec2, cross, lit, perp};
 /// The avoidance mode an obstacle is in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// A byte with the values 0 and 1, so that the C ABI (gvf-ffi) can hand the law its caller's
+// per-obstacle states and output arrays in place (see `Latch`, `ObstacleEval`).
+#[repr(u8)]
 pub enum Mode {
     /// The paper's blend (27)–(29) (every circulation but `hybrid`, and `hybrid` outside its
     /// circulate mode).
@@ -45,6 +48,8 @@ impl Mode {
 /// area until leaving it, or leaving the circulation circle), held by the caller inside
 /// [`Latch::Hybrid`](crate::Latch::Hybrid).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+// Four bytes in this order: the C ABI's `GvfObstacleState` after its `latch` byte.
+#[repr(C)]
 pub struct Hybrid {
     pub(crate) mode: Mode,
     /// `s = ±1`.

@@ -53,6 +53,7 @@ pub mod level_set;
 pub mod math;
 pub mod obstacle;
 pub mod path;
+mod trig;
 pub mod vehicle;
 
 pub use blend::Blend;

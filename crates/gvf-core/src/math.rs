@@ -7,8 +7,25 @@
 use nalgebra::RealField;
 
 /// The scalar the core is generic over: `f32` on a flight controller, `f64` in simulation.
-pub trait Real: RealField + Copy {}
-impl<T: RealField + Copy> Real for T {}
+pub trait Real: RealField + Copy {
+    /// `(sin x, cos x)`, what the law calls (not `RealField::sin_cos`). `f64`: the float
+    /// library's. `f32`: `f32` and integer arithmetic only, for every finite `x` (the float
+    /// library's `sinf`/`cosf` reduce the argument in `f64`, software arithmetic on an FPU
+    /// without doubles such as the Cortex-M4F's).
+    fn sincos(self) -> (Self, Self);
+}
+impl Real for f64 {
+    #[inline]
+    fn sincos(self) -> (Self, Self) {
+        nalgebra::ComplexField::sin_cos(self)
+    }
+}
+impl Real for f32 {
+    #[inline]
+    fn sincos(self) -> (Self, Self) {
+        crate::trig::sin_cos_f32(self)
+    }
+}
 
 /// A 2-D column vector.
 pub type Vec2<T> = nalgebra::Vector2<T>;
@@ -36,7 +53,7 @@ pub fn perp<T: Real>(v: &Vec2<T>) -> Vec2<T> {
 /// The unit heading vector `m(ψ) = [cos ψ, sin ψ]ᵀ`.
 #[inline]
 pub fn heading_vector<T: Real>(psi: T) -> Vec2<T> {
-    let (s, c) = psi.sin_cos();
+    let (s, c) = psi.sincos();
     Vec2::new(c, s)
 }
 
@@ -56,7 +73,7 @@ impl<T: Real> Rot2<T> {
         if theta == T::zero() {
             return Self::identity();
         }
-        let (sin, cos) = theta.sin_cos();
+        let (sin, cos) = theta.sincos();
         Self { cos, sin }
     }
     /// The identity rotation.

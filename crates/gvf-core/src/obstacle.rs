@@ -49,6 +49,9 @@ impl Circulation {
 /// keeps no state: the sign latched for a [`Circulation::Auto`] obstacle, or the mode of a
 /// [`Circulation::Hybrid`] one.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+// A tag byte (0 to 3 in this order) followed by the `Hybrid` bytes: the layout of the C ABI's
+// `GvfObstacleState` (gvf-ffi), so that it reads the caller's array in place.
+#[repr(u8)]
 pub enum Latch {
     /// No sign held: outside the reactive area, or not yet decided.
     #[default]
@@ -85,6 +88,8 @@ impl Latch {
 /// Where the vehicle is relative to one obstacle (guidance-math.md, "Obstacles").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, PartialOrd, Ord)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// The values 0, 1, 2 in a `u32`, as the C ABI's `GvfRegion` (see `ObstacleEval`).
+#[repr(u32)]
 pub enum Region {
     /// `φ_o ≥ 0`: outside the reactive circle; only the path law acts.
     #[default]

@@ -1,11 +1,17 @@
-//! What the C ABI costs: one evaluation of the paper's case-2 law (two obstacles, per-obstacle
-//! parts written) through `gvf_f64_evaluate` / `gvf_f32_evaluate` (called through a function
-//! pointer, as C calls it: no inlining across the boundary) against the same call on the core's
-//! `Guidance`, over 1024 seeded states of which a quarter lie inside a reactive area. Each
-//! precision is one generic function over the `Abi` trait of the tests.
+//! What the C ABI costs: one evaluation of the paper's case-2 law (two obstacles) through
+//! `gvf_f64_evaluate` / `gvf_f32_evaluate` (called through a function pointer, as C calls it:
+//! no inlining across the boundary) against the same evaluation in Rust, over 1024 seeded
+//! states of which a quarter lie inside a reactive area; with the per-obstacle parts written
+//! and for the rate alone (`_rate`). Both sides do the same work: the state validated from its
+//! numbers, the caller's obstacle states (not constants), the same parts asked for. The Rust
+//! side is one call per evaluation (`rust_*`, as a control loop calls it) and, for reference,
+//! the law inlined into the loop (`rust_inlined_*`, where the compiler may hoist the law's
+//! loads out of the loop). Each precision is one generic function over the `Abi` trait of the
+//! tests.
 //!
 //! `cargo bench -p gvf-ffi --bench abi -- --warm-up-time 1 --measurement-time 3`; the time per
-//! evaluation is the reported time divided by 1024.
+//! evaluation is the reported time divided by 1024. `benches/instructions.sh` counts the
+//! instructions per evaluation instead (independent of the machine's load).
 
 // `criterion_group!` generates an undocumented function.
 #![allow(missing_docs, unreachable_pub, clippy::borrow_as_ptr)]
@@ -21,11 +27,11 @@ use std::mem::MaybeUninit;
 
 use abi::Abi;
 use criterion::measurement::WallTime;
-use criterion::{BenchmarkGroup, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{BenchmarkGroup, Criterion, Throughput, criterion_group};
 use gvf_core::math::lit;
 use gvf_core::{
-    Blend, Circle, Gains, Guidance, Latch, Obstacle, ObstacleEval, Placed, Shape, TargetMotion,
-    Vec2, VehicleState,
+    Blend, Circle, Evaluation, Gains, Guidance, GvfError, Latch, Obstacle, ObstacleEval, Placed,
+    Shape, TargetMotion, Vec2, VehicleState,
 };
 use gvf_ffi::{GvfCirculation, GvfConfig, GvfObstacle, GvfObstacleState, GvfPathKind, GvfState};
 
@@ -108,87 +114,114 @@ fn c_config<T: Abi>() -> (GvfConfig<T>, [GvfObstacle<T>; 2]) {
     (c, [o(30.0, 20.0, 8.0, 3.0), o(40.0, 50.0, 6.0, 2.0)])
 }
 
-/// The Rust calls (a fixed array and a `Vec` of obstacles) and the C ABI's, in precision `T`:
-/// with the per-obstacle parts written (`rust_f64`, `c_abi_f64`, ...), and for the rate alone
-/// (`..._rate`: no parts asked for, as the C example calls it).
-fn bench_precision<T: Abi>(group: &mut BenchmarkGroup<'_, WallTime>, raw: &[[f64; 4]]) {
-    let name = std::any::type_name::<T>();
-    let rust_states: Vec<(T, VehicleState<T>)> = raw
-        .iter()
-        .map(|&[t, x, y, psi]| {
-            let s = VehicleState::new(Vec2::new(lit(x), lit(y)), lit(psi)).unwrap();
-            (lit(t), s)
-        })
-        .collect();
-    let g = core_law::<T>();
-    let gv = Guidance::new(
-        *g.path(),
-        *g.target(),
-        g.obstacles().to_vec(),
-        *g.gains(),
-        *g.blend(),
-        g.speed(),
-        g.wind(),
-    )
-    .unwrap();
-    let (config, obstacles) = c_config::<T>();
-    let law = T::init(&config, &obstacles).unwrap();
-    let c_states: Vec<(T, GvfState<T>)> = rust_states
-        .iter()
-        .map(|(t, s)| {
-            let position = [s.position.x, s.position.y];
-            (
-                *t,
-                GvfState {
-                    position,
-                    heading: s.heading,
-                },
-            )
-        })
-        .collect();
-    let evaluate = black_box(T::EVALUATE);
-    for (n_parts, suffix) in [(2, ""), (0, "_rate")] {
-        group.bench_function(format!("rust_{name}{suffix}"), |b| {
-            let latches = [Latch::Free; 2];
-            let mut out = [ObstacleEval::default(); 2];
-            b.iter(|| {
-                let mut acc = T::zero();
-                for (t, s) in &rust_states {
-                    let parts = &mut out[..n_parts];
-                    acc += black_box(g.evaluate(black_box(*t), black_box(s), &latches, parts)).rate;
+/// What one pass over the states calls.
+#[derive(Clone, Copy)]
+enum Via {
+    /// `Guidance::evaluate` inlined into the pass's loop: the compiler may hoist the law's
+    /// loop-invariant loads and products out of the loop, which a control loop (one evaluation
+    /// per tick, other work between) does not get, nor does a call through the ABI.
+    Inlined,
+    /// A Rust call per evaluation (`evaluate_call`, not inlined into the loop): what the ABI
+    /// does, without the ABI.
+    RustCall,
+    /// `gvf_*_evaluate` through a function pointer.
+    CAbi,
+}
+
+/// The law of the Rust calls: the ABI's path kind and two obstacles in a fixed array.
+type RustLaw<T> = Guidance<T, Placed<Shape<T>, T>, [Obstacle<T>; 2]>;
+
+/// Everything a pass needs, built once per precision.
+struct Setup<T: Abi> {
+    c_states: Vec<(T, GvfState<T>)>,
+    g: RustLaw<T>,
+    law: T::Law,
+}
+
+/// One Rust call per evaluation, as a control loop makes it: the state validated from its
+/// numbers (as the ABI does), then the law's evaluation.
+#[inline(never)]
+fn evaluate_call<T: Abi>(
+    g: &RustLaw<T>,
+    t: T,
+    s: &GvfState<T>,
+    latches: &[Latch],
+    parts: &mut [ObstacleEval<T>],
+) -> Result<Evaluation<T>, GvfError> {
+    let s = VehicleState::new(Vec2::new(s.position[0], s.position[1]), s.heading)?;
+    Ok(g.evaluate(t, &s, latches, parts))
+}
+
+impl<T: Abi> Setup<T> {
+    fn new(raw: &[[f64; 4]]) -> Self {
+        let rust_states: Vec<(T, VehicleState<T>)> = raw
+            .iter()
+            .map(|&[t, x, y, psi]| {
+                let s = VehicleState::new(Vec2::new(lit(x), lit(y)), lit(psi)).unwrap();
+                (lit(t), s)
+            })
+            .collect();
+        let g = core_law::<T>();
+        let (config, obstacles) = c_config::<T>();
+        let law = T::init(&config, &obstacles).unwrap();
+        let c_states = rust_states
+            .iter()
+            .map(|(t, s)| {
+                let position = [s.position.x, s.position.y];
+                let heading = s.heading;
+                (*t, GvfState { position, heading })
+            })
+            .collect();
+        Self { c_states, g, law }
+    }
+
+    /// One evaluation of each state by `call`, asking for `n_parts` per-obstacle parts; the
+    /// sum of the rates.
+    fn pass(&self, via: Via, n_parts: usize) -> T {
+        let mut acc = T::zero();
+        match via {
+            Via::Inlined => {
+                // The caller's latches, as the ABI's states: not constants the compiler sees.
+                let latches = black_box([Latch::Free; 2]);
+                let mut out = [ObstacleEval::default(); 2];
+                for (t, s) in &self.c_states {
+                    // The same numbers as the ABI's, validated per call as the ABI does (a
+                    // Rust control loop builds its state from its sensors' numbers so).
+                    let s = black_box(s);
+                    let p = Vec2::new(s.position[0], s.position[1]);
+                    let Ok(s) = VehicleState::new(p, s.heading) else {
+                        continue;
+                    };
+                    let ev = self
+                        .g
+                        .evaluate(black_box(*t), &s, &latches, &mut out[..n_parts]);
+                    acc += black_box(ev).rate;
                     // The parts are the caller's, as through the ABI: they must be written.
                     black_box(&mut out);
                 }
-                acc
-            });
-        });
-        if n_parts > 0 {
-            group.bench_function(format!("rust_{name}_vec"), |b| {
-                let latches = [Latch::Free; 2];
-                let mut out = [ObstacleEval::default(); 2];
-                b.iter(|| {
-                    let mut acc = T::zero();
-                    for (t, s) in &rust_states {
-                        let ev = gv.evaluate(black_box(*t), black_box(s), &latches, &mut out);
-                        acc += black_box(ev).rate;
-                        black_box(&mut out);
+            }
+            Via::RustCall => {
+                let latches = black_box([Latch::Free; 2]);
+                let mut parts = [ObstacleEval::default(); 2];
+                for (t, s) in &self.c_states {
+                    let ev =
+                        evaluate_call(&self.g, black_box(*t), s, &latches, &mut parts[..n_parts]);
+                    if let Ok(ev) = black_box(ev) {
+                        acc += ev.rate;
                     }
-                    acc
-                });
-            });
-        }
-        group.bench_function(format!("c_abi_{name}{suffix}"), |b| {
-            let states = [GvfObstacleState::default(); 2];
-            let mut parts = [abi::part::<T>(); 2];
-            let mut out = MaybeUninit::uninit();
-            b.iter(|| {
-                let mut acc = T::zero();
-                for (t, s) in &c_states {
+                }
+            }
+            Via::CAbi => {
+                let evaluate = black_box(T::EVALUATE);
+                let states = [GvfObstacleState::default(); 2];
+                let mut parts = [abi::part::<T>(); 2];
+                let mut out = MaybeUninit::uninit();
+                for (t, s) in &self.c_states {
                     // SAFETY: pointers from live values and arrays of the stated lengths; `out`
                     // is written on success, which the debug assertion checks.
                     acc += unsafe {
                         let st = evaluate(
-                            &law,
+                            &self.law,
                             black_box(*t),
                             black_box(s),
                             states.as_ptr(),
@@ -202,10 +235,62 @@ fn bench_precision<T: Abi>(group: &mut BenchmarkGroup<'_, WallTime>, raw: &[[f64
                         black_box(out.assume_init_ref()).rate
                     };
                 }
-                acc
-            });
-        });
+            }
+        }
+        acc
     }
+}
+
+/// The benchmarks of precision `T`: name, the way it calls, parts asked for. With the per-obstacle parts
+/// written (`rust_f64`, `c_abi_f64`, ...), and for the rate alone (`..._rate`: no parts asked
+/// for, as the C example calls it).
+fn variants<T: Abi>() -> Vec<(String, Via, usize)> {
+    let name = std::any::type_name::<T>();
+    vec![
+        (format!("rust_inlined_{name}"), Via::Inlined, 2),
+        (format!("rust_{name}"), Via::RustCall, 2),
+        (format!("c_abi_{name}"), Via::CAbi, 2),
+        (format!("rust_inlined_{name}_rate"), Via::Inlined, 0),
+        (format!("rust_{name}_rate"), Via::RustCall, 0),
+        (format!("c_abi_{name}_rate"), Via::CAbi, 0),
+    ]
+}
+
+fn bench_precision<T: Abi>(group: &mut BenchmarkGroup<'_, WallTime>, raw: &[[f64; 4]]) {
+    let setup = Setup::<T>::new(raw);
+    for (name, call, n_parts) in variants::<T>() {
+        group.bench_function(name, |b| b.iter(|| setup.pass(call, n_parts)));
+    }
+}
+
+/// Runs benchmark `name` of precision `T` for `passes` passes, if it is one of `T`'s.
+fn run<T: Abi>(raw: &[[f64; 4]], name: &str, passes: usize) -> bool {
+    let Some((_, call, n_parts)) = variants::<T>().into_iter().find(|v| v.0 == name) else {
+        return false;
+    };
+    let setup = Setup::<T>::new(raw);
+    let mut acc = T::zero();
+    for _ in 0..passes {
+        acc += setup.pass(call, n_parts);
+    }
+    println!("{name}: {passes} passes of {STATES}, sum of rates {acc}");
+    true
+}
+
+/// `--count NAME PASSES`: runs benchmark `NAME` for `PASSES` passes over the states and exits,
+/// for `perf stat -e instructions` (see `instructions.sh`); `true` if asked.
+fn count() -> bool {
+    let args: Vec<String> = std::env::args().collect();
+    let Some(i) = args.iter().position(|a| a == "--count") else {
+        return false;
+    };
+    let (name, passes) = (&args[i + 1], args[i + 2].parse::<usize>().unwrap());
+    let raw = states();
+    assert!(
+        run::<f64>(&raw, name, passes) || run::<f32>(&raw, name, passes),
+        "no benchmark {name}"
+    );
+    true
 }
 
 fn bench(c: &mut Criterion) {
@@ -218,4 +303,10 @@ fn bench(c: &mut Criterion) {
 }
 
 criterion_group!(benches, bench);
-criterion_main!(benches);
+
+fn main() {
+    if !count() {
+        benches();
+        Criterion::default().configure_from_args().final_summary();
+    }
+}

@@ -1,7 +1,7 @@
 //! The law behind the ABI: validated once by `gvf_*_init` into storage the caller owns, then
 //! evaluated as often as the control loop needs, with the caller's per-obstacle state.
 
-use core::mem::{MaybeUninit, align_of, size_of};
+use core::mem::{MaybeUninit, align_of, offset_of, size_of};
 
 #[cfg(feature = "circle")]
 use gvf_core::Circle;
@@ -175,6 +175,8 @@ fn obstacle<T: Real>(o: &GvfObstacle<T>, i: usize) -> Result<Obstacle<T>, Fault>
         0 => Circulation::Ccw,
         1 => Circulation::Cw,
         2 => Circulation::Auto,
+        // Without the feature it is unknown, as a path kind left out is.
+        #[cfg(feature = "hybrid")]
         3 => Circulation::Hybrid,
         _ => {
             return Err(
@@ -366,6 +368,7 @@ pub(crate) unsafe fn init<T: Scalar>(
 /// # Safety
 /// When `n > 0` and `ptr` is non-null and aligned, it points to `n` initialised values of `A`
 /// that nothing writes while the slice lives.
+#[inline(always)]
 unsafe fn slice<'a, A>(ptr: *const A, n: usize) -> Option<&'a [A]> {
     if n == 0 {
         return Some(&[]);
@@ -398,6 +401,7 @@ unsafe fn slice_mut<'a, A>(ptr: *mut A, n: usize) -> Option<&'a mut [A]> {
 /// # Safety
 /// `storage` is null or points to a `GvfLawF32`/`GvfLawF64` (of the precision of `T`) that
 /// only `init` has written.
+#[inline(always)]
 unsafe fn law<'a, T: Scalar>(storage: *const u64) -> Result<&'a LawGuidance<T>, Fault> {
     if storage.is_null() || !storage.is_aligned() {
         return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "law"));
@@ -417,42 +421,42 @@ unsafe fn law<'a, T: Scalar>(storage: *const u64) -> Result<&'a LawGuidance<T>, 
 }
 
 /// The state, checked finite.
+#[inline(always)]
 fn state<T: Real>(s: &GvfState<T>) -> Result<VehicleState<T>, Fault> {
     VehicleState::new(v2(s.position), s.heading).map_err(|e| Fault::core(e).within("state"))
 }
 
-/// The caller's obstacle states as the core's latches, written in place into `out` (one per
-/// obstacle of the law): no array is returned by value through the hot call.
-#[inline]
-fn latches(states: &[GvfObstacleState], out: &mut [Latch]) -> Result<(), Fault> {
-    if states.len() < out.len() {
+/// The caller's first `n` obstacle states as the core's latches, read in place: the core's
+/// `Latch` has the layout of `GvfObstacleState` (asserted below), and each state is checked to
+/// hold values an encounter has before it is read as one.
+#[inline(always)]
+fn latches(states: &[GvfObstacleState], n: usize) -> Result<&[Latch], Fault> {
+    let Some(states) = states.get(..n) else {
         return Err(Fault::new(GvfStatus::GvfStatusTooShort, "n_states"));
+    };
+    for (i, s) in states.iter().enumerate() {
+        if !known(s) {
+            return Err(unknown_state(*s, i));
+        }
     }
-    for (i, (slot, s)) in out.iter_mut().zip(states).enumerate() {
-        // The values of `GvfLatch` and `GvfMode` (asserted below).
-        *slot = match s.latch {
-            0 => Latch::Free,
-            1 => Latch::Ccw,
-            2 => Latch::Cw,
-            _ => Latch::Hybrid(hybrid(*s).ok_or_else(|| unknown_state(*s, i))?),
-        };
-    }
-    Ok(())
+    // SAFETY: `Latch` is `repr(u8)` with the tags 0 (`Free`), 1 (`Ccw`), 2 (`Cw`) and 3
+    // (`Hybrid`), the last followed by the `repr(C)` bytes of `Hybrid` (a `repr(u8)` `Mode`,
+    // then `sign`, `octant`, `winding`): the size, alignment and field order of
+    // `GvfObstacleState` (asserted below). `known` checked that every tag is one of these and,
+    // for `Hybrid`, that `mode` is a `Mode` and `sign`, `octant` hold values the core's
+    // `Hybrid::from_parts` accepts; the other bytes of a dataless variant are not read. The
+    // slice borrows `states`, so nothing writes them while it lives.
+    Ok(unsafe { &*(core::ptr::from_ref(states) as *const [Latch]) })
 }
 
-/// A `hybrid` state (`latch` 3) with values an encounter has; `None` otherwise.
-#[inline]
-fn hybrid(s: GvfObstacleState) -> Option<Hybrid> {
-    let mode = match s.mode {
-        0 => Mode::Blend,
-        1 => Mode::Circulate,
-        _ => return None,
-    };
-    if s.latch == GvfLatch::GvfLatchHybrid as u8 {
-        Hybrid::from_parts(mode, s.sign, s.octant, s.winding)
-    } else {
-        None
-    }
+/// Whether an obstacle state holds values an encounter has (the values of `GvfLatch` and
+/// `GvfMode`; a sign of `+1` or `-1` and an octant in `0..8` for `hybrid`).
+#[inline(always)]
+fn known(s: &GvfObstacleState) -> bool {
+    s.latch < GvfLatch::GvfLatchHybrid as u8
+        || (s.latch == GvfLatch::GvfLatchHybrid as u8
+            && s.mode <= GvfMode::GvfModeCirculate as u8
+            && Hybrid::from_parts(Mode::Blend, s.sign, s.octant, s.winding).is_some())
 }
 
 /// The refusal of obstacle state `i`, naming its first field that no encounter has.
@@ -470,14 +474,41 @@ fn unknown_state(s: GvfObstacleState, i: usize) -> Fault {
     Fault::new(GvfStatus::GvfStatusUnknownValue, name).at("states", i)
 }
 
+// The layouts that let the law read the caller's states and write its parts in place.
 const _: () = assert!(
     GvfLatch::GvfLatchFree as u8 == 0
         && GvfLatch::GvfLatchCcw as u8 == 1
         && GvfLatch::GvfLatchCw as u8 == 2
         && GvfLatch::GvfLatchHybrid as u8 == 3
-        && GvfMode::GvfModeBlend as u8 == 0
-        && GvfMode::GvfModeCirculate as u8 == 1
+        && GvfMode::GvfModeBlend as u8 == Mode::Blend as u8
+        && GvfMode::GvfModeCirculate as u8 == Mode::Circulate as u8
+        && GvfRegion::GvfRegionSafe as u32 == Region::Safe as u32
+        && GvfRegion::GvfRegionReactive as u32 == Region::Reactive as u32
+        && GvfRegion::GvfRegionRepulsive as u32 == Region::Repulsive as u32
+        && size_of::<Latch>() == size_of::<GvfObstacleState>()
+        && align_of::<Latch>() == align_of::<GvfObstacleState>()
+        && size_of::<Hybrid>() == 4
 );
+/// `ObstacleEval<T>` and `GvfObstacleEval<T>` field by field (both `repr(C)`).
+macro_rules! same_layout {
+    ($($t:ty),*) => {$(
+        const _: () = assert!(
+            size_of::<ObstacleEval<$t>>() == size_of::<GvfObstacleEval<$t>>()
+                && align_of::<ObstacleEval<$t>>() == align_of::<GvfObstacleEval<$t>>()
+                && offset_of!(ObstacleEval<$t>, phi_o) == offset_of!(GvfObstacleEval<$t>, phi_o)
+                && offset_of!(ObstacleEval<$t>, s_p) == offset_of!(GvfObstacleEval<$t>, s_p)
+                && offset_of!(ObstacleEval<$t>, r_od) == offset_of!(GvfObstacleEval<$t>, r_od)
+                && offset_of!(ObstacleEval<$t>, sign) == offset_of!(GvfObstacleEval<$t>, sign)
+                && offset_of!(ObstacleEval<$t>, m_od) == offset_of!(GvfObstacleEval<$t>, m_od)
+                && size_of::<Vec2<$t>>() == size_of::<[$t; 2]>()
+                && offset_of!(ObstacleEval<$t>, region) == offset_of!(GvfObstacleEval<$t>, region)
+                && size_of::<Region>() == size_of::<GvfRegion>()
+                && offset_of!(ObstacleEval<$t>, mode) == offset_of!(GvfObstacleEval<$t>, mode)
+                && size_of::<Mode>() == size_of::<GvfMode>()
+        );
+    )*};
+}
+same_layout!(f32, f64);
 
 fn mode_out(m: Mode) -> GvfMode {
     match m {
@@ -508,14 +539,7 @@ fn latch_out(l: Latch) -> GvfObstacleState {
     }
 }
 
-fn region_out(r: Region) -> GvfRegion {
-    match r {
-        Region::Safe => GvfRegion::GvfRegionSafe,
-        Region::Reactive => GvfRegion::GvfRegionReactive,
-        Region::Repulsive => GvfRegion::GvfRegionRepulsive,
-    }
-}
-
+#[inline(always)]
 fn finite_time<T: Real>(t: T) -> Result<T, Fault> {
     if t.is_finite() {
         Ok(t)
@@ -552,7 +576,7 @@ pub(crate) unsafe fn update_states<T: Scalar>(
     // that the slicing below has no panic path.
     let n = g.obstacles().len().min(GVF_MAX_OBSTACLES);
     let mut l = [Latch::Free; GVF_MAX_OBSTACLES];
-    latches(states, &mut l[..n])?;
+    l[..n].copy_from_slice(latches(states, n)?);
     let changed = g.update_latches(t, &s, &mut l[..n]);
     for (slot, &latch) in states.iter_mut().zip(&l[..n]) {
         *slot = latch_out(latch);
@@ -570,6 +594,7 @@ pub(crate) unsafe fn update_states<T: Scalar>(
 /// `storage` as for `law`; `state` null or one readable state; `states` null or `n_states`
 /// readable entries; `obstacle_out` null or `n_out` writable entries; `out` null or one
 /// writable evaluation.
+#[inline(always)]
 pub(crate) unsafe fn evaluate<T: Scalar>(
     storage: *const u64,
     t: T,
@@ -594,34 +619,27 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
     // SAFETY: forwarded contract for `n_states` entries.
     let states = unsafe { slice(states, n_states) }
         .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "states"))?;
-    // As in `update_states`: the `min` removes the slicing's panic paths.
-    let n = g.obstacles().len().min(GVF_MAX_OBSTACLES);
-    let mut l = [Latch::Free; GVF_MAX_OBSTACLES];
-    latches(states, &mut l[..n])?;
-    // SAFETY: forwarded contract for `n_out` entries.
-    let obstacle_out = unsafe { slice_mut(obstacle_out, n_out) }
-        .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "obstacle_out"))?;
-    // The core's parts, for the `m` obstacles the caller asked for and no more.
-    let m = n.min(obstacle_out.len());
-    let mut buf = [const { MaybeUninit::<ObstacleEval<T>>::uninit() }; GVF_MAX_OBSTACLES];
-    for slot in &mut buf[..m] {
-        slot.write(ObstacleEval::default());
+    let l = latches(states, g.obstacles().len())?;
+    // The parts of the first `m` obstacles, written by the core into the caller's array.
+    let m = g.obstacles().len().min(n_out);
+    if n_out > 0 && (obstacle_out.is_null() || !obstacle_out.is_aligned()) {
+        return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "obstacle_out"));
     }
-    // SAFETY: the first `m <= GVF_MAX_OBSTACLES` entries of `buf` were initialised just above,
-    // and `MaybeUninit<A>` has the layout of `A`.
-    let parts = unsafe { core::slice::from_raw_parts_mut(buf.as_mut_ptr().cast(), m) };
-    let ev = g.evaluate(t, &s, &l[..n], parts);
-    for (slot, p) in obstacle_out.iter_mut().zip(&*parts) {
-        *slot = GvfObstacleEval {
-            phi_o: p.phi_o,
-            s_p: p.s_p,
-            r_od: p.r_od,
-            sign: p.sign,
-            m_od: [p.m_od.x, p.m_od.y],
-            region: region_out(p.region),
-            mode: mode_out(p.mode),
-        };
-    }
+    let parts: &mut [ObstacleEval<T>] = if m == 0 {
+        &mut []
+    } else {
+        let parts = obstacle_out.cast::<ObstacleEval<T>>();
+        for i in 0..m {
+            // SAFETY: non-null and aligned, and by contract `n_out >= m` writable entries;
+            // `write` does not read what the caller left there (which may be no valid value).
+            unsafe { parts.add(i).write(ObstacleEval::default()) };
+        }
+        // SAFETY: the `m` entries hold valid `ObstacleEval`s (written just above), the layout
+        // of `GvfObstacleEval` (asserted above, and `GvfRegion`, `GvfMode` hold every value
+        // `Region`, `Mode` do), and by contract nothing else accesses them during the call.
+        unsafe { core::slice::from_raw_parts_mut(parts, m) }
+    };
+    let ev = g.evaluate(t, &s, l, parts);
     let bit = |on: bool, flag: u32| if on { flag } else { 0 };
     let flags = bit(ev.flags.singular, GVF_FLAG_SINGULAR)
         | bit(ev.flags.infeasible, GVF_FLAG_INFEASIBLE)
@@ -637,7 +655,7 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
         grad_norm: ev.grad_norm,
         m_pd: [ev.m_pd.x, ev.m_pd.y],
         m_pr: [ev.m_pr.x, ev.m_pr.y],
-        // `n <= GVF_MAX_OBSTACLES`, so the index fits.
+        // At most `GVF_MAX_OBSTACLES` obstacles, so the index fits.
         dominant: ev.dominant.map_or(-1, |d| d as i32),
         flags,
     };

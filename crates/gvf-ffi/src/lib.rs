@@ -22,6 +22,9 @@
 //! path kinds flown (`--features libm,circle,line`) and the others are not linked.
 #![no_std]
 #![warn(missing_docs)]
+// The hot entry point inlines its checks and the whole law, so that a call costs little more
+// than the law (counted by `benches/instructions.sh`).
+#![allow(clippy::inline_always)]
 
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!("gvf-ffi needs the `std` or the `libm` feature (as gvf-core does)");

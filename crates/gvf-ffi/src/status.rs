@@ -106,14 +106,15 @@ impl Fault {
             CoreError::SlowerThanTarget => GvfStatus::GvfStatusSlowerThanTarget,
             CoreError::SlowerThanObstacle => GvfStatus::GvfStatusSlowerThanObstacle,
             CoreError::Direction => GvfStatus::GvfStatusDirection,
+            // A value of a feature this build was made without: unknown to it.
+            CoreError::Unsupported(_) => GvfStatus::GvfStatusUnknownValue,
             _ => GvfStatus::GvfStatusOther,
         };
         Self::new(status, name)
     }
 
-    /// The report: `scope[index].name`, cut to fit (out of line: refusals are rare).
-    #[cold]
-    #[inline(never)]
+    /// The report: `scope[index].name`, cut to fit.
+    #[inline]
     fn report(self) -> GvfError {
         let mut report = GvfError {
             status: self.status,
@@ -156,20 +157,47 @@ fn decimal(mut i: usize, buf: &mut [u8; 20]) -> &[u8] {
     buf.get(buf.len() - digits..).unwrap_or(&[])
 }
 
-/// Writes the outcome into `error` (when not null) and returns its status.
+/// Writes the outcome into `error` (when not null) and returns its status. Inlined into each
+/// entry point, so that success costs a test of `error` and a refusal a call.
 ///
 /// # Safety
 /// `error` is null or points to writable memory for one `GvfError`.
-#[inline]
+#[inline(always)]
 pub(crate) unsafe fn finish(result: Result<(), Fault>, error: *mut GvfError) -> GvfStatus {
-    let report = match result {
-        Ok(()) => GvfError {
-            status: GvfStatus::GvfStatusOk,
-            obstacle: -1,
-            parameter: [0; GVF_PARAMETER_LEN],
-        },
-        Err(f) => f.report(),
-    };
+    match result {
+        Ok(()) => {
+            let report = GvfError {
+                status: GvfStatus::GvfStatusOk,
+                obstacle: -1,
+                parameter: [0; GVF_PARAMETER_LEN],
+            };
+            // SAFETY: as for `write_report`.
+            unsafe { write_report(report, error) }
+        }
+        Err(f) => {
+            // SAFETY: as for `write_report`.
+            unsafe { refuse(f, error) }
+        }
+    }
+}
+
+/// Writes the report of a refusal into `error` (when not null); out of line, refusals are rare.
+///
+/// # Safety
+/// As for `finish`.
+#[cold]
+#[inline(never)]
+unsafe fn refuse(f: Fault, error: *mut GvfError) -> GvfStatus {
+    // SAFETY: forwarded contract.
+    unsafe { write_report(f.report(), error) }
+}
+
+/// Writes `report` into `error` (when not null and aligned) and returns its status.
+///
+/// # Safety
+/// As for `finish`.
+#[inline(always)]
+unsafe fn write_report(report: GvfError, error: *mut GvfError) -> GvfStatus {
     if !error.is_null() && error.is_aligned() {
         // SAFETY: non-null and aligned, and by the caller's contract valid for one write;
         // `write` does not read (or drop) what was there, which may be uninitialised.

@@ -44,7 +44,8 @@ pub enum GvfCirculation {
     GvfCirculationAuto = 2,
     /// `auto`'s sign plus a circulate mode with hysteresis that removes circling deadlocks and
     /// a turning-circle barrier filter on the rate (docs/hybrid-avoidance.md); its mode, sign
-    /// and winding live in the caller's `GvfObstacleState`.
+    /// and winding live in the caller's `GvfObstacleState`. A cargo feature of the library
+    /// (`hybrid`): a library built without it refuses this value as unknown.
     GvfCirculationHybrid = 3,
 }
 

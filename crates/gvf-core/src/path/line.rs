@@ -25,7 +25,7 @@ impl<T: Real> Line<T> {
     pub fn new(point: Vec2<T>, angle: T) -> Result<Self, GvfError> {
         finite_vec(point, "point")?;
         finite(angle, "angle")?;
-        let (s, c) = angle.sin_cos();
+        let (s, c) = angle.sincos();
         Ok(Self {
             point,
             normal: Vec2::new(-s, c),

@@ -32,7 +32,7 @@ impl<T: Real> LevelSet<T> for Sinusoid<T> {
     #[inline]
     fn eval(&self, p: &Vec2<T>) -> LevelSetEval<T> {
         let k = self.wavenumber;
-        let (s, c) = (k * p.x + self.phase).sin_cos();
+        let (s, c) = (k * p.x + self.phase).sincos();
         LevelSetEval {
             value: p.y - self.amplitude * s,
             gradient: Vec2::new(-self.amplitude * k * c, T::one()),

@@ -321,6 +321,7 @@ fn float_law_is_the_core_law_bit_for_bit() {
 /// round-tripped through the C struct at every step) and by the core's `Unicycle::step`, the
 /// two runs are the same bit for bit, circulate mode, switches and barrier filter included (a
 /// turn-rate limit of 0.2 rad/s makes the filter act).
+#[cfg(feature = "hybrid")]
 #[test]
 fn hybrid_closed_loop_is_the_core_bit_for_bit() {
     let mut c = gvf_ffi::gvf_f64_config_default();

@@ -117,6 +117,27 @@ fn own_gains_are_validated_only_when_used() {
     );
 }
 
+/// A library built without the feature `hybrid` refuses the hybrid circulation as unknown
+/// (`cargo test -p gvf-ffi --no-default-features --features std,circle,line --test lib
+/// hybrid` checks that half).
+#[test]
+fn hybrid_left_out_of_the_build_is_unknown() {
+    let o = case2_obstacles::<f64>([CCW, GvfCirculation::GvfCirculationHybrid as u32]);
+    let result = f64::init(&case2_config::<f64>(), &o)
+        .map(|_| ())
+        .map_err(|e| (e.status, parameter(&e), e.obstacle));
+    if cfg!(feature = "hybrid") {
+        assert_eq!(result, Ok(()), "hybrid is built but was refused");
+    } else {
+        let unknown = (
+            GvfStatus::GvfStatusUnknownValue,
+            "obstacles[1].circulation".to_string(),
+            1,
+        );
+        assert_eq!(result, Err(unknown), "hybrid is not built but was accepted");
+    }
+}
+
 #[test]
 fn enum_fields_with_unknown_values_are_refused() {
     // A zero-initialised configuration has no path kind.

@@ -28,6 +28,7 @@ mod guidance;
 mod params;
 mod paths;
 mod scenario;
+mod signals;
 mod simulator;
 mod sweep;
 mod value;

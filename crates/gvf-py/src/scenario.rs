@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use gvf_sim::{RunResult, Sample, Scenario, ScenarioFile};
+use gvf_sim::{RunResult, Scenario, ScenarioFile};
 use numpy::PyArray1;
 use pyo3::exceptions::{
     PyFileNotFoundError, PyIndexError, PyIsADirectoryError, PyKeyError, PyOSError, PyTypeError,
@@ -360,100 +360,6 @@ impl PyVehicleResult {
     }
 }
 
-/// One vehicle's signals as 1-D arrays: the fields of its `gvf_sim::Sample` rows (the one list
-/// of signal columns, through its `Serialize`), nested `{x, y}` as `m_pd_x`, `m_pd_y` and each
-/// obstacle's fields as `field[obstacle]` (`phi_o[O1]`), so that `pandas.DataFrame(signals)`
-/// works as is. A run without samples gives every column empty.
-fn signals<'py>(
-    py: Python<'py>,
-    samples: &[Sample],
-    obstacles: &[String],
-) -> PyResult<Bound<'py, PyDict>> {
-    let template;
-    let rows = if samples.is_empty() {
-        template = [Sample {
-            obstacles: obstacles
-                .iter()
-                .map(|name| gvf_sim::sample::ObstacleSample {
-                    name: name.clone(),
-                    ..Default::default()
-                })
-                .collect(),
-            ..Sample::default()
-        }];
-        &template[..]
-    } else {
-        samples
-    };
-    let rows = pythonize::pythonize(py, rows).map_err(|e| value_error("signals", e))?;
-    let mut columns: Vec<(String, Vec<Bound<'py, PyAny>>)> = Vec::new();
-    for (k, row) in rows.try_iter()?.enumerate() {
-        let mut leaves = Vec::with_capacity(columns.len());
-        flatten("", &row?, &mut leaves)?;
-        if k == 0 {
-            columns = leaves
-                .into_iter()
-                .map(|(name, v)| (name, vec![v]))
-                .collect();
-        } else {
-            for ((_, col), (_, v)) in columns.iter_mut().zip(leaves) {
-                col.push(v);
-            }
-        }
-    }
-    let numpy = py.import("numpy")?;
-    let d = PyDict::new(py);
-    for (name, values) in columns {
-        let values = if samples.is_empty() {
-            Vec::new()
-        } else {
-            values
-        };
-        // A null (a NaN the log writes as null) makes the column float, NaN there.
-        let kw = PyDict::new(py);
-        if values.is_empty() || values.iter().any(Bound::is_none) {
-            kw.set_item("dtype", "float64")?;
-        }
-        d.set_item(name, numpy.call_method("asarray", (values,), Some(&kw))?)?;
-    }
-    Ok(d)
-}
-
-/// The leaves of one serialised row as `(column, value)`, in the row's field order.
-fn flatten<'py>(
-    prefix: &str,
-    v: &Bound<'py, PyAny>,
-    out: &mut Vec<(String, Bound<'py, PyAny>)>,
-) -> PyResult<()> {
-    if let Ok(d) = v.cast::<PyDict>() {
-        for (k, x) in d.iter() {
-            let k = k.extract::<String>()?;
-            let key = if prefix.is_empty() {
-                k
-            } else {
-                format!("{prefix}_{k}")
-            };
-            flatten(&key, &x, out)?;
-        }
-    } else if let Ok(items) = v.cast::<PyList>() {
-        // The obstacles: each one's fields suffixed by its name.
-        for item in items.iter() {
-            let name: String = item.get_item("name")?.extract()?;
-            let mut inner = Vec::new();
-            for (k, x) in item.cast::<PyDict>()?.iter() {
-                let k = k.extract::<String>()?;
-                if k != "name" {
-                    flatten(&k, &x, &mut inner)?;
-                }
-            }
-            out.extend(inner.into_iter().map(|(k, x)| (format!("{k}[{name}]"), x)));
-        }
-    } else {
-        out.push((prefix.to_string(), v.clone()));
-    }
-    Ok(())
-}
-
 /// The result of `Scenario.run()`.
 #[pyclass(name = "RunResult", module = "gvf", frozen)]
 pub(crate) struct PyRunResult {
@@ -490,7 +396,7 @@ impl PyRunResult {
                 py,
                 PyVehicleResult {
                     name: v.name.clone(),
-                    signals: signals(py, &v.samples, names)?.unbind(),
+                    signals: crate::signals::signals(py, &v.samples, names)?.unbind(),
                     report_json: to_json(rep)?,
                 },
             )?);

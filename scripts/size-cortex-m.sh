@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Flash and stack of the float law on Cortex-M4F (thumbv7em-none-eabihf), at opt-level "s"
 # and "3" (fat LTO, one codegen unit, panic = abort, as firmware is built):
-#   * "C ABI": libgvf_ffi.a (gvf-ffi without std, libm) linked with --gc-sections from the
-#     roots gvf_f32_init, gvf_f32_update_states and gvf_f32_evaluate (all four path kinds);
-#   * "C ABI, 2 kinds": the same with only the path kinds circle and line (cargo features
-#     `circle,line`: the others are not built);
-#   * "evaluate only": the all-kinds library from the root gvf_f32_evaluate alone;
+#   * "C ABI, 2 kinds": libgvf_ffi.a (gvf-ffi without std, libm) with only the path kinds
+#     circle and line and no hybrid mode (cargo features `libm,circle,line`: the rest is not
+#     built), linked with --gc-sections from the roots gvf_f32_init, gvf_f32_update_states and
+#     gvf_f32_evaluate;
+#   * "2 kinds+hybrid": the same with the feature `hybrid`;
+#   * "C ABI": all four path kinds and the hybrid mode (`libm,paths,hybrid`);
+#   * "evaluate only": that library from the root gvf_f32_evaluate alone;
 #   * "core law": crates/gvf-nostd-check (the core law with one path kind, two obstacles,
 #     built and evaluated in one function, no ABI layer), from its root gvf_rate.
 # .text/.rodata come from llvm-size. The stack is the deepest call chain from the roots
@@ -59,12 +61,15 @@ printf '| %-14s | %-4s | %6s | %7s | %14s |\n' what opt .text .rodata "stack"
 printf '|%s|\n' "----------------|------|--------|---------|----------------"
 for opt in s 3; do
   dir=target/size/$opt
-  build "$opt" "$toolchain" crates/gvf-ffi/Cargo.toml "$dir/ffi2" "--no-default-features --features libm,circle,line"
-  measure "C ABI, 2 kinds" "$dir/ffi2/$target/release/libgvf_ffi.a" "$dir/abi2.elf" \
-    gvf_f32_evaluate gvf_f32_init gvf_f32_update_states
-  build "$opt" "$toolchain" crates/gvf-ffi/Cargo.toml "$dir/ffi" "--no-default-features --features libm,paths"
-  lib=$dir/ffi/$target/release/libgvf_ffi.a
-  measure "C ABI" "$lib" "$dir/abi.elf" gvf_f32_evaluate gvf_f32_init gvf_f32_update_states
+  for features in libm,circle,line libm,circle,line,hybrid libm,paths,hybrid; do
+    build "$opt" "$toolchain" crates/gvf-ffi/Cargo.toml "$dir/ffi" "--no-default-features --features $features"
+    cp "$dir/ffi/$target/release/libgvf_ffi.a" "$dir/libgvf_ffi-$features.a"
+  done
+  roots=(gvf_f32_evaluate gvf_f32_init gvf_f32_update_states)
+  measure "C ABI, 2 kinds" "$dir/libgvf_ffi-libm,circle,line.a" "$dir/abi2.elf" "${roots[@]}"
+  measure "2 kinds+hybrid" "$dir/libgvf_ffi-libm,circle,line,hybrid.a" "$dir/abi2h.elf" "${roots[@]}"
+  lib=$dir/libgvf_ffi-libm,paths,hybrid.a
+  measure "C ABI" "$lib" "$dir/abi.elf" "${roots[@]}"
   measure "evaluate only" "$lib" "$dir/evaluate.elf" gvf_f32_evaluate
   build "$opt" "$toolchain" crates/gvf-nostd-check/Cargo.toml "$dir/core" ""
   measure "core law" "$dir/core/$target/release/libgvf_nostd_check.a" "$dir/core.elf" gvf_rate

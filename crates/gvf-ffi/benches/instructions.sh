@@ -10,8 +10,8 @@ cd "$(dirname "$0")/../../.."
 passes=${1:-200}
 shift || true
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(rust_f64 rust_f64_vec c_abi_f64 rust_f64_rate c_abi_f64_rate
-  rust_f32 rust_f32_vec c_abi_f32 rust_f32_rate c_abi_f32_rate)
+[ ${#names[@]} -eq 0 ] && names=(rust_inlined_f64 rust_f64 c_abi_f64 rust_inlined_f64_rate rust_f64_rate
+  c_abi_f64_rate rust_inlined_f32 rust_f32 c_abi_f32 rust_inlined_f32_rate rust_f32_rate c_abi_f32_rate)
 bin=$(cargo bench -q -p gvf-ffi --bench abi --no-run --message-format=json 2>/dev/null |
   python3 -c 'import json,sys
 for l in sys.stdin:
@@ -22,10 +22,10 @@ instructions() { # name passes
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" --count "$1" "$2" 2>&1 >/dev/null |
     awk '/Collected :/ {print $4}'
 }
-printf '| %-16s | %12s |\n' benchmark "instr/eval"
-printf '|%s|\n' "------------------|--------------"
+printf '| %-22s | %10s |\n' benchmark "instr/eval"
+printf '|%s|\n' "------------------------|------------"
 for n in "${names[@]}"; do
   base=$(instructions "$n" 0)
   full=$(instructions "$n" "$passes")
-  printf '| %-16s | %12.1f |\n' "$n" "$(python3 -c "print(($full - $base) / ($passes * 1024))")"
+  printf '| %-22s | %10.1f |\n' "$n" "$(python3 -c "print(($full - $base) / ($passes * 1024))")"
 done

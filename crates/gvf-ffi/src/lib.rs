@@ -18,8 +18,9 @@
 //! ```
 //!
 //! Build for firmware without `std`: `cargo build -p gvf-ffi --release --no-default-features
-//! --features libm,paths --target thumbv7em-none-eabihf` gives `libgvf_ffi.a`; name only the
-//! path kinds flown (`--features libm,circle,line`) and the others are not linked.
+//! --features libm,paths,hybrid --target thumbv7em-none-eabihf` gives `libgvf_ffi.a`; name only
+//! the path kinds flown, and `hybrid` only if an obstacle flies it (`--features
+//! libm,circle,line`), and the rest is not linked.
 #![no_std]
 #![warn(missing_docs)]
 // The hot entry point inlines its checks and the whole law, so that a call costs little more

@@ -191,12 +191,12 @@ fn run(a: &RunArgs) -> Result<ExitCode, ExitCode> {
             .map_or_else(|| "run".into(), |s| s.to_string_lossy().into_owned());
         PathBuf::from(format!("{stem}.mcap"))
     });
-    let outputs = output::given(&[
-        ("--output", Some(&log_path)),
+    let options = [
+        ("--output", Some(log_path.as_path())),
         ("--report", a.report.as_deref()),
         ("--plot", plot),
-    ]);
-    output::check(&a.scenario, &outputs).map_err(OutputError::report)?;
+    ];
+    let outputs = output::check(&a.scenario, &options).map_err(OutputError::report)?;
     warn(&s);
 
     let result = gvf_sim::run(&s);
@@ -211,7 +211,7 @@ fn run(a: &RunArgs) -> Result<ExitCode, ExitCode> {
         files.push(format!("{json}\n").into_bytes());
     }
     if let (Some(path), Some(format)) = (plot, format) {
-        let drawn = plot::render(&s, &result, format);
+        let drawn = plot::render(&gvf_sim::figure::Figure::new(&s, &result), format);
         files.push(
             drawn.map_err(|e| error(1, format_args!("{}: cannot draw: {e}", path.display())))?,
         );
@@ -223,7 +223,7 @@ fn run(a: &RunArgs) -> Result<ExitCode, ExitCode> {
         .copied()
         .zip(files.iter().map(Vec::as_slice))
         .collect();
-    output::commit(&staged).map_err(OutputError::report)?;
+    output::commit(Vec::new(), &staged).map_err(OutputError::report)?;
     if !a.quiet {
         let mut lines = vec![format!("log: {} ({size} bytes)", log_path.display())];
         lines.extend(output::listed(&outputs[1..]));

@@ -20,6 +20,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::{Mutex, PoisonError};
 
+use tempfile::NamedTempFile;
+
 /// One file a command writes: the option that named it (`--output`) and its path.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Output<'a> {
@@ -66,17 +68,6 @@ impl fmt::Display for OutputError {
     }
 }
 
-/// The outputs among `options`, `(option, path)`, that were given.
-pub(crate) fn given<'a>(options: &[(&'static str, Option<&'a Path>)]) -> Vec<Output<'a>> {
-    let output = |&(option, path): &(_, Option<_>)| {
-        Some(Output {
-            option,
-            path: path?,
-        })
-    };
-    options.iter().filter_map(output).collect()
-}
-
 /// A line `report: r.json` for each of `outputs`, for the summary on stdout.
 pub(crate) fn listed<'a>(outputs: &'a [Output<'_>]) -> impl Iterator<Item = String> + 'a {
     outputs
@@ -89,7 +80,7 @@ fn label(o: &Output<'_>) -> String {
 }
 
 /// The directory a file at `path` is in (`.` for a bare name).
-pub(crate) fn directory(path: &Path) -> &Path {
+fn directory(path: &Path) -> &Path {
     path.parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."))
@@ -120,9 +111,20 @@ fn same_file(a: &Path, b: &Path) -> bool {
     matches!((fs::canonicalize(a), fs::canonicalize(b)), (Ok(a), Ok(b)) if a == b)
 }
 
-/// Refuses outputs that would destroy the scenario, each other, or a file that is not a regular
-/// file. Call it before the work, so that bad usage costs nothing.
-pub(crate) fn check(scenario: &Path, outputs: &[Output<'_>]) -> Result<(), OutputError> {
+/// The outputs among `options`, `(option, path)`, that were given; refuses those that would
+/// destroy the scenario, each other, or a file that is not a regular file. Call it before the
+/// work, so that bad usage costs nothing.
+pub(crate) fn check<'a>(
+    scenario: &Path,
+    options: &[(&'static str, Option<&'a Path>)],
+) -> Result<Vec<Output<'a>>, OutputError> {
+    let given = |&(option, path): &(_, Option<_>)| {
+        Some(Output {
+            option,
+            path: path?,
+        })
+    };
+    let outputs: Vec<Output<'a>> = options.iter().filter_map(given).collect();
     let scenario_entry = fs::canonicalize(scenario).unwrap_or_else(|_| entry(scenario));
     let entries: Vec<PathBuf> = outputs.iter().map(|o| entry(o.path)).collect();
     for (i, o) in outputs.iter().enumerate() {
@@ -134,7 +136,7 @@ pub(crate) fn check(scenario: &Path, outputs: &[Output<'_>]) -> Result<(), Outpu
         }
         check_regular(o)?;
     }
-    Ok(())
+    Ok(outputs)
 }
 
 fn check_regular(o: &Output<'_>) -> Result<(), OutputError> {
@@ -152,48 +154,57 @@ fn pending() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
     PENDING.lock().unwrap_or_else(PoisonError::into_inner)
 }
 
-/// Writes every `(output, bytes)` to a temporary beside it, then renames all of them over their
-/// destinations. On any failure no destination has changed and no temporary is left.
-pub(crate) fn commit(files: &[(Output<'_>, &[u8])]) -> Result<(), OutputError> {
-    let result = stage_and_commit(files);
+/// A temporary file beside the destination of `o`, for [`commit`] to rename onto it.
+pub(crate) fn stage(o: &Output<'_>) -> Result<NamedTempFile, OutputError> {
+    let io = |e| OutputError::Io(label(o), e);
+    check_regular(o)?;
+    let dir = directory(o.path);
+    // Named in the message as the output's, not as tempfile's temporary.
+    match fs::metadata(dir) {
+        Ok(m) if !m.is_dir() => {
+            return Err(io(io::Error::new(
+                io::ErrorKind::NotADirectory,
+                format!("{} is not a directory", dir.display()),
+            )));
+        }
+        Err(e) => return Err(io(e)),
+        Ok(_) => {}
+    }
+    let mut list = pending();
+    let tmp = gvf_sim::log::new_temporary(dir).map_err(io)?;
+    list.push(tmp.path().to_path_buf());
+    Ok(tmp)
+}
+
+/// Writes every `(output, bytes)` of `files` to a temporary beside it, then renames all of them,
+/// after the temporaries `written` (from [`stage`], already written), over their destinations.
+/// On any failure no destination has changed and no temporary is left.
+pub(crate) fn commit<'a>(
+    written: Vec<(Output<'a>, NamedTempFile)>,
+    files: &[(Output<'a>, &[u8])],
+) -> Result<(), OutputError> {
+    let result = write_and_rename(written, files);
     pending().clear();
     result
 }
 
-fn stage_and_commit(files: &[(Output<'_>, &[u8])]) -> Result<(), OutputError> {
-    let mut staged = Vec::with_capacity(files.len());
-    for (o, bytes) in files {
-        let io = |e| OutputError::Io(label(o), e);
-        check_regular(o)?;
-        let dir = directory(o.path);
-        // Named in the message as the output's, not as tempfile's temporary.
-        match fs::metadata(dir) {
-            Ok(m) if !m.is_dir() => {
-                return Err(io(io::Error::new(
-                    io::ErrorKind::NotADirectory,
-                    format!("{} is not a directory", dir.display()),
-                )));
-            }
-            Err(e) => return Err(io(e)),
-            Ok(_) => {}
-        }
-        let mut tmp = {
-            let mut list = pending();
-            let tmp = gvf_sim::log::new_temporary(dir).map_err(io)?;
-            list.push(tmp.path().to_path_buf());
-            tmp
-        };
+fn write_and_rename<'a>(
+    mut staged: Vec<(Output<'a>, NamedTempFile)>,
+    files: &[(Output<'a>, &[u8])],
+) -> Result<(), OutputError> {
+    for &(o, bytes) in files {
+        let mut tmp = stage(&o)?;
         // Through the `File`: tempfile's own `Write` names the temporary in its errors.
         let file = tmp.as_file_mut();
         file.write_all(bytes)
             .and_then(|()| file.sync_all())
-            .map_err(io)?;
+            .map_err(|e| OutputError::Io(label(&o), e))?;
         staged.push((o, tmp));
     }
     let mut list = pending();
     for (o, tmp) in staged {
         tmp.persist(o.path)
-            .map_err(|e| OutputError::Io(label(o), e.error))?;
+            .map_err(|e| OutputError::Io(label(&o), e.error))?;
     }
     list.clear();
     Ok(())
@@ -230,38 +241,35 @@ pub(crate) fn clean_up_on_signals() {
 mod tests {
     use super::*;
 
-    fn out<'a>(option: &'static str, path: &'a Path) -> Output<'a> {
-        Output { option, path }
-    }
-
-    fn names(dir: &Path) -> Vec<String> {
-        let mut v: Vec<String> = fs::read_dir(dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
-        v.sort();
-        v
-    }
-
     #[test]
     fn the_scenario_and_duplicates_are_refused() {
         let dir = tempfile::tempdir().unwrap();
         let s = dir.path().join("s.toml");
         fs::write(&s, "x").unwrap();
         let again = dir.path().join(".").join("s.toml");
-        let e = check(&s, &[out("--output", &again)]).unwrap_err();
+        let e = check(&s, &[("--output", Some(again.as_path()))]).unwrap_err();
         assert!(matches!(e, OutputError::IsScenario(_)), "{e}");
         let a = dir.path().join("a.mcap");
         let sub = dir.path().join("sub");
         fs::create_dir(&sub).unwrap();
         let a2 = sub.join("..").join("a.mcap");
-        let e = check(&s, &[out("--output", &a), out("--report", &a2)]).unwrap_err();
+        let e = check(
+            &s,
+            &[
+                ("--output", Some(a.as_path())),
+                ("--report", Some(a2.as_path())),
+            ],
+        )
+        .unwrap_err();
         assert!(matches!(e, OutputError::Same(..)), "{e}");
         assert!(e.to_string().contains("--report"), "{e}");
         assert!(
             check(
                 &s,
-                &[out("--output", &a), out("--report", &sub.join("a.mcap"))]
+                &[
+                    ("--output", Some(a.as_path())),
+                    ("--report", Some(sub.join("a.mcap").as_path()))
+                ]
             )
             .is_ok()
         );
@@ -269,7 +277,7 @@ mod tests {
         {
             let link = dir.path().join("hard.toml");
             fs::hard_link(&s, &link).unwrap();
-            let e = check(&s, &[out("--output", &link)]).unwrap_err();
+            let e = check(&s, &[("--output", Some(link.as_path()))]).unwrap_err();
             assert!(matches!(e, OutputError::IsScenario(_)), "{e}");
         }
         assert_eq!(fs::read_to_string(&s).unwrap(), "x");
@@ -279,50 +287,12 @@ mod tests {
     fn non_regular_outputs_are_refused() {
         let dir = tempfile::tempdir().unwrap();
         let s = dir.path().join("s.toml");
-        let e = check(&s, &[out("--output", dir.path())]).unwrap_err();
+        let e = check(&s, &[("--output", Some(dir.path()))]).unwrap_err();
         assert!(matches!(e, OutputError::NotRegular(_)), "{e}");
         #[cfg(unix)]
         {
-            let e = check(&s, &[out("--output", Path::new("/dev/null"))]).unwrap_err();
+            let e = check(&s, &[("--output", Some(Path::new("/dev/null")))]).unwrap_err();
             assert!(matches!(e, OutputError::NotRegular(_)), "{e}");
         }
-    }
-
-    #[test]
-    fn all_or_nothing() {
-        let dir = tempfile::tempdir().unwrap();
-        let keep = dir.path().join("keep.mcap");
-        fs::write(&keep, "old").unwrap();
-        let missing = dir.path().join("nodir").join("r.json");
-        let e = commit(&[
-            (out("--output", &keep), b"new".as_slice()),
-            (out("--report", &missing), b"{}".as_slice()),
-        ])
-        .unwrap_err();
-        assert!(matches!(e, OutputError::Io(..)), "{e}");
-        assert_eq!(fs::read_to_string(&keep).unwrap(), "old");
-        assert_eq!(names(dir.path()), ["keep.mcap"], "no temporary is left");
-
-        let report = dir.path().join("r.json");
-        commit(&[
-            (out("--output", &keep), b"new".as_slice()),
-            (out("--report", &report), b"{}".as_slice()),
-        ])
-        .unwrap();
-        assert_eq!(fs::read_to_string(&keep).unwrap(), "new");
-        assert_eq!(fs::read_to_string(&report).unwrap(), "{}");
-        assert_eq!(names(dir.path()), ["keep.mcap", "r.json"]);
-    }
-
-    #[test]
-    fn temporary_names_fit_where_the_output_fits() {
-        let dir = tempfile::tempdir().unwrap();
-        // The longest name most file systems allow (255 bytes).
-        let long = dir.path().join("l".repeat(250) + ".mcap");
-        commit(&[(out("--output", &long), b"log".as_slice())]).unwrap();
-        assert_eq!(fs::read_to_string(&long).unwrap(), "log");
-        let short = dir.path().join("a");
-        commit(&[(out("--output", &short), b"a".as_slice())]).unwrap();
-        assert_eq!(names(dir.path()).len(), 2);
     }
 }

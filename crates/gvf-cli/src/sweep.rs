@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use gvf_sim::figure::SweepFigure;
-use gvf_sim::sweep::{Outcome, Row, Summary};
+use gvf_sim::sweep::{Cell, Outcome, Summary};
 use gvf_sim::{Sweep, log};
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -47,37 +47,6 @@ pub(crate) struct Args {
     /// Print nothing but errors.
     #[arg(long, short)]
     quiet: bool,
-}
-
-/// The table's CSV writer into a temporary file beside `path`, renamed onto it at the end so a
-/// reader never sees a torn table.
-struct Table {
-    csv: csv::Writer<tempfile::NamedTempFile>,
-}
-
-impl Table {
-    fn create(path: &Path, header: &[String]) -> std::io::Result<Self> {
-        let tmp = gvf_sim::log::new_temporary(output::directory(path))?;
-        let mut csv = csv::Writer::from_writer(tmp);
-        csv.write_record(header)?;
-        Ok(Self { csv })
-    }
-
-    fn write(&mut self, row: &Row) -> std::io::Result<()> {
-        self.csv
-            .write_record(row.cells().iter().map(gvf_sim::sweep::Cell::to_csv))?;
-        Ok(())
-    }
-
-    fn persist(self, path: &Path) -> std::io::Result<()> {
-        let file = self
-            .csv
-            .into_inner()
-            .map_err(|e| std::io::Error::other(e.to_string()))?;
-        file.as_file().sync_all()?;
-        file.persist(path).map_err(|e| e.error)?;
-        Ok(())
-    }
 }
 
 /// Says `error: what: e`; exit status 1.
@@ -160,12 +129,12 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
         .zip(format.transpose().map_err(|e| error(2, e))?);
     // Bad output paths are refused before any work (the sweep file itself, twice the same
     // file, a FIFO or a device).
-    let outputs = output::given(&[
-        ("--out", Some(&a.out)),
+    let options = [
+        ("--out", Some(a.out.as_path())),
         ("--summary", a.summary.as_deref()),
         ("--plot", a.plot.as_deref()),
-    ]);
-    output::check(&a.file, &outputs).map_err(OutputError::report)?;
+    ];
+    let outputs = output::check(&a.file, &options).map_err(OutputError::report)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(a.threads.map_or(0, usize::from))
         .build()
@@ -192,8 +161,14 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
         .transpose()
         .map_err(invalid)?;
     let header: Vec<String> = sweep.columns().into_iter().map(|c| c.name).collect();
+    // The table goes to a temporary beside it as the runs come (a reader never sees a torn
+    // table), renamed onto it with the other outputs at the end.
     let cannot_write = |e| fail(&a.out, format_args!("cannot write: {e}"));
-    let mut table = Table::create(&a.out, &header).map_err(cannot_write)?;
+    let mut table =
+        csv::Writer::from_writer(output::stage(&outputs[0]).map_err(OutputError::report)?);
+    table
+        .write_record(&header)
+        .map_err(|e| cannot_write(e.into()))?;
     let bar = progress(n, a.quiet);
     bar.set_prefix(sweep.name().to_string());
     let started = Instant::now();
@@ -213,7 +188,8 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
                     failures.push(row.index);
                 }
                 if write_error.is_none() {
-                    write_error = table.write(row).err();
+                    let cells = row.cells();
+                    write_error = table.write_record(cells.iter().map(Cell::to_csv)).err();
                 }
             }
         })
@@ -222,17 +198,20 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
     let complete = complete.map_err(|e| fail(&a.file, e))? && checked;
     let elapsed = started.elapsed().as_secs_f64();
     if let Some(e) = write_error {
-        return Err(cannot_write(e));
+        return Err(cannot_write(e.into()));
     }
-    // Drawn before anything is written, and written after the table.
+    // Drawn before anything is written.
     let drawn = match (&figure, plot) {
         (Some(f), Some((path, format))) => Some(
-            crate::plot::sweep::render(f, format)
+            crate::plot::render(f, format)
                 .map_err(|e| fail(path, format_args!("cannot draw: {e}")))?,
         ),
         _ => None,
     };
-    table.persist(&a.out).map_err(cannot_write)?;
+    let table = table
+        .into_inner()
+        .map_err(|e| cannot_write(e.into_error()))?;
+    table.as_file().sync_all().map_err(cannot_write)?;
     let summary = sweep.summary(&acc);
     let json = a.summary.as_ref().map(|_| {
         let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
@@ -244,7 +223,7 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
         .copied()
         .zip([json.as_deref(), drawn.as_deref()].into_iter().flatten())
         .collect();
-    output::commit(&files).map_err(OutputError::report)?;
+    output::commit(vec![(outputs[0], table)], &files).map_err(OutputError::report)?;
     if !complete {
         say(format_args!(
             "interrupted: {} of {n} runs completed and written to {}",

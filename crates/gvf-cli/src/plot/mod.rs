@@ -14,13 +14,12 @@
 mod legend;
 mod phi;
 mod raster;
-pub(crate) mod sweep;
+mod sweep;
 mod world;
 
 use std::sync::OnceLock;
 
-use gvf_sim::figure::{Figure, Point};
-use gvf_sim::{RunResult, Scenario};
+use gvf_sim::figure::Figure;
 use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{AsRangedCoord, Ranged};
@@ -28,7 +27,8 @@ use plotters::prelude::*;
 use plotters::style::FontStyle;
 
 use legend::draw_legend;
-pub(crate) use raster::Format;
+pub(crate) use raster::{Format, render};
+use world::world_box;
 
 /// The font family every text of the figure uses.
 const FONT: &str = "sans-serif";
@@ -104,7 +104,7 @@ type Drawn<DB> = Result<(), Failed<DB>>;
 
 /// A figure laid out: a title block over its charts, with their legends in a column on the
 /// right. Sizes in layout pixels, `k` device pixels each.
-trait Drawing {
+pub(crate) trait Drawing {
     /// The size, layout pixels.
     fn size(&self) -> (u32, u32);
     /// The title's pieces, each with its colour, and the subtitle.
@@ -175,32 +175,6 @@ where
         .bold_line_style(GRID_BOLD)
 }
 
-/// Renders the figure of a run into the bytes of a file of `format`.
-pub(crate) fn render(
-    scenario: &Scenario,
-    result: &RunResult,
-    format: Format,
-) -> Result<Vec<u8>, String> {
-    raster::render(&RunPlot::new(Figure::new(scenario, result)), format)
-}
-
-/// A run's figure laid out.
-struct RunPlot {
-    fig: Figure,
-    /// Top panel height, layout pixels.
-    top_h: u32,
-    /// World box of the top panel, equal scale.
-    xr: Point,
-    yr: Point,
-}
-
-impl RunPlot {
-    fn new(fig: Figure) -> Self {
-        let (xr, yr, top_h) = world::world_box(&fig.bounds);
-        Self { fig, top_h, xr, yr }
-    }
-}
-
 /// The title block: `pieces` in a line (as many as fit), each in its colour, and `subtitle`.
 fn draw_title<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -225,9 +199,9 @@ fn draw_title<DB: DrawingBackend>(
     Ok(())
 }
 
-impl Drawing for RunPlot {
+impl Drawing for Figure {
     fn size(&self) -> (u32, u32) {
-        (WIDTH, TITLE_H + self.top_h + BOTTOM_H)
+        (WIDTH, TITLE_H + world_box(&self.bounds).2 + BOTTOM_H)
     }
 
     /// The scenario's name and each vehicle's verdicts, each piece with its colour.
@@ -236,30 +210,40 @@ impl Drawing for RunPlot {
             let (word, colour) = if pass { ("PASS", PASS) } else { ("FAIL", FAIL) };
             (format!("{o} {word}"), colour)
         };
-        let mut pieces = vec![(self.fig.title.clone(), INK)];
-        for (i, v) in self.fig.vehicles.iter().enumerate() {
+        let mut pieces = vec![(self.title.clone(), INK)];
+        for (i, v) in self.vehicles.iter().enumerate() {
             let sep = if i == 0 { "   —   " } else { ";   " };
             pieces.push((format!("{sep}{}: ", v.name), INK));
             pieces.push(verdict("O1", v.o1));
             pieces.push((", ".to_string(), INK));
             pieces.push(verdict("O2", v.o2));
         }
-        (pieces, self.fig.subtitle.clone())
+        (pieces, self.subtitle.clone())
     }
 
+    /// The world panel over the φ panel, each with its legend.
     fn draw<DB: DrawingBackend>(
         &self,
         charts: &DrawingArea<DB, Shift>,
         legend: &DrawingArea<DB, Shift>,
         k: u32,
     ) -> Drawn<DB> {
-        let (top, bottom) = charts.split_vertically(self.top_h * k);
-        let (top_legend, bottom_legend) = legend.split_vertically(self.top_h * k);
-        self.draw_world(&top, k)?;
-        draw_legend(&top_legend, &self.world_legend(), k)?;
-        self.draw_phi(&bottom, k)?;
-        draw_legend(&bottom_legend, &self.phi_legend(), k)
+        let top_h = world_box(&self.bounds).2;
+        let (top, bottom) = charts.split_vertically(top_h * k);
+        let (top_legend, bottom_legend) = legend.split_vertically(top_h * k);
+        world::draw_world(self, &top, k)?;
+        draw_legend(&top_legend, &world::world_legend(self), k)?;
+        phi::draw_phi(self, &bottom, k)?;
+        draw_legend(&bottom_legend, &phi::phi_legend(self), k)
     }
+}
+
+/// The least and the greatest of `values` (`None` when there are none).
+fn span(values: impl IntoIterator<Item = f64>) -> Option<(f64, f64)> {
+    values.into_iter().fold(None, |span, v| {
+        let (lo, hi) = span.unwrap_or((v, v));
+        Some((lo.min(v), hi.max(v)))
+    })
 }
 
 /// A tick label: no trailing zeros (`20`, `2.5`, `-0.25`).
@@ -280,42 +264,31 @@ fn tick_label(v: &f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::path::Path;
+    use gvf_sim::{RunResult, Scenario};
+    use std::path::{Path, PathBuf};
 
-    const SMALL: &str = r#"
-name = "plot-test"
-description = "a short moving-target run"
-[simulation]
-duration = 20.0
-dt = 0.05
-[path]
-kind = "circle"
-radius = 6.0
-[target]
-velocity = [0.3, 0.0]
-[[vehicles]]
-name = "a"
-position = [20.0, 5.0]
-heading = 3.0
-speed = 1.0
+    fn shipped(name: &str) -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../scenarios")
+            .join(name)
+    }
+
+    /// Paper case 2 (a moving target) with a second vehicle and a moving obstacle.
+    fn case2_and_more() -> (Scenario, RunResult) {
+        let base = std::fs::read_to_string(shipped("paper-case2-moving-circle.toml")).unwrap();
+        let more = r#"
 [[vehicles]]
 name = "b"
 position = [-15.0, -8.0]
 heading = 0.0
 speed = 1.2
 [[obstacles]]
-center = [10.0, 3.0]
-reactive_radius = 4.0
-repulsive_radius = 1.5
-[[obstacles]]
 center = [-6.0, -6.0]
 velocity = [0.1, 0.0]
 reactive_radius = 3.0
 repulsive_radius = 1.0
 "#;
-
-    fn run_small(text: &str) -> (Scenario, RunResult) {
-        let s = Scenario::from_toml(text).unwrap();
+        let s = Scenario::from_toml(&(base + more)).unwrap();
         let r = gvf_sim::run(&s);
         (s, r)
     }
@@ -330,24 +303,25 @@ repulsive_radius = 1.0
 
     #[test]
     fn draws_svg_and_png() {
-        let (s, r) = run_small(SMALL);
-        let text = String::from_utf8(render(&s, &r, Format::Svg).unwrap()).unwrap();
+        let (s, r) = case2_and_more();
+        let text = String::from_utf8(render(&Figure::new(&s, &r), Format::Svg).unwrap()).unwrap();
         assert!(text.starts_with("<svg"), "{}", &text[..text.len().min(80)]);
         assert!(text.contains("<polyline") || text.contains("<path"));
-        assert!(text.contains("plot-test"));
+        assert!(text.contains("paper-case2-moving-circle"));
         assert!(text.contains("O1 PASS") || text.contains("O1 FAIL"));
+        assert!(text.contains("b trajectory") && text.contains("moving obstacles at t = "));
         assert!(
             !text.contains("hybrid mode switch"),
             "no switch, no legend entry"
         );
 
-        let plot = RunPlot::new(Figure::new(&s, &r));
-        let png_bytes = render(&s, &r, Format::Png).unwrap();
+        let size = Figure::new(&s, &r).size();
+        let png_bytes = render(&Figure::new(&s, &r), Format::Png).unwrap();
         let decoder = png::Decoder::new(png_bytes.as_slice());
         let mut reader = decoder.read_info().unwrap();
         let mut buf = vec![0; reader.output_buffer_size()];
         let info = reader.next_frame(&mut buf).unwrap();
-        assert_eq!((info.width, info.height), plot.size());
+        assert_eq!((info.width, info.height), size);
         assert_eq!(info.width, WIDTH);
         // Not blank: some pixels are neither white nor one colour.
         let px = &buf[..info.buffer_size()];
@@ -357,33 +331,14 @@ repulsive_radius = 1.0
 
     #[test]
     fn hybrid_switches_are_marked() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/hybrid-case1.toml");
-        let s = Scenario::from_path(&path).unwrap();
+        let s = Scenario::from_path(&shipped("hybrid-case1.toml")).unwrap();
         let r = gvf_sim::run(&s);
         let n = r.report.vehicles[0].metrics.switch_times_s.len();
         assert!(n > 0);
-        let text = String::from_utf8(render(&s, &r, Format::Svg).unwrap()).unwrap();
+        let text = String::from_utf8(render(&Figure::new(&s, &r), Format::Svg).unwrap()).unwrap();
         assert!(text.contains("hybrid mode switch"));
         // A white square per switch, and one in the legend.
         let squares = text.matches(r##"width="8" height="8" opacity="1" fill="#FFFFFF""##);
         assert_eq!(squares.count(), n + 1);
-    }
-
-    #[test]
-    fn static_scenario_draws_the_path_once() {
-        let text = SMALL
-            .replace("velocity = [0.3, 0.0]", "velocity = [0.0, 0.0]")
-            .replace("velocity = [0.1, 0.0]", "velocity = [0.0, 0.0]");
-        let (s, r) = run_small(&text);
-        let fig = Figure::new(&s, &r);
-        assert!(!fig.target_moves);
-        assert_eq!(fig.paths.len(), 1);
-        assert_eq!(fig.instants.len(), 1);
-        assert!(fig.obstacles.iter().all(|o| o.centres.len() == 1));
-        let (s, r) = run_small(SMALL);
-        let moving = Figure::new(&s, &r);
-        assert_eq!(moving.paths.len(), 4);
-        assert_eq!(moving.obstacles[1].centres.len(), 4);
-        assert_eq!(moving.obstacles[0].centres.len(), 1);
     }
 }

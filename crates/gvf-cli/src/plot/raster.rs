@@ -37,7 +37,7 @@ impl Format {
 }
 
 /// Renders `d` into the bytes of a file of `format`.
-pub(super) fn render(d: &impl Drawing, format: Format) -> Result<Vec<u8>, String> {
+pub(crate) fn render(d: &impl Drawing, format: Format) -> Result<Vec<u8>, String> {
     register_font()?;
     let (w, h) = d.size();
     match format {

@@ -1,16 +1,16 @@
 //! The plot of a sweep: the outcome map of a start sweep, or each metric against the varied
 //! parameter, from [`gvf_sim::figure::SweepFigure`].
 
-use gvf_sim::figure::{METRICS, ParameterRun, Point, Start, SweepFigure, SweepView, number};
+use gvf_sim::figure::{METRICS, ParameterRun, Start, SweepFigure, SweepView, number};
 use gvf_sim::sweep::{Level, Outcome};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::legend::{Key, LegendEntry, draw_legend, entry};
-use super::world::{draw_obstacles, draw_path, obstacle_legend, world_box, world_chart};
+use super::world::{World, draw_obstacles, draw_path, obstacle_legend, world_box, world_chart};
 use super::{
     Drawing, Drawn, FONT, INK, PATH_INK, REACTIVE, REPULSIVE, TITLE_H, WIDTH, X_LABEL_AREA, chart,
-    grid, raster, tick,
+    grid, span, tick,
 };
 
 /// Height of one metric's panel, layout pixels.
@@ -40,11 +40,6 @@ fn outcome_colour(o: Outcome) -> RGBColor {
     }
 }
 
-/// Renders the figure of a sweep into the bytes of a file of `format`.
-pub(crate) fn render(fig: &SweepFigure, format: raster::Format) -> Result<Vec<u8>, String> {
-    raster::render(&SweepPlot::new(fig), format)
-}
-
 /// The x axis of the parameter plot: the distinct values as categories, or numbers.
 enum XAxis {
     /// The values in order (sorted when numeric), drawn at `0, 1, …`.
@@ -72,9 +67,7 @@ impl XAxis {
             return Self::Categories(distinct);
         }
         let xs = runs.iter().filter_map(|r| number(&r.value));
-        let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
-            (lo.min(x), hi.max(x))
-        });
+        let (lo, hi) = span(xs).expect("more numbers than categories");
         let pad = ((hi - lo) * 0.04).max(1e-9);
         Self::Numeric(lo - pad, hi + pad)
     }
@@ -111,214 +104,153 @@ impl XAxis {
     }
 }
 
-/// A sweep's figure laid out.
-struct SweepPlot<'a> {
-    fig: &'a SweepFigure,
-    /// The map's world box and panel height, when it is a map.
-    map: Option<(Point, Point, u32)>,
-}
-
-impl<'a> SweepPlot<'a> {
-    fn new(fig: &'a SweepFigure) -> Self {
-        let map = match &fig.view {
-            SweepView::Map { bounds, .. } => Some(world_box(bounds)),
-            SweepView::Parameter { .. } => None,
-        };
-        Self { fig, map }
-    }
-
-    /// Each class with its count and share.
-    fn class_legend(&self, key: impl Fn(RGBColor, Outcome) -> Key) -> Vec<LegendEntry> {
-        let done = self.fig.completed().max(1) as f64;
-        let mut out = vec![entry("outcome: runs (share)", Key::Gap)];
-        for (o, &n) in Outcome::ALL.iter().zip(&self.fig.counts) {
-            let label = format!("{}: {n} ({:.1} %)", o.as_str(), 100.0 * n as f64 / done);
-            out.push(entry(label, key(outcome_colour(*o), *o)));
-        }
-        out
-    }
-
-    fn draw_map<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, k: u32) -> Drawn<DB> {
-        let SweepView::Map {
-            starts,
-            path,
-            obstacles,
-            ..
-        } = &self.fig.view
-        else {
-            return Ok(());
-        };
-        let (xr, yr, _) = self.map.expect("a map");
-        let mut chart = world_chart(area, xr, yr, k)?;
-        draw_obstacles(&mut chart, obstacles, k)?;
-        draw_path(&mut chart, path, 1.0, k)?;
-        let len = ARROW * f64::from(k);
-        for class in DRAW_ORDER {
-            let colour = outcome_colour(class);
-            let arrow = |s: &Start| {
-                let (c, si) = (s.heading.cos(), s.heading.sin());
-                // Pixel offsets: y grows downward.
-                let at = |l: f64, a: f64| {
-                    let (ca, sa) = (a.cos(), a.sin());
-                    let (dx, dy) = (l * (c * ca - si * sa), l * (si * ca + c * sa));
-                    (dx.round() as i32, -dy.round() as i32)
-                };
-                let tip = at(len, 0.0);
-                let barb = |a: f64| {
-                    let (bx, by) = at(len * 0.4, a);
-                    (tip.0 + bx, tip.1 + by)
-                };
-                EmptyElement::at(s.position)
-                    + Circle::new((0, 0), 2 * k, colour.filled())
-                    + PathElement::new(vec![(0, 0), tip], colour.stroke_width(k))
-                    + PathElement::new(vec![barb(2.6), tip, barb(-2.6)], colour.stroke_width(k))
+/// Each start: a dot with an arrow along its heading, in its class's colour (the failures
+/// over the converged runs).
+fn draw_starts<DB: DrawingBackend>(
+    chart: &mut World<'_, DB>,
+    starts: &[Start],
+    k: u32,
+) -> Drawn<DB> {
+    let len = ARROW * f64::from(k);
+    for class in DRAW_ORDER {
+        let colour = outcome_colour(class);
+        let arrow = |s: &Start| {
+            // Pixel offsets `l` along the heading turned by `a`: y grows downward.
+            let at = |l: f64, a: f64| {
+                let (sin, cos) = (s.heading + a).sin_cos();
+                ((l * cos).round() as i32, -(l * sin).round() as i32)
             };
-            chart.draw_series(starts.iter().filter(|s| s.outcome == class).map(arrow))?;
-        }
-        Ok(())
-    }
-
-    fn map_legend(&self) -> Vec<LegendEntry> {
-        let mut out = self.class_legend(|c, _| Key::Dot(c));
-        out.push(entry("a dot at each start, its arrow", Key::Gap));
-        out.push(entry("along the start heading", Key::Gap));
-        out.push(entry("path at t = 0 s", Key::Line(PATH_INK.into(), 2)));
-        if let SweepView::Map { obstacles, .. } = &self.fig.view
-            && !obstacles.is_empty()
-        {
-            out.push(entry("", Key::Gap));
-            obstacle_legend(&mut out);
-        }
-        out
-    }
-
-    /// Metric `m` of the runs against the parameter: each run a dot (converged) or a cross
-    /// (any other class), in its class's colour, and the median of each category.
-    fn draw_metric<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        x: &XAxis,
-        m: usize,
-        last: bool,
-        k: u32,
-    ) -> Drawn<DB> {
-        let SweepView::Parameter { key, runs, .. } = &self.fig.view else {
-            return Ok(());
+            let tip = at(len, 0.0);
+            let barb = |a: f64| {
+                let (bx, by) = at(len * 0.4, a);
+                (tip.0 + bx, tip.1 + by)
+            };
+            EmptyElement::at(s.position)
+                + Circle::new((0, 0), 2 * k, colour.filled())
+                + PathElement::new(vec![(0, 0), tip], colour.stroke_width(k))
+                + PathElement::new(vec![barb(2.6), tip, barb(-2.6)], colour.stroke_width(k))
         };
-        let pts: Vec<(f64, Option<f64>, Outcome)> = runs
-            .iter()
-            .filter_map(|r| {
-                let v = r.metrics[m].filter(|v| v.is_finite());
-                Some((x.at(&r.value)?, v, r.outcome))
-            })
-            .collect();
-        let (lo, hi) = pts
-            .iter()
-            .filter_map(|p| p.1)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-                (lo.min(v), hi.max(v))
-            });
-        let (lo, hi) = if lo.is_finite() { (lo, hi) } else { (0.0, 1.0) };
-        let pad = ((hi - lo) * 0.06).max(hi.abs().max(1.0) * 1e-3);
-        // Runs without the value (never converged) sit on a line above the others.
-        let never = hi + 3.0 * pad;
-        let y_hi = if pts.iter().any(|p| p.1.is_none()) {
-            never + 2.0 * pad
-        } else {
-            hi + pad
-        };
-        let (x0, x1) = x.range();
-        let mut chart = chart(area, (x0..x1, (lo - pad)..y_hi), 6, k)?;
-        let x_label = |v: &f64| x.label(*v);
-        let mut mesh = chart.configure_mesh();
-        grid(&mut mesh, (14, 15), k)
-            .y_desc(METRICS[m].1)
-            .x_label_formatter(&x_label);
-        if let XAxis::Categories(c) = x {
-            mesh.x_labels(c.len());
-        }
-        if last {
-            mesh.x_desc(key.as_str());
-        }
-        mesh.draw()?;
-        // Within a category the runs are spread over its width (by index, the same every
-        // time) so that equal values do not hide each other.
-        let spread = match x {
-            XAxis::Categories(_) => 0.6,
-            XAxis::Numeric(..) => 0.0,
-        };
-        let at = |i: usize, px: f64| px + spread * ((i as f64 * 0.618_034).fract() - 0.5);
-        for class in DRAW_ORDER {
-            let colour = outcome_colour(class);
-            let mine = pts.iter().enumerate().filter(|(_, p)| p.2 == class);
-            if class == Outcome::Converged {
-                chart.draw_series(mine.filter_map(|(i, &(px, v, _))| {
-                    Some(Circle::new(
-                        (at(i, px), v?),
-                        3 * k,
-                        colour.mix(0.6).filled(),
-                    ))
-                }))?;
-            } else {
-                chart.draw_series(mine.map(|(i, &(px, v, _))| {
-                    let y = v.unwrap_or(never);
-                    Cross::new((at(i, px), y), 4 * k, colour.stroke_width(k))
-                }))?;
-            }
-        }
-        if let XAxis::Categories(c) = x {
-            for i in 0..c.len() {
-                let mut v: Vec<f64> = pts
-                    .iter()
-                    .filter(|p| p.0 == i as f64)
-                    .filter_map(|p| p.1)
-                    .collect();
-                v.sort_by(f64::total_cmp);
-                if let (Some(a), Some(b)) = (v.get((v.len().max(1) - 1) / 2), v.get(v.len() / 2)) {
-                    let (y, x) = (0.5 * (a + b), i as f64);
-                    let bar = vec![(x - spread / 2.0, y), (x + spread / 2.0, y)];
-                    chart.draw_series([PathElement::new(bar, INK.stroke_width(2 * k))])?;
-                }
-            }
-        }
-        if pts.iter().any(|p| p.1.is_none()) {
-            chart.draw_series([EmptyElement::at((x0, never))
-                + Text::new(
-                    "never",
-                    (4 * k as i32, -16 * k as i32),
-                    TextStyle::from((FONT, 13 * k).into_font()).color(&INK),
-                )])?;
-        }
-        Ok(())
+        chart.draw_series(starts.iter().filter(|s| s.outcome == class).map(arrow))?;
     }
-
-    fn parameter_legend(&self) -> Vec<LegendEntry> {
-        let mut out = self.class_legend(|c, o| {
-            if o == Outcome::Converged {
-                Key::Dot(c)
-            } else {
-                Key::Cross(c)
-            }
-        });
-        out.push(entry("", Key::Gap));
-        out.push(entry("median of each value", Key::Line(INK.into(), 2)));
-        out
-    }
+    Ok(())
 }
 
-impl Drawing for SweepPlot<'_> {
+/// Each class with its count and share, keyed by `key`.
+fn class_legend(fig: &SweepFigure, key: impl Fn(RGBColor, Outcome) -> Key) -> Vec<LegendEntry> {
+    let done = fig.completed().max(1) as f64;
+    let mut out = vec![entry("outcome: runs (share)", Key::Gap)];
+    for (o, &n) in Outcome::ALL.iter().zip(&fig.counts) {
+        let label = format!("{}: {n} ({:.1} %)", o.as_str(), 100.0 * n as f64 / done);
+        out.push(entry(label, key(outcome_colour(*o), *o)));
+    }
+    out
+}
+
+/// Metric `m` of the runs against the parameter `key`: each run a dot (converged) or a cross
+/// (any other class), in its class's colour, and the median of each category.
+fn draw_metric<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    (key, runs): (&str, &[ParameterRun]),
+    x: &XAxis,
+    m: usize,
+    last: bool,
+    k: u32,
+) -> Drawn<DB> {
+    // Each run's place on the x axis, its value (if any) and its class.
+    type Run = (f64, Option<f64>, Outcome);
+    let pts: Vec<Run> = runs
+        .iter()
+        .filter_map(|r| {
+            let v = r.metrics[m].filter(|v| v.is_finite());
+            Some((x.at(&r.value)?, v, r.outcome))
+        })
+        .collect();
+    let (lo, hi) = span(pts.iter().filter_map(|p| p.1)).unwrap_or((0.0, 1.0));
+    let pad = ((hi - lo) * 0.06).max(hi.abs().max(1.0) * 1e-3);
+    // Runs without the value (never converged) sit on a line above the others.
+    let any_never = pts.iter().any(|p| p.1.is_none());
+    let never = hi + 3.0 * pad;
+    let y_hi = if any_never {
+        never + 2.0 * pad
+    } else {
+        hi + pad
+    };
+    let (x0, x1) = x.range();
+    let mut chart = chart(area, (x0..x1, (lo - pad)..y_hi), 6, k)?;
+    let x_label = |v: &f64| x.label(*v);
+    let mut mesh = chart.configure_mesh();
+    grid(&mut mesh, (14, 15), k)
+        .y_desc(METRICS[m].1)
+        .x_label_formatter(&x_label);
+    if let XAxis::Categories(c) = x {
+        mesh.x_labels(c.len());
+    }
+    if last {
+        mesh.x_desc(key);
+    }
+    mesh.draw()?;
+    // Within a category the runs are spread over its width (by index, the same every time) so
+    // that equal values do not hide each other.
+    let spread = match x {
+        XAxis::Categories(_) => 0.6,
+        XAxis::Numeric(..) => 0.0,
+    };
+    let at = |i: usize, px: f64| px + spread * ((i as f64 * 0.618_034).fract() - 0.5);
+    for class in DRAW_ORDER {
+        let colour = outcome_colour(class);
+        let mine = pts.iter().enumerate().filter(|(_, p)| p.2 == class);
+        if class == Outcome::Converged {
+            let dot = |(i, &(px, v, _)): (usize, &Run)| {
+                Some(Circle::new(
+                    (at(i, px), v?),
+                    3 * k,
+                    colour.mix(0.6).filled(),
+                ))
+            };
+            chart.draw_series(mine.filter_map(dot))?;
+        } else {
+            let cross = |(i, &(px, v, _)): (usize, &Run)| {
+                let y = v.unwrap_or(never);
+                Cross::new((at(i, px), y), 4 * k, colour.stroke_width(k))
+            };
+            chart.draw_series(mine.map(cross))?;
+        }
+    }
+    if let XAxis::Categories(c) = x {
+        for i in 0..c.len() {
+            let mut v: Vec<f64> = pts
+                .iter()
+                .filter(|p| p.0 == i as f64)
+                .filter_map(|p| p.1)
+                .collect();
+            v.sort_by(f64::total_cmp);
+            if let (Some(a), Some(b)) = (v.get((v.len().max(1) - 1) / 2), v.get(v.len() / 2)) {
+                let (y, x) = (0.5 * (a + b), i as f64);
+                let bar = vec![(x - spread / 2.0, y), (x + spread / 2.0, y)];
+                chart.draw_series([PathElement::new(bar, INK.stroke_width(2 * k))])?;
+            }
+        }
+    }
+    if any_never {
+        let style = TextStyle::from((FONT, 13 * k).into_font()).color(&INK);
+        let text = Text::new("never", (4 * k as i32, -16 * k as i32), style);
+        chart.draw_series([EmptyElement::at((x0, never)) + text])?;
+    }
+    Ok(())
+}
+
+impl Drawing for SweepFigure {
     fn size(&self) -> (u32, u32) {
-        let body = match self.map {
-            Some((_, _, panel_h)) => panel_h,
-            None => METRICS.len() as u32 * PANEL_H + X_LABEL_AREA,
+        let body = match &self.view {
+            SweepView::Map { bounds, .. } => world_box(bounds).2,
+            SweepView::Parameter { .. } => METRICS.len() as u32 * PANEL_H + X_LABEL_AREA,
         };
         (WIDTH, TITLE_H + body)
     }
 
-    /// The title: the scenario's name and what is shown; the runs drawn and the other keys.
+    /// The scenario's name and what is shown; the runs drawn and the other varied keys.
     fn title(&self) -> (Vec<(String, RGBColor)>, String) {
-        let f = &self.fig;
-        let (what, others) = match &f.view {
+        let (what, others) = match &self.view {
             SweepView::Map { .. } => ("outcome of each start".to_string(), String::new()),
             SweepView::Parameter { key, others, .. } => (
                 format!("metrics against {key}"),
@@ -329,9 +261,8 @@ impl Drawing for SweepPlot<'_> {
                 },
             ),
         };
-        let pieces = vec![(f.title.clone(), INK), (format!("   —   {what}"), INK)];
-        let done = f.completed();
-        let sub = format!("{done} of {} runs{others}", f.runs);
+        let pieces = vec![(self.title.clone(), INK), (format!("   —   {what}"), INK)];
+        let sub = format!("{} of {} runs{others}", self.completed(), self.runs);
         (pieces, sub)
     }
 
@@ -341,9 +272,29 @@ impl Drawing for SweepPlot<'_> {
         legend: &DrawingArea<DB, Shift>,
         k: u32,
     ) -> Drawn<DB> {
-        let SweepView::Parameter { runs, .. } = &self.fig.view else {
-            self.draw_map(charts, k)?;
-            return draw_legend(legend, &self.map_legend(), k);
+        let (key, runs) = match &self.view {
+            SweepView::Map {
+                starts,
+                path,
+                obstacles,
+                bounds,
+            } => {
+                let (xr, yr, _) = world_box(bounds);
+                let mut chart = world_chart(charts, xr, yr, k)?;
+                draw_obstacles(&mut chart, obstacles, k)?;
+                draw_path(&mut chart, path, 1.0, k)?;
+                draw_starts(&mut chart, starts, k)?;
+                let mut out = class_legend(self, |c, _| Key::Dot(c));
+                out.push(entry("a dot at each start, its arrow", Key::Gap));
+                out.push(entry("along the start heading", Key::Gap));
+                out.push(entry("path at t = 0 s", Key::Line(PATH_INK.into(), 2)));
+                if !obstacles.is_empty() {
+                    out.push(entry("", Key::Gap));
+                    obstacle_legend(&mut out);
+                }
+                return draw_legend(legend, &out, k);
+            }
+            SweepView::Parameter { key, runs, .. } => (key.as_str(), runs.as_slice()),
         };
         let x = XAxis::of(runs);
         let mut rest = charts.clone();
@@ -355,10 +306,19 @@ impl Drawing for SweepPlot<'_> {
                 PANEL_H * k
             };
             let (panel, below) = rest.split_vertically(h);
-            self.draw_metric(&panel, &x, m, last, k)?;
+            draw_metric(&panel, (key, runs), &x, m, last, k)?;
             rest = below;
         }
-        draw_legend(legend, &self.parameter_legend(), k)
+        let mut out = class_legend(self, |c, o| {
+            if o == Outcome::Converged {
+                Key::Dot(c)
+            } else {
+                Key::Cross(c)
+            }
+        });
+        out.push(entry("", Key::Gap));
+        out.push(entry("median of each value", Key::Line(INK.into(), 2)));
+        draw_legend(legend, &out, k)
     }
 }
 
@@ -366,6 +326,7 @@ impl Drawing for SweepPlot<'_> {
 mod tests {
     use super::*;
     use gvf_sim::Sweep;
+    use std::path::Path;
 
     fn runs(values: &[Level]) -> Vec<ParameterRun> {
         let run = |v: &Level| ParameterRun {
@@ -396,36 +357,18 @@ mod tests {
         assert_eq!(x.at(&Level::Float(42.0)), Some(42.0));
     }
 
-    const BASE: &str = r#"
-name = "sweep-plot"
-[simulation]
-duration = 20.0
-dt = 0.05
-[path]
-kind = "line"
-point = [0.0, 0.0]
-angle = 0.0
-[[vehicles]]
-name = "v"
-position = [0.0, 10.0]
-heading = 0.0
-speed = 1.0
-[[obstacles]]
-center = [10.0, 0.0]
-reactive_radius = 4.0
-repulsive_radius = 1.5
-[sweep]
-[sweep.start]
-y = [-8.0, 8.0, 3]
-"#;
-
+    /// Paper case 1 from three starts, and `extra`.
     fn svg(extra: &str) -> (SweepFigure, String) {
-        let sweep = Sweep::from_toml(&format!("{BASE}{extra}")).unwrap();
+        let case1 = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../scenarios/paper-case1-static-sinusoid.toml");
+        let base = std::fs::read_to_string(case1).unwrap();
+        let starts = "[sweep]\n[sweep.start]\ny = [-8.0, 8.0, 3]\n";
+        let sweep = Sweep::from_toml(&format!("{base}{starts}{extra}")).unwrap();
         let mut fig = SweepFigure::new(&sweep).unwrap();
         for i in 0..sweep.len() {
             fig.add(&sweep.run_one(i, None).unwrap().unwrap());
         }
-        let bytes = render(&fig, raster::Format::Svg).unwrap();
+        let bytes = crate::plot::render(&fig, crate::plot::Format::Svg).unwrap();
         (fig, String::from_utf8(bytes).unwrap())
     }
 

@@ -3,7 +3,8 @@
 
 use gvf_sim::draw::Polyline;
 use gvf_sim::figure::{
-    Bounds, ObstacleCircles, Point, circle_points, clip, finite_pt, finite_runs, sample_at, thin,
+    Bounds, Figure, ObstacleCircles, Point, circle_points, clip, finite_pt, finite_runs, sample_at,
+    thin,
 };
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
@@ -13,7 +14,7 @@ use plotters::prelude::*;
 use super::legend::{Key, LegendEntry, SQUARE, entry};
 use super::{
     Drawn, FONT, Failed, INK, LEGEND_W, MARGIN, MAX_PLOT_H, MIN_PLOT_H, PATH_INK, REACTIVE,
-    REPULSIVE, RunPlot, TARGET_INK, WIDTH, X_LABEL_AREA, Y_LABEL_AREA, chart, grid, instant_alpha,
+    REPULSIVE, TARGET_INK, WIDTH, X_LABEL_AREA, Y_LABEL_AREA, chart, grid, instant_alpha,
     vehicle_colour,
 };
 
@@ -127,133 +128,132 @@ pub(super) fn obstacle_legend(out: &mut Vec<LegendEntry>) {
     out.push(entry("repulsive area (R2)", Key::Patch(REPULSIVE)));
 }
 
-impl RunPlot {
-    pub(super) fn draw_world<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        k: u32,
-    ) -> Drawn<DB> {
-        let (f, ki) = (&self.fig, k as i32);
-        let mut chart = world_chart(area, self.xr, self.yr, k)?;
-        let label = TextStyle::from((FONT, 14 * k).into_font());
-        draw_obstacles(&mut chart, &f.obstacles, k)?;
+/// The world panel of a run: obstacles, the path at each instant (with the target's track and
+/// marks when it moves), each trajectory with its start, end, positions at the instants and
+/// `hybrid` mode switches.
+pub(super) fn draw_world<DB: DrawingBackend>(
+    f: &Figure,
+    area: &DrawingArea<DB, Shift>,
+    k: u32,
+) -> Drawn<DB> {
+    let ki = k as i32;
+    let (xr, yr, _) = world_box(&f.bounds);
+    let mut chart = world_chart(area, xr, yr, k)?;
+    let label = TextStyle::from((FONT, 14 * k).into_font());
+    draw_obstacles(&mut chart, &f.obstacles, k)?;
 
-        // Target track and the path.
-        for run in visible(&chart, &f.target_track) {
-            let style = TARGET_INK.stroke_width(2 * k);
-            chart.draw_series(DashedLineSeries::new(run, 3 * k, 5 * k, style))?;
-        }
-        let n_paths = f.paths.len();
-        for (j, set) in f.paths.iter().enumerate() {
-            let a = instant_alpha(j, n_paths);
-            draw_path(&mut chart, set, a, k)?;
-            if f.target_moves {
-                let m = f.target_marks[j];
-                chart.draw_series([Cross::new(m, 5 * k, PATH_INK.mix(a).stroke_width(2 * k))])?;
-                let text = format!("t = {:.0} s", f.instants[j]);
-                let (tw, _) = chart.plotting_area().estimate_text_size(&text, &label)?;
-                // Under the closed curves of the path if there are any, else by the target.
-                let bottom = set
-                    .iter()
-                    .filter(|l| l.closed)
-                    .flat_map(|l| l.points.iter())
-                    .map(|p| p[1])
-                    .fold(f64::INFINITY, f64::min);
-                let (at, dy) = if bottom.is_finite() {
-                    ((m.0, bottom), 5 * ki)
-                } else {
-                    (m, 9 * ki)
-                };
-                let colour = PATH_INK.mix(a.max(0.6));
-                let text = Text::new(text, (-(tw as i32) / 2, dy), label.color(&colour));
-                chart.draw_series([EmptyElement::at(at) + text])?;
-            }
-        }
-
-        // Trajectories, start and end markers, and positions at the instants.
-        for (i, v) in f.vehicles.iter().enumerate() {
-            let colour = vehicle_colour(i);
-            for seg in finite_runs(&v.xy) {
-                let runs = visible(&chart, seg).into_iter();
-                chart.draw_series(
-                    runs.map(|run| PathElement::new(run, colour.stroke_width(2 * k))),
-                )?;
-            }
-            let mut finite = v.xy.iter().copied().filter(|&p| finite_pt(p));
-            if let Some(s) = finite.next() {
-                let e = finite.next_back().unwrap_or(s);
-                chart.draw_series([Circle::new(s, 7 * k, colour.stroke_width(3 * k))])?;
-                chart.draw_series([Circle::new(s, 5 * k, WHITE.filled())])?;
-                chart.draw_series([TriangleMarker::new(e, 7 * k, colour.filled())])?;
-            }
-            let inner = f.instants.len().saturating_sub(2);
-            for &t in f.instants.iter().skip(1).take(inner) {
-                if let Some(p) = sample_at(&v.t, &v.xy, t).filter(|&p| finite_pt(p)) {
-                    chart.draw_series([Circle::new(p, 5 * k, colour.filled())])?;
-                    chart.draw_series([Circle::new(p, 5 * k, WHITE.stroke_width(k))])?;
-                }
-            }
-            // Where the `hybrid` mode switched: a hollow square each.
-            let r = SQUARE * ki;
-            chart.draw_series(v.switches.iter().map(|&p| {
-                EmptyElement::at(p)
-                    + Rectangle::new([(-r, -r), (r, r)], WHITE.filled())
-                    + Rectangle::new([(-r, -r), (r, r)], INK.stroke_width(2 * k))
-            }))?;
-        }
-        Ok(())
+    // Target track and the path.
+    for run in visible(&chart, &f.target_track) {
+        let style = TARGET_INK.stroke_width(2 * k);
+        chart.draw_series(DashedLineSeries::new(run, 3 * k, 5 * k, style))?;
     }
-
-    pub(super) fn world_legend(&self) -> Vec<LegendEntry> {
-        let f = &self.fig;
-        let mut out: Vec<LegendEntry> = (0..f.vehicles.len())
-            .map(|i| {
-                let label = format!("{} trajectory", f.vehicles[i].name);
-                entry(label, Key::Line(vehicle_colour(i).to_rgba(), 2))
-            })
-            .collect();
-        if !f.vehicles.is_empty() {
-            let c = if f.vehicles.len() == 1 {
-                vehicle_colour(0)
-            } else {
-                INK
-            };
-            out.push(entry("start", Key::Ring(c)));
-            out.push(entry("end", Key::Triangle(c)));
-            if f.instants.len() > 2 {
-                let times: Vec<String> = f.instants[1..f.instants.len() - 1]
-                    .iter()
-                    .map(|t| format!("{t:.0}"))
-                    .collect();
-                let label = format!("position at t = {} s", times.join(", "));
-                out.push(entry(label, Key::Dot(c)));
-            }
-            if f.vehicles.iter().any(|v| !v.switches.is_empty()) {
-                out.push(entry("hybrid mode switch", Key::Square(INK)));
-            }
-        }
-        out.push(entry("", Key::Gap));
+    let n_paths = f.paths.len();
+    for (j, set) in f.paths.iter().enumerate() {
+        let a = instant_alpha(j, n_paths);
+        draw_path(&mut chart, set, a, k)?;
         if f.target_moves {
-            let n = f.paths.len();
-            for (k, t) in f.instants.iter().enumerate() {
-                let key = Key::Line(PATH_INK.mix(instant_alpha(k, n)), 2);
-                out.push(entry(format!("path at t = {t:.0} s"), key));
-            }
-            out.push(entry("target (frame origin)", Key::Cross(PATH_INK)));
-            out.push(entry("target track", Key::Dashed(TARGET_INK.into(), 2)));
-        } else {
-            out.push(entry("path", Key::Line(PATH_INK.into(), 2)));
+            let m = f.target_marks[j];
+            chart.draw_series([Cross::new(m, 5 * k, PATH_INK.mix(a).stroke_width(2 * k))])?;
+            let text = format!("t = {:.0} s", f.instants[j]);
+            let (tw, _) = chart.plotting_area().estimate_text_size(&text, &label)?;
+            // Under the closed curves of the path if there are any, else by the target.
+            let bottom = set
+                .iter()
+                .filter(|l| l.closed)
+                .flat_map(|l| l.points.iter())
+                .map(|p| p[1])
+                .fold(f64::INFINITY, f64::min);
+            let (at, dy) = if bottom.is_finite() {
+                ((m.0, bottom), 5 * ki)
+            } else {
+                (m, 9 * ki)
+            };
+            let colour = PATH_INK.mix(a.max(0.6));
+            let text = Text::new(text, (-(tw as i32) / 2, dy), label.color(&colour));
+            chart.draw_series([EmptyElement::at(at) + text])?;
         }
-        if !f.obstacles.is_empty() {
-            out.push(entry("", Key::Gap));
-            obstacle_legend(&mut out);
-            if f.obstacles.iter().any(|o| o.moving) {
-                let times: Vec<String> = f.instants.iter().map(|t| format!("{t:.0}")).collect();
-                let label = format!("moving obstacles at t = {} s", times.join(", "));
-                out.push(entry(label, Key::Gap));
-                out.push(entry("obstacle track", Key::Dashed(TARGET_INK.into(), 1)));
-            }
-        }
-        out
     }
+
+    // Trajectories, start and end markers, and positions at the instants.
+    for (i, v) in f.vehicles.iter().enumerate() {
+        let colour = vehicle_colour(i);
+        for seg in finite_runs(&v.xy) {
+            let runs = visible(&chart, seg).into_iter();
+            chart.draw_series(runs.map(|run| PathElement::new(run, colour.stroke_width(2 * k))))?;
+        }
+        let mut finite = v.xy.iter().copied().filter(|&p| finite_pt(p));
+        if let Some(s) = finite.next() {
+            let e = finite.next_back().unwrap_or(s);
+            chart.draw_series([Circle::new(s, 7 * k, colour.stroke_width(3 * k))])?;
+            chart.draw_series([Circle::new(s, 5 * k, WHITE.filled())])?;
+            chart.draw_series([TriangleMarker::new(e, 7 * k, colour.filled())])?;
+        }
+        let inner = f.instants.len().saturating_sub(2);
+        for &t in f.instants.iter().skip(1).take(inner) {
+            if let Some(p) = sample_at(&v.t, &v.xy, t).filter(|&p| finite_pt(p)) {
+                chart.draw_series([Circle::new(p, 5 * k, colour.filled())])?;
+                chart.draw_series([Circle::new(p, 5 * k, WHITE.stroke_width(k))])?;
+            }
+        }
+        // Where the `hybrid` mode switched: a hollow square each.
+        let r = SQUARE * ki;
+        chart.draw_series(v.switches.iter().map(|&p| {
+            EmptyElement::at(p)
+                + Rectangle::new([(-r, -r), (r, r)], WHITE.filled())
+                + Rectangle::new([(-r, -r), (r, r)], INK.stroke_width(2 * k))
+        }))?;
+    }
+    Ok(())
+}
+
+pub(super) fn world_legend(f: &Figure) -> Vec<LegendEntry> {
+    let mut out: Vec<LegendEntry> = (0..f.vehicles.len())
+        .map(|i| {
+            let label = format!("{} trajectory", f.vehicles[i].name);
+            entry(label, Key::Line(vehicle_colour(i).to_rgba(), 2))
+        })
+        .collect();
+    if !f.vehicles.is_empty() {
+        let c = if f.vehicles.len() == 1 {
+            vehicle_colour(0)
+        } else {
+            INK
+        };
+        out.push(entry("start", Key::Ring(c)));
+        out.push(entry("end", Key::Triangle(c)));
+        if f.instants.len() > 2 {
+            let times: Vec<String> = f.instants[1..f.instants.len() - 1]
+                .iter()
+                .map(|t| format!("{t:.0}"))
+                .collect();
+            let label = format!("position at t = {} s", times.join(", "));
+            out.push(entry(label, Key::Dot(c)));
+        }
+        if f.vehicles.iter().any(|v| !v.switches.is_empty()) {
+            out.push(entry("hybrid mode switch", Key::Square(INK)));
+        }
+    }
+    out.push(entry("", Key::Gap));
+    if f.target_moves {
+        let n = f.paths.len();
+        for (k, t) in f.instants.iter().enumerate() {
+            let key = Key::Line(PATH_INK.mix(instant_alpha(k, n)), 2);
+            out.push(entry(format!("path at t = {t:.0} s"), key));
+        }
+        out.push(entry("target (frame origin)", Key::Cross(PATH_INK)));
+        out.push(entry("target track", Key::Dashed(TARGET_INK.into(), 2)));
+    } else {
+        out.push(entry("path", Key::Line(PATH_INK.into(), 2)));
+    }
+    if !f.obstacles.is_empty() {
+        out.push(entry("", Key::Gap));
+        obstacle_legend(&mut out);
+        if f.obstacles.iter().any(|o| o.moving) {
+            let times: Vec<String> = f.instants.iter().map(|t| format!("{t:.0}")).collect();
+            let label = format!("moving obstacles at t = {} s", times.join(", "));
+            out.push(entry(label, Key::Gap));
+            out.push(entry("obstacle track", Key::Dashed(TARGET_INK.into(), 1)));
+        }
+    }
+    out
 }

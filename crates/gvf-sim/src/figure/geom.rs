@@ -87,38 +87,31 @@ pub fn finite_runs(pts: &[Point]) -> impl Iterator<Item = &[Point]> {
     pts.split(|&p| !finite_pt(p)).filter(|s| s.len() > 1)
 }
 
-/// Drops points closer than `step / 2` to the last kept one (keeps the last point).
-pub fn thin(pts: &[Point], step: f64) -> Vec<Point> {
-    let step2 = (step * 0.5).powi(2);
+/// The first and the last point of `pts`, and each point that is `far` from the last one kept.
+fn thin_by(pts: &[Point], far: impl Fn(Point, Point) -> bool) -> Vec<Point> {
     let mut out: Vec<Point> = Vec::with_capacity(pts.len());
     for (k, &p) in pts.iter().enumerate() {
-        let keep = match out.last() {
-            None => true,
-            Some(&q) => k + 1 == pts.len() || (p.0 - q.0).powi(2) + (p.1 - q.1).powi(2) >= step2,
-        };
-        if keep {
+        if out.last().is_none_or(|&q| k + 1 == pts.len() || far(q, p)) {
             out.push(p);
         }
     }
     out
 }
 
+/// Drops points closer than `step / 2` to the last kept one (keeps the last point).
+pub fn thin(pts: &[Point], step: f64) -> Vec<Point> {
+    let step2 = (step * 0.5).powi(2);
+    thin_by(pts, |q, p| {
+        (p.0 - q.0).powi(2) + (p.1 - q.1).powi(2) >= step2
+    })
+}
+
 /// Thins a time series on a log axis: keeps one point per half pixel of time, and every point
 /// whose value changes by more than 1 % in between.
 pub fn thin_log(pts: &[Point], spp: f64) -> Vec<Point> {
-    let mut out: Vec<Point> = Vec::with_capacity(pts.len());
-    for (k, &p) in pts.iter().enumerate() {
-        let keep = match out.last() {
-            None => true,
-            Some(&q) => {
-                k + 1 == pts.len() || p.0 - q.0 >= spp * 0.5 || (p.1 / q.1).ln().abs() > 0.01
-            }
-        };
-        if keep {
-            out.push(p);
-        }
-    }
-    out
+    thin_by(pts, |q, p| {
+        p.0 - q.0 >= spp * 0.5 || (p.1 / q.1).ln().abs() > 0.01
+    })
 }
 
 /// The sample of `xy` at the time nearest `t`.
@@ -144,20 +137,13 @@ pub struct Bounds {
 impl Bounds {
     /// Grows the box to hold the finite points of `pts`.
     pub fn extend(&mut self, pts: impl IntoIterator<Item = Point>) {
-        for (x, y) in pts {
-            if !(x.is_finite() && y.is_finite()) {
-                continue;
-            }
+        for (x, y) in pts.into_iter().filter(|&p| finite_pt(p)) {
             let b = self.b.get_or_insert([x, x, y, y]);
             b[0] = b[0].min(x);
             b[1] = b[1].max(x);
             b[2] = b[2].min(y);
             b[3] = b[3].max(y);
         }
-    }
-    /// Whether no point was added.
-    pub fn is_empty(&self) -> bool {
-        self.b.is_none()
     }
     /// `[x_min, x_max, y_min, y_max]`, m (`None` when empty).
     pub fn get(&self) -> Option<[f64; 4]> {

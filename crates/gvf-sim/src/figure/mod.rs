@@ -194,7 +194,7 @@ impl Figure {
         let target_marks = path_times
             .iter()
             .map(|&t| {
-                let p = scenario.target().state_at(t).position;
+                let p = target.state_at(t).position;
                 (p.x, p.y)
             })
             .collect();
@@ -211,18 +211,13 @@ impl Figure {
             Vec::new()
         };
 
+        // The runs and their reports, in the same order.
         let vehicles: Vec<VehicleTrack> = result
             .vehicles
             .iter()
-            .enumerate()
-            .map(|(i, v)| {
+            .zip(&result.report.vehicles)
+            .map(|(v, report)| {
                 let s = &v.samples;
-                let report = result
-                    .report
-                    .vehicles
-                    .iter()
-                    .find(|r| r.name == v.name)
-                    .or(result.report.vehicles.get(i));
                 let t: Vec<f64> = s.iter().map(|p| p.t).collect();
                 let xy: Vec<Point> = s.iter().map(|p| (p.x, p.y)).collect();
                 let span = |region: Region| {
@@ -234,8 +229,8 @@ impl Figure {
                     .chain(span(Region::Repulsive))
                     .collect();
                 let switches = report
-                    .map(|r| r.metrics.switch_times_s.as_slice())
-                    .unwrap_or_default()
+                    .metrics
+                    .switch_times_s
                     .iter()
                     .filter_map(|&ts| sample_at(&t, &xy, ts))
                     .filter(|&p| finite_pt(p))
@@ -244,11 +239,11 @@ impl Figure {
                     name: v.name.clone(),
                     phi: s.iter().map(|p| p.phi).collect(),
                     distance: s.iter().map(|p| p.distance).collect(),
-                    convergence_time: report.and_then(|r| r.metrics.convergence_time_s),
+                    convergence_time: report.metrics.convergence_time_s,
                     inside,
                     switches,
-                    o1: report.is_some_and(|r| r.objectives.o1),
-                    o2: report.is_some_and(|r| r.objectives.o2),
+                    o1: report.objectives.o1,
+                    o2: report.objectives.o2,
                     xy,
                     t,
                 }
@@ -265,7 +260,7 @@ impl Figure {
         for set in &paths {
             extend_by(&mut bounds, &obstacles, set);
         }
-        if bounds.is_empty() {
+        if bounds.get().is_none() {
             let vb = scenario.view_bounds();
             bounds.extend([(vb[0], vb[2]), (vb[1], vb[3])]);
         }
@@ -338,5 +333,24 @@ mod tests {
         .unwrap();
         let fig = Figure::new(&ccw, &crate::run(&ccw));
         assert!(fig.vehicles[0].switches.is_empty());
+    }
+
+    #[test]
+    fn only_what_moves_is_shown_at_several_instants() {
+        let figure = |name: &str| {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+            let s = Scenario::from_path(&path.join(name)).unwrap();
+            Figure::new(&s, &crate::run(&s))
+        };
+        let still = figure("paper-case1-static-sinusoid.toml");
+        assert!(!still.target_moves);
+        assert_eq!((still.paths.len(), still.instants.len()), (1, 1));
+        assert!(still.obstacles.iter().all(|o| o.centres.len() == 1));
+        let target = figure("paper-case2-moving-circle.toml");
+        assert_eq!((target.paths.len(), target.instants.len()), (4, 4));
+        assert!(target.obstacles.iter().all(|o| o.centres.len() == 1));
+        let obstacle = figure("moving-obstacle-crossing.toml");
+        assert_eq!((obstacle.paths.len(), obstacle.instants.len()), (1, 4));
+        assert_eq!(obstacle.obstacles[0].centres.len(), 4);
     }
 }

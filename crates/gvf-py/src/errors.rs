@@ -84,20 +84,16 @@ pub(crate) fn state(
     })
 }
 
-/// `real` or `default` when absent (`None` counts as absent).
+// The optional arguments below are PyO3's: `None` from Python arrives as `None`, absent.
+
+/// `real` or `default` when absent.
 pub(crate) fn real_or(o: Option<&Bound<'_, PyAny>>, name: &str, default: f64) -> PyResult<f64> {
-    match o {
-        Some(o) if !o.is_none() => real(o, name),
-        _ => Ok(default),
-    }
+    o.map_or(Ok(default), |o| real(o, name))
 }
 
-/// An optional real number (`None` is `None`).
+/// An optional real number.
 pub(crate) fn real_opt(o: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Option<f64>> {
-    match o {
-        Some(o) if !o.is_none() => real(o, name).map(Some),
-        _ => Ok(None),
-    }
+    o.map(|o| real(o, name)).transpose()
 }
 
 /// A pair of real numbers `(x, y)` from any sequence of two (tuple, list) or a NumPy array of
@@ -143,10 +139,7 @@ pub(crate) fn pair_or(
     name: &str,
     default: (f64, f64),
 ) -> PyResult<(f64, f64)> {
-    match o {
-        Some(o) if !o.is_none() => pair(o, name),
-        _ => Ok(default),
-    }
+    o.map_or(Ok(default), |o| pair(o, name))
 }
 
 /// An int (not bool), range-checked into `i64`.
@@ -158,16 +151,15 @@ pub(crate) fn int(o: &Bound<'_, PyAny>, name: &str) -> PyResult<i64> {
         .map_err(|_| value_error(name, "out of range"))
 }
 
-/// A thread count: an int of at least 1, or `None` (absent: the default).
+/// A thread count: an int of at least 1, or absent (the default).
 pub(crate) fn threads(o: Option<&Bound<'_, PyAny>>) -> PyResult<Option<usize>> {
-    match o {
-        Some(t) if !t.is_none() => usize::try_from(int(t, "threads")?)
+    let at_least_1 = |t| {
+        usize::try_from(int(t, "threads")?)
             .ok()
             .filter(|&n| n >= 1)
-            .map(Some)
-            .ok_or_else(|| value_error("threads", "must be at least 1")),
-        _ => Ok(None),
-    }
+            .ok_or_else(|| value_error("threads", "must be at least 1"))
+    };
+    o.map(at_least_1).transpose()
 }
 
 /// The items of a sequence (a str is not one here), or `TypeError("name: expected what, ...")`.

@@ -50,7 +50,7 @@ fn with_limits(
 }
 
 fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>> {
-    let Some(obj) = obj.filter(|o| !o.is_none()) else {
+    let Some(obj) = obj else {
         return Ok(vec![Latch::Free; n]);
     };
     let items = sequence(obj, "latches", "a sequence of -1, 0, 1 or None")?;
@@ -96,13 +96,13 @@ fn optional<T: pyo3::PyClass + pyo3::PyTypeInfo + Clone + Sync>(
     what: &str,
 ) -> PyResult<Option<T>> {
     match o {
-        Some(o) if !o.is_none() => Ok(Some(instance::<T>(o, name, what)?.borrow().clone())),
-        _ => Ok(None),
+        Some(o) => Ok(Some(instance::<T>(o, name, what)?.borrow().clone())),
+        None => Ok(None),
     }
 }
 
 fn obstacle_list(o: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<PyObstacle>> {
-    let Some(o) = o.filter(|o| !o.is_none()) else {
+    let Some(o) = o else {
         return Ok(Vec::new());
     };
     let items = sequence(o, "obstacles", "a sequence of gvf.Obstacle")?;
@@ -116,7 +116,7 @@ fn obstacle_list(o: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<PyObstacle>> {
 /// The columns `fields` names (a str or a sequence of str; `None`: all).
 fn wanted_fields(fields: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<&'static str>> {
     let known = batch::Columns::NAMES;
-    let Some(f) = fields.filter(|f| !f.is_none()) else {
+    let Some(f) = fields else {
         return Ok(known.to_vec());
     };
     let names: Vec<String> = if f.is_instance_of::<PyString>() {
@@ -190,10 +190,7 @@ impl PyGuidance {
         let obstacles = obstacle_list(obstacles)?;
         let speed = real_or(speed, "speed", 1.0)?;
         let wind = pair_or(wind, "wind", (0.0, 0.0))?;
-        let direction = match direction {
-            Some(d) if !d.is_none() => int(d, "direction")?,
-            _ => 1,
-        };
+        let direction = direction.map_or(Ok(1), |d| int(d, "direction"))?;
         let max_turn_rate = real_opt(max_turn_rate, "max_turn_rate")?;
         let (gains, blend) = (
             gains.unwrap_or_default().inner,

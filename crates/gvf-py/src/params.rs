@@ -191,10 +191,8 @@ impl PyObstacle {
         let reactive_radius = real(reactive_radius, "reactive_radius")?;
         let repulsive_radius = real(repulsive_radius, "repulsive_radius")?;
         let velocity = pair_or(velocity, "velocity", (0.0, 0.0))?;
-        let circulation = match circulation {
-            Some(c) if !c.is_none() => string(c, "circulation")?,
-            _ => "ccw".to_string(),
-        };
+        let circulation =
+            circulation.map_or(Ok("ccw".to_string()), |c| string(c, "circulation"))?;
         let circulation: &str = &circulation;
         let k_o1 = real_opt(k_o1, "k_o1")?;
         let k_o2 = real_opt(k_o2, "k_o2")?;

@@ -18,7 +18,7 @@ use crate::errors::{
 
 fn expr_params(params: Option<&Bound<'_, PyAny>>) -> PyResult<BTreeMap<String, f64>> {
     let mut out = BTreeMap::new();
-    let Some(params) = params.filter(|p| !p.is_none()) else {
+    let Some(params) = params else {
         return Ok(out);
     };
     let d = params

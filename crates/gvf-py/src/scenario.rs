@@ -171,10 +171,7 @@ impl PyScenario {
     /// The guidance law of one vehicle (by index or name), for `course_rate(s)`.
     #[pyo3(signature = (vehicle = None))]
     fn guidance(&self, py: Python<'_>, vehicle: Option<&Bound<'_, PyAny>>) -> PyResult<PyGuidance> {
-        let i = match vehicle {
-            None => 0,
-            Some(v) => vehicle_index(&self.inner, v)?,
-        };
+        let i = vehicle.map_or(Ok(0), |v| vehicle_index(&self.inner, v))?;
         PyGuidance::from_scenario(py, &self.inner, i)
     }
 
@@ -241,17 +238,7 @@ impl PyScenario {
 /// `o` with every NumPy value made a plain Python one (arrays as lists, scalars as `int`,
 /// `float` or `bool`), so that a dict built with NumPy deserialises like one built by hand.
 fn plain<'py>(o: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    let numpy = o.py().import("numpy")?;
-    plain_with(o, &numpy.getattr("ndarray")?, &numpy.getattr("generic")?)
-}
-
-fn plain_with<'py>(
-    o: &Bound<'py, PyAny>,
-    ndarray: &Bound<'py, PyAny>,
-    generic: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyAny>> {
     let py = o.py();
-    let plain = |v: &Bound<'py, PyAny>| plain_with(v, ndarray, generic);
     if let Ok(d) = o.cast::<PyDict>() {
         let out = PyDict::new(py);
         for (k, v) in d.iter() {
@@ -266,11 +253,10 @@ fn plain_with<'py>(
             .collect::<PyResult<Vec<_>>>()?;
         return Ok(PyList::new(py, items)?.into_any());
     }
-    if o.is_instance(ndarray)? {
+    // An array or a NumPy scalar (`numpy.generic`): `tolist()` gives lists or a plain scalar.
+    let numpy = py.import("numpy")?;
+    if o.is_instance(&numpy.getattr("ndarray")?)? || o.is_instance(&numpy.getattr("generic")?)? {
         return plain(&o.call_method0("tolist")?);
-    }
-    if o.is_instance(generic)? {
-        return o.call_method0("item");
     }
     Ok(o.clone())
 }
@@ -313,6 +299,7 @@ pub(crate) fn vehicle_index(s: &Scenario, v: &Bound<'_, PyAny>) -> PyResult<usiz
 pub(crate) struct PyVehicleResult {
     name: String,
     signals: Py<PyDict>,
+    samples: usize,
     report_json: String,
 }
 
@@ -347,16 +334,11 @@ impl PyVehicleResult {
             .get_item(key)?
             .ok_or_else(|| PyKeyError::new_err(format!("no signal {key:?}")))
     }
-    fn __repr__(&self, py: Python<'_>) -> String {
-        let n = self
-            .signals
-            .bind(py)
-            .get_item("t")
-            .ok()
-            .flatten()
-            .and_then(|t| t.len().ok())
-            .unwrap_or(0);
-        format!("VehicleResult(name={:?}, samples={n})", self.name)
+    fn __repr__(&self) -> String {
+        format!(
+            "VehicleResult(name={:?}, samples={})",
+            self.name, self.samples
+        )
     }
 }
 
@@ -397,6 +379,7 @@ impl PyRunResult {
                 PyVehicleResult {
                     name: v.name.clone(),
                     signals: crate::signals::signals(py, &v.samples, names)?.unbind(),
+                    samples: v.samples.len(),
                     report_json: to_json(rep)?,
                 },
             )?);

@@ -81,17 +81,12 @@ impl PySimulator {
     ) -> PyResult<Self> {
         let s = crate::errors::instance::<PyScenario>(scenario, "scenario", "a gvf.Scenario")?;
         let whole = s.get().arc();
-        let i = match vehicle {
-            Some(v) if !v.is_none() => vehicle_index(&whole, v)?,
-            _ => 0,
+        let i = vehicle.map_or(Ok(0), |v| vehicle_index(&whole, v))?;
+        let port = |p| {
+            u16::try_from(crate::errors::int(p, "live")?)
+                .map_err(|_| value_error("live", "must be a TCP port, 0 to 65535"))
         };
-        let port = match live {
-            Some(p) if !p.is_none() => Some(
-                u16::try_from(crate::errors::int(p, "live")?)
-                    .map_err(|_| value_error("live", "must be a TCP port, 0 to 65535"))?,
-            ),
-            _ => None,
-        };
+        let port = live.map(port).transpose()?;
         #[cfg(not(feature = "live"))]
         if port.is_some() {
             return Err(value_error(

@@ -7,7 +7,6 @@ use gvf_core::obstacle::Latch;
 use gvf_core::{Guidance, GvfError, Obstacle, ObstacleEval, Vec2};
 use gvf_sim::{Scenario, SimPath};
 use pyo3::IntoPyObjectExt;
-use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyInt, PyString};
 
@@ -15,7 +14,7 @@ use crate::arrays::{broadcast, check_finite, float_array};
 use crate::batch;
 use crate::errors::{
     core_error, finite_real, instance, int, pair_or, real_opt, real_or, sequence, state, string,
-    value_error,
+    type_error, value_error,
 };
 use crate::evaluation::{PyEvaluation, evaluation};
 use crate::params::{PyBlend, PyGains, PyObstacle, PyTarget, tuple};
@@ -63,31 +62,24 @@ fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>
             ),
         ));
     }
-    let mut out = Vec::with_capacity(n);
-    for (i, item) in items.iter().enumerate() {
-        let latch = if item.is_none() {
-            Latch::Free
-        } else if item.is_instance_of::<PyInt>() {
-            match item.extract::<i64>()? {
-                0 => Latch::Free,
-                1 => Latch::Ccw,
-                -1 => Latch::Cw,
-                v => {
-                    return Err(value_error(
-                        &format!("latches[{i}]"),
-                        format!("must be -1, 0 or 1 (or None), got {v}"),
-                    ));
-                }
-            }
-        } else {
-            return Err(PyTypeError::new_err(format!(
-                "latches[{i}]: expected -1, 0, 1 or None, got {}",
-                item.get_type().name()?
-            )));
+    let latch = |(i, item): (usize, &Bound<'_, PyAny>)| {
+        let name = format!("latches[{i}]");
+        let v = match item {
+            _ if item.is_none() => 0,
+            _ if item.is_instance_of::<PyInt>() => item.extract::<i64>()?,
+            _ => return Err(type_error(&name, "-1, 0, 1 or None", item)),
         };
-        out.push(latch);
-    }
-    Ok(out)
+        match v {
+            0 => Ok(Latch::Free),
+            1 => Ok(Latch::Ccw),
+            -1 => Ok(Latch::Cw),
+            v => Err(value_error(
+                &name,
+                format!("must be -1, 0 or 1 (or None), got {v}"),
+            )),
+        }
+    };
+    items.iter().enumerate().map(latch).collect()
 }
 
 fn optional<T: pyo3::PyClass + pyo3::PyTypeInfo + Clone + Sync>(

@@ -4,6 +4,8 @@
 use gvf_core::{Evaluation, Obstacle, ObstacleEval, Region};
 use serde::Serialize;
 
+use crate::scenario::Scenario;
+
 /// The verdicts on the paper's objectives.
 #[derive(Clone, Debug, Default, Serialize, PartialEq, Eq)]
 pub struct Objectives {
@@ -90,47 +92,44 @@ pub(crate) struct MetricsAcc {
     /// (`None` while the latest step is too far). At the end this is `t_c` and the maximum after
     /// it, with no history kept.
     within: Option<(f64, f64)>,
-    max_rate: f64,
-    effort: f64,
     saturated: u64,
-    singular: u64,
-    infeasible: u64,
-    started_in_repulsive: bool,
     obstacles: Vec<ObsAcc>,
-    last: Option<(f64, f64)>,
-    switch_times: Vec<f64>,
+    /// The metrics kept up to date step by step (the others are made at the end).
+    m: Metrics,
 }
 
 #[derive(Clone, Debug)]
 struct ObsAcc {
     obstacle: Obstacle<f64>,
-    min_clearance: f64,
-    entries: u32,
-    exits: u32,
-    repulsive_entries: u32,
+    /// The region at the latest step (`None` before the first).
     region: Option<Region>,
-    time_in: f64,
+    m: ObstacleMetrics,
 }
 
 impl MetricsAcc {
-    /// Metrics with convergence tolerance `tol` (m) and step `dt` (s) about `obstacles`.
-    pub(crate) fn new(tol: f64, dt: f64, obstacles: &[Obstacle<f64>]) -> Self {
+    /// Metrics of a run of `scenario`.
+    pub(crate) fn new(scenario: &Scenario) -> Self {
+        let obstacles = scenario.obstacles().iter().zip(scenario.obstacle_names());
         Self {
-            tol,
-            dt,
+            tol: scenario.convergence_tolerance(),
+            dt: scenario.dt(),
             finite: true,
             obstacles: obstacles
-                .iter()
-                .map(|&obstacle| ObsAcc {
+                .map(|(&obstacle, name)| ObsAcc {
                     obstacle,
-                    min_clearance: f64::INFINITY,
-                    entries: 0,
-                    exits: 0,
-                    repulsive_entries: 0,
                     region: None,
-                    time_in: 0.0,
+                    m: ObstacleMetrics {
+                        name: name.clone(),
+                        min_clearance_m: f64::INFINITY,
+                        ..ObstacleMetrics::default()
+                    },
                 })
                 .collect(),
+            m: Metrics {
+                final_abs_phi: f64::NAN,
+                final_distance_m: f64::NAN,
+                ..Metrics::default()
+            },
             ..Self::default()
         }
     }
@@ -154,61 +153,48 @@ impl MetricsAcc {
                     .map_or((t, abs_phi), |(tc, m)| (tc, m.max(abs_phi))),
             )
         };
-        self.last = Some((ev.phi.abs(), d));
+        let m = &mut self.m;
+        (m.final_abs_phi, m.final_distance_m) = (abs_phi, d);
         if stepped {
             self.steps += 1;
-            self.max_rate = self.max_rate.max(ev.rate.abs());
-            self.effort += ev.rate * ev.rate * self.dt;
+            m.max_abs_turn_rate = m.max_abs_turn_rate.max(ev.rate.abs());
+            m.control_effort += ev.rate * ev.rate * self.dt;
             self.saturated += u64::from(ev.flags.saturated);
-            self.singular += u64::from(ev.flags.singular);
-            self.infeasible += u64::from(ev.flags.infeasible);
+            m.singular_steps += u64::from(ev.flags.singular);
+            m.infeasible_steps += u64::from(ev.flags.infeasible);
         }
         if ev.flags.switched {
-            self.switch_times.push(t);
+            m.switch_times_s.push(t);
         }
         for (acc, o) in self.obstacles.iter_mut().zip(obs) {
-            acc.min_clearance = acc.min_clearance.min(acc.obstacle.clearance(o.phi_o));
+            let a = &mut acc.m;
+            a.min_clearance_m = a.min_clearance_m.min(acc.obstacle.clearance(o.phi_o));
             match acc.region {
-                None => {
-                    if o.region == Region::Repulsive {
-                        self.started_in_repulsive = true;
-                    }
-                }
+                None => m.started_in_repulsive |= o.region == Region::Repulsive,
                 Some(prev) => {
                     if prev == Region::Safe && o.region != Region::Safe {
-                        acc.entries += 1;
+                        a.reactive_entries += 1;
                     }
                     if prev != Region::Safe && o.region == Region::Safe {
-                        acc.exits += 1;
+                        a.reactive_exits += 1;
                     }
                     if prev != Region::Repulsive && o.region == Region::Repulsive {
-                        acc.repulsive_entries += 1;
+                        a.repulsive_entries += 1;
                     }
                 }
             }
             if stepped && o.region != Region::Safe {
-                acc.time_in += self.dt;
+                a.time_in_reactive_s += self.dt;
             }
             acc.region = Some(o.region);
         }
     }
 
-    pub(crate) fn finish(self, names: &[String]) -> (Objectives, Metrics) {
-        let (final_abs_phi, final_distance) = self.last.unwrap_or((f64::NAN, f64::NAN));
-        let convergence_time = self.within.map(|(tc, _)| tc);
-        let max_after = self.within.map(|(_, m)| m);
-        let obstacles: Vec<ObstacleMetrics> = self
-            .obstacles
-            .iter()
-            .zip(names)
-            .map(|(a, n)| ObstacleMetrics {
-                name: n.clone(),
-                min_clearance_m: a.min_clearance,
-                reactive_entries: a.entries,
-                reactive_exits: a.exits,
-                repulsive_entries: a.repulsive_entries,
+    pub(crate) fn finish(self) -> (Objectives, Metrics) {
+        let obstacles: Vec<ObstacleMetrics> = (self.obstacles.into_iter())
+            .map(|a| ObstacleMetrics {
                 final_region: a.region.unwrap_or_default(),
-                time_in_reactive_s: a.time_in,
+                ..a.m
             })
             .collect();
         let ended_in: Vec<String> = obstacles
@@ -220,30 +206,24 @@ impl MetricsAcc {
         let ended_repulsive = obstacles
             .iter()
             .any(|o| o.final_region == Region::Repulsive);
+        let convergence_time = self.within.map(|(tc, _)| tc);
         let o1 = self.finite && convergence_time.is_some() && ended_in.is_empty();
         let o2 = repulsive_entries == 0 && !ended_repulsive && ended_in.is_empty();
         let metrics = Metrics {
-            final_abs_phi,
-            final_distance_m: final_distance,
-            max_abs_phi_after_convergence: max_after,
+            max_abs_phi_after_convergence: self.within.map(|(_, m)| m),
             convergence_time_s: convergence_time,
             min_clearance_m: obstacles.iter().map(|o| o.min_clearance_m).collect(),
             reactive_entries: obstacles.iter().map(|o| o.reactive_entries).sum(),
             reactive_exits: obstacles.iter().map(|o| o.reactive_exits).sum(),
             repulsive_entries,
-            started_in_repulsive: self.started_in_repulsive,
             ended_in_reactive: ended_in,
-            max_abs_turn_rate: self.max_rate,
-            control_effort: self.effort,
             saturated_fraction: if self.steps > 0 {
                 self.saturated as f64 / self.steps as f64
             } else {
                 0.0
             },
-            singular_steps: self.singular,
-            infeasible_steps: self.infeasible,
             obstacles,
-            switch_times_s: self.switch_times,
+            ..self.m
         };
         (Objectives { o1, o2 }, metrics)
     }

@@ -57,11 +57,7 @@ impl Recorder {
             every: scenario.log_every(),
             keep,
             steps: 0,
-            acc: MetricsAcc::new(
-                scenario.convergence_tolerance(),
-                scenario.dt(),
-                scenario.obstacles(),
-            ),
+            acc: MetricsAcc::new(scenario),
             samples: Vec::new(),
             stopped: None,
             held: None,
@@ -171,7 +167,7 @@ impl Recorder {
         if self.stopped.is_some() {
             self.hold();
         }
-        let (mut objectives, metrics) = self.acc.finish(scenario.obstacle_names());
+        let (mut objectives, metrics) = self.acc.finish();
         if self.stopped.is_some() {
             objectives.o1 = false;
         }

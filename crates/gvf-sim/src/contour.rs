@@ -211,16 +211,10 @@ pub fn zero_level_set<L: LevelSet<f64> + ?Sized>(
         Edge::H(i, j) => (0, j, i),
         Edge::V(i, j) => (1, j, i),
     });
-    for e in ends {
-        let s = touching[&e][0];
+    // A chain from an open end ends at another, so only a loop comes back to its start.
+    let loops = (0..segments.len()).map(|s| (s, segments[s][0]));
+    for (s, start) in ends.into_iter().map(|e| (touching[&e][0], e)).chain(loops) {
         if !used[s] {
-            let edges = trace(s, e, &mut used);
-            out.push((edges, false));
-        }
-    }
-    for s in 0..segments.len() {
-        if !used[s] {
-            let start = segments[s][0];
             let edges = trace(s, start, &mut used);
             let closed = edges.last() == Some(&start);
             out.push((edges, closed));

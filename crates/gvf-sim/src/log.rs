@@ -211,13 +211,11 @@ impl Channels {
                     e
                 })
                 .collect();
-            self.trails.log_with_meta(
-                &SceneUpdate {
-                    deletions: Vec::new(),
-                    entities,
-                },
-                at(ns),
-            );
+            let trails = SceneUpdate {
+                entities,
+                ..SceneUpdate::default()
+            };
+            self.trails.log_with_meta(&trails, at(ns));
             state.next_trail += TRAIL_PERIOD_S;
         }
     }
@@ -301,8 +299,8 @@ fn static_scene(scenario: &Scenario, path_lines: &[crate::draw::Polyline], ns: u
         entities.push(e);
     }
     SceneUpdate {
-        deletions: Vec::new(),
         entities,
+        ..SceneUpdate::default()
     }
 }
 

@@ -5,6 +5,8 @@ use std::fmt::Write as _;
 
 use toml_edit::{DocumentMut, Item, Value};
 
+use crate::error::dotted;
+
 /// One step of a key path.
 #[derive(Clone, Debug, PartialEq, Eq)]
 enum Step {
@@ -68,13 +70,9 @@ impl KeyPath {
                     };
                     if table.get(k).is_none() {
                         if matches!(self.steps.get(n + 1), Some(Step::Index(_))) {
-                            let full = if here.is_empty() {
-                                k.clone()
-                            } else {
-                                format!("{here}.{k}")
-                            };
                             return Err(format!(
-                                "{full} is not in the file; write it out so that its entries can be varied"
+                                "{} is not in the file; write it out so that its entries can be varied",
+                                dotted(&here, k)
                             ));
                         }
                         // A placeholder that the value replaces below.
@@ -85,10 +83,7 @@ impl KeyPath {
                         };
                         table.insert(k, new);
                     }
-                    if !here.is_empty() {
-                        here.push('.');
-                    }
-                    here.push_str(k);
+                    here = dotted(&here, k);
                     table.get_mut(k).expect("inserted above")
                 }
                 Step::Index(i) => {

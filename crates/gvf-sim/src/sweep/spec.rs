@@ -267,48 +267,40 @@ impl SweepSpec {
             Ok(())
         };
         if let Some(s) = &self.start {
-            if let Some(x) = &s.x {
-                push(
-                    format!("{vehicle}.position[0]"),
-                    start_coord("sweep.start.x", x, mode)?,
-                )?;
+            for (axis, v, at) in [("x", &s.x, 0), ("y", &s.y, 1)] {
+                if let Some(v) = v {
+                    let values = start_coord(&format!("sweep.start.{axis}"), v, mode)?;
+                    push(format!("{vehicle}.position[{at}]"), values)?;
+                }
             }
-            if let Some(y) = &s.y {
-                push(
-                    format!("{vehicle}.position[1]"),
-                    start_coord("sweep.start.y", y, mode)?,
-                )?;
-            }
-            match &s.heading {
-                None => {}
+            let key = "sweep.start.heading";
+            let values = match &s.heading {
+                None => None,
                 Some(HeadingSpec::List(h)) => {
-                    finite_all("sweep.start.heading", h)?;
-                    ensure(!h.is_empty(), "sweep.start.heading", "must not be empty")?;
-                    push(
-                        format!("{vehicle}.heading"),
-                        Values::List(h.iter().map(|&x| Level::Float(x)).collect()),
-                    )?;
+                    finite_all(key, h)?;
+                    ensure(!h.is_empty(), key, "must not be empty")?;
+                    Some(Values::List(h.iter().map(|&x| Level::Float(x)).collect()))
                 }
                 Some(HeadingSpec::Word(w)) if w == "uniform" => {
                     ensure(
                         mode == Mode::Random,
-                        "sweep.start.heading",
+                        key,
                         "\"uniform\" needs mode = \"random\"",
                     )?;
-                    push(
-                        format!("{vehicle}.heading"),
-                        Values::Uniform {
-                            lo: -std::f64::consts::PI,
-                            hi: std::f64::consts::PI,
-                        },
-                    )?;
+                    Some(Values::Uniform {
+                        lo: -std::f64::consts::PI,
+                        hi: std::f64::consts::PI,
+                    })
                 }
                 Some(HeadingSpec::Word(w)) => {
                     return Err(ScenarioError::new(
-                        "sweep.start.heading",
+                        key,
                         format!("{w:?}: give a list of headings (rad) or \"uniform\""),
                     ));
                 }
+            };
+            if let Some(values) = values {
+                push(format!("{vehicle}.heading"), values)?;
             }
         }
         for (i, v) in self.vary.iter().enumerate() {

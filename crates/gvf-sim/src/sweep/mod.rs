@@ -233,19 +233,15 @@ impl Sweep {
     /// Validates every run (on the current rayon pool); the error is that of the first invalid
     /// run. `Ok(false)` when cancelled.
     pub fn validate(&self, cancel: Option<&AtomicBool>) -> Result<bool, ScenarioError> {
-        let mut start = 0;
-        while start < self.runs {
+        for start in (0..self.runs).step_by(16 * CHUNK as usize) {
             if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                 return Ok(false);
             }
             let end = (start + 16 * CHUNK).min(self.runs);
-            if let Some(e) = (start..end)
+            (start..end)
                 .into_par_iter()
                 .find_map_first(|i| self.scenario_to_run(i).err())
-            {
-                return Err(e);
-            }
-            start = end;
+                .map_or(Ok(()), Err)?;
         }
         Ok(true)
     }
@@ -257,7 +253,7 @@ impl Sweep {
         cancel: Option<&AtomicBool>,
     ) -> Result<Option<Row>, ScenarioError> {
         let s = self.scenario_to_run(i)?;
-        let Some(result) = run_with(
+        let Some(mut result) = run_with(
             &s,
             RunOptions {
                 signals: false,
@@ -266,12 +262,7 @@ impl Sweep {
         ) else {
             return Ok(None);
         };
-        let report = result
-            .report
-            .vehicles
-            .into_iter()
-            .next()
-            .expect("one vehicle");
+        let report = result.report.vehicles.remove(0);
         Ok(Some(Row {
             index: i,
             levels: self.levels(i),
@@ -292,8 +283,7 @@ impl Sweep {
         tick: &(dyn Fn() + Sync),
         mut sink: impl FnMut(Vec<Row>),
     ) -> Result<bool, ScenarioError> {
-        let mut start = range.start;
-        while start < range.end {
+        for start in range.clone().step_by(CHUNK as usize) {
             let end = (start + CHUNK).min(range.end);
             let rows: Vec<Option<Row>> = (start..end)
                 .into_par_iter()
@@ -311,7 +301,6 @@ impl Sweep {
             if !done {
                 return Ok(false);
             }
-            start = end;
         }
         Ok(true)
     }
@@ -336,12 +325,6 @@ impl Sweep {
 
     /// The summary of `acc`'s rows.
     pub fn summary(&self, acc: &SummaryAcc) -> Summary {
-        acc.finish(
-            &self.name,
-            self.mode.as_str(),
-            self.seed(),
-            self.keys().iter().map(|k| (*k).to_string()).collect(),
-            self.runs,
-        )
+        acc.finish(self)
     }
 }

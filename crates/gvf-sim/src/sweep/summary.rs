@@ -313,26 +313,19 @@ impl SummaryAcc {
         self.all.runs
     }
 
-    /// The summary of `runs` runs of which those added completed.
-    pub fn finish(
-        &self,
-        scenario: &str,
-        mode: &'static str,
-        seed: Option<u64>,
-        keys: Vec<String>,
-        runs: u64,
-    ) -> Summary {
-        let n = self.all.runs;
+    /// The summary of `sweep` from the runs added.
+    pub(crate) fn finish(&self, sweep: &super::Sweep) -> Summary {
+        let (n, runs) = (self.all.runs, sweep.len());
         let rate = |k: u64| Rate {
             count: k,
             rate: if n > 0 { k as f64 / n as f64 } else { 0.0 },
             wilson95: wilson(k, n, Z95),
         };
         Summary {
-            scenario: scenario.to_string(),
-            mode,
-            seed,
-            keys,
+            scenario: sweep.name().to_string(),
+            mode: sweep.mode().as_str(),
+            seed: sweep.seed(),
+            keys: sweep.keys().into_iter().map(str::to_string).collect(),
             runs,
             completed: n,
             complete: n == runs,

@@ -199,33 +199,31 @@ impl LevelSet<f64> for SimPath {
 
 /// Checks that `[path]` has only the keys of its kind.
 fn check_path_keys(p: &PathSpec) -> Result<(), ScenarioError> {
-    let used: &[&str] = match p.kind {
-        PathKind::Line => &["point", "angle"],
-        PathKind::Circle => &["radius"],
-        PathKind::Ellipse => &["semi_axes"],
-        PathKind::Sinusoid => &["amplitude", "wavelength", "wavenumber", "phase"],
-        PathKind::Expr => &["phi", "params"],
-    };
-    let present = [
-        ("radius", p.radius.is_some()),
-        ("semi_axes", p.semi_axes.is_some()),
-        ("amplitude", p.amplitude.is_some()),
-        ("wavelength", p.wavelength.is_some()),
-        ("wavenumber", p.wavenumber.is_some()),
-        ("phase", p.phase.is_some()),
-        ("point", p.point.is_some()),
-        ("angle", p.angle.is_some()),
-        ("phi", p.phi.is_some()),
-        ("params", p.params.is_some()),
+    use PathKind::{Circle, Ellipse, Expr, Line, Sinusoid};
+    // Each kind's own keys, whether given.
+    let keys = [
+        (Circle, "radius", p.radius.is_some()),
+        (Ellipse, "semi_axes", p.semi_axes.is_some()),
+        (Sinusoid, "amplitude", p.amplitude.is_some()),
+        (Sinusoid, "wavelength", p.wavelength.is_some()),
+        (Sinusoid, "wavenumber", p.wavenumber.is_some()),
+        (Sinusoid, "phase", p.phase.is_some()),
+        (Line, "point", p.point.is_some()),
+        (Line, "angle", p.angle.is_some()),
+        (Expr, "phi", p.phi.is_some()),
+        (Expr, "params", p.params.is_some()),
     ];
-    let kind = p.kind.name();
-    present.iter().try_for_each(|&(k, is)| {
+    let own: Vec<&str> = (keys.iter().filter(|k| k.0 == p.kind))
+        .map(|k| k.1)
+        .collect();
+    keys.iter().try_for_each(|&(kind, k, given)| {
         ensure(
-            !is || used.contains(&k),
+            !given || kind == p.kind,
             format!("path.{k}"),
             format!(
-                "not a key of kind = \"{kind}\" (its keys: {})",
-                used.join(", ")
+                "not a key of kind = \"{}\" (its keys: {})",
+                p.kind.name(),
+                own.join(", ")
             ),
         )
     })

@@ -242,14 +242,6 @@ fn one_type(key: &str, mut v: Vec<Level>) -> Result<Vec<Level>, ScenarioError> {
     Ok(v)
 }
 
-/// A start coordinate: grid `[lo, hi, n]`, random `[lo, hi]`.
-fn start_coord(key: &str, v: &[f64], mode: Mode) -> Result<Values, ScenarioError> {
-    match mode {
-        Mode::Grid => range(key, v),
-        Mode::Random => uniform(key, v, mode),
-    }
-}
-
 impl SweepSpec {
     /// The axes, in order: start x, y, heading, then `vary` as written. `vehicle` is the key
     /// prefix of the swept vehicle (`vehicles[0]`).
@@ -269,7 +261,12 @@ impl SweepSpec {
         if let Some(s) = &self.start {
             for (axis, v, at) in [("x", &s.x, 0), ("y", &s.y, 1)] {
                 if let Some(v) = v {
-                    let values = start_coord(&format!("sweep.start.{axis}"), v, mode)?;
+                    // Grid `[lo, hi, n]`, random `[lo, hi]`.
+                    let key = format!("sweep.start.{axis}");
+                    let values = match mode {
+                        Mode::Grid => range(&key, v)?,
+                        Mode::Random => uniform(&key, v, mode)?,
+                    };
                     push(format!("{vehicle}.position[{at}]"), values)?;
                 }
             }

@@ -86,15 +86,7 @@ impl PyScenario {
             let s = Scenario::from_toml(text).map_err(|e| scenario_error(&e))?;
             return Ok(Self { inner: Arc::new(s) });
         }
-        if source.is_instance_of::<PyBytes>() {
-            return Err(PyTypeError::new_err(
-                "source: expected a path or TOML text (str), got bytes",
-            ));
-        }
-        let path: PathBuf = source
-            .extract()
-            .map_err(|_| type_error("source", "a path or TOML text (str)", source))?;
-        from_path(py, path)
+        from_path(py, path_arg(source, "source", "a path or TOML text (str)")?)
     }
 
     /// A scenario from a dict with the structure of the TOML file (as `to_dict` returns it).
@@ -261,14 +253,12 @@ fn plain<'py>(o: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     Ok(o.clone())
 }
 
-fn path_arg(o: &Bound<'_, PyAny>) -> PyResult<PathBuf> {
+/// A path (str or `os.PathLike`; bytes are not one here).
+fn path_arg(o: &Bound<'_, PyAny>, name: &str, what: &str) -> PyResult<PathBuf> {
     if o.is_instance_of::<PyBytes>() {
-        return Err(PyTypeError::new_err(
-            "path: expected a str or os.PathLike, got bytes",
-        ));
+        return Err(type_error(name, what, o));
     }
-    o.extract::<PathBuf>()
-        .map_err(|_| type_error("path", "a str or os.PathLike", o))
+    o.extract().map_err(|_| type_error(name, what, o))
 }
 
 pub(crate) fn vehicle_index(s: &Scenario, v: &Bound<'_, PyAny>) -> PyResult<usize> {
@@ -478,7 +468,7 @@ impl PyRunResult {
     /// Writes the Foxglove MCAP log to `path` (atomically), byte for byte what `gvf-cli run`
     /// writes; returns its size in bytes.
     fn write_mcap(&self, py: Python<'_>, path: &Bound<'_, PyAny>) -> PyResult<u64> {
-        let path = path_arg(path)?;
+        let path = path_arg(path, "path", "a str or os.PathLike")?;
         self.has_signals()?;
         let (s, r) = (Arc::clone(&self.scenario), Arc::clone(&self.result));
         py.detach(|| gvf_sim::log::write_mcap(&s, &r, &path))

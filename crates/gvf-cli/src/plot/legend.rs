@@ -1,10 +1,9 @@
 //! Legends: a column of keys (line, patch, marker) with their labels, shortened to fit.
 
-use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::{Drawn, FONT, Failed, INK, MARGIN};
+use super::{Area, Drawn, FONT, Failed, INK, MARGIN};
 
 /// Half the side of the square marking a `hybrid` mode switch, layout pixels.
 pub(super) const SQUARE: i32 = 4;
@@ -32,7 +31,7 @@ pub(super) struct LegendEntry {
 
 /// Draws `entries` in a column down `area`.
 pub(super) fn draw_legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
+    area: &Area<DB>,
     entries: &[LegendEntry],
     k: u32,
 ) -> Drawn<DB> {
@@ -96,7 +95,7 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
 /// narrower than a pixel), so a name of a megabyte costs a few measurements, not one per
 /// character.
 fn fit<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
+    area: &Area<DB>,
     text: &str,
     style: &TextStyle,
     max_w: i32,

@@ -37,19 +37,9 @@ static FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
 fn register_font() -> Result<(), String> {
     static DONE: OnceLock<Result<(), String>> = OnceLock::new();
-    DONE.get_or_init(|| {
-        for style in [
-            FontStyle::Normal,
-            FontStyle::Bold,
-            FontStyle::Italic,
-            FontStyle::Oblique,
-        ] {
-            plotters::style::register_font(FONT, style, FONT_BYTES)
-                .map_err(|_| "the bundled font cannot be loaded".to_string())?;
-        }
-        Ok(())
-    })
-    .clone()
+    let register = || plotters::style::register_font(FONT, FontStyle::Normal, FONT_BYTES);
+    DONE.get_or_init(|| register().map_err(|_| "the bundled font cannot be loaded".to_string()))
+        .clone()
 }
 
 const INK: RGBColor = RGBColor(30, 30, 30);
@@ -97,7 +87,9 @@ const Y_LABEL_AREA: u32 = 72;
 const MIN_PLOT_H: f64 = 420.0;
 const MAX_PLOT_H: f64 = 1000.0;
 
-/// A failure to draw on a plotters backend `DB`.
+/// A part of the picture drawn on a plotters backend `DB`, in device pixels.
+type Area<DB> = DrawingArea<DB, Shift>;
+/// A failure to draw on `DB`.
 type Failed<DB> = DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>;
 /// What drawing on `DB` gives.
 type Drawn<DB> = Result<(), Failed<DB>>;
@@ -110,20 +102,11 @@ pub(crate) trait Drawing {
     /// The title's pieces, each with its colour, and the subtitle.
     fn title(&self) -> (Vec<(String, RGBColor)>, String);
     /// Draws the charts on `charts` and their legends on `legend`, the column on their right.
-    fn draw<DB: DrawingBackend>(
-        &self,
-        charts: &DrawingArea<DB, Shift>,
-        legend: &DrawingArea<DB, Shift>,
-        k: u32,
-    ) -> Drawn<DB>;
+    fn draw<DB: DrawingBackend>(&self, charts: &Area<DB>, legend: &Area<DB>, k: u32) -> Drawn<DB>;
 }
 
 /// Draws `d` on `root`: a white page, the title block, the charts and the legend column.
-fn draw_page<DB: DrawingBackend>(
-    d: &impl Drawing,
-    root: &DrawingArea<DB, Shift>,
-    k: u32,
-) -> Drawn<DB> {
+fn draw_page<DB: DrawingBackend>(d: &impl Drawing, root: &Area<DB>, k: u32) -> Drawn<DB> {
     root.fill(&WHITE)?;
     let (title, body) = root.split_vertically(TITLE_H * k);
     let (pieces, subtitle) = d.title();
@@ -142,7 +125,7 @@ type Chart<'a, DB, X, Y> = ChartContext<
 /// A chart on `area` over `x × y` with the figure's margins (`top`: the top one) and label
 /// areas.
 fn chart<DB: DrawingBackend, X: AsRangedCoord, Y: AsRangedCoord>(
-    area: &DrawingArea<DB, Shift>,
+    area: &Area<DB>,
     (x, y): (X, Y),
     top: u32,
     k: u32,
@@ -177,7 +160,7 @@ where
 
 /// The title block: `pieces` in a line (as many as fit), each in its colour, and `subtitle`.
 fn draw_title<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
+    area: &Area<DB>,
     pieces: &[(String, RGBColor)],
     subtitle: &str,
     k: u32,
@@ -222,12 +205,7 @@ impl Drawing for Figure {
     }
 
     /// The world panel over the φ panel, each with its legend.
-    fn draw<DB: DrawingBackend>(
-        &self,
-        charts: &DrawingArea<DB, Shift>,
-        legend: &DrawingArea<DB, Shift>,
-        k: u32,
-    ) -> Drawn<DB> {
+    fn draw<DB: DrawingBackend>(&self, charts: &Area<DB>, legend: &Area<DB>, k: u32) -> Drawn<DB> {
         let top_h = world_box(&self.bounds).2;
         let (top, bottom) = charts.split_vertically(top_h * k);
         let (top_legend, bottom_legend) = legend.split_vertically(top_h * k);
@@ -295,10 +273,11 @@ repulsive_radius = 1.0
 
     #[test]
     fn format_from_extension() {
-        assert_eq!(Format::of(Path::new("a/b.SVG")), Some(Format::Svg));
-        assert_eq!(Format::of(Path::new("b.png")), Some(Format::Png));
-        assert_eq!(Format::of(Path::new("b.jpg")), None);
-        assert_eq!(Format::of(Path::new("b")), None);
+        assert_eq!(Format::parse(Path::new("a/b.SVG")), Ok(Format::Svg));
+        assert_eq!(Format::parse(Path::new("b.png")), Ok(Format::Png));
+        let e = Format::parse(Path::new("b.jpg")).unwrap_err();
+        assert!(e.starts_with("--plot b.jpg:"), "{e}");
+        assert!(Format::parse(Path::new("b")).is_err());
     }
 
     #[test]

@@ -3,18 +3,15 @@
 
 use gvf_sim::figure::{Figure, Point, thin_log};
 use gvf_sim::sample::Region;
-use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::legend::{Key, LegendEntry, entry, over_white};
-use super::{Drawn, FONT, REACTIVE, REPULSIVE, TARGET_INK, chart, grid, span, vehicle_colour};
+use super::{
+    Area, Drawn, FONT, REACTIVE, REPULSIVE, TARGET_INK, chart, grid, span, vehicle_colour,
+};
 
 /// The φ panel of a run.
-pub(super) fn draw_phi<DB: DrawingBackend>(
-    f: &Figure,
-    area: &DrawingArea<DB, Shift>,
-    k: u32,
-) -> Drawn<DB> {
+pub(super) fn draw_phi<DB: DrawingBackend>(f: &Figure, area: &Area<DB>, k: u32) -> Drawn<DB> {
     let ki = k as i32;
     let (lo, hi) = phi_range(f);
     let t1 = if f.duration > 0.0 { f.duration } else { 1.0 };
@@ -124,24 +121,19 @@ fn phi_range(f: &Figure) -> (f64, f64) {
 
 /// Labels decades of a log axis as `10ⁿ` (and anything else as a number).
 fn decade_label(v: f64) -> String {
+    const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
     let e = v.log10();
     if (e - e.round()).abs() > 1e-6 {
         return format!("{v:.2e}");
     }
-    let e = e.round() as i64;
-    match e {
+    match e.round() as i64 {
         0 => "1".into(),
         1 => "10".into(),
-        _ => {
-            const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
-            let mut s = String::from("10");
-            if e < 0 {
-                s.push('⁻');
-            }
-            for d in e.unsigned_abs().to_string().bytes() {
-                s.push(SUP[usize::from(d - b'0')]);
-            }
-            s
+        e => {
+            let sign = if e < 0 { "⁻" } else { "" };
+            let digits = e.unsigned_abs().to_string();
+            let exponent: String = digits.bytes().map(|d| SUP[usize::from(d - b'0')]).collect();
+            format!("10{sign}{exponent}")
         }
     }
 }

@@ -16,22 +16,17 @@ pub(crate) enum Format {
 }
 
 impl Format {
-    /// The format of the `--plot` file `path`; the error says which extensions there are.
+    /// The format of the `--plot` file `path`, from its extension; the error says which
+    /// extensions there are.
     pub(crate) fn parse(path: &Path) -> Result<Self, String> {
-        Self::of(path).ok_or_else(|| {
-            format!(
+        let extension = path.extension().and_then(|e| e.to_str());
+        match extension.map(str::to_ascii_lowercase).as_deref() {
+            Some("svg") => Ok(Self::Svg),
+            Some("png") => Ok(Self::Png),
+            _ => Err(format!(
                 "--plot {}: the file must end in .svg or .png",
                 path.display()
-            )
-        })
-    }
-
-    /// The format of `path` from its extension.
-    pub(crate) fn of(path: &Path) -> Option<Self> {
-        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
-            "svg" => Some(Self::Svg),
-            "png" => Some(Self::Png),
-            _ => None,
+            )),
         }
     }
 }
@@ -82,13 +77,8 @@ fn downsample(rgb: &[u8], w: u32, h: u32, k: u32) -> Vec<u8> {
     for y in 0..h {
         for x in 0..w {
             for c in 0..3 {
-                let mut sum = 0_u32;
-                for dy in 0..k {
-                    let row = (y * k + dy) * bw;
-                    for dx in 0..k {
-                        sum += u32::from(rgb[(row + x * k + dx) * 3 + c]);
-                    }
-                }
+                let at = |d: usize| (y * k + d / k) * bw + x * k + d % k;
+                let sum: u32 = (0..k * k).map(|d| u32::from(rgb[at(d) * 3 + c])).sum();
                 out[(y * w + x) * 3 + c] = ((sum + (k * k / 2) as u32) / (k * k) as u32) as u8;
             }
         }

@@ -3,14 +3,13 @@
 
 use gvf_sim::figure::{METRICS, ParameterRun, Start, SweepFigure, SweepView, number};
 use gvf_sim::sweep::{Level, Outcome};
-use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::legend::{Key, LegendEntry, draw_legend, entry};
 use super::world::{World, draw_obstacles, draw_path, obstacle_legend, world_box, world_chart};
 use super::{
-    Drawing, Drawn, FONT, INK, PATH_INK, REACTIVE, REPULSIVE, TITLE_H, WIDTH, X_LABEL_AREA, chart,
-    grid, span, tick,
+    Area, Drawing, Drawn, FONT, INK, PATH_INK, REACTIVE, REPULSIVE, TITLE_H, WIDTH, X_LABEL_AREA,
+    chart, grid, span, tick,
 };
 
 /// Height of one metric's panel, layout pixels.
@@ -149,7 +148,7 @@ fn class_legend(fig: &SweepFigure, key: impl Fn(RGBColor, Outcome) -> Key) -> Ve
 /// Metric `m` of the runs against the parameter `key`: each run a dot (converged) or a cross
 /// (any other class), in its class's colour, and the median of each category.
 fn draw_metric<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
+    area: &Area<DB>,
     (key, runs): (&str, &[ParameterRun]),
     x: &XAxis,
     m: usize,
@@ -266,12 +265,7 @@ impl Drawing for SweepFigure {
         (pieces, sub)
     }
 
-    fn draw<DB: DrawingBackend>(
-        &self,
-        charts: &DrawingArea<DB, Shift>,
-        legend: &DrawingArea<DB, Shift>,
-        k: u32,
-    ) -> Drawn<DB> {
+    fn draw<DB: DrawingBackend>(&self, charts: &Area<DB>, legend: &Area<DB>, k: u32) -> Drawn<DB> {
         let (key, runs) = match &self.view {
             SweepView::Map {
                 starts,

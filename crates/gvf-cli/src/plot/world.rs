@@ -6,14 +6,13 @@ use gvf_sim::figure::{
     Bounds, Figure, ObstacleCircles, Point, circle_points, clip, finite_pt, finite_runs, sample_at,
     thin,
 };
-use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use super::legend::{Key, LegendEntry, SQUARE, entry};
 use super::{
-    Drawn, FONT, Failed, INK, LEGEND_W, MARGIN, MAX_PLOT_H, MIN_PLOT_H, PATH_INK, REACTIVE,
+    Area, Drawn, FONT, Failed, INK, LEGEND_W, MARGIN, MAX_PLOT_H, MIN_PLOT_H, PATH_INK, REACTIVE,
     REPULSIVE, TARGET_INK, WIDTH, X_LABEL_AREA, Y_LABEL_AREA, chart, grid, instant_alpha,
     vehicle_colour,
 };
@@ -31,7 +30,7 @@ pub(super) fn world_box(bounds: &Bounds) -> (Point, Point, u32) {
 
 /// The world chart over `xr × yr` with its grid.
 pub(super) fn world_chart<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
+    area: &Area<DB>,
     xr: Point,
     yr: Point,
     k: u32,
@@ -131,11 +130,7 @@ pub(super) fn obstacle_legend(out: &mut Vec<LegendEntry>) {
 /// The world panel of a run: obstacles, the path at each instant (with the target's track and
 /// marks when it moves), each trajectory with its start, end, positions at the instants and
 /// `hybrid` mode switches.
-pub(super) fn draw_world<DB: DrawingBackend>(
-    f: &Figure,
-    area: &DrawingArea<DB, Shift>,
-    k: u32,
-) -> Drawn<DB> {
+pub(super) fn draw_world<DB: DrawingBackend>(f: &Figure, area: &Area<DB>, k: u32) -> Drawn<DB> {
     let ki = k as i32;
     let (xr, yr, _) = world_box(&f.bounds);
     let mut chart = world_chart(area, xr, yr, k)?;

@@ -22,6 +22,13 @@ pub fn circle_points(c: Point, r: f64) -> Vec<Point> {
 pub fn clip(pts: &[Point], xr: Point, yr: Point) -> Vec<Vec<Point>> {
     let mut runs: Vec<Vec<Point>> = Vec::new();
     let mut current: Vec<Point> = Vec::new();
+    // Ends the current run, kept when it is a line (two points or more).
+    let mut end = |current: &mut Vec<Point>| {
+        if current.len() > 1 {
+            runs.push(std::mem::take(current));
+        }
+        current.clear();
+    };
     for w in pts.windows(2) {
         let (p, q) = (w[0], w[1]);
         let (dx, dy) = (q.0 - p.0, q.1 - p.1);
@@ -47,38 +54,23 @@ pub fn clip(pts: &[Point], xr: Point, yr: Point) -> Vec<Vec<Point>> {
             }
         }
         if !inside || t0 > t1 || !(t0.is_finite() && t1.is_finite()) {
-            if current.len() > 1 {
-                runs.push(std::mem::take(&mut current));
-            }
-            current.clear();
+            end(&mut current);
             continue;
         }
         // The ends themselves when not cut (exactly, without rounding).
-        let a = if t0 > 0.0 {
-            (p.0 + t0 * dx, p.1 + t0 * dy)
-        } else {
-            p
-        };
-        let b = if t1 < 1.0 {
-            (p.0 + t1 * dx, p.1 + t1 * dy)
-        } else {
-            q
-        };
+        let at = |t: f64| (p.0 + t * dx, p.1 + t * dy);
+        let a = if t0 > 0.0 { at(t0) } else { p };
+        let b = if t1 < 1.0 { at(t1) } else { q };
         if t0 > 0.0 || current.is_empty() {
-            if current.len() > 1 {
-                runs.push(std::mem::take(&mut current));
-            }
-            current.clear();
+            end(&mut current);
             current.push(a);
         }
         current.push(b);
         if t1 < 1.0 {
-            runs.push(std::mem::take(&mut current));
+            end(&mut current);
         }
     }
-    if current.len() > 1 {
-        runs.push(current);
-    }
+    end(&mut current);
     runs
 }
 

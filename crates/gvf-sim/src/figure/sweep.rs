@@ -140,8 +140,8 @@ impl SweepFigure {
 
     /// Adds a run.
     pub fn add(&mut self, row: &Row) {
-        let class = Outcome::ALL.iter().position(|&o| o == row.outcome);
-        self.counts[class.expect("every outcome is in ALL")] += 1;
+        // `Outcome::ALL` is in the order of declaration.
+        self.counts[row.outcome as usize] += 1;
         match &mut self.view {
             SweepView::Map { starts, bounds, .. } => {
                 let [x, y, heading] = std::array::from_fn(|i| {
@@ -239,16 +239,10 @@ repulsive_radius = 1.5
         // The box holds the starts and the reactive circle.
         let [x0, x1, y0, y1] = bounds.get().unwrap();
         assert!(x0 <= 0.0 && x1 >= 14.0 && y0 <= -8.0 && y1 >= 8.0);
-        let converged = fig.counts[Outcome::ALL
-            .iter()
-            .position(|&o| o == Outcome::Converged)
-            .unwrap()];
+        let converged = starts.iter().filter(|s| s.outcome == Outcome::Converged);
         assert_eq!(
-            converged,
-            starts
-                .iter()
-                .filter(|s| s.outcome == Outcome::Converged)
-                .count() as u64
+            fig.counts[Outcome::Converged as usize],
+            converged.count() as u64
         );
     }
 

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use gvf_sim::Scenario;
+use gvf_sim::{Scenario, Sweep};
 
 use output::OutputError;
 
@@ -163,13 +163,18 @@ fn main() -> ExitCode {
     let result = match cli.command {
         // The sweep handles SIGINT itself (it writes the runs that completed).
         Command::Sweep(args) => sweep::run(&args),
-        Command::Check { scenario } => sweep::check(&scenario).unwrap_or_else(|| check(&scenario)),
+        Command::Check { scenario } => check(&scenario),
         Command::Run(args) => run(&args),
     };
     result.unwrap_or_else(|code| code)
 }
 
 fn check(scenario: &Path) -> Result<ExitCode, ExitCode> {
+    // A file with a `[sweep]` table checks every run (one that is not TOML: the scenario check
+    // says why).
+    if read_scenario(scenario).is_ok_and(|text| Sweep::is_sweep(&text)) {
+        return sweep::check(scenario);
+    }
     let s = load(scenario, Scenario::from_toml)?;
     warn(&s);
     print_out(&format!("ok: {}\n", summary(&s)))?;
@@ -212,9 +217,8 @@ fn run(a: &RunArgs) -> Result<ExitCode, ExitCode> {
     }
     if let (Some(path), Some(format)) = (plot, format) {
         let drawn = plot::render(&gvf_sim::figure::Figure::new(&s, &result), format);
-        files.push(
-            drawn.map_err(|e| error(1, format_args!("{}: cannot draw: {e}", path.display())))?,
-        );
+        let cannot_draw = |e| error(1, format_args!("{}: cannot draw: {e}", path.display()));
+        files.push(drawn.map_err(cannot_draw)?);
     }
     let size = files[0].len();
     // The files are in the order of the outputs given.

@@ -241,38 +241,22 @@ pub(crate) fn clean_up_on_signals() {
 mod tests {
     use super::*;
 
+    // The scenario given again (`./s.toml`), two options naming one file (`sub/../a.mcap`) and
+    // the refusals of the outputs at all are tested from the command line in
+    // tests/test_cli_faults.py.
     #[test]
-    fn the_scenario_and_duplicates_are_refused() {
+    fn a_hard_link_is_the_scenario_and_a_namesake_elsewhere_is_not_a_duplicate() {
         let dir = tempfile::tempdir().unwrap();
         let s = dir.path().join("s.toml");
         fs::write(&s, "x").unwrap();
-        let again = dir.path().join(".").join("s.toml");
-        let e = check(&s, &[("--output", Some(again.as_path()))]).unwrap_err();
-        assert!(matches!(e, OutputError::IsScenario(_)), "{e}");
-        let a = dir.path().join("a.mcap");
         let sub = dir.path().join("sub");
         fs::create_dir(&sub).unwrap();
-        let a2 = sub.join("..").join("a.mcap");
-        let e = check(
-            &s,
-            &[
-                ("--output", Some(a.as_path())),
-                ("--report", Some(a2.as_path())),
-            ],
-        )
-        .unwrap_err();
-        assert!(matches!(e, OutputError::Same(..)), "{e}");
-        assert!(e.to_string().contains("--report"), "{e}");
-        assert!(
-            check(
-                &s,
-                &[
-                    ("--output", Some(a.as_path())),
-                    ("--report", Some(sub.join("a.mcap").as_path()))
-                ]
-            )
-            .is_ok()
-        );
+        let (a, b) = (dir.path().join("a.mcap"), sub.join("a.mcap"));
+        let options = [
+            ("--output", Some(a.as_path())),
+            ("--report", Some(b.as_path())),
+        ];
+        assert!(check(&s, &options).is_ok());
         #[cfg(unix)]
         {
             let link = dir.path().join("hard.toml");

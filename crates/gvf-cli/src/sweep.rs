@@ -68,37 +68,23 @@ fn progress(n: u64, quiet: bool) -> ProgressBar {
 }
 
 fn one_line(s: &Summary) -> String {
-    let classes: Vec<String> = s
-        .outcomes
-        .iter()
-        .filter(|c| c.rate.count > 0)
-        .map(|c| {
-            format!(
-                "{} {} ({:.1} %, 95 % CI {:.1}-{:.1})",
-                c.outcome.as_str(),
-                c.rate.count,
-                100.0 * c.rate.rate,
-                100.0 * c.rate.wilson95[0],
-                100.0 * c.rate.wilson95[1]
-            )
-        })
-        .collect();
+    let mut classes = Vec::new();
+    for c in s.outcomes.iter().filter(|c| c.rate.count > 0) {
+        let (name, n, share) = (c.outcome.as_str(), c.rate.count, 100.0 * c.rate.rate);
+        let [lo, hi] = c.rate.wilson95.map(|x| 100.0 * x);
+        classes.push(format!(
+            "{name} {n} ({share:.1} %, 95 % CI {lo:.1}-{hi:.1})"
+        ));
+    }
+    let (entries, runs) = (s.avoidable_entries.rate.count, s.completed);
     format!(
-        "{}; avoidable entries {} of {} runs",
-        classes.join(", "),
-        s.avoidable_entries.rate.count,
-        s.completed
+        "{}; avoidable entries {entries} of {runs} runs",
+        classes.join(", ")
     )
 }
 
-/// `gvf-cli check` of a file with a `[sweep]` table: every run validated, none run. `None`
-/// when the file has no `[sweep]` table (or is not TOML: the scenario check says why).
-pub(crate) fn check(path: &Path) -> Option<Result<ExitCode, ExitCode>> {
-    let text = crate::read_scenario(path).ok()?;
-    Sweep::is_sweep(&text).then(|| check_sweep(path))
-}
-
-fn check_sweep(path: &Path) -> Result<ExitCode, ExitCode> {
+/// `gvf-cli check` of a file with a `[sweep]` table: every run validated, none run.
+pub(crate) fn check(path: &Path) -> Result<ExitCode, ExitCode> {
     let sweep = crate::load(path, Sweep::from_toml)?;
     let invalid = |e: gvf_sim::ScenarioError| error(2, format_args!("{}: {e}", path.display()));
     // Every run is valid or the first invalid one is named; the scenario of run 0 stands for
@@ -269,13 +255,11 @@ fn write_logs(
     std::fs::create_dir_all(dir).map_err(|e| fail(dir, format_args!("cannot create: {e}")))?;
     for &i in runs {
         let s = sweep.scenario(i).map_err(|e| fail(dir, e))?;
-        let Some(result) = gvf_sim::run_with(
-            &s,
-            gvf_sim::RunOptions {
-                signals: true,
-                cancel: Some(cancel),
-            },
-        ) else {
+        let options = gvf_sim::RunOptions {
+            signals: true,
+            cancel: Some(cancel),
+        };
+        let Some(result) = gvf_sim::run_with(&s, options) else {
             say("interrupted while writing the logs");
             return Err(ExitCode::from(INTERRUPTED));
         };

@@ -57,12 +57,8 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
             }
             Key::Line(c, w) => area.draw(&PathElement::new(line, c.stroke_width(w * k)))?,
             Key::Dashed(c, w) => {
-                area.draw(&DashedPathElement::new(
-                    line,
-                    6 * k,
-                    4 * k,
-                    c.stroke_width(w * k),
-                ))?;
+                let style = c.stroke_width(w * k);
+                area.draw(&DashedPathElement::new(line, 6 * k, 4 * k, style))?;
             }
             Key::VLine(c) => {
                 let line = vec![(x, cy - 9 * ki), (x, cy + 9 * ki)];

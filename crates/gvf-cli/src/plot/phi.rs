@@ -35,12 +35,9 @@ pub(super) fn draw_phi<DB: DrawingBackend>(f: &Figure, area: &Area<DB>, k: u32) 
         .draw()?;
     let (pw, _) = chart.plotting_area().dim_in_pixel();
     let spp = t1 / f64::from(pw.max(1));
-    chart.draw_series(DashedLineSeries::new(
-        [(0.0, f.tolerance), (t1, f.tolerance)],
-        3 * k,
-        4 * k,
-        TARGET_INK.stroke_width(k),
-    ))?;
+    let tolerance = [(0.0, f.tolerance), (t1, f.tolerance)];
+    let style = TARGET_INK.stroke_width(k);
+    chart.draw_series(DashedLineSeries::new(tolerance, 3 * k, 4 * k, style))?;
     for (i, v) in f.vehicles.iter().enumerate() {
         let colour = vehicle_colour(i);
         // The finite samples of `values`, clamped into the axis and thinned to its pixels.
@@ -56,12 +53,8 @@ pub(super) fn draw_phi<DB: DrawingBackend>(f: &Figure, area: &Area<DB>, k: u32) 
         let phi = PathElement::new(series(&v.phi), colour.stroke_width(2 * k));
         chart.draw_series([phi])?;
         let style = colour.mix(0.8).stroke_width(2 * k);
-        chart.draw_series(DashedLineSeries::new(
-            series(&v.distance),
-            6 * k,
-            4 * k,
-            style,
-        ))?;
+        let distance = DashedLineSeries::new(series(&v.distance), 6 * k, 4 * k, style);
+        chart.draw_series(distance)?;
         if let Some(tc) = v.convergence_time {
             let style = colour.mix(0.7).stroke_width(k);
             chart.draw_series([PathElement::new(vec![(tc, lo), (tc, hi)], style)])?;
@@ -77,10 +70,8 @@ pub(super) fn phi_legend(f: &Figure) -> Vec<LegendEntry> {
     let mut out = Vec::new();
     for (i, v) in f.vehicles.iter().enumerate() {
         let colour = vehicle_colour(i);
-        out.push(entry(
-            format!("{} |φ|", v.name),
-            Key::Line(colour.to_rgba(), 2),
-        ));
+        let label = format!("{} |φ|", v.name);
+        out.push(entry(label, Key::Line(colour.to_rgba(), 2)));
         let label = format!("{} distance |φ|/‖∇φ‖ (m)", v.name);
         out.push(entry(label, Key::Dashed(colour.mix(0.8), 2)));
     }

@@ -199,13 +199,9 @@ fn draw_metric<DB: DrawingBackend>(
         let colour = outcome_colour(class);
         let mine = pts.iter().enumerate().filter(|(_, p)| p.2 == class);
         if class == Outcome::Converged {
-            let dot = |(i, &(px, v, _)): (usize, &Run)| {
-                Some(Circle::new(
-                    (at(i, px), v?),
-                    3 * k,
-                    colour.mix(0.6).filled(),
-                ))
-            };
+            let style = colour.mix(0.6).filled();
+            let dot =
+                |(i, &(px, v, _)): (usize, &Run)| Some(Circle::new((at(i, px), v?), 3 * k, style));
             chart.draw_series(mine.filter_map(dot))?;
         } else {
             let cross = |(i, &(px, v, _)): (usize, &Run)| {

@@ -64,29 +64,21 @@ pub(super) fn draw_obstacles<DB: DrawingBackend>(
     for o in obstacles {
         let n = o.centres.len();
         if o.moving {
-            let track = TARGET_INK.stroke_width(k);
-            chart.draw_series(DashedLineSeries::new(
-                o.centres.clone(),
-                4 * k,
-                5 * k,
-                track,
-            ))?;
+            let style = TARGET_INK.stroke_width(k);
+            let track = DashedLineSeries::new(o.centres.clone(), 4 * k, 5 * k, style);
+            chart.draw_series(track)?;
         }
         for (j, &c) in o.centres.iter().enumerate() {
             let a = if o.moving { instant_alpha(j, n) } else { 1.0 };
             let reactive = circle_points(c, o.reactive);
             let repulsive = circle_points(c, o.repulsive);
             let edge = REACTIVE.mix(a).stroke_width(2 * k);
-            chart.draw_series([Polygon::new(
-                reactive.clone(),
-                REACTIVE.mix(0.10 * a).filled(),
-            )])?;
+            let fill = REACTIVE.mix(0.10 * a).filled();
+            chart.draw_series([Polygon::new(reactive.clone(), fill)])?;
             chart.draw_series([DashedPathElement::new(reactive, 7 * k, 5 * k, edge)])?;
             let edge = REPULSIVE.mix(a).stroke_width(2 * k);
-            chart.draw_series([Polygon::new(
-                repulsive.clone(),
-                REPULSIVE.mix(0.28 * a).filled(),
-            )])?;
+            let fill = REPULSIVE.mix(0.28 * a).filled();
+            chart.draw_series([Polygon::new(repulsive.clone(), fill)])?;
             chart.draw_series([PathElement::new(repulsive, edge)])?;
             if j + 1 == n {
                 let name = Text::new(o.name.clone(), (4 * ki, -20 * ki), label.color(&REPULSIVE));
@@ -112,11 +104,8 @@ pub(super) fn draw_path<DB: DrawingBackend>(
             pts.push(first);
         }
         let style = PATH_INK.mix(a).stroke_width(2 * k);
-        chart.draw_series(
-            visible(chart, &pts)
-                .into_iter()
-                .map(|run| PathElement::new(run, style)),
-        )?;
+        let runs = visible(chart, &pts).into_iter();
+        chart.draw_series(runs.map(|run| PathElement::new(run, style)))?;
     }
     Ok(())
 }
@@ -202,6 +191,12 @@ pub(super) fn draw_world<DB: DrawingBackend>(f: &Figure, area: &Area<DB>, k: u32
 }
 
 pub(super) fn world_legend(f: &Figure) -> Vec<LegendEntry> {
+    let seconds = |ts: &[f64]| {
+        ts.iter()
+            .map(|t| format!("{t:.0}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     let mut out: Vec<LegendEntry> = (0..f.vehicles.len())
         .map(|i| {
             let label = format!("{} trajectory", f.vehicles[i].name);
@@ -217,12 +212,11 @@ pub(super) fn world_legend(f: &Figure) -> Vec<LegendEntry> {
         out.push(entry("start", Key::Ring(c)));
         out.push(entry("end", Key::Triangle(c)));
         if f.instants.len() > 2 {
-            let times: Vec<String> = f.instants[1..f.instants.len() - 1]
-                .iter()
-                .map(|t| format!("{t:.0}"))
-                .collect();
-            let label = format!("position at t = {} s", times.join(", "));
-            out.push(entry(label, Key::Dot(c)));
+            let inner = &f.instants[1..f.instants.len() - 1];
+            out.push(entry(
+                format!("position at t = {} s", seconds(inner)),
+                Key::Dot(c),
+            ));
         }
         if f.vehicles.iter().any(|v| !v.switches.is_empty()) {
             out.push(entry("hybrid mode switch", Key::Square(INK)));
@@ -244,8 +238,7 @@ pub(super) fn world_legend(f: &Figure) -> Vec<LegendEntry> {
         out.push(entry("", Key::Gap));
         obstacle_legend(&mut out);
         if f.obstacles.iter().any(|o| o.moving) {
-            let times: Vec<String> = f.instants.iter().map(|t| format!("{t:.0}")).collect();
-            let label = format!("moving obstacles at t = {} s", times.join(", "));
+            let label = format!("moving obstacles at t = {} s", seconds(&f.instants));
             out.push(entry(label, Key::Gap));
             out.push(entry("obstacle track", Key::Dashed(TARGET_INK.into(), 1)));
         }

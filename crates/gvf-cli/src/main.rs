@@ -18,6 +18,7 @@ use clap::{Parser, Subcommand};
 use gvf_sim::{Scenario, Sweep};
 
 use output::OutputError;
+use plot::Format;
 
 #[derive(Parser)]
 #[command(
@@ -91,10 +92,7 @@ fn print_out(text: &str) -> Result<(), ExitCode> {
     let mut out = io::stdout().lock();
     out.write_all(text.as_bytes())
         .and_then(|()| out.flush())
-        .map_err(|e| {
-            say(format_args!("error: cannot write to standard output: {e}"));
-            ExitCode::from(1)
-        })
+        .map_err(|e| error(1, format_args!("cannot write to standard output: {e}")))
 }
 
 /// Says `error: {e}` on stderr and returns the exit status `code`.
@@ -110,9 +108,8 @@ fn read_scenario(path: &Path) -> io::Result<String> {
         .take(MAX_SCENARIO_BYTES + 1)
         .read_to_end(&mut bytes)?;
     if bytes.len() as u64 > MAX_SCENARIO_BYTES {
-        return Err(io::Error::other(format!(
-            "larger than {MAX_SCENARIO_BYTES} bytes"
-        )));
+        let message = format!("larger than {MAX_SCENARIO_BYTES} bytes");
+        return Err(io::Error::other(message));
     }
     String::from_utf8(bytes).map_err(|_| io::Error::other("not UTF-8 text"))
 }
@@ -186,7 +183,7 @@ fn run(a: &RunArgs) -> Result<ExitCode, ExitCode> {
     let s = load(&a.scenario, Scenario::from_toml)?;
     let plot = a.plot.as_deref();
     let format = plot
-        .map(plot::Format::parse)
+        .map(Format::parse)
         .transpose()
         .map_err(|e| error(2, e))?;
     let log_path = a.output.clone().unwrap_or_else(|| {

@@ -13,7 +13,6 @@
 //!   SIGXFSZ becomes an ordinary write error (`EFBIG`), cleaned like any other. Only SIGKILL can
 //!   leave a `.gvf??????` file behind.
 
-use std::fmt;
 use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
@@ -32,15 +31,19 @@ pub(crate) struct Output<'a> {
 }
 
 /// Why the outputs were not written.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 pub(crate) enum OutputError {
     /// The output would replace the scenario being read (bad usage).
+    #[error("{0}: is the scenario file; choose another name")]
     IsScenario(String),
     /// Two options name the same file (bad usage).
+    #[error("{0} and {1} name the same file")]
     Same(String, String),
     /// The output exists and is not a regular file; it was left untouched.
+    #[error("{0}: exists and is not a regular file (left untouched)")]
     NotRegular(String),
     /// Writing or renaming failed; no destination was changed.
+    #[error("{0}: cannot write: {1}")]
     Io(String, io::Error),
 }
 
@@ -52,19 +55,6 @@ impl OutputError {
             Self::NotRegular(_) | Self::Io(..) => 1,
         };
         crate::error(code, self)
-    }
-}
-
-impl fmt::Display for OutputError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::IsScenario(o) => write!(f, "{o}: is the scenario file; choose another name"),
-            Self::Same(a, b) => write!(f, "{a} and {b} name the same file"),
-            Self::NotRegular(o) => {
-                write!(f, "{o}: exists and is not a regular file (left untouched)")
-            }
-            Self::Io(o, e) => write!(f, "{o}: cannot write: {e}"),
-        }
     }
 }
 

@@ -14,6 +14,7 @@ use gvf_sim::{Sweep, log};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::output::{self, OutputError};
+use crate::plot::Format;
 use crate::{error, say};
 
 /// Exit status when interrupted (128 + SIGINT).
@@ -108,11 +109,8 @@ pub(crate) fn check(path: &Path) -> Result<ExitCode, ExitCode> {
 /// Runs the sweep.
 pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
     let sweep = crate::load(&a.file, Sweep::from_toml)?;
-    let format = a.plot.as_deref().map(crate::plot::Format::parse);
-    let plot = a
-        .plot
-        .as_deref()
-        .zip(format.transpose().map_err(|e| error(2, e))?);
+    let format = a.plot.as_deref().map(Format::parse).transpose();
+    let plot = a.plot.as_deref().zip(format.map_err(|e| error(2, e))?);
     // Bad output paths are refused before any work (the sweep file itself, twice the same
     // file, a FIFO or a device).
     let options = [
@@ -211,10 +209,9 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
         .collect();
     output::commit(vec![(outputs[0], table)], &files).map_err(OutputError::report)?;
     if !complete {
+        let (done, out) = (acc.completed(), a.out.display());
         say(format_args!(
-            "interrupted: {} of {n} runs completed and written to {}",
-            acc.completed(),
-            a.out.display()
+            "interrupted: {done} of {n} runs completed and written to {out}"
         ));
         return Ok(ExitCode::from(INTERRUPTED));
     }
@@ -222,23 +219,19 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
         write_logs(&sweep, &failures, dir, &cancel)?;
     }
     if !a.quiet {
+        let (name, threads) = (sweep.name(), pool.current_num_threads());
+        let rate = n as f64 / elapsed.max(1e-9);
+        let outcomes = one_line(&summary);
         let mut lines = vec![
             format!(
-                "{}: {n} runs in {elapsed:.2} s ({:.0} runs/s, {} threads): {}",
-                sweep.name(),
-                n as f64 / elapsed.max(1e-9),
-                pool.current_num_threads(),
-                one_line(&summary)
+                "{name}: {n} runs in {elapsed:.2} s ({rate:.0} runs/s, {threads} threads): {outcomes}"
             ),
             format!("table: {}", a.out.display()),
         ];
         lines.extend(output::listed(&outputs[1..]));
         if let Some(d) = &a.log_failures {
-            lines.push(format!(
-                "logs: {} run(s) in {}",
-                failures.len(),
-                d.display()
-            ));
+            let logged = failures.len();
+            lines.push(format!("logs: {logged} run(s) in {}", d.display()));
         }
         crate::print_out(&(lines.join("\n") + "\n"))?;
     }

@@ -150,8 +150,8 @@ where
     Y: Ranged<ValueType = f64>,
     DB: DrawingBackend,
 {
-    mesh.x_label_formatter(&tick_label)
-        .y_label_formatter(&tick_label)
+    mesh.x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .label_style((FONT, size * k))
         .axis_desc_style((FONT, desc_size * k))
         .light_line_style(GRID_LIGHT)
@@ -224,19 +224,14 @@ fn span(values: impl IntoIterator<Item = f64>) -> Option<(f64, f64)> {
     })
 }
 
-/// A tick label: no trailing zeros (`20`, `2.5`, `-0.25`).
-fn tick(v: f64) -> String {
+/// A tick label: no trailing zeros (`20`, `2.5`, `-0.25`). By reference: plotters' formatter.
+#[allow(clippy::trivially_copy_pass_by_ref)]
+fn tick(v: &f64) -> String {
     if v.abs() < 1e-9 {
         return "0".into();
     }
     let s = format!("{v:.4}");
     s.trim_end_matches('0').trim_end_matches('.').to_string()
-}
-
-/// [`tick`] as a plotters label formatter.
-#[allow(clippy::trivially_copy_pass_by_ref)] // the formatter's signature
-fn tick_label(v: &f64) -> String {
-    tick(*v)
 }
 
 #[cfg(test)]

@@ -89,16 +89,16 @@ impl XAxis {
     fn label(&self, x: f64) -> String {
         match self {
             Self::Categories(c) => {
+                // Only at a category's place; a word without its quotes.
                 let i = x.round();
-                if (x - i).abs() > 1e-6 || i < 0.0 {
-                    return String::new();
+                let on_tick = (x - i).abs() <= 1e-6 && i >= 0.0;
+                match c.get(i as usize).filter(|_| on_tick) {
+                    Some(Level::Str(s)) => s.clone(),
+                    Some(l) => l.to_string(),
+                    None => String::new(),
                 }
-                c.get(i as usize).map_or_else(String::new, |l| match l {
-                    Level::Str(s) => s.clone(),
-                    _ => l.to_string(),
-                })
             }
-            Self::Numeric(..) => tick(x),
+            Self::Numeric(..) => tick(&x),
         }
     }
 }
@@ -134,13 +134,20 @@ fn draw_starts<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Each class with its count and share, keyed by `key`.
-fn class_legend(fig: &SweepFigure, key: impl Fn(RGBColor, Outcome) -> Key) -> Vec<LegendEntry> {
+/// Each class with its count and share, keyed by a dot (with `crosses`: a cross but for the
+/// converged runs).
+fn class_legend(fig: &SweepFigure, crosses: bool) -> Vec<LegendEntry> {
     let done = fig.completed().max(1) as f64;
     let mut out = vec![entry("outcome: runs (share)", Key::Gap)];
-    for (o, &n) in Outcome::ALL.iter().zip(&fig.counts) {
+    for (&o, &n) in Outcome::ALL.iter().zip(&fig.counts) {
         let label = format!("{}: {n} ({:.1} %)", o.as_str(), 100.0 * n as f64 / done);
-        out.push(entry(label, key(outcome_colour(*o), *o)));
+        let c = outcome_colour(o);
+        let key = if crosses && o != Outcome::Converged {
+            Key::Cross(c)
+        } else {
+            Key::Dot(c)
+        };
+        out.push(entry(label, key));
     }
     out
 }
@@ -274,7 +281,7 @@ impl Drawing for SweepFigure {
                 draw_obstacles(&mut chart, obstacles, k)?;
                 draw_path(&mut chart, path, 1.0, k)?;
                 draw_starts(&mut chart, starts, k)?;
-                let mut out = class_legend(self, |c, _| Key::Dot(c));
+                let mut out = class_legend(self, false);
                 out.push(entry("a dot at each start, its arrow", Key::Gap));
                 out.push(entry("along the start heading", Key::Gap));
                 out.push(entry("path at t = 0 s", Key::Line(PATH_INK.into(), 2)));
@@ -299,13 +306,7 @@ impl Drawing for SweepFigure {
             draw_metric(&panel, (key, runs), &x, m, last, k)?;
             rest = below;
         }
-        let mut out = class_legend(self, |c, o| {
-            if o == Outcome::Converged {
-                Key::Dot(c)
-            } else {
-                Key::Cross(c)
-            }
-        });
+        let mut out = class_legend(self, true);
         out.push(entry("", Key::Gap));
         out.push(entry("median of each value", Key::Line(INK.into(), 2)));
         draw_legend(legend, &out, k)

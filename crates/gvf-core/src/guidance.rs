@@ -257,6 +257,10 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// Fails when `u ≤ ‖w − v_T‖` or `u ≤ ‖w − v_i‖` for an obstacle (the denominators of (19)
     /// and (24) could vanish), on a non-finite value, and for a `hybrid` obstacle in a build
     /// without the feature `hybrid` ([`GvfError::Unsupported`]).
+    // Inlined into the caller, which then builds the law in place: a firmware's init (the C
+    // ABI's) does not hold the law twice on its stack.
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
     pub fn new(
         path: L,
         target: TargetMotion<T>,

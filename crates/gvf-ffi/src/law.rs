@@ -403,21 +403,37 @@ unsafe fn slice_mut<'a, A>(ptr: *mut A, n: usize) -> Option<&'a mut [A]> {
 /// only `init` has written.
 #[inline(always)]
 unsafe fn law<'a, T: Scalar>(storage: *const u64) -> Result<&'a LawGuidance<T>, Fault> {
-    if storage.is_null() || !storage.is_aligned() {
+    if !usable(storage) {
         return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "law"));
+    }
+    // SAFETY: forwarded contract.
+    unsafe { initialised(storage) }.ok_or(Fault::new(GvfStatus::GvfStatusNotInitialised, "law"))
+}
+
+/// `law` without the report: the law, or `None` for any refusal.
+///
+/// # Safety
+/// As for `law`.
+#[inline(always)]
+unsafe fn initialised<'a, T: Scalar>(storage: *const u64) -> Option<&'a LawGuidance<T>> {
+    if !usable(storage) {
+        return None;
     }
     let law = storage.cast::<Law<T>>();
     // SAFETY: non-null and aligned; the tag is the `u32` at offset 0, initialised memory of the
     // caller's storage whatever it holds.
     if unsafe { law.cast::<u32>().read() } != T::TAG {
-        return Err(Fault::new(GvfStatus::GvfStatusNotInitialised, "law"));
+        return None;
     }
     // SAFETY: the tag is only written by `init`, after a whole valid `Law<T>` whose `built` is
     // `Ok`; the caller does not write the storage (it is opaque), so this is that law.
-    match unsafe { &(*law).built } {
-        Ok(g) => Ok(g),
-        Err(_) => Err(Fault::new(GvfStatus::GvfStatusNotInitialised, "law")),
-    }
+    unsafe { &(*law).built }.as_ref().ok()
+}
+
+/// Whether `p` is non-null and aligned.
+#[inline(always)]
+fn usable<A>(p: *const A) -> bool {
+    !p.is_null() && p.is_aligned()
 }
 
 /// The state, checked finite.
@@ -426,27 +442,36 @@ fn state<T: Real>(s: &GvfState<T>) -> Result<VehicleState<T>, Fault> {
     VehicleState::new(v2(s.position), s.heading).map_err(|e| Fault::core(e).within("state"))
 }
 
-/// The caller's first `n` obstacle states as the core's latches, read in place: the core's
-/// `Latch` has the layout of `GvfObstacleState` (asserted below), and each state is checked to
-/// hold values an encounter has before it is read as one.
+/// The caller's first `n` obstacle states as the core's latches, read in place (see
+/// `as_latches`), each checked to hold values an encounter has.
 #[inline(always)]
 fn latches(states: &[GvfObstacleState], n: usize) -> Result<&[Latch], Fault> {
     let Some(states) = states.get(..n) else {
         return Err(Fault::new(GvfStatus::GvfStatusTooShort, "n_states"));
     };
-    for (i, s) in states.iter().enumerate() {
-        if !known(s) {
-            return Err(unknown_state(*s, i));
-        }
+    // No indexing: no panic path (and no formatting code) in firmware.
+    if let Some((i, s)) = states.iter().enumerate().find(|(_, s)| !known(s)) {
+        return Err(unknown_state(*s, i));
     }
+    // SAFETY: every state is `known` (checked just above).
+    Ok(unsafe { as_latches(states) })
+}
+
+/// The obstacle states as the core's latches, in place: the core's `Latch` has the layout of
+/// `GvfObstacleState` (asserted below).
+///
+/// # Safety
+/// Every state is `known`.
+#[inline(always)]
+unsafe fn as_latches(states: &[GvfObstacleState]) -> &[Latch] {
     // SAFETY: `Latch` is `repr(u8)` with the tags 0 (`Free`), 1 (`Ccw`), 2 (`Cw`) and 3
     // (`Hybrid`), the last followed by the `repr(C)` bytes of `Hybrid` (a `repr(u8)` `Mode`,
     // then `sign`, `octant`, `winding`): the size, alignment and field order of
-    // `GvfObstacleState` (asserted below). `known` checked that every tag is one of these and,
-    // for `Hybrid`, that `mode` is a `Mode` and `sign`, `octant` hold values the core's
-    // `Hybrid::from_parts` accepts; the other bytes of a dataless variant are not read. The
-    // slice borrows `states`, so nothing writes them while it lives.
-    Ok(unsafe { &*(core::ptr::from_ref(states) as *const [Latch]) })
+    // `GvfObstacleState` (asserted below). Each state is `known` (the caller's promise): its
+    // tag is one of these and, for `Hybrid`, `mode` is a `Mode` and `sign`, `octant` hold
+    // values the core's `Hybrid::from_parts` accepts; the other bytes of a dataless variant
+    // are not read. The slice borrows `states`, so nothing writes them while it lives.
+    unsafe { &*(core::ptr::from_ref(states) as *const [Latch]) }
 }
 
 /// Whether an obstacle state holds values an encounter has (the values of `GvfLatch` and
@@ -588,7 +613,52 @@ pub(crate) unsafe fn update_states<T: Scalar>(
     Ok(())
 }
 
-/// Evaluates the law (see `Guidance::evaluate`).
+/// Why `evaluate` refuses: its checks one by one, in the order of its documentation, with
+/// the report of the first that fails. Out of line: the hot path only tests whether all pass.
+///
+/// # Safety
+/// As for `evaluate`.
+#[cold]
+#[inline(never)]
+unsafe fn refusal<T: Scalar>(
+    storage: *const u64,
+    t: T,
+    state_ptr: *const GvfState<T>,
+    states: *const GvfObstacleState,
+    n_states: usize,
+    obstacle_out: *mut GvfObstacleEval<T>,
+    n_out: usize,
+    out: *mut GvfEvaluation<T>,
+) -> Fault {
+    let checks = || -> Result<(), Fault> {
+        // SAFETY: forwarded contract.
+        let g = unsafe { law::<T>(storage) }?;
+        if !usable(out.cast_const()) {
+            return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "out"));
+        }
+        // SAFETY: null and misalignment are refused; otherwise one readable state by contract.
+        let s = unsafe { state_ptr.as_ref() }
+            .filter(|_| state_ptr.is_aligned())
+            .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "state"))?;
+        state(s)?;
+        finite_time(t)?;
+        // SAFETY: forwarded contract for `n_states` entries.
+        let states = unsafe { slice(states, n_states) }
+            .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "states"))?;
+        latches(states, g.obstacles().len())?;
+        if n_out > 0 && !usable(obstacle_out.cast_const()) {
+            return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "obstacle_out"));
+        }
+        Ok(())
+    };
+    // Called only when a check fails; `Other` should none.
+    checks()
+        .err()
+        .unwrap_or(Fault::new(GvfStatus::GvfStatusOther, "law"))
+}
+
+/// Evaluates the law (see `Guidance::evaluate`). The hot call: every check is a test without
+/// a report, and the first refusal is named by `refusal`.
 ///
 /// # Safety
 /// `storage` as for `law`; `state` null or one readable state; `states` null or `n_states`
@@ -605,33 +675,65 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
     n_out: usize,
     out: *mut GvfEvaluation<T>,
 ) -> Result<(), Fault> {
+    // SAFETY (of every call of `refusal` below): the caller's contract, forwarded.
+    let refuse = || unsafe {
+        refusal(
+            storage,
+            t,
+            state_ptr,
+            states,
+            n_states,
+            obstacle_out,
+            n_out,
+            out,
+        )
+    };
     // SAFETY: forwarded contract.
-    let g = unsafe { law::<T>(storage) }?;
-    if out.is_null() || !out.is_aligned() {
-        return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "out"));
+    let Some(g) = (unsafe { initialised::<T>(storage) }) else {
+        return Err(refuse());
+    };
+    let n = g.obstacles().len();
+    let pointers = usable(out.cast_const())
+        && usable(state_ptr)
+        && (n_states == 0 || usable(states))
+        && n_states >= n
+        && (n_out == 0 || usable(obstacle_out.cast_const()));
+    if !pointers {
+        return Err(refuse());
     }
-    // SAFETY: null and misalignment are refused; otherwise one readable state by contract.
-    let s = unsafe { state_ptr.as_ref() }
-        .filter(|_| state_ptr.is_aligned())
-        .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "state"))?;
-    let s = state(s)?;
-    let t = finite_time(t)?;
-    // SAFETY: forwarded contract for `n_states` entries.
-    let states = unsafe { slice(states, n_states) }
-        .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "states"))?;
-    let l = latches(states, g.obstacles().len())?;
+    // SAFETY: usable (checked above), and one readable state by contract.
+    let raw = unsafe { &*state_ptr };
+    let st: &[GvfObstacleState] = if n == 0 {
+        &[]
+    } else {
+        // SAFETY: usable and `n <= n_states` (checked above): by contract `n` readable states,
+        // which nothing writes during the call.
+        unsafe { core::slice::from_raw_parts(states, n) }
+    };
+    let finite = raw.position[0].is_finite()
+        & raw.position[1].is_finite()
+        & raw.heading.is_finite()
+        & t.is_finite();
+    if !(finite && st.iter().all(known)) {
+        return Err(refuse());
+    }
+    // What `VehicleState::new` builds from finite numbers.
+    let s = VehicleState {
+        position: v2(raw.position),
+        heading: raw.heading,
+    };
+    // SAFETY: every state is `known` (checked above).
+    let l = unsafe { as_latches(st) };
     // The parts of the first `m` obstacles, written by the core into the caller's array.
-    let m = g.obstacles().len().min(n_out);
-    if n_out > 0 && (obstacle_out.is_null() || !obstacle_out.is_aligned()) {
-        return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "obstacle_out"));
-    }
+    let m = n.min(n_out);
     let parts: &mut [ObstacleEval<T>] = if m == 0 {
         &mut []
     } else {
         let parts = obstacle_out.cast::<ObstacleEval<T>>();
         for i in 0..m {
-            // SAFETY: non-null and aligned, and by contract `n_out >= m` writable entries;
-            // `write` does not read what the caller left there (which may be no valid value).
+            // SAFETY: usable (checked above, `n_out >= m > 0`), and by contract `n_out`
+            // writable entries; `write` does not read what the caller left there (which may
+            // be no valid value).
             unsafe { parts.add(i).write(ObstacleEval::default()) };
         }
         // SAFETY: the `m` entries hold valid `ObstacleEval`s (written just above), the layout
@@ -659,7 +761,8 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
         dominant: ev.dominant.map_or(-1, |d| d as i32),
         flags,
     };
-    // SAFETY: non-null, aligned, and by contract valid for one write; `write` does not read.
+    // SAFETY: usable (checked above), and by contract valid for one write; `write` does not
+    // read.
     unsafe { out.write(value) };
     Ok(())
 }

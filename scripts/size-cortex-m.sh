@@ -13,7 +13,7 @@
 # .text/.rodata come from llvm-size. The stack is the deepest call chain from the roots
 # (scripts/stack-depth.py: frames from -Z emit-stack-sizes, so it needs a nightly toolchain,
 # call graph from the disassembly; the law has no recursion); "n/a" without nightly.
-# Needs rustup, python3, llvm-size, llvm-readobj and llvm-objdump (Debian: llvm). Prints a
+# Needs rustup, python3, llvm-size, llvm-nm, llvm-readobj and llvm-objdump (Debian: llvm). Prints a
 # Markdown table.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -52,6 +52,10 @@ measure() { # label lib elf roots...
     stack=$(python3 scripts/stack-depth.py "$elf" "$@")
   fi
   printf '| %-14s | %-4s | %6s | %7s | %14s |\n' "$label" "$opt" "$text" "$rodata" "$stack"
+  # The law has no panic path; a panic's message formatting (core::fmt) is kilobytes.
+  if llvm-nm "$elf" | grep '4core3fmt' >/dev/null; then
+    echo "warning: $label ($opt) links core::fmt (a panic path?)" >&2
+  fi
 }
 
 toolchain=stable

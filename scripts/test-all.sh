@@ -47,8 +47,8 @@ cargo build --manifest-path crates/gvf-nostd-check/Cargo.toml --release
 if rustup target add thumbv7em-none-eabihf >/dev/null 2>&1; then
   step "no_std check: thumbv7em-none-eabihf (Cortex-M4F)"
   cargo build --manifest-path crates/gvf-nostd-check/Cargo.toml --release --target thumbv7em-none-eabihf
-  step "C ABI for Cortex-M4F: gvf-ffi without std (libm), thumbv7em-none-eabihf"
-  cargo build -p gvf-ffi --release --no-default-features --features libm,paths --target thumbv7em-none-eabihf
+  step "C ABI for Cortex-M4F: gvf-ffi without std (libm, every path kind, hybrid), thumbv7em-none-eabihf"
+  cargo build -p gvf-ffi --release --no-default-features --features libm,paths,hybrid --target thumbv7em-none-eabihf
 else
   echo "note: 'rustup target add thumbv7em-none-eabihf' was refused here; skipping the Cortex-M4F build"
 fi

@@ -259,22 +259,21 @@ fn check_numbers(key: &str, v: &toml::Value) -> Result<(), ScenarioError> {
 /// A name is a frame id, a topic and a report line: not blank, no control characters (a
 /// newline would forge a report line; an escape would reach the terminal), not too long.
 fn check_name(key: &str, name: &str) -> Result<(), ScenarioError> {
-    let problem = if name.trim().is_empty() {
-        "must not be empty or blank".to_owned()
-    } else if name.chars().any(char::is_control) {
+    ensure(!name.trim().is_empty(), key, "must not be empty or blank")?;
+    let quoted = || format!("{:?}", shortened(name));
+    ensure(
+        !name.chars().any(char::is_control),
+        key,
         format!(
-            "{:?} contains a control character (a newline, a tab, an escape)",
-            shortened(name)
-        )
-    } else if name.chars().count() > MAX_NAME_CHARS {
-        format!(
-            "{:?} is longer than {MAX_NAME_CHARS} characters",
-            shortened(name)
-        )
-    } else {
-        return Ok(());
-    };
-    Err(ScenarioError::new(key, problem))
+            "{} contains a control character (a newline, a tab, an escape)",
+            quoted()
+        ),
+    )?;
+    ensure(
+        name.chars().count() <= MAX_NAME_CHARS,
+        key,
+        format!("{} is longer than {MAX_NAME_CHARS} characters", quoted()),
+    )
 }
 
 /// `x` for a message: plain when short, else in scientific notation (never 150 digits).
@@ -321,17 +320,14 @@ fn check_names(file: &ScenarioFile) -> Result<Vec<String>, ScenarioError> {
         let key = format!("vehicles[{i}].name");
         check_name(&key, &v.name)?;
         let frame = v.name.as_str();
-        if frame == crate::log::WORLD
-            || frame == crate::log::TARGET
-            || frame.starts_with("obstacle/")
-        {
-            return Err(ScenarioError::new(
-                key,
-                format!(
-                    "{frame:?} is a frame of the log (world, target, obstacle/NAME); choose another name"
-                ),
-            ));
-        }
+        ensure(
+            ![crate::log::WORLD, crate::log::TARGET].contains(&frame)
+                && !frame.starts_with("obstacle/"),
+            &key,
+            format!(
+                "{frame:?} is a frame of the log (world, target, obstacle/NAME); choose another name"
+            ),
+        )?;
         if let Some(j) = vehicles.insert(frame, i) {
             return Err(ScenarioError::new(
                 key,

@@ -44,10 +44,9 @@ impl Columns {
             let name = format!("{}{sep}{}{suffix}", self.prefix, self.key);
             self.columns.push((name, make()));
         }
+        let k = self.next;
         self.next += 1;
-        (self.columns.get_mut(self.next - 1))
-            .map(|(_, c)| c)
-            .ok_or_else(differ)
+        self.columns.get_mut(k).map(|(_, c)| c).ok_or_else(differ)
     }
 }
 
@@ -55,7 +54,7 @@ fn differ() -> Error {
     Error::custom("the sample rows have different fields")
 }
 
-/// `serialize_bool` ...: the value appended to its column, of the variant `$v`.
+/// `serialize_bool`, ...: the value appended to its column, of the variant `$v`.
 macro_rules! leaves {
     ($($name:ident($t:ty) => $v:ident;)*) => {
         $(fn $name(self, v: $t) -> Result<(), Error> {
@@ -168,7 +167,7 @@ impl ser::SerializeSeq for &mut Columns {
     type Ok = ();
     type Error = Error;
     fn serialize_element<T: ?Sized + Serialize>(&mut self, value: &T) -> Result<(), Error> {
-        self.key = ""; // an element is no nested field
+        self.key = ""; // an element is not a nested struct's field
         value.serialize(&mut **self)
     }
     fn end(self) -> Result<(), Error> {

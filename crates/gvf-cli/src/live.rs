@@ -10,31 +10,28 @@ pub(crate) fn speed(text: &str) -> Result<f64, String> {
     }
 }
 
-/// Serves the run and returns its MCAP log (the same bytes as without `--live`).
-#[cfg(feature = "live")]
+/// Serves the run and returns its MCAP log (the same bytes as without `--live`); an error when
+/// this build has no live view.
 pub(crate) fn log_bytes(
     scenario: &gvf_sim::Scenario,
     result: &gvf_sim::RunResult,
     speed: f64,
     port: u16,
 ) -> Result<Vec<u8>, String> {
-    let options = gvf_sim::live::LiveOptions { port, speed };
-    gvf_sim::live::serve(scenario, result, options, |port| {
-        crate::say(format_args!(
-            "live: ws://{}:{port} (Foxglove app: Open connection, Foxglove WebSocket); the run starts when a client subscribes",
-            gvf_sim::live::HOST
-        ));
-    })
-    .map_err(|e| format!("live view: {e}"))
-}
-
-/// This build has no live view.
-#[cfg(not(feature = "live"))]
-pub(crate) fn log_bytes(
-    _scenario: &gvf_sim::Scenario,
-    _result: &gvf_sim::RunResult,
-    _speed: f64,
-    _port: u16,
-) -> Result<Vec<u8>, String> {
-    Err("--live: this gvf-cli was built without the `live` feature".to_string())
+    #[cfg(feature = "live")]
+    {
+        let options = gvf_sim::live::LiveOptions { port, speed };
+        gvf_sim::live::serve(scenario, result, options, |port| {
+            crate::say(format_args!(
+                "live: ws://{}:{port} (Foxglove app: Open connection, Foxglove WebSocket); the run starts when a client subscribes",
+                gvf_sim::live::HOST
+            ));
+        })
+        .map_err(|e| format!("live view: {e}"))
+    }
+    #[cfg(not(feature = "live"))]
+    {
+        let _ = (scenario, result, speed, port); // read only by the live view
+        Err("--live: this gvf-cli was built without the `live` feature".to_string())
+    }
 }

@@ -237,7 +237,7 @@ fn tick(v: &f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use gvf_sim::{RunResult, Scenario};
+    use gvf_sim::Scenario;
     use std::path::{Path, PathBuf};
 
     fn shipped(name: &str) -> PathBuf {
@@ -246,8 +246,8 @@ mod tests {
             .join(name)
     }
 
-    /// Paper case 2 (a moving target) with a second vehicle and a moving obstacle.
-    fn case2_and_more() -> (Scenario, RunResult) {
+    /// The figure of paper case 2 (a moving target) with a second vehicle and a moving obstacle.
+    fn case2_and_more() -> Figure {
         let base = std::fs::read_to_string(shipped("paper-case2-moving-circle.toml")).unwrap();
         let more = r#"
 [[vehicles]]
@@ -262,8 +262,7 @@ reactive_radius = 3.0
 repulsive_radius = 1.0
 "#;
         let s = Scenario::from_toml(&(base + more)).unwrap();
-        let r = gvf_sim::run(&s);
-        (s, r)
+        Figure::new(&s, &gvf_sim::run(&s))
     }
 
     #[test]
@@ -277,8 +276,8 @@ repulsive_radius = 1.0
 
     #[test]
     fn draws_svg_and_png() {
-        let (s, r) = case2_and_more();
-        let text = String::from_utf8(render(&Figure::new(&s, &r), Format::Svg).unwrap()).unwrap();
+        let fig = case2_and_more();
+        let text = String::from_utf8(render(&fig, Format::Svg).unwrap()).unwrap();
         assert!(text.starts_with("<svg"), "{}", &text[..text.len().min(80)]);
         assert!(text.contains("<polyline") || text.contains("<path"));
         assert!(text.contains("paper-case2-moving-circle"));
@@ -289,13 +288,12 @@ repulsive_radius = 1.0
             "no switch, no legend entry"
         );
 
-        let size = Figure::new(&s, &r).size();
-        let png_bytes = render(&Figure::new(&s, &r), Format::Png).unwrap();
+        let png_bytes = render(&fig, Format::Png).unwrap();
         let decoder = png::Decoder::new(png_bytes.as_slice());
         let mut reader = decoder.read_info().unwrap();
         let mut buf = vec![0; reader.output_buffer_size()];
         let info = reader.next_frame(&mut buf).unwrap();
-        assert_eq!((info.width, info.height), size);
+        assert_eq!((info.width, info.height), fig.size());
         assert_eq!(info.width, WIDTH);
         // Not blank: some pixels are neither white nor one colour.
         let px = &buf[..info.buffer_size()];

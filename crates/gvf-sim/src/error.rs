@@ -2,6 +2,10 @@
 
 use gvf_core::GvfError;
 
+/// Largest magnitude accepted for a length, speed, rate or gain: its square (which the laws
+/// take) stays finite, `|x| ≤ 10¹⁵⁰ < √f64::MAX`.
+pub const MAX_MAGNITUDE: f64 = 1e150;
+
 /// A scenario that cannot be read or run: `key: problem`.
 ///
 /// `key` is the dotted TOML key (`obstacles[1].repulsive_radius`), or the file for I/O errors.
@@ -87,7 +91,6 @@ fn error_key(path: &serde_path_to_error::Path, message: &str) -> String {
 
 /// `x` if it is finite and not too large, else an error about `key`.
 pub(crate) fn finite(key: &str, x: f64) -> Result<f64, ScenarioError> {
-    use crate::scenario::MAX_MAGNITUDE;
     ensure(x.is_finite(), key, GvfError::NonFinite("").problem())?;
     ensure(
         x.abs() <= MAX_MAGNITUDE,

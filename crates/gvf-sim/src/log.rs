@@ -38,10 +38,7 @@ use crate::run::RunResult;
 use crate::sample::Sample;
 use crate::scenario::Scenario;
 
-/// Name of the fixed frame.
-pub const WORLD: &str = "world";
-/// Name of the target frame.
-pub const TARGET: &str = "target";
+pub use crate::scenario::{TARGET, WORLD};
 /// Seconds between re-sends of the static scene.
 pub const SCENE_PERIOD_S: f64 = 10.0;
 /// Seconds between trail updates.

@@ -4,11 +4,37 @@
 //! controller), so that the same trajectory gives the same report and MCAP log.
 
 use gvf_core::{Evaluation, ObstacleEval, VehicleState};
+use serde::Serialize;
 
-use crate::metrics::MetricsAcc;
-use crate::run::{VehicleReport, VehicleRun};
+use crate::metrics::{Metrics, MetricsAcc, Objectives};
 use crate::sample::Sample;
 use crate::scenario::Scenario;
+
+/// One vehicle's report: the objectives and the metrics.
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
+pub struct VehicleReport {
+    /// Vehicle name.
+    pub name: String,
+    /// O1 / O2.
+    pub objectives: Objectives,
+    /// Metrics.
+    pub metrics: Metrics,
+    /// Why the vehicle was stopped before the end, if it was: the first quantity of its state
+    /// or of the guidance that was not finite, and when. Its metrics cover the run up to there,
+    /// its later samples hold the last finite one, and O1 fails.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stopped: Option<String>,
+}
+
+/// One vehicle's run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VehicleRun {
+    /// Vehicle name.
+    pub name: String,
+    /// Logged samples, at the log rate from `t = 0` to the end (none when
+    /// [`RunOptions::signals`](crate::run::RunOptions::signals) is off).
+    pub samples: Vec<Sample>,
+}
 
 /// One vehicle's recording, fed one step at a time (time `t = steps · dt`).
 #[derive(Clone, Debug)]

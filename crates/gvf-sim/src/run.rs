@@ -7,9 +7,8 @@ use gvf_core::{Latch, ObstacleEval};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::metrics::{Metrics, Objectives};
 use crate::record::Recorder;
-use crate::sample::Sample;
+pub use crate::record::{VehicleReport, VehicleRun};
 use crate::scenario::Scenario;
 
 /// The target frame at the sample times.
@@ -23,22 +22,6 @@ pub struct TargetSeries {
     pub y: Vec<f64>,
     /// `ψ_T`, rad.
     pub heading: Vec<f64>,
-}
-
-/// One vehicle's report: the objectives and the metrics.
-#[derive(Clone, Debug, Default, Serialize, PartialEq)]
-pub struct VehicleReport {
-    /// Vehicle name.
-    pub name: String,
-    /// O1 / O2.
-    pub objectives: Objectives,
-    /// Metrics.
-    pub metrics: Metrics,
-    /// Why the vehicle was stopped before the end, if it was: the first quantity of its state
-    /// or of the guidance that was not finite, and when. Its metrics cover the run up to there,
-    /// its later samples hold the last finite one, and O1 fails.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub stopped: Option<String>,
 }
 
 /// The report of a whole run (the CLI's `--report` JSON).
@@ -59,16 +42,6 @@ impl Report {
             .iter()
             .all(|v| v.objectives.o1 && v.objectives.o2)
     }
-}
-
-/// One vehicle's run.
-#[derive(Clone, Debug, PartialEq)]
-pub struct VehicleRun {
-    /// Vehicle name.
-    pub name: String,
-    /// Logged samples, at the log rate from `t = 0` to the end (none when
-    /// [`RunOptions::signals`] is off).
-    pub samples: Vec<Sample>,
 }
 
 /// The result of [`run`].

@@ -10,7 +10,7 @@ use gvf_core::{
 };
 use serde::{Deserialize, Serialize};
 
-pub use crate::error::deserialize_named;
+pub use crate::error::{MAX_MAGNITUDE, deserialize_named};
 use crate::error::{ScenarioError, dotted, ensure, finite, one_line, positive};
 use crate::exact;
 pub use crate::path::{PathKind, PathSpec, SimPath};
@@ -25,6 +25,10 @@ pub const MAX_WORK: f64 = 1e9;
 pub const MAX_LOG_BYTES: f64 = 1024.0 * 1024.0 * 1024.0;
 /// Most obstacles (their pairs are checked for overlap, `n²/2`).
 pub const MAX_OBSTACLES: usize = 1000;
+/// Name of the fixed frame of the log.
+pub const WORLD: &str = "world";
+/// Name of the target frame of the log.
+pub const TARGET: &str = "target";
 /// Longest name (scenario, vehicle, obstacle), in characters: names are frame ids and topics,
 /// repeated in every message of the log.
 pub const MAX_NAME_CHARS: usize = 128;
@@ -32,9 +36,6 @@ pub const MAX_NAME_CHARS: usize = 128;
 const MAX_OVERLAP_WARNINGS: usize = 20;
 /// Longest simulated time, s: log times are nanoseconds in a `u64` (up to 1.8·10¹⁰ s).
 pub const MAX_DURATION: f64 = 1e9;
-/// Largest magnitude accepted for a length, speed, rate or gain: its square (which the laws
-/// take) stays finite, `|x| ≤ 10¹⁵⁰ < √f64::MAX`.
-pub const MAX_MAGNITUDE: f64 = 1e150;
 
 /// The whole scenario file.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -321,8 +322,7 @@ fn check_names(file: &ScenarioFile) -> Result<Vec<String>, ScenarioError> {
         check_name(&key, &v.name)?;
         let frame = v.name.as_str();
         ensure(
-            ![crate::log::WORLD, crate::log::TARGET].contains(&frame)
-                && !frame.starts_with("obstacle/"),
+            ![WORLD, TARGET].contains(&frame) && !frame.starts_with("obstacle/"),
             &key,
             format!(
                 "{frame:?} is a frame of the log (world, target, obstacle/NAME); choose another name"

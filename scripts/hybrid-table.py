@@ -8,14 +8,15 @@ with a turn-rate limit, the sweep files `scenarios/sweeps/hybrid-CAMPAIGN[-limit
 (every obstacle `ccw`, `auto`, `hybrid`; case 2 without a limit takes `case2-starts-ccw.toml`
 and `case2-starts-auto.toml`) are read from `DIR/NAME.csv`, the tables of
 `gvf-cli sweep FILE --out DIR/NAME.csv --summary DIR/NAME.json`. With `--run`, each missing table
-is made first, one sweep at a time (`cargo run --release -p gvf-cli -- sweep ...`, on every core;
-set GVF_SWEEP_THREADS to use fewer). Prints one Markdown row per mode:
+is made first, one sweep at a time (`cargo run --release -p gvf-cli -- sweep ...`, or the binary
+$GVF_CLI names, on every core; set GVF_SWEEP_THREADS to use fewer). Prints one Markdown row per mode:
 
 - converged: O1 and outside every reactive area at the end (all obstacles' final region safe);
 - entries: runs that entered a repulsive circle; avoidable: of those, the runs that entered one
   from a start avoidable for that obstacle (the table's `obstacles[j].avoidable`);
 - effort: median of `control_effort` (∫ r² dt), and its ratio to `ccw`'s;
-- max |r|: median and maximum of the runs' `max_abs_turn_rate`, and the maximum's ratio to `ccw`'s.
+- max |r|: median and maximum of the runs' `max_abs_turn_rate`, and the maximum's ratio to `ccw`'s;
+- switches: median and maximum of the runs' `switches` (the hybrid mode's changes of mode).
 
 Standard library only.
 """
@@ -42,7 +43,9 @@ def table(out_dir, name, run):
     if not os.path.exists(path):
         if not run:
             sys.exit(f"error: {path}: no such table (make it with --run)")
-        cmd = ["cargo", "run", "-q", "--release", "-p", "gvf-cli", "--", "sweep",
+        cli = [os.environ["GVF_CLI"]] if os.environ.get("GVF_CLI") else [
+            "cargo", "run", "-q", "--release", "-p", "gvf-cli", "--"]
+        cmd = cli + ["sweep",
                os.path.join(ROOT, "scenarios", "sweeps", f"{name}.toml"),
                "--out", path, "--summary", os.path.join(out_dir, f"{name}.json"), "-q"]
         if os.environ.get("GVF_SWEEP_THREADS"):
@@ -68,6 +71,7 @@ def outcome(rows):
                    for j in obstacles(r))
 
     max_rate = [float(r["max_abs_turn_rate"]) for r in rows]
+    switches = [int(r["switches"]) for r in rows]
     return {
         "runs": len(rows),
         "converged": sum(r["O1"] == "true"
@@ -78,6 +82,8 @@ def outcome(rows):
         "effort": statistics.median(float(r["control_effort"]) for r in rows),
         "rate_median": statistics.median(max_rate),
         "rate_max": max(max_rate),
+        "switches_median": statistics.median(switches),
+        "switches_max": max(switches),
     }
 
 
@@ -90,8 +96,8 @@ def main():
     out_dir, campaigns = args[0], args[1:]
     os.makedirs(out_dir, exist_ok=True)
     print("| campaign | `max_turn_rate` | mode | converged and outside | entries (avoidable) "
-          "| median effort (× `ccw`) | max \\|r\\| median / max (max × `ccw`) |")
-    print("|---|---|---|---|---|---|---|")
+          "| median effort (× `ccw`) | max \\|r\\| median / max (max × `ccw`) | switches median / max |")
+    print("|---|---|---|---|---|---|---|---|")
     for campaign in campaigns:
         for limited in (False, True):
             limit = f"{LIMIT.get(campaign, 0.5)} rad/s" if limited else "none"
@@ -104,7 +110,8 @@ def main():
                       f"| {o['entries']} ({o['avoidable']}) "
                       f"| {o['effort']:.2f} ({o['effort'] / ccw['effort']:.2f}) "
                       f"| {o['rate_median']:.2f} / {o['rate_max']:.1f} "
-                      f"({o['rate_max'] / ccw['rate_max']:.2f}) |")
+                      f"({o['rate_max'] / ccw['rate_max']:.2f}) "
+                      f"| {o['switches_median']:g} / {o['switches_max']} |")
 
 
 if __name__ == "__main__":

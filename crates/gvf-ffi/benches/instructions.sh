@@ -7,6 +7,7 @@
 #   bash crates/gvf-ffi/benches/instructions.sh [PASSES] [NAME...]
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
+command -v valgrind >/dev/null || { echo "error: valgrind is needed (e.g. apt install valgrind)" >&2; exit 2; }
 passes=${1:-200}
 shift || true
 names=("$@")

@@ -17,6 +17,7 @@
 use crate::GvfError;
 use crate::error::non_negative;
 use crate::guidance::{Evaluation, Flags, Guidance, ObstacleEval, VehicleState};
+use crate::hybrid::Hybrid;
 use crate::hybrid::{DEFAULT_TURN_RATE, turning_clearance};
 use crate::level_set::LevelSet;
 use crate::math::{Real, heading_vector, lit};
@@ -164,6 +165,82 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         ev
     }
 
+    /// [`update_latches`](Self::update_latches) for the lagged plant: wherever a `hybrid`
+    /// obstacle takes a new sign `s` (an encounter begins, or a switch), the sign is kept only
+    /// if the lagged barrier of its turn away ([`lag_clearance`](Self::lag_clearance)) is at
+    /// least `ρ/4`, or at least the other sign's; otherwise `−s`. The ideal law's override makes
+    /// the same choice with the ideal barrier, which under lag can pick a side the vehicle can
+    /// no longer turn away from (turning the other way at the full rate it needs about
+    /// `2 τ_b` to reverse). `previous` is scratch of the latches' length, overwritten.
+    /// Returns whether a `hybrid` obstacle switched.
+    pub fn update_latches_lagged(
+        &self,
+        lag: &Lag<T>,
+        t: T,
+        state: &VehicleState<T>,
+        turn_rate: T,
+        latches: &mut [Latch],
+        previous: &mut [Latch],
+    ) -> bool {
+        for (p, l) in previous.iter_mut().zip(latches.iter()) {
+            *p = *l;
+        }
+        let switched = self.update_latches(t, state, latches);
+        if lag.is_none() {
+            return switched;
+        }
+        let r_ref = self.barrier_rate_lagged();
+        let rho = self.speed() / r_ref;
+        for ((o, l), p) in self
+            .obstacles()
+            .iter()
+            .zip(latches.iter_mut())
+            .zip(previous.iter())
+        {
+            let Latch::Hybrid(hs) = *l else { continue };
+            if p.sign() == Some(hs.sign()) {
+                continue;
+            }
+            let h =
+                |s: i8| self.lag_clearance(lag, t, state, turn_rate, o, -lit::<T>(f64::from(s)));
+            let (keep, flip) = (h(hs.sign()), h(-hs.sign()));
+            if keep < rho * lit(0.25)
+                && flip > keep
+                && let Some(f) =
+                    Hybrid::from_parts(hs.mode(), -hs.sign(), hs.octant(), hs.winding())
+            {
+                *l = Latch::Hybrid(f);
+            }
+        }
+        switched
+    }
+
+    /// The full turn rate the barrier assumes, `r_max` or [`DEFAULT_TURN_RATE`], rad/s.
+    fn barrier_rate_lagged(&self) -> T {
+        self.max_turn_rate()
+            .unwrap_or_else(|| lit(DEFAULT_TURN_RATE))
+    }
+
+    /// The lagged barrier `h_L = ‖z_σ‖ − ρ − R2 − μ` (m) of obstacle `o` for the turn in
+    /// direction `σ` of a vehicle at `state` turning at `turn_rate`.
+    pub fn lag_clearance(
+        &self,
+        lag: &Lag<T>,
+        t: T,
+        state: &VehicleState<T>,
+        turn_rate: T,
+        o: &Obstacle<T>,
+        sigma: T,
+    ) -> T {
+        let r_ref = self.barrier_rate_lagged();
+        let u = self.speed();
+        let q = state.position - o.center_at(t);
+        let drift = (self.wind() - o.velocity()).norm();
+        let mu = lag.margin(u, drift, sigma * turn_rate, r_ref);
+        let m = heading_vector(state.heading);
+        turning_clearance(&q, &m, u / r_ref, sigma, o.repulsive_radius() + mu).0
+    }
+
     /// The barrier filter of every `hybrid` obstacle holding a sign `s` for the lagged plant:
     /// with `σ = −s`, `z_σ = q + σ ρ E m`, `μ` = [`Lag::margin`] and
     /// `h_L = ‖z_σ‖ − ρ − R2 − μ`,
@@ -174,7 +251,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// ```
     ///
     /// so that `ḣ_L ≥ −α h_L`; the bound is capped at the full rate, which satisfies it whenever
-    /// `h_L ≥ 0` and `d = 0`.
+    /// `h_L ≥ 0` and `d = 0`. Where `h_L < 0` it binds only while `ẑ_σ · m < 0`.
     // The law's inputs, one each.
     #[allow(clippy::too_many_arguments)]
     fn lag_barrier(
@@ -188,9 +265,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         flags: &mut Flags,
     ) -> T {
         let tau_b = lag.settle_time();
-        let r_ref = self
-            .max_turn_rate()
-            .unwrap_or_else(|| lit(DEFAULT_TURN_RATE));
+        let r_ref = self.barrier_rate_lagged();
         let u = self.speed();
         let rho = u / r_ref;
         let m = heading_vector(state.heading);
@@ -209,6 +284,12 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
             let mu = lag.margin(u, drift.norm(), sigma_ra, r_ref);
             let (h, zh) = turning_clearance(&q, &m, rho, sigma, o.repulsive_radius() + mu);
             let closing = zh.dot(&m);
+            if h < T::zero() && closing >= T::zero() {
+                // Outside its safe set (a start it cannot guarantee) the barrier binds only
+                // while the heading closes on the obstacle, as the ideal one always does: a
+                // full-rate turn would otherwise hold the vehicle on its turning circle.
+                continue;
+            }
             let settle = u * (T::one() - sigma_ra / r_ref);
             let slack = r_ref * h + settle * closing + zh.dot(&drift);
             // `τ_b` cancels from the bound, but it needs `τ_b > 0`: without settling the

@@ -4,6 +4,7 @@
 //! (TOML / JSON), validation with errors that name the key, the simulation runner, metrics and
 //! the paper's objectives, and Foxglove MCAP logs.
 
+pub mod autopilot;
 pub mod contour;
 pub mod draw;
 mod error;
@@ -14,6 +15,7 @@ pub mod live;
 pub mod log;
 pub mod metrics;
 pub mod path;
+pub mod plant;
 pub mod record;
 pub mod run;
 pub mod sample;

@@ -129,13 +129,12 @@ fn run_vehicle(
     i: usize,
     options: RunOptions<'_>,
 ) -> Option<(VehicleRun, VehicleReport)> {
-    let guidance = scenario.guidance(i);
-    let vehicle = scenario.unicycle(i);
+    let law = scenario.law(i);
+    let mut vehicle = scenario.autopilot(i);
     let n_obs = scenario.obstacles().len();
     let mut latches = vec![Latch::Free; n_obs];
     let mut out = vec![ObstacleEval::default(); n_obs];
     let mut rec = Recorder::new(scenario, i, options.signals);
-    let mut state = scenario.vehicles()[i].start;
     for k in 0..scenario.steps() {
         if k % CANCEL_EVERY == 0 && options.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return None;
@@ -145,12 +144,20 @@ fn run_vehicle(
             continue;
         }
         let t = rec.time();
-        let (next, ev) = vehicle.step(&guidance, t, scenario.dt(), &state, &mut latches, &mut out);
-        if rec.step(scenario, &state, &ev, &out, &next) {
-            state = next;
+        let step = vehicle.step(&law, t, scenario.dt(), &mut latches, &mut out, None);
+        if !rec.step(
+            scenario,
+            &step.from.pose,
+            &step.evaluation,
+            &out,
+            &step.to.pose,
+        ) {
+            vehicle.set_state(step.from);
         }
     }
     let t_end = rec.time();
+    let state = vehicle.state.pose;
+    let guidance = law.guidance();
     guidance.update_latches(t_end, &state, &mut latches);
     let ev = guidance.evaluate(t_end, &state, &latches, &mut out);
     Some(rec.finish(scenario, &state, &ev, &out))

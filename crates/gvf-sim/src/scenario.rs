@@ -10,10 +10,12 @@ use gvf_core::{
 };
 use serde::{Deserialize, Serialize};
 
+use crate::autopilot::{Autopilot, Dryden, GvfLaw, Noise, Sampling, generator};
 pub use crate::error::{MAX_MAGNITUDE, deserialize_named};
 use crate::error::{ScenarioError, dotted, ensure, finite, one_line, positive};
 use crate::exact;
 pub use crate::path::{PathKind, PathSpec, SimPath};
+use crate::plant::{Plant, PlantState};
 
 /// Most work one run may take, in vehicle-steps weighted by the obstacles each step evaluates:
 /// `vehicles × steps × (1 + obstacles)`. About 0.1–0.2 µs each, so 10⁹ is a few minutes on one
@@ -86,6 +88,14 @@ pub struct SimulationSpec {
     /// Rate of logged samples, Hz (default 10).
     #[serde(default = "default_log_rate")]
     pub log_rate: f64,
+    /// Seed of the sensor noise and the turbulence (default 0; a sweep's runs draw from
+    /// their own streams of it).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub seed: u64,
+}
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde's `skip_serializing_if` signature
+fn is_zero(x: &u64) -> bool {
+    *x == 0
 }
 fn default_log_rate() -> f64 {
     10.0
@@ -116,15 +126,56 @@ pub struct WindSpec {
     pub velocity: [f64; 2],
     /// Whether the guidance knows `w` (else it uses `w = 0` while the vehicle drifts).
     pub known: bool,
+    /// Dryden turbulence on top of `w`: `"none"` (default), `"light"`, `"moderate"`.
+    #[serde(skip_serializing_if = "Turbulence::is_none")]
+    pub turbulence: Turbulence,
+    /// Its intensity `σ` (m/s; default the level's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub turbulence_sigma: Option<f64>,
+    /// Its scale length `L` (m; default 200).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub turbulence_length: Option<f64>,
 }
 impl Default for WindSpec {
     fn default() -> Self {
         Self {
             velocity: [0.0, 0.0],
             known: true,
+            turbulence: Turbulence::None,
+            turbulence_sigma: None,
+            turbulence_length: None,
         }
     }
 }
+
+/// `wind.turbulence`: a level of Dryden turbulence.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum Turbulence {
+    /// None (unless `turbulence_sigma` is given).
+    #[default]
+    None,
+    /// `σ = 1.06 m/s`.
+    Light,
+    /// `σ = 2.12 m/s`.
+    Moderate,
+}
+impl Turbulence {
+    #[allow(clippy::trivially_copy_pass_by_ref)] // serde's `skip_serializing_if` signature
+    fn is_none(&self) -> bool {
+        *self == Self::None
+    }
+    /// The level's `σ`, m/s.
+    pub fn sigma(self) -> f64 {
+        match self {
+            Self::None => 0.0,
+            Self::Light => 1.06,
+            Self::Moderate => 2.12,
+        }
+    }
+}
+/// Default Dryden scale length `L_u = L_v`, m.
+pub const TURBULENCE_LENGTH: f64 = 200.0;
 
 /// `[gains]`: `k_p1 k_p2 k_o1 k_o2`, each defaulting to the paper's case 2 (`Gains::default`).
 pub type GainsSpec = Gains<f64>;
@@ -145,9 +196,75 @@ pub struct VehicleSpec {
     pub heading: f64,
     /// Airspeed `u`, m/s.
     pub speed: f64,
-    /// Turn-rate limit `r_max`, rad/s (none by default).
+    /// Turn-rate limit `r_max`, rad/s (none by default; a unicycle's only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_turn_rate: Option<f64>,
+    /// The vehicle model: `"unicycle"` (default), `"fixed-wing"`, `"boat"`.
+    #[serde(default, skip_serializing_if = "ModelSpec::is_unicycle")]
+    pub model: ModelSpec,
+    /// Fixed-wing: bank time constant `τ_φ`, s (default 0.5).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bank_time_constant: Option<f64>,
+    /// Fixed-wing: bank limit `φ_max`, rad, below π/2 (default π/4).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_bank: Option<f64>,
+    /// Fixed-wing: roll-rate limit, rad/s (default π/2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_roll_rate: Option<f64>,
+    /// Boat: Nomoto time constant `T`, s (default 0.5).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub yaw_time_constant: Option<f64>,
+    /// Boat: Nomoto gain `K`, 1/s (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rudder_gain: Option<f64>,
+    /// Boat: rudder limit `δ_max`, rad (default 35°).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_rudder: Option<f64>,
+    /// Boat: the inner loop's yaw-rate feedback `k_r`, s (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub yaw_rate_gain: Option<f64>,
+    /// The autopilot's loop rate, Hz: the law evaluated at its ticks and held (default: the
+    /// law at every RK4 stage).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub guidance_rate: Option<f64>,
+    /// Delay from a tick to its command's application, s (default 0; needs `guidance_rate`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub latency: Option<f64>,
+    /// Gaussian noise on what the law sees (needs `guidance_rate`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise: Option<NoiseSpec>,
+}
+
+/// `vehicles[i].model`.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModelSpec {
+    /// `ψ̇ = r`.
+    #[default]
+    Unicycle,
+    /// Coordinated turn with bank lag.
+    FixedWing,
+    /// First-order Nomoto yaw with a rudder loop.
+    Boat,
+}
+impl ModelSpec {
+    #[allow(clippy::trivially_copy_pass_by_ref)] // serde's `skip_serializing_if` signature
+    fn is_unicycle(&self) -> bool {
+        *self == Self::Unicycle
+    }
+}
+
+/// `[vehicles.noise]`: standard deviations of the Gaussian noise on what the law sees at a tick
+/// (default 0 each).
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct NoiseSpec {
+    /// Each position axis, m.
+    pub position: f64,
+    /// The heading, rad.
+    pub heading: f64,
+    /// Each axis of the wind estimate, m/s.
+    pub wind: f64,
 }
 
 /// `[[obstacles]]`.
@@ -220,8 +337,13 @@ pub struct Vehicle {
     pub start: VehicleState<f64>,
     /// Airspeed `u`, m/s: faster than the target and every obstacle relative to the air.
     pub speed: f64,
-    /// Turn-rate limit `r_max`, rad/s.
+    /// The law's turn-rate limit `r_max`, rad/s (a fixed-wing's `g tan φ_max / u`, a boat's
+    /// `K δ_max`).
     pub max_turn_rate: Option<f64>,
+    /// The model.
+    pub plant: Plant,
+    /// The digital loop, if any.
+    pub sampling: Option<Sampling>,
 }
 
 /// A validated scenario, ready to run: its accessors are what everything downstream reads.
@@ -238,6 +360,10 @@ pub struct Scenario {
     obstacle_names: Vec<String>,
     vehicles: Vec<Vehicle>,
     warnings: Vec<String>,
+    /// Turbulence `(σ, L)`, if any.
+    turbulence: Option<(f64, f64)>,
+    /// The stream of the seed this run draws from (a sweep's run index).
+    stream: u64,
 }
 
 /// Checks every number under `key` of the file as a TOML value (its dotted key, tables in
@@ -459,6 +585,8 @@ impl Scenario {
             "vehicles",
             "at least one [[vehicles]] entry is needed",
         )?;
+        let turbulence = turbulence_of(&file.wind)?;
+        let mut loop_warnings = Vec::new();
         let mut vehicles = Vec::with_capacity(file.vehicles.len());
         for (i, v) in file.vehicles.iter().enumerate() {
             let pre = format!("vehicles[{i}]");
@@ -470,6 +598,9 @@ impl Scenario {
             if let Some(r) = v.max_turn_rate {
                 positive(&format!("{pre}.max_turn_rate"), r)?;
             }
+            let plant = plant_of(v, &pre)?;
+            let (sampling, sampling_warning) = sampling_of(v, &pre, sim.dt)?;
+            loop_warnings.extend(sampling_warning);
             // The path law (19) needs u > |w - v_T|, the avoidance law (24) u > |w - v_i|.
             let frames = std::iter::once(("the target".to_string(), target.velocity, "v_T"));
             let obstacle_frames = obstacles.iter().enumerate();
@@ -495,7 +626,9 @@ impl Scenario {
                 name: v.name.clone(),
                 start,
                 speed: u,
-                max_turn_rate: v.max_turn_rate,
+                max_turn_rate: v.max_turn_rate.or(plant.implied_max_turn_rate(u)),
+                plant,
+                sampling,
             });
         }
         if let Some(b) = file.view.bounds {
@@ -534,7 +667,10 @@ impl Scenario {
             ));
         }
         warnings.extend(hybrid_warnings(&vehicles, &obstacles, wind, &names));
+        warnings.extend(loop_warnings);
         Ok(Self {
+            turbulence,
+            stream: 0,
             source,
             path,
             target,
@@ -622,25 +758,81 @@ impl Scenario {
         (1.0 / (sim.log_rate * sim.dt)).round().max(1.0) as usize
     }
 
-    /// The guidance law for vehicle `i` (validated at load, so this cannot fail).
-    pub fn guidance(&self, i: usize) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
-        let v = &self.vehicles[i];
-        let w = if self.file.wind.known {
+    /// The wind the guidance assumes: `w` when `wind.known`, else zero, m/s.
+    pub fn assumed_wind(&self) -> Vec2<f64> {
+        if self.file.wind.known {
             self.wind()
         } else {
             Vec2::zeros()
-        };
-        let mut g = Guidance::new(
-            &self.path,
-            self.target,
-            self.obstacles.as_slice(),
-            self.file.gains,
-            self.file.blend,
+        }
+    }
+
+    /// The guidance law for vehicle `i` (validated at load, so this cannot fail).
+    pub fn guidance(&self, i: usize) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
+        self.guidance_assuming(i, self.assumed_wind())
+    }
+
+    /// The law of vehicle `i` as the runner evaluates it.
+    pub fn law(&self, i: usize) -> GvfLaw<'_> {
+        GvfLaw::new(self, i, self.assumed_wind())
+    }
+
+    /// The same run drawing its noise and turbulence from stream `stream` of the seed (a
+    /// sweep's run index).
+    #[must_use]
+    pub fn with_stream(mut self, stream: u64) -> Self {
+        self.stream = stream;
+        self
+    }
+
+    /// The autopilot's loop of vehicle `i` at its start: its model, loop, noise and
+    /// turbulence generators.
+    pub fn autopilot(&self, i: usize) -> Autopilot {
+        let v = &self.vehicles[i];
+        let seed = self.file.simulation.seed;
+        let turbulence = self.turbulence.map(|(sigma, length)| {
+            Dryden::new(
+                sigma,
+                length,
+                v.speed,
+                self.dt(),
+                generator(seed, self.stream, i, 1),
+            )
+        });
+        Autopilot::new(
+            v.plant,
             v.speed,
-            w,
+            self.wind(),
+            PlantState::at(v.start),
+            v.sampling,
+            generator(seed, self.stream, i, 0),
+            turbulence,
         )
-        .and_then(|g| g.with_direction(self.file.path.direction))
-        .expect("validated at load");
+    }
+
+    /// The guidance law for vehicle `i` assuming the wind `w` (m/s); the configured one when
+    /// the law cannot take `w` (slower than the target relative to it).
+    pub fn guidance_assuming(
+        &self,
+        i: usize,
+        w: Vec2<f64>,
+    ) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
+        let v = &self.vehicles[i];
+        let build = |w| {
+            Guidance::new(
+                &self.path,
+                self.target,
+                self.obstacles.as_slice(),
+                self.file.gains,
+                self.file.blend,
+                v.speed,
+                w,
+            )
+        };
+        let mut g = build(w)
+            .or_else(|_| build(self.assumed_wind()))
+            .and_then(|g| g.with_direction(self.file.path.direction))
+            .expect("validated at load");
         if let Some(r) = v.max_turn_rate {
             g = g.with_max_turn_rate(r).expect("validated at load");
         }
@@ -680,6 +872,218 @@ impl Scenario {
             * 1.2;
         [-half, half, -half, half]
     }
+}
+
+/// Default bank time constant `τ_φ`, s (PX4 `NPFG_ROLL_TC`, ArduPilot `RLL2SRV_TCONST`).
+pub const BANK_TIME_CONSTANT: f64 = 0.5;
+/// Default bank limit, rad (45°).
+pub const MAX_BANK: f64 = std::f64::consts::FRAC_PI_4;
+/// Default roll-rate limit, rad/s (90°/s).
+pub const MAX_ROLL_RATE: f64 = std::f64::consts::FRAC_PI_2;
+/// Default Nomoto time constant `T`, s.
+pub const YAW_TIME_CONSTANT: f64 = 0.5;
+/// Default Nomoto gain `K`, 1/s.
+pub const RUDDER_GAIN: f64 = 1.0;
+/// Default rudder limit, rad (35°).
+pub const MAX_RUDDER: f64 = 35.0 * std::f64::consts::PI / 180.0;
+
+/// The model of `[[vehicles]]` entry `v` (key prefix `pre`): its keys checked, another
+/// model's keys refused.
+fn plant_of(v: &VehicleSpec, pre: &str) -> Result<Plant, ScenarioError> {
+    let key = |k: &str| format!("{pre}.{k}");
+    let wing = [
+        ("bank_time_constant", v.bank_time_constant),
+        ("max_bank", v.max_bank),
+        ("max_roll_rate", v.max_roll_rate),
+    ];
+    let boat = [
+        ("yaw_time_constant", v.yaw_time_constant),
+        ("rudder_gain", v.rudder_gain),
+        ("max_rudder", v.max_rudder),
+        ("yaw_rate_gain", v.yaw_rate_gain),
+    ];
+    let model = match v.model {
+        ModelSpec::Unicycle => "unicycle",
+        ModelSpec::FixedWing => "fixed-wing",
+        ModelSpec::Boat => "boat",
+    };
+    let foreign = |keys: &[(&str, Option<f64>)], of: &str| -> Result<(), ScenarioError> {
+        match keys.iter().find(|(_, x)| x.is_some()) {
+            Some((k, _)) => Err(ScenarioError::new(
+                key(k),
+                format!("is a key of model = \"{of}\", not of {pre}.model = \"{model}\""),
+            )),
+            None => Ok(()),
+        }
+    };
+    if v.model != ModelSpec::FixedWing {
+        foreign(&wing, "fixed-wing")?;
+    }
+    if v.model != ModelSpec::Boat {
+        foreign(&boat, "boat")?;
+    }
+    let no_limit = |implied: &str| {
+        ensure(
+            v.max_turn_rate.is_none(),
+            key("max_turn_rate"),
+            format!(
+                "must not be given with {pre}.model = \"{model}\": its turn-rate limit is implied by {}",
+                key(implied)
+            ),
+        )
+    };
+    let time_constant = |k: &str, x: Option<f64>, default: f64| match x {
+        Some(x) => positive(&key(k), x),
+        None => Ok(default),
+    };
+    Ok(match v.model {
+        ModelSpec::Unicycle => Plant::Unicycle,
+        ModelSpec::FixedWing => {
+            no_limit("max_bank")?;
+            let max_bank = v.max_bank.unwrap_or(MAX_BANK);
+            ensure(
+                max_bank > 0.0 && max_bank < std::f64::consts::FRAC_PI_2,
+                key("max_bank"),
+                format!(
+                    "{} rad; must be in (0, pi/2) rad (a bank of 90° or more cannot hold a level turn)",
+                    short(max_bank)
+                ),
+            )?;
+            Plant::FixedWing {
+                bank_time_constant: time_constant(
+                    "bank_time_constant",
+                    v.bank_time_constant,
+                    BANK_TIME_CONSTANT,
+                )?,
+                max_bank,
+                max_roll_rate: time_constant("max_roll_rate", v.max_roll_rate, MAX_ROLL_RATE)?,
+            }
+        }
+        ModelSpec::Boat => {
+            no_limit("max_rudder")?;
+            let max_rudder = v.max_rudder.unwrap_or(MAX_RUDDER);
+            ensure(
+                max_rudder > 0.0 && max_rudder <= std::f64::consts::FRAC_PI_2,
+                key("max_rudder"),
+                format!("{} rad; must be in (0, pi/2] rad", short(max_rudder)),
+            )?;
+            let yaw_rate_gain = v.yaw_rate_gain.unwrap_or(0.0);
+            ensure(
+                yaw_rate_gain >= 0.0,
+                key("yaw_rate_gain"),
+                format!("{}; must be >= 0", short(yaw_rate_gain)),
+            )?;
+            Plant::Boat {
+                yaw_time_constant: time_constant(
+                    "yaw_time_constant",
+                    v.yaw_time_constant,
+                    YAW_TIME_CONSTANT,
+                )?,
+                rudder_gain: time_constant("rudder_gain", v.rudder_gain, RUDDER_GAIN)?,
+                max_rudder,
+                yaw_rate_gain,
+            }
+        }
+    })
+}
+
+/// The digital loop of `[[vehicles]]` entry `v` (key prefix `pre`) at the step `dt`, and a
+/// warning when its rate is not a whole number of steps.
+fn sampling_of(
+    v: &VehicleSpec,
+    pre: &str,
+    dt: f64,
+) -> Result<(Option<Sampling>, Option<String>), ScenarioError> {
+    let key = |k: &str| format!("{pre}.{k}");
+    let Some(rate) = v.guidance_rate else {
+        for (k, given) in [
+            ("latency", v.latency.is_some()),
+            ("noise", v.noise.is_some()),
+        ] {
+            ensure(
+                !given,
+                key(k),
+                format!(
+                    "needs {} (the law sees the delayed, noisy state at the loop's ticks)",
+                    key("guidance_rate")
+                ),
+            )?;
+        }
+        return Ok((None, None));
+    };
+    positive(&key("guidance_rate"), rate)?;
+    ensure(
+        rate * dt <= 1.0 + 1e-9,
+        key("guidance_rate"),
+        format!(
+            "{} Hz is above 1 / simulation.dt = {} Hz",
+            short(rate),
+            short(1.0 / dt)
+        ),
+    )?;
+    let latency = v.latency.unwrap_or(0.0);
+    ensure(
+        latency >= 0.0,
+        key("latency"),
+        format!("{} s; must be >= 0", short(latency)),
+    )?;
+    let n = v.noise.unwrap_or_default();
+    for (k, x) in [
+        ("position", n.position),
+        ("heading", n.heading),
+        ("wind", n.wind),
+    ] {
+        ensure(
+            x >= 0.0,
+            format!("{pre}.noise.{k}"),
+            format!("{}; a standard deviation must be >= 0", short(x)),
+        )?;
+    }
+    let every = (1.0 / (rate * dt)).round().max(1.0);
+    let actual = 1.0 / (every * dt);
+    let warning = ((actual - rate).abs() > 1e-6 * rate).then(|| {
+        format!(
+            "vehicle {}: guidance_rate {} Hz is not a whole number of steps of {} s; the law ticks every {every} steps ({} Hz)",
+            v.name,
+            short(rate),
+            short(dt),
+            short(actual)
+        )
+    });
+    Ok((
+        Some(Sampling {
+            every: every as usize,
+            delay: (latency / dt).round() as usize,
+            noise: Noise {
+                position: n.position,
+                heading: n.heading,
+                wind: n.wind,
+            },
+        }),
+        warning,
+    ))
+}
+
+/// `[wind]`'s turbulence `(σ, L)`, if any.
+fn turbulence_of(w: &WindSpec) -> Result<Option<(f64, f64)>, ScenarioError> {
+    let sigma = w.turbulence_sigma.unwrap_or_else(|| w.turbulence.sigma());
+    ensure(
+        sigma >= 0.0,
+        "wind.turbulence_sigma",
+        format!("{} m/s; must be >= 0", short(sigma)),
+    )?;
+    let length = match w.turbulence_length {
+        Some(l) => positive("wind.turbulence_length", l)?,
+        None => TURBULENCE_LENGTH,
+    };
+    ensure(
+        w.turbulence_length.is_none()
+            || w.turbulence_sigma.is_some()
+            || w.turbulence != Turbulence::None,
+        "wind.turbulence_length",
+        "needs wind.turbulence or wind.turbulence_sigma",
+    )?;
+    Ok((sigma > 0.0).then_some((sigma, length)))
 }
 
 /// The assumptions of the `hybrid` mode's no-entry guarantee (`docs/hybrid-avoidance.md`) that

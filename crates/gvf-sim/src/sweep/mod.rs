@@ -201,6 +201,7 @@ impl Sweep {
             one_line(e.message())
         })
         .and_then(|file| Scenario::from_file_spec(file, text))
+        .map(|s| s.with_stream(i))
         .map_err(|e| {
             ScenarioError::new(
                 e.key,

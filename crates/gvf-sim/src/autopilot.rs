@@ -1,0 +1,439 @@
+//! The autopilot's loop around a vehicle model (`docs/vehicle-models.md`): the law gives a
+//! turn-rate command [`TurnRateLaw`]; without `guidance_rate` it is evaluated continuously (at
+//! every RK4 stage, the ideal loop); with it, at the ticks from the sensed state (noisy,
+//! [`Noise`]) and held, applied `latency` later. The plant ([`Plant`]) is integrated at `dt` in
+//! the true wind, the constant wind plus turbulence ([`Dryden`]).
+
+use std::collections::VecDeque;
+
+use gvf_core::{Evaluation, Guidance, Latch, Obstacle, ObstacleEval, Unicycle, Vec2, VehicleState};
+use rand::{Rng as _, SeedableRng as _};
+use rand_chacha::ChaCha8Rng;
+
+use crate::SimPath;
+use crate::plant::{Plant, PlantState};
+use crate::scenario::Scenario;
+
+/// A law that gives the turn-rate command `r_c` (rad/s) from the state it sees: where a law
+/// plugs into the runner, whatever the vehicle model.
+pub trait TurnRateLaw: Sized {
+    /// At a step boundary or a loop tick: updates the law's discrete state (`latches`) from
+    /// `state` at `t` and evaluates it (`out` filled); whether a latch switched.
+    fn update_and_evaluate(
+        &self,
+        t: f64,
+        state: &VehicleState<f64>,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+    ) -> (bool, Evaluation<f64>);
+    /// The evaluation at `state` without updating anything (what the run records of the true
+    /// state while a command is held).
+    fn evaluate(
+        &self,
+        t: f64,
+        state: &VehicleState<f64>,
+        latches: &[Latch],
+        out: &mut [ObstacleEval<f64>],
+    ) -> Evaluation<f64>;
+    /// The command alone (inside an RK4 step of the continuous loop).
+    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[Latch]) -> f64;
+    /// The wind the law assumes, m/s.
+    fn assumed_wind(&self) -> Vec2<f64>;
+    /// The same law assuming the wind `wind` (m/s): a noisy wind estimate.
+    fn with_wind(&self, wind: Vec2<f64>) -> Self;
+}
+
+/// gvf's law as the scenario configures it for one vehicle ([`Scenario::law`]).
+#[derive(Clone, Debug)]
+pub struct GvfLaw<'a> {
+    scenario: &'a Scenario,
+    vehicle: usize,
+    guidance: Guidance<f64, &'a SimPath, &'a [Obstacle<f64>]>,
+}
+
+impl<'a> GvfLaw<'a> {
+    /// The law of vehicle `vehicle` of `scenario` assuming the wind `wind`.
+    pub fn new(scenario: &'a Scenario, vehicle: usize, wind: Vec2<f64>) -> Self {
+        Self {
+            scenario,
+            vehicle,
+            guidance: scenario.guidance_assuming(vehicle, wind),
+        }
+    }
+    /// The core's law.
+    pub fn guidance(&self) -> &Guidance<f64, &'a SimPath, &'a [Obstacle<f64>]> {
+        &self.guidance
+    }
+}
+
+impl TurnRateLaw for GvfLaw<'_> {
+    fn update_and_evaluate(
+        &self,
+        t: f64,
+        state: &VehicleState<f64>,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+    ) -> (bool, Evaluation<f64>) {
+        self.guidance.update_and_evaluate(t, state, latches, out)
+    }
+    fn evaluate(
+        &self,
+        t: f64,
+        state: &VehicleState<f64>,
+        latches: &[Latch],
+        out: &mut [ObstacleEval<f64>],
+    ) -> Evaluation<f64> {
+        self.guidance.evaluate(t, state, latches, out)
+    }
+    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[Latch]) -> f64 {
+        self.guidance.rate(t, state, latches)
+    }
+    fn assumed_wind(&self) -> Vec2<f64> {
+        self.guidance.wind()
+    }
+    fn with_wind(&self, wind: Vec2<f64>) -> Self {
+        Self::new(self.scenario, self.vehicle, wind)
+    }
+}
+
+/// Gaussian noise on what the law sees at a tick: standard deviations of the position (each
+/// axis, m), the heading (rad) and the wind estimate (each axis, m/s).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Noise {
+    /// σ of each position axis, m.
+    pub position: f64,
+    /// σ of the heading, rad.
+    pub heading: f64,
+    /// σ of each axis of the wind estimate, m/s.
+    pub wind: f64,
+}
+
+/// A standard normal draw (Box–Muller on two uniform draws).
+pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
+    let u1: f64 = 1.0 - rng.random::<f64>(); // in (0, 1]: ln is finite
+    let u2: f64 = rng.random::<f64>();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+/// The random generator of one vehicle's `kind` of randomness (0: sensor noise, 1: turbulence)
+/// in a run of `seed`, stream `stream` (a sweep's run index): independent of the other
+/// vehicles, of the other kind and of how runs are split over threads.
+pub fn generator(seed: u64, stream: u64, vehicle: usize, kind: u64) -> ChaCha8Rng {
+    let mut key = [0u8; 32];
+    key[..8].copy_from_slice(&seed.to_le_bytes());
+    key[8..16].copy_from_slice(&(vehicle as u64).to_le_bytes());
+    key[16..24].copy_from_slice(&kind.to_le_bytes());
+    let mut rng = ChaCha8Rng::from_seed(key);
+    rng.set_stream(stream);
+    rng
+}
+
+/// Dryden turbulence (MIL-F-8785C, MIL-HDBK-1797) in the horizontal plane, frozen and flown
+/// through at airspeed `u`: the longitudinal gust `u_g` (along the heading) with the spectrum of
+/// `σ √(2L/(πu)) / (1 + (L/u) s)`, the lateral `v_g` of `σ √(L/(πu)) (1 + √3 (L/u) s) /
+/// (1 + (L/u) s)²`. Discretised at `dt`: `u_g` exactly (a first-order Gauss–Markov process,
+/// `x' = a x + σ √(1 − a²) n`, `a = e^(−u dt / L)`), `v_g` as two such cascaded poles and their
+/// zero (`y = √3 x₁ + (1 − √3) x₂`) scaled to the variance `σ²` of the discrete process.
+#[derive(Clone, Debug)]
+pub struct Dryden {
+    sigma: f64,
+    a: f64,
+    /// `σ √(1 − a²)`.
+    drive: f64,
+    /// Scale of the lateral output to variance `σ²`.
+    lateral_scale: f64,
+    u: f64,
+    x1: f64,
+    x2: f64,
+    rng: ChaCha8Rng,
+}
+
+/// `√3`.
+const SQRT_3: f64 = 1.732_050_807_568_877_2;
+
+impl Dryden {
+    /// Turbulence of intensity `sigma` (m/s) and scale length `length` (m) flown through at
+    /// `speed` (m/s), sampled every `dt` (s), drawn from `rng`; starts from a stationary draw.
+    pub fn new(sigma: f64, length: f64, speed: f64, dt: f64, mut rng: ChaCha8Rng) -> Self {
+        let a = (-speed * dt / length).exp();
+        let drive = (1.0 - a * a).sqrt();
+        // Stationary covariance of x1' = a x1 + b n, x2' = a x2 + (1 − a) x1 with b = √(1 − a²)
+        // (so var x1 = 1).
+        let p11 = 1.0;
+        let p12 = a * p11 / (1.0 + a);
+        let p22 = (2.0 * a * (1.0 - a) * p12 + (1.0 - a) * (1.0 - a) * p11) / (1.0 - a * a);
+        let c = 1.0 - SQRT_3;
+        let var = 3.0 * p11 + 2.0 * SQRT_3 * c * p12 + c * c * p22;
+        // A stationary start: x1, x2 jointly Gaussian with that covariance (Cholesky).
+        let (l11, l21) = (1.0, p12);
+        let l22 = (p22 - l21 * l21).max(0.0).sqrt();
+        let (n1, n2) = (gaussian(&mut rng), gaussian(&mut rng));
+        let u = gaussian(&mut rng);
+        Self {
+            sigma,
+            a,
+            drive,
+            lateral_scale: sigma / var.sqrt(),
+            u,
+            x1: l11 * n1,
+            x2: l21 * n1 + l22 * n2,
+            rng,
+        }
+    }
+
+    /// The gust now, in the body axes `(along, across)` the heading, m/s.
+    pub fn body(&self) -> (f64, f64) {
+        (
+            self.sigma * self.u,
+            self.lateral_scale * (SQRT_3 * self.x1 + (1.0 - SQRT_3) * self.x2),
+        )
+    }
+
+    /// The gust now in the fixed frame for the heading `psi`, m/s.
+    pub fn gust(&self, psi: f64) -> Vec2<f64> {
+        let (along, across) = self.body();
+        let (s, c) = psi.sin_cos();
+        Vec2::new(along * c - across * s, along * s + across * c)
+    }
+
+    /// Advances one sample.
+    pub fn advance(&mut self) {
+        let a = self.a;
+        self.u = a * self.u + self.drive * gaussian(&mut self.rng);
+        let x1 = self.x1;
+        self.x1 = a * x1 + self.drive * gaussian(&mut self.rng);
+        self.x2 = a * self.x2 + (1.0 - a) * x1;
+    }
+}
+
+/// The digital loop: `guidance_rate` as whole steps per tick, `latency` as whole steps.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sampling {
+    /// Steps between two ticks (`max(1, round(1 / (guidance_rate dt)))`).
+    pub every: usize,
+    /// Steps between a tick and its command's application (`round(latency / dt)`).
+    pub delay: usize,
+    /// Noise on what the law sees.
+    pub noise: Noise,
+}
+
+/// The command in force: the evaluation it came from (its rate and flags).
+#[derive(Clone, Copy, Debug, Default)]
+struct Command {
+    rate: f64,
+    rate_unlimited: f64,
+    saturated: bool,
+}
+
+/// One vehicle in the loop: its plant, its state, and the loop's own state (the held command,
+/// the commands under way, the noise and turbulence generators).
+#[derive(Clone, Debug)]
+pub struct Autopilot {
+    plant: Plant,
+    speed: f64,
+    wind: Vec2<f64>,
+    sampling: Option<Sampling>,
+    noise_rng: ChaCha8Rng,
+    turbulence: Option<Dryden>,
+    pending: VecDeque<(usize, Command)>,
+    held: Command,
+    steps: usize,
+    /// The state now.
+    pub state: PlantState,
+}
+
+/// What one step did: the evaluation to record (at the state of the step's start, its rate
+/// the command applied) and the state reached.
+#[derive(Clone, Copy, Debug)]
+pub struct Stepped {
+    /// The law's evaluation at the step's start (its `rate`: the command in force).
+    pub evaluation: Evaluation<f64>,
+    /// The state at the step's start.
+    pub from: PlantState,
+    /// The state at its end.
+    pub to: PlantState,
+}
+
+impl Autopilot {
+    /// The loop of a vehicle of model `plant`, airspeed `speed`, in the constant wind `wind`,
+    /// from `state`; `sampling` for a digital loop, `noise_rng` for its noise, `turbulence`.
+    pub fn new(
+        plant: Plant,
+        speed: f64,
+        wind: Vec2<f64>,
+        state: PlantState,
+        sampling: Option<Sampling>,
+        noise_rng: ChaCha8Rng,
+        turbulence: Option<Dryden>,
+    ) -> Self {
+        Self {
+            plant,
+            speed,
+            wind,
+            sampling,
+            noise_rng,
+            turbulence,
+            pending: VecDeque::new(),
+            held: Command::default(),
+            steps: 0,
+            state,
+        }
+    }
+
+    /// The model.
+    pub fn plant(&self) -> &Plant {
+        &self.plant
+    }
+
+    /// The true wind over the next step: the constant wind plus the gust at the heading now.
+    pub fn true_wind(&self) -> Vec2<f64> {
+        match &self.turbulence {
+            Some(d) => self.wind + d.gust(self.state.pose.heading),
+            None => self.wind,
+        }
+    }
+
+    /// Sets the state (the loop's held command and pending commands are kept).
+    pub fn set_state(&mut self, state: PlantState) {
+        self.state = state;
+    }
+
+    /// Advances one step `dt` from time `t` under `law` (its discrete state `latches`, the
+    /// obstacles' parts `out` filled for recording); `rate` replaces the law's command over the
+    /// whole step when given (the plant's input `r_c`).
+    pub fn step<L: TurnRateLaw>(
+        &mut self,
+        law: &L,
+        t: f64,
+        dt: f64,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+        rate: Option<f64>,
+    ) -> Stepped {
+        let from = self.state;
+        let wind = self.true_wind();
+        let k = self.steps;
+        self.steps += 1;
+        let (evaluation, to) = match self.sampling {
+            None => self.continuous(law, t, dt, wind, latches, out, rate),
+            Some(sampling) => {
+                let mut switched = false;
+                if k.is_multiple_of(sampling.every) {
+                    let sensed = self.sense(sampling.noise);
+                    let seen = if sampling.noise.wind > 0.0 {
+                        let n = sampling.noise.wind;
+                        let w = Vec2::new(
+                            n * gaussian(&mut self.noise_rng),
+                            n * gaussian(&mut self.noise_rng),
+                        );
+                        law.with_wind(law.assumed_wind() + w)
+                            .update_and_evaluate(t, &sensed, latches, out)
+                    } else {
+                        law.update_and_evaluate(t, &sensed, latches, out)
+                    };
+                    switched = seen.0;
+                    let e = seen.1;
+                    self.pending.push_back((
+                        k + sampling.delay,
+                        Command {
+                            rate: e.rate,
+                            rate_unlimited: e.rate_unlimited,
+                            saturated: e.flags.saturated,
+                        },
+                    ));
+                }
+                while let Some(&(at, c)) = self.pending.front()
+                    && at <= k
+                {
+                    self.held = c;
+                    self.pending.pop_front();
+                }
+                let mut ev = law.evaluate(t, &from.pose, latches, out);
+                ev.flags.switched = switched;
+                let c = match rate {
+                    Some(r) => Command {
+                        rate: r,
+                        rate_unlimited: r,
+                        saturated: false,
+                    },
+                    None => self.held,
+                };
+                ev.rate = c.rate;
+                ev.rate_unlimited = c.rate_unlimited;
+                ev.flags.saturated = c.saturated;
+                let to = self
+                    .plant
+                    .rk4_step(self.speed, wind, t, dt, &from, |_, _| c.rate);
+                (ev, to)
+            }
+        };
+        if let Some(d) = &mut self.turbulence {
+            d.advance();
+        }
+        self.state = to;
+        Stepped {
+            evaluation,
+            from,
+            to,
+        }
+    }
+
+    /// The continuous loop: the law at every RK4 stage (the core's unicycle step, bit for bit,
+    /// for the ideal vehicle).
+    #[allow(clippy::too_many_arguments)]
+    fn continuous<L: TurnRateLaw>(
+        &self,
+        law: &L,
+        t: f64,
+        dt: f64,
+        wind: Vec2<f64>,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+        rate: Option<f64>,
+    ) -> (Evaluation<f64>, PlantState) {
+        let from = self.state;
+        let (switched, mut ev) = law.update_and_evaluate(t, &from.pose, latches, out);
+        ev.flags.switched = switched;
+        if let Some(r) = rate {
+            ev.rate = r;
+        }
+        let latches = &*latches;
+        let mut first = Some(ev.rate);
+        let control = |tau: f64, s: &VehicleState<f64>| match (rate, first.take()) {
+            (Some(r), _) => r,
+            (None, Some(r)) => r,
+            (None, None) => law.rate(tau, s, latches),
+        };
+        let to = if self.plant == Plant::Unicycle {
+            let pose = Unicycle {
+                speed: self.speed,
+                wind,
+            }
+            .rk4_step(t, dt, &from.pose, control);
+            PlantState {
+                pose,
+                internal: 0.0,
+            }
+        } else {
+            self.plant.rk4_step(self.speed, wind, t, dt, &from, control)
+        };
+        (ev, to)
+    }
+
+    /// The state the law sees at a tick: the pose with Gaussian noise.
+    fn sense(&mut self, noise: Noise) -> VehicleState<f64> {
+        let mut pose = self.state.pose;
+        if noise.position > 0.0 {
+            pose.position += Vec2::new(
+                noise.position * gaussian(&mut self.noise_rng),
+                noise.position * gaussian(&mut self.noise_rng),
+            );
+        }
+        if noise.heading > 0.0 {
+            pose.heading = gvf_core::math::wrap_angle(
+                pose.heading + noise.heading * gaussian(&mut self.noise_rng),
+            );
+        }
+        pose
+    }
+}

@@ -84,9 +84,15 @@ fn one_line(s: &Summary) -> String {
     )
 }
 
+/// Reads the sweep file at `path` (its `base` relative to the file).
+fn load(path: &Path) -> Result<Sweep, ExitCode> {
+    let dir = path.parent().unwrap_or(Path::new("."));
+    crate::load(path, |text| Sweep::from_toml_in(text, dir))
+}
+
 /// `gvf-cli check` of a file with a `[sweep]` table: every run validated, none run.
 pub(crate) fn check(path: &Path) -> Result<ExitCode, ExitCode> {
-    let sweep = crate::load(path, Sweep::from_toml)?;
+    let sweep = load(path)?;
     let invalid = |e: gvf_sim::ScenarioError| error(2, format_args!("{}: {e}", path.display()));
     // Every run is valid or the first invalid one is named; the scenario of run 0 stands for
     // the rest in the description.
@@ -108,7 +114,7 @@ pub(crate) fn check(path: &Path) -> Result<ExitCode, ExitCode> {
 
 /// Runs the sweep.
 pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
-    let sweep = crate::load(&a.file, Sweep::from_toml)?;
+    let sweep = load(&a.file)?;
     let format = a.plot.as_deref().map(Format::parse).transpose();
     let plot = a.plot.as_deref().zip(format.map_err(|e| error(2, e))?);
     // Bad output paths are refused before any work (the sweep file itself, twice the same

@@ -2,6 +2,7 @@
 //! index range, the GIL released, interruptible by Ctrl-C, as NumPy columns; and
 //! [`interruptible`], which `Scenario.run` uses too.
 
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, mpsc};
 use std::time::Duration;
@@ -91,15 +92,18 @@ pub(crate) struct PySweep {
 
 #[pymethods]
 impl PySweep {
-    /// Parses a sweep from TOML text (a scenario with a `[sweep]` table).
+    /// Parses a sweep from TOML text (a scenario with a `[sweep]` table); its `base` is found
+    /// relative to `base_dir` (the working directory when `None`).
     #[new]
-    fn new(py: Python<'_>, text: String) -> PyResult<Self> {
+    #[pyo3(signature = (text, base_dir=None))]
+    fn new(py: Python<'_>, text: String, base_dir: Option<PathBuf>) -> PyResult<Self> {
+        let dir = base_dir.unwrap_or_else(|| PathBuf::from("."));
         let inner = py
-            .detach(|| Sweep::from_toml(&text))
+            .detach(|| Sweep::from_toml_in(&text, &dir))
             .map_err(|e| scenario_error(&e))?;
         Ok(Self {
+            text: inner.text().to_string(),
             inner: Arc::new(inner),
-            text,
         })
     }
 
@@ -120,7 +124,7 @@ impl PySweep {
         toml::to_string(&value).map_err(|e| scenario_error(&ScenarioError::new("", e.to_string())))
     }
 
-    /// The TOML text it was made from.
+    /// The TOML text it was made from, its `base` merged in (so that it needs no other file).
     #[getter]
     fn text(&self) -> &str {
         &self.text
@@ -130,7 +134,7 @@ impl PySweep {
         self.inner.len() as usize
     }
 
-    /// The varied keys.
+    /// The varied entries' columns: each entry's `name` or its one key.
     #[getter]
     fn keys(&self) -> Vec<String> {
         self.inner.keys().iter().map(|k| (*k).to_string()).collect()

@@ -648,17 +648,17 @@ class _Sweep:
     """The engine under ``gvf.Sweep`` (``gvf/sweep.py``): a scenario with a ``[sweep]`` table,
     its runs over an index range with the GIL released, interruptible by Ctrl-C."""
 
-    def __new__(cls, text: str) -> Self: ...
+    def __new__(cls, text: str, base_dir: Optional[str] = None) -> Self: ...
     @staticmethod
     def dict_to_toml(d: Any) -> str:
         """The TOML text of a dict with the structure of the file (``sweep`` included)."""
     @property
     def text(self) -> str:
-        """The TOML text it was made from."""
+        """The TOML text it was made from, its ``base`` merged in (so that it needs no other file)."""
     def __len__(self) -> int: ...
     @property
     def keys(self) -> List[str]:
-        """The varied keys."""
+        """The varied entries' columns: each entry's ``name`` or its one key."""
     @property
     def columns(self) -> List[Tuple[str, str]]:
         """``(name, kind)`` of every column, kind one of ``float``, ``int``, ``bool``, ``str``."""

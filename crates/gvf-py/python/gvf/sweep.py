@@ -112,24 +112,30 @@ class Sweep:
 
     @staticmethod
     def from_toml(source: Union[str, "os.PathLike[str]"]) -> "Sweep":
-        """A sweep from a TOML file (a path) or TOML text."""
+        """A sweep from a TOML file (a path; its ``base`` is found relative to the file) or
+        TOML text (its ``base`` relative to the working directory)."""
         text = os.fspath(source)
+        base_dir = None
         if "\n" not in text and os.path.isfile(text):
+            base_dir = os.path.dirname(os.path.abspath(text))
             with open(text, encoding="utf-8") as f:
                 text = f.read()
-        return Sweep(_Sweep(text))
+        return Sweep(_Sweep(text, base_dir))
 
     @staticmethod
-    def from_dict(d: Dict[str, Any]) -> "Sweep":
-        """A sweep from a dict with the structure of the file, ``"sweep"`` included."""
-        return Sweep(_Sweep(_Sweep.dict_to_toml(d)))
+    def from_dict(
+        d: Dict[str, Any], base_dir: Optional[Union[str, "os.PathLike[str]"]] = None
+    ) -> "Sweep":
+        """A sweep from a dict with the structure of the file, ``"sweep"`` included; its
+        ``"base"`` is found relative to ``base_dir`` (the working directory when ``None``)."""
+        return Sweep(_Sweep(_Sweep.dict_to_toml(d), None if base_dir is None else os.fspath(base_dir)))
 
     def __len__(self) -> int:
         return len(self._inner)
 
     @property
     def keys(self) -> List[str]:
-        """The varied keys (the table's columns after ``index``)."""
+        """The varied entries' columns (after ``index``): each entry's ``name`` or its key."""
         return self._inner.keys
 
     @property
@@ -139,7 +145,7 @@ class Sweep:
 
     @property
     def text(self) -> str:
-        """The TOML text of the sweep."""
+        """The TOML text of the sweep, its ``base`` merged in."""
         return self._inner.text
 
     def scenario(self, i: int) -> Scenario:

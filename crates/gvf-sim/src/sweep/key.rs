@@ -1,5 +1,6 @@
-//! Key paths as errors name them (`obstacles[0].reactive_radius`, `wind.velocity[1]`), and
-//! setting one in a TOML document without disturbing the rest of it.
+//! Key paths as errors name them (`obstacles[0].reactive_radius`, `wind.velocity[1]`), the
+//! wildcard `obstacles[*].circulation` that stands for every entry, and setting or removing one
+//! in a TOML document without disturbing the rest of it.
 
 use std::fmt::Write as _;
 
@@ -14,6 +15,8 @@ enum Step {
     Key(String),
     /// An index into an array (or array of tables).
     Index(usize),
+    /// `[*]`: every index (only before [`KeyPath::expand`]).
+    Each,
 }
 
 /// A parsed key path.
@@ -24,7 +27,7 @@ pub(crate) struct KeyPath {
 }
 
 impl KeyPath {
-    /// Parses `a.b[0].c[1]`: keys are letters, digits and `_`; indices are decimal.
+    /// Parses `a.b[0].c[1]`: keys are letters, digits and `_`; indices are decimal or `*`.
     pub(crate) fn parse(text: &str) -> Result<Self, String> {
         let bad = |why: &str| Err(format!("{text:?} is not a key path ({why})"));
         let mut steps = Vec::new();
@@ -36,12 +39,16 @@ impl KeyPath {
             steps.push(Step::Key(name.to_string()));
             while !rest.is_empty() {
                 let Some((i, tail)) = rest.strip_prefix('[').and_then(|r| r.split_once(']')) else {
-                    return bad("an index is written [N]");
+                    return bad("an index is written [N] or [*]");
                 };
-                let Ok(i) = i.parse::<usize>() else {
-                    return bad("an index is a whole number >= 0");
-                };
-                steps.push(Step::Index(i));
+                if i == "*" {
+                    steps.push(Step::Each);
+                } else {
+                    let Ok(i) = i.parse::<usize>() else {
+                        return bad("an index is a whole number >= 0 or *");
+                    };
+                    steps.push(Step::Index(i));
+                }
                 rest = tail;
             }
         }
@@ -54,6 +61,42 @@ impl KeyPath {
     /// The path as written.
     pub(crate) fn as_str(&self) -> &str {
         &self.text
+    }
+
+    /// The paths without wildcards that this one stands for in `doc`, in index order: `[*]`
+    /// takes every entry of the array found there (the keys below it need not exist yet). An
+    /// error says where the array is missing, is not an array or is empty.
+    pub(crate) fn expand(&self, doc: &DocumentMut) -> Result<Vec<Self>, String> {
+        let mut out = Vec::new();
+        expand(doc.as_item(), &self.steps, &mut Vec::new(), &mut out)?;
+        Ok(out)
+    }
+
+    /// Removes the key from `doc` (nothing to do when it is not there); an array's entry cannot
+    /// be removed.
+    pub(crate) fn unset(&self, doc: &mut DocumentMut) -> Result<(), String> {
+        let (Step::Key(k), parent) = self.steps.split_last().expect("a path has a step") else {
+            return Err(format!(
+                "{} is an entry of an array; only a key can be unset",
+                self.text
+            ));
+        };
+        let mut item: &mut Item = doc.as_item_mut();
+        for step in parent {
+            let next = match step {
+                Step::Key(k) => item.get_mut(k.as_str()),
+                Step::Index(i) => item.get_mut(*i),
+                Step::Each => unreachable!("expanded at load"),
+            };
+            match next {
+                Some(next) => item = next,
+                None => return Ok(()),
+            }
+        }
+        if let Some(table) = item.as_table_like_mut() {
+            table.remove(k);
+        }
+        Ok(())
     }
 
     /// Sets the key in `doc` to `value`, creating missing tables and keys (the scenario's own
@@ -101,6 +144,7 @@ impl KeyPath {
                     let _ = write!(here, "[{i}]");
                     item.get_mut(*i).expect("index checked above")
                 }
+                Step::Each => unreachable!("expanded at load"),
             };
         }
         if item.is_table_like() || item.is_array_of_tables() {
@@ -109,4 +153,73 @@ impl KeyPath {
         *item = Item::Value(value);
         Ok(())
     }
+}
+
+/// The text of `steps`.
+fn text(steps: &[Step]) -> String {
+    let mut s = String::new();
+    for step in steps {
+        let _ = match step {
+            Step::Key(k) if s.is_empty() => write!(s, "{k}"),
+            Step::Key(k) => write!(s, ".{k}"),
+            Step::Index(i) => write!(s, "[{i}]"),
+            Step::Each => write!(s, "[*]"),
+        };
+    }
+    s
+}
+
+/// [`KeyPath::expand`] below `item` (`None`: not in the document), `done` the steps taken.
+fn expand(
+    item: &Item,
+    rest: &[Step],
+    done: &mut Vec<Step>,
+    out: &mut Vec<KeyPath>,
+) -> Result<(), String> {
+    let Some((step, tail)) = rest.split_first() else {
+        out.push(KeyPath {
+            text: text(done),
+            steps: done.clone(),
+        });
+        return Ok(());
+    };
+    if !tail.contains(&Step::Each) && *step != Step::Each {
+        // No wildcard left: the rest is taken as written (`set` checks it).
+        let mut steps = done.clone();
+        steps.extend_from_slice(rest);
+        out.push(KeyPath {
+            text: text(&steps),
+            steps,
+        });
+        return Ok(());
+    }
+    let next = match step {
+        Step::Key(k) => item.get(k.as_str()),
+        Step::Index(i) => item.get(*i),
+        Step::Each => {
+            let here = text(done);
+            let len = match item {
+                Item::ArrayOfTables(a) => a.len(),
+                Item::Value(Value::Array(a)) => a.len(),
+                Item::None => return Err(format!("{here} is not in the file")),
+                _ => return Err(format!("{here} is not an array, so [*] matches nothing")),
+            };
+            if len == 0 {
+                return Err(format!("{here} is empty, so [*] matches nothing"));
+            }
+            for i in 0..len {
+                done.push(Step::Index(i));
+                expand(item.get(i).expect("in range"), tail, done, out)?;
+                done.pop();
+            }
+            return Ok(());
+        }
+    };
+    done.push(step.clone());
+    let r = match next {
+        Some(next) => expand(next, tail, done, out),
+        None => expand(&Item::None, tail, done, out),
+    };
+    done.pop();
+    r
 }

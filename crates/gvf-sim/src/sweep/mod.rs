@@ -4,12 +4,14 @@
 //! becomes one [`Row`] of the table.
 
 mod avoidable;
+mod base;
 mod key;
 mod spec;
 mod summary;
 mod table;
 
 use std::ops::Range;
+use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use rand::SeedableRng as _;
@@ -36,10 +38,12 @@ pub const CHUNK: u64 = 512;
 #[derive(Clone, Debug)]
 pub struct Sweep {
     base: DocumentMut,
+    text: String,
     axes: Vec<Axis>,
     mode: Mode,
     seed: u64,
     runs: u64,
+    variants: u64,
     name: String,
     obstacles: Vec<String>,
 }
@@ -52,11 +56,17 @@ struct SweepTable {
 
 impl Sweep {
     /// Parses a scenario file with a `[sweep]` table and checks the sweep and its base scenario
-    /// (not yet every run: see [`Sweep::validate`]).
+    /// (not yet every run: see [`Sweep::validate`]); a `base` file is found relative to the
+    /// working directory.
     pub fn from_toml(text: &str) -> Result<Self, ScenarioError> {
-        let mut base: DocumentMut = text
-            .parse()
-            .map_err(|e: toml_edit::TomlError| ScenarioError::new("", one_line(e.message())))?;
+        Self::from_toml_in(text, Path::new("."))
+    }
+
+    /// [`Sweep::from_toml`] of the text of a file in `dir`: its `base` is found relative to
+    /// `dir`.
+    pub fn from_toml_in(text: &str, dir: &Path) -> Result<Self, ScenarioError> {
+        let mut base = base::resolve(text, dir)?;
+        let resolved = base.to_string();
         let Some(item) = base.remove("sweep") else {
             return Err(ScenarioError::new(
                 "sweep",
@@ -79,21 +89,50 @@ impl Sweep {
                 ),
             ));
         }
-        let axes = spec.axes("vehicles[0]")?;
-        let runs = spec.runs(&axes)?;
+        let axes = spec.axes("vehicles[0]", &base)?;
+        let (runs, variants) = spec.runs(&axes)?;
         let sweep = Self {
             base,
+            text: resolved,
             axes,
             mode: spec.mode,
             seed: spec.seed.unwrap_or(0),
             runs,
+            variants,
             name: scenario.name().to_string(),
             obstacles: scenario.obstacle_names().to_vec(),
         };
-        // Each key must be settable (an index in range, not a table), which does not depend on
-        // the values; the values are checked with every run.
-        sweep.document(0)?;
+        sweep.check_keys()?;
         Ok(sweep)
+    }
+
+    /// Each key can be set (an index in range, not a table) and, where a value unsets it,
+    /// removed, which does not depend on the values; the values are checked with every run.
+    fn check_keys(&self) -> Result<(), ScenarioError> {
+        for a in &self.axes {
+            let levels: Vec<Level> = match a.len() {
+                Some(n) => (0..n).map(|j| a.at(j)).collect(),
+                None => vec![Level::Float(0.0)],
+            };
+            let (unset, set) = (
+                levels.contains(&Level::Unset),
+                levels.iter().find(|l| **l != Level::Unset),
+            );
+            for key in &a.keys {
+                let mut doc = self.base.clone();
+                let mut r = set.map_or(Ok(()), |l| key.set(&mut doc, l.to_toml()));
+                if unset {
+                    r = r.and_then(|()| key.unset(&mut doc));
+                }
+                r.map_err(|m| ScenarioError::new(key.as_str(), format!("cannot be varied: {m}")))?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The file's text with its `base` merged in (what a worker needs to rebuild it).
+    pub fn text(&self) -> &str {
+        &self.text
     }
 
     /// Whether `text` is TOML with a `[sweep]` table (what [`Sweep::from_toml`] reads).
@@ -127,9 +166,17 @@ impl Sweep {
         (self.mode == Mode::Random).then_some(self.seed)
     }
 
-    /// The varied keys, in the order of the columns.
+    /// The varied entries' columns, in order: each entry's `name` or its one key.
     pub fn keys(&self) -> Vec<&str> {
-        self.axes.iter().map(|a| a.key.as_str()).collect()
+        self.axes.iter().map(|a| a.name.as_str()).collect()
+    }
+
+    /// The number of variants each random draw is run with (1 in a grid, whose every run is one).
+    pub fn variants(&self) -> u64 {
+        match self.mode {
+            Mode::Grid => 1,
+            Mode::Random => self.variants,
+        }
     }
 
     /// The obstacles' names.
@@ -137,26 +184,25 @@ impl Sweep {
         &self.obstacles
     }
 
-    /// The values run `i` gives the varied keys.
+    /// The values run `i` gives the varied entries: draw `i / V` (random) with variant `i % V`
+    /// (the crossed entries, the last fastest), `V` the number of variants.
     pub fn levels(&self, i: u64) -> Vec<Level> {
         assert!(i < self.runs, "run {i} of a sweep of {}", self.runs);
-        match self.mode {
-            Mode::Grid => {
-                let mut rest = i;
-                let mut out = vec![Level::Int(0); self.axes.len()];
-                for (k, a) in self.axes.iter().enumerate().rev() {
-                    let n = a.len().expect("grid axes are finite");
-                    out[k] = a.at(rest % n);
-                    rest /= n;
-                }
-                out
-            }
-            Mode::Random => {
-                let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
-                rng.set_stream(i);
-                self.axes.iter().map(|a| a.draw(&mut rng)).collect()
+        let (draw, mut rest) = (i / self.variants, i % self.variants);
+        let mut out = vec![Level::Unset; self.axes.len()];
+        for (k, a) in self.axes.iter().enumerate().rev().filter(|(_, a)| !a.drawn) {
+            let n = a.len().expect("crossed axes are finite");
+            out[k] = a.at(rest % n);
+            rest /= n;
+        }
+        if self.mode == Mode::Random {
+            let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+            rng.set_stream(draw);
+            for (k, a) in self.axes.iter().enumerate().filter(|(_, a)| a.drawn) {
+                out[k] = a.draw(&mut rng);
             }
         }
+        out
     }
 
     /// `key = value, ...` of run `i`, as errors show it.
@@ -164,7 +210,7 @@ impl Sweep {
         self.axes
             .iter()
             .zip(self.levels(i))
-            .map(|(a, l)| format!("{} = {l}", a.key.as_str()))
+            .map(|(a, l)| format!("{} = {l}", a.name))
             .collect::<Vec<_>>()
             .join(", ")
     }
@@ -173,9 +219,13 @@ impl Sweep {
     fn document(&self, i: u64) -> Result<DocumentMut, ScenarioError> {
         let mut doc = self.base.clone();
         for (a, l) in self.axes.iter().zip(self.levels(i)) {
-            a.key.set(&mut doc, l.to_toml()).map_err(|m| {
-                ScenarioError::new(a.key.as_str(), format!("cannot be varied: {m}"))
-            })?;
+            for key in &a.keys {
+                match &l {
+                    Level::Unset => key.unset(&mut doc),
+                    l => key.set(&mut doc, l.to_toml()),
+                }
+                .map_err(|m| ScenarioError::new(key.as_str(), format!("cannot be varied: {m}")))?;
+            }
         }
         Ok(doc)
     }
@@ -227,7 +277,12 @@ impl Sweep {
 
     /// The columns of the table.
     pub fn columns(&self) -> Vec<Column> {
-        table::columns(&self.keys(), &self.levels(0), self.obstacles.len())
+        let axes: Vec<(&str, Kind)> = self
+            .axes
+            .iter()
+            .map(|a| (a.name.as_str(), a.kind()))
+            .collect();
+        table::columns(&axes, self.obstacles.len())
     }
 
     /// Validates every run (on the current rayon pool); the error is that of the first invalid
@@ -313,11 +368,7 @@ impl Sweep {
                 .enumerate()
                 .filter_map(|(i, a)| {
                     let n = a.len().filter(|&n| n as usize <= MAX_GROUPS)?;
-                    Some((
-                        i,
-                        a.key.as_str().to_string(),
-                        (0..n).map(|j| a.at(j)).collect(),
-                    ))
+                    Some((i, a.name.clone(), (0..n).map(|j| a.at(j)).collect()))
                 })
                 .collect(),
         )

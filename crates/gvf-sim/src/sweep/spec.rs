@@ -4,8 +4,10 @@
 use rand::Rng as _;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+use toml_edit::DocumentMut;
 
 use super::key::KeyPath;
+use super::table::{Cell, Kind};
 use crate::ScenarioError;
 use crate::error::ensure;
 
@@ -19,8 +21,11 @@ pub enum Mode {
     /// The Cartesian product of every axis (the last one varies fastest).
     #[default]
     Grid,
-    /// `samples` independent draws, run `i` from stream `i` of a ChaCha8 generator seeded with
-    /// `seed`, so a run's values do not depend on how the runs are split.
+    /// `samples` independent draws of the start and of the `uniform` keys, draw `s` from
+    /// stream `s` of a ChaCha8 generator seeded with `seed`, so that a run's values do not
+    /// depend on how the runs are split; each draw is run for every combination of the keys
+    /// with a list or a range of values (the variants, as a grid): run `i` is draw `i / V`
+    /// with variant `i % V`, `V` the number of variants.
     Random,
 }
 
@@ -64,7 +69,9 @@ enum HeadingSpec {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct VarySpec {
-    key: String,
+    key: Option<String>,
+    keys: Option<Vec<String>>,
+    name: Option<String>,
     values: Option<Vec<toml::Value>>,
     range: Option<Vec<f64>>,
     uniform: Option<Vec<f64>>,
@@ -82,6 +89,8 @@ pub enum Level {
     Str(String),
     /// A boolean.
     Bool(bool),
+    /// `{ unset = true }`: the key removed (its default, or none where it is optional).
+    Unset,
 }
 
 impl Level {
@@ -91,6 +100,7 @@ impl Level {
             Self::Int(i) => (*i).into(),
             Self::Str(s) => s.as_str().into(),
             Self::Bool(b) => (*b).into(),
+            Self::Unset => unreachable!("an unset key is removed, not set"),
         }
     }
 }
@@ -102,6 +112,7 @@ impl std::fmt::Display for Level {
             Self::Int(i) => write!(f, "{i}"),
             Self::Str(s) => write!(f, "{s:?}"),
             Self::Bool(b) => write!(f, "{b}"),
+            Self::Unset => write!(f, "unset"),
         }
     }
 }
@@ -117,11 +128,16 @@ pub(crate) enum Values {
     Uniform { lo: f64, hi: f64 },
 }
 
-/// One varied key.
+/// One varied entry: one or more keys given the same value.
 #[derive(Clone, Debug)]
 pub(crate) struct Axis {
-    pub(crate) key: KeyPath,
+    /// The column's name: `name`, or the one key as written.
+    pub(crate) name: String,
+    /// Every key it sets, wildcards expanded.
+    pub(crate) keys: Vec<KeyPath>,
     pub(crate) values: Values,
+    /// Drawn with the start in a random sweep (rather than crossed with every draw).
+    pub(crate) drawn: bool,
 }
 
 impl Axis {
@@ -138,12 +154,24 @@ impl Axis {
     pub(crate) fn at(&self, j: u64) -> Level {
         match &self.values {
             Values::List(v) => v[j as usize].clone(),
-            Values::Range { lo, hi, n } => Level::Float(if *n == 1 {
-                *lo
-            } else {
-                lo + (hi - lo) * j as f64 / (n - 1) as f64
+            // The ends exactly `lo` and `hi`.
+            Values::Range { lo, hi, n } => Level::Float(match j {
+                0 => *lo,
+                j if j + 1 == *n => *hi,
+                j => lo + (hi - lo) * j as f64 / (n - 1) as f64,
             }),
             Values::Uniform { .. } => unreachable!("grid sweeps have no uniform axes"),
+        }
+    }
+
+    /// The type of its column (an unset key is a number's `null`).
+    pub(crate) fn kind(&self) -> Kind {
+        match &self.values {
+            Values::List(v) => v
+                .iter()
+                .find(|l| **l != Level::Unset)
+                .map_or(Kind::Float, |l| Cell::from(l).kind()),
+            _ => Kind::Float,
         }
     }
 
@@ -153,6 +181,50 @@ impl Axis {
             Values::Uniform { lo, hi } => Level::Float(lo + (hi - lo) * rng.random::<f64>()),
             _ => self.at(rng.random_range(0..self.len().expect("finite axis"))),
         }
+    }
+}
+
+impl VarySpec {
+    /// The column's name and every key the entry sets (wildcards expanded in `doc`).
+    fn keys(&self, pre: &str, doc: &DocumentMut) -> Result<(String, Vec<KeyPath>), ScenarioError> {
+        let written: Vec<(String, &str)> = match (&self.key, &self.keys) {
+            (Some(k), None) => vec![(format!("{pre}.key"), k.as_str())],
+            (None, Some(ks)) => {
+                ensure(!ks.is_empty(), format!("{pre}.keys"), "must not be empty")?;
+                ks.iter()
+                    .enumerate()
+                    .map(|(j, k)| (format!("{pre}.keys[{j}]"), k.as_str()))
+                    .collect()
+            }
+            _ => {
+                return Err(ScenarioError::new(
+                    pre,
+                    "give exactly one of key = \"...\" and keys = [...]",
+                ));
+            }
+        };
+        let name = match (&self.name, written.as_slice()) {
+            (Some(n), _) => {
+                ensure(!n.is_empty(), format!("{pre}.name"), "must not be empty")?;
+                n.clone()
+            }
+            (None, [(_, k)]) => (*k).to_string(),
+            (None, _) => {
+                return Err(ScenarioError::new(
+                    format!("{pre}.name"),
+                    "required with more than one key (the table's column is named by it)",
+                ));
+            }
+        };
+        let mut keys = Vec::new();
+        for (at, k) in written {
+            let path = KeyPath::parse(k).map_err(|m| ScenarioError::new(&at, m))?;
+            keys.extend(
+                path.expand(doc)
+                    .map_err(|m| ScenarioError::new(&at, format!("{k}: {m}")))?,
+            );
+        }
+        Ok((name, keys))
     }
 }
 
@@ -213,27 +285,41 @@ fn level(key: &str, v: &toml::Value) -> Result<Level, ScenarioError> {
         toml::Value::Integer(i) => Level::Int(*i),
         toml::Value::String(s) => Level::Str(s.clone()),
         toml::Value::Boolean(b) => Level::Bool(*b),
+        toml::Value::Table(t)
+            if t.len() == 1 && t.get("unset") == Some(&toml::Value::Boolean(true)) =>
+        {
+            Level::Unset
+        }
         _ => {
             return Err(ScenarioError::new(
                 key,
-                format!("{v} is not a finite number, a string or a boolean"),
+                format!("{v} is not a finite number, a string, a boolean or {{ unset = true }}"),
             ));
         }
     })
 }
 
-/// The levels of a list share one type (whole numbers among numbers become numbers).
+/// The levels of a list share one type (whole numbers among numbers become numbers); an unset
+/// key stands only among numbers (its cell is a number's `null`).
 fn one_type(key: &str, mut v: Vec<Level>) -> Result<Vec<Level>, ScenarioError> {
-    if v.iter().any(|l| matches!(l, Level::Float(_))) {
+    let unset = v.contains(&Level::Unset);
+    let numbers = |l: &Level| matches!(l, Level::Float(_) | Level::Int(_) | Level::Unset);
+    ensure(
+        !unset || v.iter().all(numbers),
+        key,
+        "{ unset = true } stands only among numbers (a text or boolean key is given its default by writing it)",
+    )?;
+    if unset || v.iter().any(|l| matches!(l, Level::Float(_))) {
         for l in &mut v {
             if let Level::Int(i) = l {
                 *l = Level::Float(*i as f64);
             }
         }
     }
-    let same = v
+    let set: Vec<&Level> = v.iter().filter(|l| **l != Level::Unset).collect();
+    let same = set
         .windows(2)
-        .all(|w| std::mem::discriminant(&w[0]) == std::mem::discriminant(&w[1]));
+        .all(|w| std::mem::discriminant(w[0]) == std::mem::discriminant(w[1]));
     ensure(
         same,
         key,
@@ -244,19 +330,31 @@ fn one_type(key: &str, mut v: Vec<Level>) -> Result<Vec<Level>, ScenarioError> {
 
 impl SweepSpec {
     /// The axes, in order: start x, y, heading, then `vary` as written. `vehicle` is the key
-    /// prefix of the swept vehicle (`vehicles[0]`).
-    pub(crate) fn axes(&self, vehicle: &str) -> Result<Vec<Axis>, ScenarioError> {
+    /// prefix of the swept vehicle (`vehicles[0]`); `doc` is the scenario (for the wildcards).
+    pub(crate) fn axes(
+        &self,
+        vehicle: &str,
+        doc: &DocumentMut,
+    ) -> Result<Vec<Axis>, ScenarioError> {
         let mode = self.mode;
-        let mut axes = Vec::new();
-        let mut push = |key: String, values: Values| -> Result<(), ScenarioError> {
-            let key = KeyPath::parse(&key).map_err(|m| ScenarioError::new("sweep.vary", m))?;
-            ensure(
-                !axes.iter().any(|a: &Axis| a.key == key),
-                "sweep",
-                format!("{} is varied twice", key.as_str()),
-            )?;
-            axes.push(Axis { key, values });
+        let random = mode == Mode::Random;
+        let mut axes: Vec<Axis> = Vec::new();
+        let mut push = |axis: Axis| -> Result<(), ScenarioError> {
+            for k in &axis.keys {
+                let twice = axes.iter().flat_map(|a| &a.keys).any(|o| o == k);
+                ensure(!twice, "sweep", format!("{} is varied twice", k.as_str()))?;
+            }
+            axes.push(axis);
             Ok(())
+        };
+        let start = |key: String, values: Values| {
+            let path = KeyPath::parse(&key).expect("a well-formed start key");
+            Axis {
+                name: key,
+                keys: vec![path],
+                values,
+                drawn: random,
+            }
         };
         if let Some(s) = &self.start {
             for (axis, v, at) in [("x", &s.x, 0), ("y", &s.y, 1)] {
@@ -267,7 +365,7 @@ impl SweepSpec {
                         Mode::Grid => range(&key, v)?,
                         Mode::Random => uniform(&key, v, mode)?,
                     };
-                    push(format!("{vehicle}.position[{at}]"), values)?;
+                    push(start(format!("{vehicle}.position[{at}]"), values))?;
                 }
             }
             let key = "sweep.start.heading";
@@ -279,11 +377,7 @@ impl SweepSpec {
                     Some(Values::List(h.iter().map(|&x| Level::Float(x)).collect()))
                 }
                 Some(HeadingSpec::Word(w)) if w == "uniform" => {
-                    ensure(
-                        mode == Mode::Random,
-                        key,
-                        "\"uniform\" needs mode = \"random\"",
-                    )?;
+                    ensure(random, key, "\"uniform\" needs mode = \"random\"")?;
                     Some(Values::Uniform {
                         lo: -std::f64::consts::PI,
                         hi: std::f64::consts::PI,
@@ -297,12 +391,12 @@ impl SweepSpec {
                 }
             };
             if let Some(values) = values {
-                push(format!("{vehicle}.heading"), values)?;
+                push(start(format!("{vehicle}.heading"), values))?;
             }
         }
         for (i, v) in self.vary.iter().enumerate() {
             let pre = format!("sweep.vary[{i}]");
-            KeyPath::parse(&v.key).map_err(|m| ScenarioError::new(format!("{pre}.key"), m))?;
+            let (name, keys) = v.keys(&pre, doc)?;
             let values = match (&v.values, &v.range, &v.uniform) {
                 (Some(list), None, None) => {
                     let key = format!("{pre}.values");
@@ -323,20 +417,39 @@ impl SweepSpec {
                     ));
                 }
             };
-            push(v.key.clone(), values)
-                .map_err(|e| ScenarioError::new(format!("{pre}.key"), e.message))?;
+            let drawn = matches!(values, Values::Uniform { .. });
+            push(Axis {
+                name,
+                keys,
+                values,
+                drawn,
+            })
+            .map_err(|e| ScenarioError::new(format!("{pre}.key"), e.message))?;
         }
         ensure(
             !axes.is_empty(),
             "sweep",
             "varies nothing: add [sweep.start] or [[sweep.vary]]",
         )?;
+        ensure(
+            axes.iter().all(|a| a.name != "index"),
+            "sweep.vary",
+            "\"index\" is the table's first column; name the entry otherwise",
+        )?;
         Ok(axes)
     }
 
-    /// The number of runs.
-    pub(crate) fn runs(&self, axes: &[Axis]) -> Result<u64, ScenarioError> {
-        match self.mode {
+    /// The number of runs and of variants (the grid of the axes that are not drawn).
+    pub(crate) fn runs(&self, axes: &[Axis]) -> Result<(u64, u64), ScenarioError> {
+        let too_many = || ScenarioError::new("sweep", format!("more than {MAX_RUNS} runs"));
+        let mut variants: u64 = 1;
+        for a in axes.iter().filter(|a| !a.drawn) {
+            variants = variants
+                .checked_mul(a.len().expect("crossed axes are finite"))
+                .filter(|&n| n <= MAX_RUNS)
+                .ok_or_else(too_many)?;
+        }
+        let samples = match self.mode {
             Mode::Grid => {
                 let given = [("samples", self.samples), ("seed", self.seed)];
                 for (k, v) in given {
@@ -346,32 +459,29 @@ impl SweepSpec {
                         "only for mode = \"random\" (a grid runs every combination)",
                     )?;
                 }
-                let mut n: u64 = 1;
-                for a in axes {
-                    n = n
-                        .checked_mul(a.len().expect("grid axes are finite"))
-                        .filter(|&n| n <= MAX_RUNS)
-                        .ok_or_else(|| {
-                            ScenarioError::new(
-                                "sweep",
-                                format!("more than {MAX_RUNS} combinations"),
-                            )
-                        })?;
-                }
-                Ok(n)
+                1
             }
             Mode::Random => match self.samples {
-                None => Err(ScenarioError::new(
-                    "sweep.samples",
-                    "required for mode = \"random\"",
-                )),
-                Some(0) => Err(ScenarioError::new("sweep.samples", "must be at least 1")),
-                Some(n) if n > MAX_RUNS => Err(ScenarioError::new(
-                    "sweep.samples",
-                    format!("at most {MAX_RUNS}"),
-                )),
-                Some(n) => Ok(n),
+                None => {
+                    return Err(ScenarioError::new(
+                        "sweep.samples",
+                        "required for mode = \"random\"",
+                    ));
+                }
+                Some(0) => return Err(ScenarioError::new("sweep.samples", "must be at least 1")),
+                Some(n) if n > MAX_RUNS => {
+                    return Err(ScenarioError::new(
+                        "sweep.samples",
+                        format!("at most {MAX_RUNS}"),
+                    ));
+                }
+                Some(n) => n,
             },
-        }
+        };
+        let runs = samples
+            .checked_mul(variants)
+            .filter(|&n| n <= MAX_RUNS)
+            .ok_or_else(too_many)?;
+        Ok((runs, variants))
     }
 }

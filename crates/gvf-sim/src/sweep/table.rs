@@ -136,6 +136,7 @@ impl From<&Level> for Cell {
             Level::Int(i) => Self::Int(*i),
             Level::Str(s) => Self::Str(s.clone()),
             Level::Bool(b) => Self::Bool(*b),
+            Level::Unset => Self::Float(None),
         }
     }
 }
@@ -203,20 +204,19 @@ pub struct Column {
     pub kind: Kind,
 }
 
-/// The columns: `index`, one per axis (named by its key), `outcome`, the report's, then each
-/// obstacle's. `first` is any level set of the sweep (all share their types).
-pub(crate) fn columns(keys: &[&str], first: &[Level], n_obstacles: usize) -> Vec<Column> {
+/// The columns: `index`, one per axis (`axes`: its name and type), `outcome`, the report's,
+/// then each obstacle's.
+pub(crate) fn columns(axes: &[(&str, Kind)], n_obstacles: usize) -> Vec<Column> {
     let col = |name: String, cell: Cell| Column {
         name,
         kind: cell.kind(),
     };
     let (report, obstacle) = (VehicleReport::default(), ObstacleMetrics::default());
     let mut c = vec![col("index".into(), Cell::Int(0))];
-    c.extend(
-        keys.iter()
-            .zip(first)
-            .map(|(k, l)| col((*k).to_string(), l.into())),
-    );
+    c.extend(axes.iter().map(|&(k, kind)| Column {
+        name: k.to_string(),
+        kind,
+    }));
     c.push(col("outcome".into(), Cell::Str(String::new())));
     c.extend(
         VEHICLE

@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
-"""The acceptance table of the `hybrid` avoidance mode (README, "Hybrid avoidance, measured").
+"""The comparison table of the avoidance modes (docs/hybrid-avoidance.md).
 
-    scripts/hybrid-table.py [--run] DIR CAMPAIGN...
+    scripts/hybrid-table.py [--run] DIR SWEEP...
 
-CAMPAIGN is case1-grid, case1-random, case2-starts, crossing or overlap. For each, without and
-with a turn-rate limit, the sweep files `scenarios/sweeps/hybrid-CAMPAIGN[-limited][-ccw|-auto].toml`
-(every obstacle `ccw`, `auto`, `hybrid`; case 2 without a limit takes `case2-starts-ccw.toml`
-and `case2-starts-auto.toml`) are read from `DIR/NAME.csv`, the tables of
-`gvf-cli sweep FILE --out DIR/NAME.csv --summary DIR/NAME.json`. With `--run`, each missing table
-is made first, one sweep at a time (`cargo run --release -p gvf-cli -- sweep ...`, or the binary
-$GVF_CLI names, on every core; set GVF_SWEEP_THREADS to use fewer). Prints one Markdown row per mode:
+SWEEP names a sweep file `scenarios/sweeps/SWEEP.toml` (hybrid-case1-grid, hybrid-case1-random,
+hybrid-case2-starts, hybrid-crossing, hybrid-overlap) whose table and summary are read from
+`DIR/SWEEP.csv` and `DIR/SWEEP.json`, as `gvf-cli sweep FILE --out DIR/SWEEP.csv --summary
+DIR/SWEEP.json` writes them. With `--run`, each missing table is made first, one sweep at a time
+(`cargo run --release -p gvf-cli -- sweep ...`, or the binary $GVF_CLI names, on every core; set
+GVF_SWEEP_THREADS to use fewer). The rows are grouped by the table's own columns: the turn-rate
+limit (`vehicles[0].max_turn_rate`, empty where unset) and every obstacle's circulation
+(`obstacles[*].circulation`), each in the order the table first shows it; the campaign is the
+summary's scenario name. Prints one Markdown row per limit and circulation:
 
 - converged: O1 and outside every reactive area at the end (all obstacles' final region safe);
 - entries: runs that entered a repulsive circle; avoidable: of those, the runs that entered one
@@ -22,24 +24,20 @@ Standard library only.
 """
 
 import csv
+import json
 import os
 import statistics
 import subprocess
 import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-LIMIT = {"case1-grid": 1.5, "case1-random": 1.5}  # the others: 0.5 rad/s
-
-
-def sweep_name(campaign, limited, mode):
-    if campaign == "case2-starts" and not limited and mode != "hybrid":
-        return f"case2-starts-{mode}"
-    name = f"hybrid-{campaign}" + ("-limited" if limited else "")
-    return name if mode == "hybrid" else f"{name}-{mode}"
+LIMIT = "vehicles[0].max_turn_rate"
+CIRCULATION = "obstacles[*].circulation"
 
 
 def table(out_dir, name, run):
     path = os.path.join(out_dir, f"{name}.csv")
+    summary = os.path.join(out_dir, f"{name}.json")
     if not os.path.exists(path):
         if not run:
             sys.exit(f"error: {path}: no such table (make it with --run)")
@@ -47,12 +45,26 @@ def table(out_dir, name, run):
             "cargo", "run", "-q", "--release", "-p", "gvf-cli", "--"]
         cmd = cli + ["sweep",
                os.path.join(ROOT, "scenarios", "sweeps", f"{name}.toml"),
-               "--out", path, "--summary", os.path.join(out_dir, f"{name}.json"), "-q"]
+               "--out", path, "--summary", summary, "-q"]
         if os.environ.get("GVF_SWEEP_THREADS"):
             cmd += ["--threads", os.environ["GVF_SWEEP_THREADS"]]
         subprocess.run(cmd, check=True, cwd=ROOT)
+    with open(summary) as f:
+        campaign = json.load(f)["scenario"]
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        rows = list(csv.DictReader(f))
+    for column in (LIMIT, CIRCULATION):
+        if rows and column not in rows[0]:
+            sys.exit(f"error: {path}: no column {column}")
+    return campaign, rows
+
+
+def groups(rows, column):
+    """The rows by the values of `column`, in the order the table first shows them."""
+    out = {}
+    for r in rows:
+        out.setdefault(r[column], []).append(r)
+    return out
 
 
 def obstacles(row):
@@ -93,16 +105,16 @@ def main():
     args = [a for a in args if a != "--run"]
     if len(args) < 2:
         sys.exit(__doc__.split("\n\n")[1])
-    out_dir, campaigns = args[0], args[1:]
+    out_dir, sweeps = args[0], args[1:]
     os.makedirs(out_dir, exist_ok=True)
     print("| campaign | `max_turn_rate` | mode | converged and outside | entries (avoidable) "
           "| median effort (× `ccw`) | max \\|r\\| median / max (max × `ccw`) | switches median / max |")
     print("|---|---|---|---|---|---|---|---|")
-    for campaign in campaigns:
-        for limited in (False, True):
-            limit = f"{LIMIT.get(campaign, 0.5)} rad/s" if limited else "none"
-            res = {m: outcome(table(out_dir, sweep_name(campaign, limited, m), run))
-                   for m in ("ccw", "auto", "hybrid")}
+    for name in sweeps:
+        campaign, rows = table(out_dir, name, run)
+        for value, limited in groups(rows, LIMIT).items():
+            limit = f"{float(value)} rad/s" if value else "none"
+            res = {m: outcome(r) for m, r in groups(limited, CIRCULATION).items()}
             ccw = res["ccw"]
             for mode, o in res.items():
                 print(f"| {campaign} | {limit} | `{mode}` "

@@ -35,7 +35,7 @@ LIMIT = "vehicles[0].max_turn_rate"
 CIRCULATION = "obstacles[*].circulation"
 
 
-def table(out_dir, name, run):
+def table(out_dir, name, run, columns=(LIMIT, CIRCULATION)):
     path = os.path.join(out_dir, f"{name}.csv")
     summary = os.path.join(out_dir, f"{name}.json")
     if not os.path.exists(path):
@@ -53,7 +53,7 @@ def table(out_dir, name, run):
         campaign = json.load(f)["scenario"]
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
-    for column in (LIMIT, CIRCULATION):
+    for column in columns:
         if rows and column not in rows[0]:
             sys.exit(f"error: {path}: no column {column}")
     return campaign, rows

@@ -6,7 +6,9 @@
 
 use std::collections::VecDeque;
 
-use gvf_core::{Evaluation, Guidance, Latch, Obstacle, ObstacleEval, Unicycle, Vec2, VehicleState};
+use gvf_core::{
+    Evaluation, Guidance, Lag, Latch, Obstacle, ObstacleEval, Unicycle, Vec2, VehicleState,
+};
 use rand::{Rng as _, SeedableRng as _};
 use rand_chacha::ChaCha8Rng;
 
@@ -35,6 +37,20 @@ pub trait TurnRateLaw: Sized {
         latches: &[Latch],
         out: &mut [ObstacleEval<f64>],
     ) -> Evaluation<f64>;
+    /// At a loop tick: [`update_and_evaluate`](Self::update_and_evaluate) for a vehicle that
+    /// turns at `turn_rate` (rad/s, measured): a law that compensates the vehicle's turn-rate
+    /// lag uses it (the default ignores it).
+    fn command(
+        &self,
+        t: f64,
+        state: &VehicleState<f64>,
+        turn_rate: f64,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+    ) -> (bool, Evaluation<f64>) {
+        let _ = turn_rate;
+        self.update_and_evaluate(t, state, latches, out)
+    }
     /// The command alone (inside an RK4 step of the continuous loop).
     fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[Latch]) -> f64;
     /// The wind the law assumes, m/s.
@@ -49,15 +65,23 @@ pub struct GvfLaw<'a> {
     scenario: &'a Scenario,
     vehicle: usize,
     guidance: Guidance<f64, &'a SimPath, &'a [Obstacle<f64>]>,
+    /// The lag the law compensates ([`Lag::none`] when it does not).
+    lag: Lag<f64>,
 }
 
 impl<'a> GvfLaw<'a> {
     /// The law of vehicle `vehicle` of `scenario` assuming the wind `wind`.
     pub fn new(scenario: &'a Scenario, vehicle: usize, wind: Vec2<f64>) -> Self {
+        let v = &scenario.vehicles()[vehicle];
         Self {
             scenario,
             vehicle,
             guidance: scenario.guidance_assuming(vehicle, wind),
+            lag: if v.lag_compensation {
+                v.lag
+            } else {
+                Lag::none()
+            },
         }
     }
     /// The core's law.
@@ -84,6 +108,26 @@ impl TurnRateLaw for GvfLaw<'_> {
         out: &mut [ObstacleEval<f64>],
     ) -> Evaluation<f64> {
         self.guidance.evaluate(t, state, latches, out)
+    }
+    fn command(
+        &self,
+        t: f64,
+        state: &VehicleState<f64>,
+        turn_rate: f64,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+    ) -> (bool, Evaluation<f64>) {
+        if self.lag.is_none() {
+            return self.update_and_evaluate(t, state, latches, out);
+        }
+        let g = &self.guidance;
+        let mut previous = latches.to_vec();
+        let switched =
+            g.update_latches_lagged(&self.lag, t, state, turn_rate, latches, &mut previous);
+        (
+            switched,
+            g.evaluate_lagged(&self.lag, t, state, turn_rate, latches, out),
+        )
     }
     fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[Latch]) -> f64 {
         self.guidance.rate(t, state, latches)
@@ -320,6 +364,9 @@ impl Autopilot {
                 let mut switched = false;
                 if k.is_multiple_of(sampling.every) {
                     let sensed = self.sense(sampling.noise);
+                    let measured =
+                        self.plant
+                            .yaw_rate(self.speed, self.state.internal, self.held.rate);
                     let seen = if sampling.noise.wind > 0.0 {
                         let n = sampling.noise.wind;
                         let w = Vec2::new(
@@ -327,9 +374,9 @@ impl Autopilot {
                             n * gaussian(&mut self.noise_rng),
                         );
                         law.with_wind(law.assumed_wind() + w)
-                            .update_and_evaluate(t, &sensed, latches, out)
+                            .command(t, &sensed, measured, latches, out)
                     } else {
-                        law.update_and_evaluate(t, &sensed, latches, out)
+                        law.command(t, &sensed, measured, latches, out)
                     };
                     switched = seen.0;
                     let e = seen.1;

@@ -10,6 +10,7 @@ pub mod draw;
 mod error;
 mod exact;
 pub mod figure;
+pub mod lag;
 #[cfg(feature = "live")]
 pub mod live;
 pub mod log;

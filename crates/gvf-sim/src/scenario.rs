@@ -6,7 +6,7 @@ use std::path::Path;
 
 use gvf_core::guidance::outpaced_by;
 use gvf_core::{
-    Blend, Circulation, Gains, Guidance, Obstacle, TargetMotion, Unicycle, Vec2, VehicleState,
+    Blend, Circulation, Gains, Guidance, Lag, Obstacle, TargetMotion, Unicycle, Vec2, VehicleState,
 };
 use serde::{Deserialize, Serialize};
 
@@ -14,6 +14,7 @@ use crate::autopilot::{Autopilot, Dryden, GvfLaw, Noise, Sampling, generator};
 pub use crate::error::{MAX_MAGNITUDE, deserialize_named};
 use crate::error::{ScenarioError, dotted, ensure, finite, one_line, positive};
 use crate::exact;
+use crate::lag::lag_of;
 pub use crate::path::{PathKind, PathSpec, SimPath};
 use crate::plant::{Plant, PlantState};
 
@@ -233,6 +234,10 @@ pub struct VehicleSpec {
     /// Gaussian noise on what the law sees (needs `guidance_rate`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub noise: Option<NoiseSpec>,
+    /// Whether the law compensates the model's turn-rate lag and the loop's hold and latency
+    /// (`docs/real-vehicles.md`; default `true`; no effect on the ideal unicycle).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lag_compensation: Option<bool>,
 }
 
 /// `vehicles[i].model`.
@@ -344,6 +349,11 @@ pub struct Vehicle {
     pub plant: Plant,
     /// The digital loop, if any.
     pub sampling: Option<Sampling>,
+    /// What the law knows of the model's turn-rate response and of the loop
+    /// ([`crate::lag::lag_of`]; [`Lag::none`] for the ideal unicycle).
+    pub lag: Lag<f64>,
+    /// Whether the law compensates it ([`Guidance::evaluate_lagged`]).
+    pub lag_compensation: bool,
 }
 
 /// A validated scenario, ready to run: its accessors are what everything downstream reads.
@@ -599,8 +609,19 @@ impl Scenario {
                 positive(&format!("{pre}.max_turn_rate"), r)?;
             }
             let plant = plant_of(v, &pre)?;
-            let (sampling, sampling_warning) = sampling_of(v, &pre, sim.dt)?;
+            let (mut sampling, sampling_warning) = sampling_of(v, &pre, sim.dt)?;
             loop_warnings.extend(sampling_warning);
+            let lag_compensation = v.lag_compensation.unwrap_or(true);
+            if lag_compensation && sampling.is_none() && !lag_of(&plant, None, sim.dt).is_none() {
+                // The compensated law needs the measured turn rate, which the runner has at
+                // step boundaries: it ticks every step.
+                sampling = Some(Sampling {
+                    every: 1,
+                    delay: 0,
+                    noise: Noise::default(),
+                });
+            }
+            let lag = lag_of(&plant, sampling.as_ref(), sim.dt);
             // The path law (19) needs u > |w - v_T|, the avoidance law (24) u > |w - v_i|.
             let frames = std::iter::once(("the target".to_string(), target.velocity, "v_T"));
             let obstacle_frames = obstacles.iter().enumerate();
@@ -629,6 +650,8 @@ impl Scenario {
                 max_turn_rate: v.max_turn_rate.or(plant.implied_max_turn_rate(u)),
                 plant,
                 sampling,
+                lag,
+                lag_compensation,
             });
         }
         if let Some(b) = file.view.bounds {
@@ -667,6 +690,7 @@ impl Scenario {
             ));
         }
         warnings.extend(hybrid_warnings(&vehicles, &obstacles, wind, &names));
+        warnings.extend(lag_warnings(&vehicles, &obstacles, &file.gains));
         warnings.extend(loop_warnings);
         Ok(Self {
             turbulence,
@@ -1119,10 +1143,58 @@ fn hybrid_warnings(
                     v.name
                 ));
             }
+            if !v.lag.is_none() {
+                let mu = v.lag.margin(v.speed, drift, 0.0, r_max);
+                let lagged = (r1 * r1 + rho * rho).sqrt() - rho - r2 - mu;
+                if lagged < drifted {
+                    out.push(format!(
+                        "vehicle {} and hybrid obstacle {name}: its turn-rate lag breaks the no-entry guarantee from the reactive circle: clearance of the lagged full-rate turn sqrt(R1^2 + rho^2) - rho - R2 - mu = {lagged:.2} m (margin mu = {mu:.2} m for tau_b = {:.2} s, T + L = {:.2} s; docs/real-vehicles.md)",
+                        v.name,
+                        v.lag.settle_time(),
+                        v.lag.stale_time()
+                    ));
+                }
+            }
         }
         if drift > 0.0 {
             out.push(format!(
                 "hybrid obstacle {name}: the wind relative to it |w - v_i| = {drift:.2} m/s is not zero, so its no-entry barrier is best effort, not guaranteed (docs/hybrid-avoidance.md)"
+            ));
+        }
+    }
+    out
+}
+
+/// The heading loop's bounds under lag (`docs/real-vehicles.md`, "Assumptions"): with the
+/// compensation, the hold and latency are predicted to first order only, and the loop stays
+/// non-oscillatory while `k (T/2 + L) ≤ 1/e` for the largest heading gain `k` (`k_p2`, every
+/// `k_o2`); without it, the lagged loop `τ' s² + s + k` (`τ' = τ + T/2 + L`) is underdamped
+/// when `4 k τ' > 1`.
+fn lag_warnings(
+    vehicles: &[Vehicle],
+    obstacles: &[Obstacle<f64>],
+    gains: &Gains<f64>,
+) -> Vec<String> {
+    let k = obstacles
+        .iter()
+        .map(|o| o.gains().map_or(gains.k_o2, |g| g.1))
+        .fold(gains.k_p2, f64::max);
+    let mut out = Vec::new();
+    for v in vehicles.iter().filter(|v| !v.lag.is_none()) {
+        let lag = &v.lag;
+        let delay = lag.lead_time() - lag.time_constant();
+        if v.lag_compensation && k * delay > (-1.0f64).exp() {
+            out.push(format!(
+                "vehicle {}: its loop period and latency exceed the lag compensation's bound: k (T/2 + L) = {:.2} > 1/e for the heading gain k = {k} 1/s (docs/real-vehicles.md)",
+                v.name,
+                k * delay
+            ));
+        }
+        if !v.lag_compensation && 4.0 * k * lag.lead_time() > 1.0 {
+            out.push(format!(
+                "vehicle {}: without lag compensation its heading loop is underdamped: 4 k (tau + T/2 + L) = {:.2} > 1 for the heading gain k = {k} 1/s (docs/real-vehicles.md)",
+                v.name,
+                4.0 * k * lag.lead_time()
             ));
         }
     }

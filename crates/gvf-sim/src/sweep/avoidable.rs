@@ -13,6 +13,11 @@
 //! avoidable for every heading), `r_max` the vehicle's `max_turn_rate` or, without one, the
 //! `hybrid` barrier's 2 rad/s. `d` is measured at `t = 0`; a start inside the repulsive circle
 //! is never avoidable.
+//!
+//! For a vehicle whose turn rate lags its command (a fixed-wing, a boat, a sampled loop) the
+//! turning circle is reached only after the rate has settled: `R2` is replaced by `R2 + μ`, the
+//! margin of the lagged barrier ([`gvf_core::Lag::margin`] at `V`, from wings level), so that
+//! the set is the one the `hybrid` mode guarantees on that vehicle (`docs/real-vehicles.md`).
 
 use gvf_core::hybrid::DEFAULT_TURN_RATE;
 
@@ -34,8 +39,12 @@ pub fn avoidable(scenario: &Scenario, vehicle: usize) -> Vec<bool> {
         .obstacles()
         .iter()
         .map(|o| {
-            let rho = (v.speed + (wind - o.velocity()).norm()) / r_max;
-            clears_head_on((start - o.center()).norm(), o.repulsive_radius(), rho)
+            let drift = (wind - o.velocity()).norm();
+            let speed = v.speed + drift;
+            let margin = v.lag.margin(speed, drift, 0.0, r_max);
+            let d = (start - o.center()).norm();
+            d >= o.repulsive_radius()
+                && clears_head_on(d, o.repulsive_radius() + margin, speed / r_max)
         })
         .collect()
 }

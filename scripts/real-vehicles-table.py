@@ -11,7 +11,9 @@ grouped by the table's columns `obstacles[*].circulation` and `vehicles[0].lag_c
 each group's outcome is hybrid-table.py's (converged and outside every reactive area, entries
 and of those from avoidable starts, for the vehicle's model, median effort), plus:
 
-- circling: runs that end inside a reactive area (a circling deadlock).
+- circling: runs that end inside a reactive area (a circling deadlock);
+- final distance: median and 90th percentile of the runs' `final_distance_m` (m), what a
+  convergence tolerance has to allow for (in turbulence it is the gust-driven error).
 
 Standard library only.
 """
@@ -28,6 +30,11 @@ _spec.loader.exec_module(hybrid)
 COMPENSATION = "vehicles[0].lag_compensation"
 
 
+def percentile(values, p):
+    values = sorted(values)
+    return values[min(len(values) - 1, int(p * len(values)))]
+
+
 def circling(rows):
     return sum(any(r[f"obstacles[{j}].final_region"] != "safe" for j in hybrid.obstacles(r))
                for r in rows)
@@ -42,18 +49,20 @@ def main():
     out_dir, sweeps = args[0], args[1:]
     os.makedirs(out_dir, exist_ok=True)
     print("| campaign | lag compensation | mode | converged and outside | circling "
-          "| entries (avoidable) | median effort |")
-    print("|---|---|---|---|---|---|---|")
+          "| entries (avoidable) | median effort | final distance median / p90 |")
+    print("|---|---|---|---|---|---|---|---|")
     for name in sweeps:
         campaign, rows = hybrid.table(out_dir, name, run, (hybrid.CIRCULATION, COMPENSATION))
         for comp, by_comp in hybrid.groups(rows, COMPENSATION).items():
             for mode, group in hybrid.groups(by_comp, hybrid.CIRCULATION).items():
                 o = hybrid.outcome(group)
+                dist = [float(r["final_distance_m"]) for r in group]
                 print(f"| {campaign} | {'on' if comp == 'true' else 'off'} | `{mode}` "
                       f"| {100 * o['converged'] / o['runs']:.1f} % of {o['runs']} "
                       f"| {circling(group)} "
                       f"| {o['entries']} ({o['avoidable']}) "
-                      f"| {o['effort']:.2f} |")
+                      f"| {o['effort']:.2f} "
+                      f"| {percentile(dist, 0.5):.3f} / {percentile(dist, 0.9):.3f} |")
 
 
 if __name__ == "__main__":

@@ -12,6 +12,8 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::SimPath;
 use crate::plant::{Plant, PlantState};
+use crate::record::Recorder;
+use crate::sample::PlantSample;
 use crate::scenario::Scenario;
 
 /// A law that gives the turn-rate command `r_c` (rad/s) from the state it sees: where a law
@@ -237,6 +239,8 @@ pub struct Autopilot {
     turbulence: Option<Dryden>,
     pending: VecDeque<(usize, Command)>,
     held: Command,
+    /// The command of the last step, rad/s.
+    last: f64,
     steps: usize,
     /// The state now.
     pub state: PlantState,
@@ -252,6 +256,8 @@ pub struct Stepped {
     pub from: PlantState,
     /// The state at its end.
     pub to: PlantState,
+    /// The true wind over the step, m/s.
+    pub wind: Vec2<f64>,
 }
 
 impl Autopilot {
@@ -275,9 +281,15 @@ impl Autopilot {
             turbulence,
             pending: VecDeque::new(),
             held: Command::default(),
+            last: 0.0,
             steps: 0,
             state,
         }
+    }
+
+    /// The command applied over the last step, rad/s (0 before the first).
+    pub fn command(&self) -> f64 {
+        self.last
     }
 
     /// The model.
@@ -371,11 +383,61 @@ impl Autopilot {
             d.advance();
         }
         self.state = to;
+        self.last = evaluation.rate;
         Stepped {
             evaluation,
             from,
             to,
+            wind,
         }
+    }
+
+    /// Records the model's part of the instant `t` at `state` under the command `rate` in the
+    /// true wind `wind` (nothing for the unicycle).
+    pub fn record(
+        &self,
+        rec: &mut Recorder,
+        t: f64,
+        state: &PlantState,
+        rate: f64,
+        wind: Vec2<f64>,
+    ) {
+        let x = state.internal;
+        let (bank, bank_command, rudder, limited) = match self.plant {
+            Plant::Unicycle => return,
+            Plant::FixedWing { max_bank, .. } => (
+                Some(x),
+                Plant::bank_command(max_bank, self.speed, rate),
+                0.0,
+                x.abs() >= max_bank * (1.0 - 1e-9),
+            ),
+            Plant::Boat {
+                rudder_gain,
+                max_rudder,
+                yaw_rate_gain,
+                ..
+            } => {
+                let d = Plant::rudder(rudder_gain, max_rudder, yaw_rate_gain, rate, x);
+                (None, 0.0, d, d.abs() >= max_rudder)
+            }
+        };
+        let yaw_rate = self.plant.yaw_rate(self.speed, x, rate);
+        let gust = wind - self.wind;
+        rec.plant(
+            self.plant.name(),
+            bank,
+            yaw_rate,
+            gust.norm(),
+            limited,
+            || PlantSample {
+                t,
+                bank: bank.unwrap_or(0.0),
+                bank_command,
+                yaw_rate,
+                rudder,
+                gust: gust.into(),
+            },
+        );
     }
 
     /// The continuous loop: the law at every RK4 stage (the core's unicycle step, bit for bit,

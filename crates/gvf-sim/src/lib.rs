@@ -25,6 +25,6 @@ pub mod sweep;
 pub use error::ScenarioError;
 pub use path::SimPath;
 pub use run::{Report, RunOptions, RunResult, run, run_with};
-pub use sample::{ObstacleSample, Sample};
+pub use sample::{ObstacleSample, PlantSample, Sample};
 pub use scenario::{Scenario, ScenarioFile, Vehicle};
 pub use sweep::Sweep;

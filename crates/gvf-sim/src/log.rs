@@ -10,6 +10,7 @@
 //! | `/scene` | `foxglove.SceneUpdate` | the static scene: the path in the `target` frame, each obstacle's reactive and repulsive circles in its frame, a marker per vehicle |
 //! | `/trails` | `foxglove.SceneUpdate` | each vehicle's trail so far, in `world` |
 //! | `/vehicle/NAME/state` | `sample.Sample` | the [`Sample`] row (its protobuf schema derived from it), every sample |
+//! | `/vehicle/NAME/plant` | `sample.PlantSample` | a fixed-wing's or a boat's model state (bank, bank command, yaw rate, rudder, gust), every sample; no such channel for a unicycle |
 //!
 //! **Scenes that survive seeking.** The 3D panel keeps a scene entity "until it is replaced or
 //! deleted" when its `lifetime` is zero, and an entity "replaces any prior entity on the same
@@ -34,8 +35,9 @@ use foxglove::messages::{
 };
 use foxglove::{Channel, Context, FoxgloveError, McapCompression, McapWriteOptions};
 
+use crate::plant::Plant;
 use crate::run::RunResult;
-use crate::sample::Sample;
+use crate::sample::{PlantSample, Sample};
 use crate::scenario::Scenario;
 
 pub use crate::scenario::{TARGET, WORLD};
@@ -148,6 +150,7 @@ pub struct Channels {
     scene: Channel<SceneUpdate>,
     trails: Channel<SceneUpdate>,
     states: Vec<Channel<Sample>>,
+    plants: Vec<Option<Channel<PlantSample>>>,
 }
 
 impl Channels {
@@ -165,6 +168,26 @@ impl Channels {
                         .build()
                 })
                 .collect(),
+            plants: scenario
+                .vehicles()
+                .iter()
+                .map(|v| {
+                    (v.plant != Plant::Unicycle).then(|| {
+                        ctx.channel_builder(format!("/vehicle/{}/plant", v.name))
+                            .build()
+                    })
+                })
+                .collect(),
+        }
+    }
+
+    /// Logs the `k`-th model state of every vehicle that has one (`plants[i]`, vehicle `i`'s
+    /// so far) at log time `ns`.
+    pub fn log_plant(&self, plants: &[&[PlantSample]], k: usize, ns: u64) {
+        for (p, ch) in plants.iter().zip(&self.plants) {
+            if let (Some(ch), Some(sample)) = (ch, p.get(k)) {
+                ch.log_with_meta(sample, foxglove::PartialMetadata::with_log_time(ns));
+            }
         }
     }
 
@@ -338,11 +361,13 @@ pub fn record(
         .map_err(|e| FoxgloveError::EncodeError(e.to_string()))?;
     mcap.write_metadata("report", BTreeMap::from([("json".to_string(), report)]))?;
     let vehicles: Vec<&[Sample]> = result.vehicles.iter().map(|v| &v.samples[..]).collect();
+    let plants: Vec<&[PlantSample]> = result.vehicles.iter().map(|v| &v.plant[..]).collect();
     let mut state = LogState::new(scenario);
     let n = vehicles.first().map_or(0, |s| s.len());
     for k in 0..n {
         pace(nanos(vehicles[0][k].t));
         channels.log_sample(scenario, &vehicles, k, k + 1 == n, &mut state);
+        channels.log_plant(&plants, k, nanos(vehicles[0][k].t));
     }
     Ok(mcap.close()?.into_inner())
 }

@@ -7,7 +7,7 @@ use gvf_core::{Evaluation, ObstacleEval, VehicleState};
 use serde::Serialize;
 
 use crate::metrics::{Metrics, MetricsAcc, Objectives};
-use crate::sample::Sample;
+use crate::sample::{PlantSample, Sample};
 use crate::scenario::Scenario;
 
 /// One vehicle's report: the objectives and the metrics.
@@ -24,6 +24,25 @@ pub struct VehicleReport {
     /// its later samples hold the last finite one, and O1 fails.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stopped: Option<String>,
+    /// The vehicle model's part (none for the unicycle).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plant: Option<PlantReport>,
+}
+
+/// A fixed-wing's or a boat's part of the report, over the steps recorded.
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
+pub struct PlantReport {
+    /// `"fixed-wing"` or `"boat"`.
+    pub model: String,
+    /// Largest `|φ|`, rad (fixed-wing).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_abs_bank: Option<f64>,
+    /// Largest `|ψ̇|`, rad/s.
+    pub max_abs_yaw_rate: f64,
+    /// Share of the steps at the bank limit (fixed-wing) or the rudder limit (boat).
+    pub limited_fraction: f64,
+    /// Largest turbulence speed at the vehicle, m/s.
+    pub max_gust: f64,
 }
 
 /// One vehicle's run.
@@ -34,6 +53,8 @@ pub struct VehicleRun {
     /// Logged samples, at the log rate from `t = 0` to the end (none when
     /// [`RunOptions::signals`](crate::run::RunOptions::signals) is off).
     pub samples: Vec<Sample>,
+    /// The vehicle model's state at the same sample times (empty for the unicycle).
+    pub plant: Vec<PlantSample>,
 }
 
 /// One vehicle's recording, fed one step at a time (time `t = steps · dt`).
@@ -51,6 +72,10 @@ pub struct Recorder {
     stopped: Option<String>,
     /// Once stopped: the last finite sample, which the later samples repeat.
     held: Option<Sample>,
+    plant_samples: Vec<PlantSample>,
+    plant: Option<PlantReport>,
+    limited_steps: usize,
+    plant_instants: usize,
 }
 
 /// The first quantity of the evaluation that is not finite (NaN or infinite), if any: these
@@ -87,6 +112,42 @@ impl Recorder {
             samples: Vec::new(),
             stopped: None,
             held: None,
+            plant_samples: Vec::new(),
+            plant: None,
+            limited_steps: 0,
+            plant_instants: 0,
+        }
+    }
+
+    /// Records the vehicle model's state at the step about to be recorded (before
+    /// [`step`](Self::step), or before [`finish`](Self::finish) for the end): `sample()` its
+    /// state (called at the log times only), `limited` whether it is at its bank or rudder
+    /// limit. Not called for the unicycle, whose report and log have no model part.
+    pub fn plant(
+        &mut self,
+        model: &str,
+        bank: Option<f64>,
+        yaw_rate: f64,
+        gust: f64,
+        limited: bool,
+        sample: impl FnOnce() -> PlantSample,
+    ) {
+        if self.stopped.is_some() {
+            return;
+        }
+        let p = self.plant.get_or_insert_with(|| PlantReport {
+            model: model.to_string(),
+            ..PlantReport::default()
+        });
+        if let Some(b) = bank {
+            p.max_abs_bank = Some(p.max_abs_bank.unwrap_or(0.0).max(b.abs()));
+        }
+        p.max_abs_yaw_rate = p.max_abs_yaw_rate.max(yaw_rate.abs());
+        p.max_gust = p.max_gust.max(gust);
+        self.limited_steps += usize::from(limited);
+        self.plant_instants += 1;
+        if self.logs_now() {
+            self.plant_samples.push(sample());
         }
     }
 
@@ -198,16 +259,23 @@ impl Recorder {
             objectives.o1 = false;
         }
         let name = scenario.vehicles()[self.vehicle].name.clone();
+        let instants = self.plant_instants.max(1) as f64;
+        let plant = self.plant.map(|p| PlantReport {
+            limited_fraction: self.limited_steps as f64 / instants,
+            ..p
+        });
         (
             VehicleRun {
                 name: name.clone(),
                 samples: self.samples,
+                plant: self.plant_samples,
             },
             VehicleReport {
                 name,
                 objectives,
                 metrics,
                 stopped: self.stopped,
+                plant,
             },
         )
     }

@@ -145,6 +145,7 @@ fn run_vehicle(
         }
         let t = rec.time();
         let step = vehicle.step(&law, t, scenario.dt(), &mut latches, &mut out, None);
+        vehicle.record(&mut rec, t, &step.from, step.evaluation.rate, step.wind);
         if !rec.step(
             scenario,
             &step.from.pose,
@@ -160,6 +161,8 @@ fn run_vehicle(
     let guidance = law.guidance();
     guidance.update_latches(t_end, &state, &mut latches);
     let ev = guidance.evaluate(t_end, &state, &latches, &mut out);
+    let wind = vehicle.true_wind();
+    vehicle.record(&mut rec, t_end, &vehicle.state, vehicle.command(), wind);
     Some(rec.finish(scenario, &state, &ev, &out))
 }
 
@@ -228,6 +231,24 @@ impl Report {
                     "  hybrid mode switches {} (first at {:.2} s)",
                     m.switch_times_s.len(),
                     m.switch_times_s[0]
+                );
+            }
+            if let Some(p) = &v.plant {
+                let bank = p
+                    .max_abs_bank
+                    .map_or_else(String::new, |b| format!("max |bank| {b:.3} rad, "));
+                let limit = if p.max_abs_bank.is_some() {
+                    "bank"
+                } else {
+                    "rudder"
+                };
+                let _ = writeln!(
+                    s,
+                    "  {}: {bank}max |yaw rate| {:.3} rad/s, at the {limit} limit {:.1}%, max gust {:.2} m/s",
+                    p.model,
+                    p.max_abs_yaw_rate,
+                    100.0 * p.limited_fraction,
+                    p.max_gust
                 );
             }
             let _ = writeln!(

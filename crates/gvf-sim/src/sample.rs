@@ -106,6 +106,24 @@ pub struct ObstacleSample {
     pub mode: Mode,
 }
 
+/// The vehicle model's state at one instant (a fixed-wing's or a boat's; none for the
+/// unicycle): the log's `/vehicle/NAME/plant` row.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, JsonSchema, foxglove::Encode)]
+pub struct PlantSample {
+    /// Time, s.
+    pub t: f64,
+    /// Bank angle `φ`, rad (fixed-wing; 0 for a boat).
+    pub bank: f64,
+    /// Bank command `φ_c = clamp(atan(u r_c / g), ±φ_max)`, rad (fixed-wing; 0 for a boat).
+    pub bank_command: f64,
+    /// Turn rate `ψ̇`, rad/s (`g tan φ / u` of a fixed-wing, a boat's yaw rate `r`).
+    pub yaw_rate: f64,
+    /// Rudder `δ`, rad (boat; 0 for a fixed-wing).
+    pub rudder: f64,
+    /// The turbulence at the vehicle, m/s (in `I`; zero without).
+    pub gust: Xy,
+}
+
 #[allow(clippy::trivially_copy_pass_by_ref)] // serde's `serialize_with` signature
 pub(crate) fn region_name<S: Serializer>(r: &Region, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_str(r.as_str())

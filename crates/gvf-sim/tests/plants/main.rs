@@ -391,3 +391,91 @@ fn bad_input_is_refused_with_its_key() {
     let both = error(&format!("{fw}max_turn_rate = 0.5"), "");
     assert!(both.contains("max_bank"), "names both keys: {both}");
 }
+
+#[test]
+fn the_report_and_the_log_carry_the_model_state_of_a_fixed_wing_only() {
+    let s = Scenario::from_toml(&here("fixed-wing-case2-x15.toml")).unwrap();
+    let r = run(&s);
+    let p = r.report.vehicles[0].plant.as_ref().unwrap();
+    assert_eq!(p.model, "fixed-wing");
+    let bank = p.max_abs_bank.unwrap();
+    assert!(bank > 0.5 && bank <= 0.6458 + 1e-12, "{bank}");
+    assert!(r.report.to_text().contains("max |bank|"));
+    let v = &r.vehicles[0];
+    assert_eq!(v.plant.len(), v.samples.len());
+    assert!(v.plant.iter().zip(&v.samples).all(|(p, s)| p.t == s.t));
+    let log = gvf_sim::log::mcap_bytes(&s, &r).unwrap();
+    let has = |needle: &[u8]| log.windows(needle.len()).any(|w| w == needle);
+    assert!(has(b"/vehicle/plane/plant"));
+    // The unicycle has none of it.
+    let u = Scenario::from_toml(&here("fixed-wing-case2-x15.toml").replace(
+        "model = \"fixed-wing\"\nmax_bank = 0.6458\nbank_time_constant = 0.5\n",
+        "",
+    ))
+    .unwrap();
+    let ru = run(&u);
+    assert!(ru.report.vehicles[0].plant.is_none() && ru.vehicles[0].plant.is_empty());
+    let json = serde_json::to_string(&ru.report).unwrap();
+    assert!(!json.contains("plant"));
+    let log = gvf_sim::log::mcap_bytes(&u, &ru).unwrap();
+    assert!(!log.windows(6).any(|w| w == b"/plant"));
+}
+
+const SWEEP: &str = r#"
+[sweep]
+mode = "random"
+samples = 12
+seed = 3
+[sweep.start]
+x = [400.0, 900.0]
+y = [600.0, 1100.0]
+heading = [-3.14159, 3.14159]
+[[sweep.vary]]
+key = "vehicles[0].bank_time_constant"
+values = [0.25, 1.0]
+[[sweep.vary]]
+key = "vehicles[0].guidance_rate"
+values = [10.0, 50.0]
+[[sweep.vary]]
+key = "vehicles[0].noise.position"
+values = [0.0, 3.0]
+[[sweep.vary]]
+key = "wind.turbulence_sigma"
+values = [0.0, 2.12]
+"#;
+
+#[test]
+fn a_sweep_varies_the_new_keys_and_its_noisy_table_does_not_depend_on_the_threads() {
+    let base = here("fixed-wing-case2-x15.toml")
+        .replace("duration = 450.0", "duration = 40.0")
+        .replace("dt = 0.01", "dt = 0.02");
+    let sweep = gvf_sim::Sweep::from_toml(&format!("{base}\n{SWEEP}")).unwrap();
+    let rows = |threads| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let mut out = Vec::new();
+        let done = pool
+            .install(|| sweep.run_range(0..sweep.len(), None, &|| {}, |r| out.extend(r)))
+            .unwrap();
+        assert!(done);
+        out
+    };
+    let one = rows(1);
+    assert_eq!(one, rows(2));
+    // Each row is the run of its scenario alone (its own stream of the seed).
+    for i in [0u64, 5, 11] {
+        let s = sweep.scenario(i).unwrap();
+        let alone = run(&s).report.vehicles[0].metrics.final_abs_phi;
+        assert_eq!(
+            format!("{alone}"),
+            format!("{}", one[i as usize].report.metrics.final_abs_phi)
+        );
+    }
+    // The varied keys reach the runs.
+    let s = sweep.scenario(0).unwrap();
+    let text = sweep.scenario_toml(0);
+    assert!(text.contains("bank_time_constant") && text.contains("turbulence_sigma"));
+    assert!(s.vehicles()[0].sampling.is_some());
+}

@@ -5,7 +5,9 @@
 use std::sync::Arc;
 
 use gvf_core::obstacle::Latch;
-use gvf_core::{Evaluation, ObstacleEval, VehicleState};
+use gvf_core::{Evaluation, ObstacleEval};
+use gvf_sim::autopilot::{Autopilot, Override};
+use gvf_sim::plant::PlantState;
 use gvf_sim::record::Recorder;
 use gvf_sim::{RunResult, Scenario};
 use numpy::PyArray1;
@@ -21,10 +23,14 @@ use crate::scenario::{PyRunResult, PyScenario, vehicle_index};
 ///
 /// Each `step()` does what one step of `Scenario.run()` does: at the step boundary the `"auto"`
 /// circulation latches are updated and the law is evaluated (that evaluation is returned: it
-/// is what the run logs), then the unicycle with the true wind advances `dt` by RK4 with the
-/// law evaluated again at every stage (continuous feedback; the target and the obstacles move
-/// inside the step). `rate=` replaces the commanded turn rate for the whole step (held over
-/// the stages, as a zero-order hold); `add=` adds a term to the law's rate at every stage.
+/// is what the run logs), then the vehicle's model (`model`: the unicycle by default, a
+/// fixed-wing, a boat) in the true wind advances `dt` by RK4 with the law evaluated again at
+/// every stage (continuous feedback; the target and the obstacles move inside the step), or,
+/// with the vehicle's `guidance_rate`, with the command of the loop's last tick held.
+/// `rate=` replaces the command `r_c` for the whole step (held over the stages, as a
+/// zero-order hold): the unicycle's turn rate itself, a fixed-wing's bank command
+/// `atan(u r_c / g)`, a boat's yaw-rate reference; `add=` adds a term to the law's command
+/// (at every stage of a continuous loop, to the held one of a sampled loop).
 /// Every step is recorded as `Scenario.run()` records it, so `result()` gives the report,
 /// signals and MCAP log of the trajectory flown. `live=port` also serves the run as it goes
 /// over the Foxglove WebSocket protocol on 127.0.0.1 (the channels of the log, each sample as
@@ -34,7 +40,8 @@ pub(crate) struct PySimulator {
     /// The scenario reduced to the simulated vehicle (vehicle 0), so that the recording's
     /// report and log describe that vehicle alone.
     scenario: Arc<Scenario>,
-    state: VehicleState<f64>,
+    /// The vehicle model in its loop, with its state.
+    pilot: Autopilot,
     step: usize,
     latches: Vec<Latch>,
     out: Vec<ObstacleEval<f64>>,
@@ -59,8 +66,9 @@ impl PySimulator {
     fn peek(&self) -> (Evaluation<f64>, Vec<ObstacleEval<f64>>) {
         let g = self.scenario.guidance(0);
         let (mut latches, mut out) = (self.latches.clone(), self.out.clone());
-        g.update_latches(self.t(), &self.state, &mut latches);
-        (g.evaluate(self.t(), &self.state, &latches, &mut out), out)
+        let state = self.pilot.state.pose;
+        g.update_latches(self.t(), &state, &mut latches);
+        (g.evaluate(self.t(), &state, &latches, &mut out), out)
     }
 }
 
@@ -99,7 +107,7 @@ impl PySimulator {
         Ok(Self {
             #[cfg(feature = "live")]
             live: port.map(|p| live_stream(&inner, p)).transpose()?,
-            state: inner.vehicles()[0].start,
+            pilot: inner.autopilot(0),
             rec: Recorder::new(&inner, 0, true),
             scenario: inner,
             step: 0,
@@ -129,35 +137,16 @@ impl PySimulator {
             .transpose()?;
         let (t, dt) = (self.t(), self.dt());
         let scenario = Arc::clone(&self.scenario);
-        let (state, latches, out) = (self.state, &mut self.latches, &mut self.out);
-        let (next, ev) = py.detach(|| {
-            let g = scenario.guidance(0);
-            let vehicle = scenario.unicycle(0);
-            if rate.is_none() && add.is_none() {
-                return vehicle.step(&g, t, dt, &state, latches, out);
-            }
-            let switched = g.update_latches(t, &state, latches);
-            let mut ev = g.evaluate(t, &state, latches, out);
-            ev.flags.switched = switched;
-            let next = if let Some(r) = rate {
-                vehicle.rk4_step(t, dt, &state, |_, _| r)
-            } else {
-                let (mut first, a) = (Some(ev.rate), add.unwrap_or(0.0));
-                vehicle.rk4_step(t, dt, &state, |tau, s| {
-                    first
-                        .take()
-                        .unwrap_or_else(|| g.evaluate(tau, s, latches, &mut []).rate)
-                        + a
-                })
-            };
-            (next, ev)
-        });
-        let applied = rate.unwrap_or(ev.rate + add.unwrap_or(0.0));
+        let change = rate.map(Override::Replace).or(add.map(Override::Add));
+        let (pilot, latches, out) = (&mut self.pilot, &mut self.latches, &mut self.out);
+        let stepped = py.detach(|| pilot.step(&scenario.law(0), t, dt, latches, out, change));
+        let (state, next, ev) = (stepped.from.pose, stepped.to.pose, stepped.evaluation);
+        let applied = stepped.recorded.rate;
         // The recording logs the rate flown (yours when overridden or added to).
-        let mut flown = ev;
-        flown.rate = applied;
+        self.pilot
+            .record(&mut self.rec, t, &stepped.from, applied, stepped.wind);
         self.rec
-            .step(&self.scenario, &state, &flown, &self.out, &next);
+            .step(&self.scenario, &state, &stepped.recorded, &self.out, &next);
         #[cfg(feature = "live")]
         if let Some(live) = &mut self.live {
             live.send(&self.scenario, self.rec.samples());
@@ -169,7 +158,6 @@ impl PySimulator {
             state.heading,
             applied,
         ]);
-        self.state = next;
         self.step += 1;
         Ok(evaluation(&ev, &self.out))
     }
@@ -182,20 +170,22 @@ impl PySimulator {
     }
 
     /// Sets the state: position `(x, y)` (m) and heading `psi` (rad), e.g. from your own
-    /// vehicle model; time and latches are kept.
+    /// vehicle model; time, latches and the model's own state (`model_state`) are kept.
     fn set_state(
         &mut self,
         x: &Bound<'_, PyAny>,
         y: &Bound<'_, PyAny>,
         psi: &Bound<'_, PyAny>,
     ) -> PyResult<()> {
-        self.state = crate::errors::state(x, y, psi)?;
+        let pose = crate::errors::state(x, y, psi)?;
+        let internal = self.pilot.state.internal;
+        self.pilot.set_state(PlantState { pose, internal });
         Ok(())
     }
 
     /// Back to the scenario's initial state, `t = 0`, latches free, nothing recorded.
     fn reset(&mut self) {
-        self.state = self.scenario.vehicles()[0].start;
+        self.pilot = self.scenario.autopilot(0);
         self.step = 0;
         self.latches.fill(Latch::Free);
         self.log.clear();
@@ -208,10 +198,10 @@ impl PySimulator {
     /// plain `step()` calls to the end it equals `Scenario.run()` of that vehicle exactly.
     fn result(&self, py: Python<'_>) -> PyResult<PyRunResult> {
         let (ev, out) = self.peek();
-        let vehicle = self
-            .rec
-            .clone()
-            .finish(&self.scenario, &self.state, &ev, &out);
+        let mut rec = self.rec.clone();
+        let p = &self.pilot;
+        p.record(&mut rec, self.t(), &p.state, p.command(), p.true_wind());
+        let vehicle = rec.finish(&self.scenario, &p.state.pose, &ev, &out);
         let r = RunResult::new(&self.scenario, vec![vehicle]);
         PyRunResult::new(py, Arc::clone(&self.scenario), r, true)
     }
@@ -244,11 +234,19 @@ impl PySimulator {
     /// The state `(x, y, psi)`: m, m, rad.
     #[getter]
     fn state(&self) -> (f64, f64, f64) {
-        (
-            self.state.position.x,
-            self.state.position.y,
-            self.state.heading,
-        )
+        let s = &self.pilot.state.pose;
+        (s.position.x, s.position.y, s.heading)
+    }
+    /// The vehicle model: `"unicycle"`, `"fixed-wing"` or `"boat"`.
+    #[getter]
+    fn model(&self) -> &'static str {
+        self.pilot.plant().name()
+    }
+    /// The model's own state: a fixed-wing's bank angle `φ` (rad), a boat's yaw rate `r`
+    /// (rad/s); 0 for the unicycle.
+    #[getter]
+    fn model_state(&self) -> f64 {
+        self.pilot.state.internal
     }
     /// The `"auto"` circulation latches held, per obstacle: `1` ccw, `-1` cw, `0` free.
     #[getter]
@@ -324,7 +322,7 @@ impl PySimulator {
         let col = |j: usize, last: Option<f64>| -> Vec<f64> {
             self.log.iter().map(|r| r[j]).chain(last).collect()
         };
-        let s = &self.state;
+        let s = &self.pilot.state.pose;
         d.set_item("t", PyArray1::from_vec(py, col(0, Some(self.t()))))?;
         d.set_item("x", PyArray1::from_vec(py, col(1, Some(s.position.x))))?;
         d.set_item("y", PyArray1::from_vec(py, col(2, Some(s.position.y))))?;

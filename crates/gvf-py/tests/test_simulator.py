@@ -175,3 +175,36 @@ def test_result_of_your_own_controller():
     for _ in range(10):
         sim.step()
     assert list(sim.result()[0].signals["t"]) == pytest.approx([0.0, 0.1, 0.2])  # log every 5 steps of 0.02 s
+
+
+def fixed_wing(**vehicle):
+    d = scenario("paper-case2-moving-circle.toml", duration=60.0).to_dict()
+    d["vehicles"][0].update(model="fixed-wing", max_bank=0.3, **vehicle)
+    return gvf.Scenario.from_dict(d)
+
+
+@pytest.mark.parametrize("vehicle", [{}, {"guidance_rate": 10.0, "latency": 0.1}, {"guidance_rate": 25.0, "noise": {"position": 0.5}}])
+def test_stepping_a_fixed_wing_reproduces_its_run(vehicle):
+    s = fixed_wing(**vehicle)
+    result = s.run()
+    sim = gvf.Simulator(s)
+    assert sim.model == "fixed-wing" and sim.model_state == 0.0
+    run_stepper(sim)
+    mine = sim.result()
+    assert mine.report == result.report
+    assert np.array_equal(mine[0].signals["x"], result[0].signals["x"])
+    assert 0.0 < abs(sim.model_state) <= 0.3
+    assert result.report["vehicles"][0]["plant"]["model"] == "fixed-wing"
+
+
+def test_rate_is_a_fixed_wings_bank_command_and_a_unicycles_turn_rate():
+    sim = gvf.Simulator(fixed_wing())
+    for _ in range(500):
+        sim.step(rate=0.05)
+    # The bank settles at atan(u r / g) (u = 1 m/s): the turn rate is then the command.
+    assert sim.model_state == pytest.approx(math.atan(0.05 / 9.80665), rel=1e-6)
+    uni = gvf.Simulator(scenario("paper-case2-moving-circle.toml", duration=60.0))
+    assert uni.model == "unicycle"
+    psi0 = uni.state[2]
+    uni.step(rate=0.05)
+    assert uni.state[2] - psi0 == pytest.approx(0.05 * uni.dt)

@@ -246,12 +246,24 @@ pub struct Autopilot {
     pub state: PlantState,
 }
 
-/// What one step did: the evaluation to record (at the state of the step's start, its rate
-/// the command applied) and the state reached.
+/// A change of the law's command over one step (a controller or disturbance of one's own).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Override {
+    /// The command is this rate, rad/s.
+    Replace(f64),
+    /// This rate (rad/s) is added to the law's command.
+    Add(f64),
+}
+
+/// What one step did: the law's evaluation, what the recording logs, the states.
 #[derive(Clone, Copy, Debug)]
 pub struct Stepped {
-    /// The law's evaluation at the step's start (its `rate`: the command in force).
+    /// The law's evaluation at the true state of the step's start (in a continuous loop the
+    /// one the step starts with; in a sampled loop not the command, which is held).
     pub evaluation: Evaluation<f64>,
+    /// What the run records: `evaluation` with the command in force (`rate`,
+    /// `rate_unlimited`, `saturated`).
+    pub recorded: Evaluation<f64>,
     /// The state at the step's start.
     pub from: PlantState,
     /// The state at its end.
@@ -311,8 +323,8 @@ impl Autopilot {
     }
 
     /// Advances one step `dt` from time `t` under `law` (its discrete state `latches`, the
-    /// obstacles' parts `out` filled for recording); `rate` replaces the law's command over the
-    /// whole step when given (the plant's input `r_c`).
+    /// obstacles' parts `out` filled for recording); `change` replaces the law's command or
+    /// adds to it (the plant's input `r_c`; at every RK4 stage of a continuous loop).
     pub fn step<L: TurnRateLaw>(
         &mut self,
         law: &L,
@@ -320,76 +332,164 @@ impl Autopilot {
         dt: f64,
         latches: &mut [Latch],
         out: &mut [ObstacleEval<f64>],
-        rate: Option<f64>,
+        change: Option<Override>,
     ) -> Stepped {
         let from = self.state;
         let wind = self.true_wind();
         let k = self.steps;
         self.steps += 1;
-        let (evaluation, to) = match self.sampling {
-            None => self.continuous(law, t, dt, wind, latches, out, rate),
+        let (evaluation, recorded, to) = match self.sampling {
+            None => self.continuous(law, t, dt, wind, latches, out, change),
             Some(sampling) => {
-                let mut switched = false;
-                if k.is_multiple_of(sampling.every) {
-                    let sensed = self.sense(sampling.noise);
-                    let seen = if sampling.noise.wind > 0.0 {
-                        let n = sampling.noise.wind;
-                        let w = Vec2::new(
-                            n * gaussian(&mut self.noise_rng),
-                            n * gaussian(&mut self.noise_rng),
-                        );
-                        law.with_wind(law.assumed_wind() + w)
-                            .update_and_evaluate(t, &sensed, latches, out)
-                    } else {
-                        law.update_and_evaluate(t, &sensed, latches, out)
-                    };
-                    switched = seen.0;
-                    let e = seen.1;
-                    self.pending.push_back((
-                        k + sampling.delay,
-                        Command {
-                            rate: e.rate,
-                            rate_unlimited: e.rate_unlimited,
-                            saturated: e.flags.saturated,
-                        },
-                    ));
-                }
+                let switched = if k.is_multiple_of(sampling.every) {
+                    self.tick(law, sampling, k, t, latches, out)
+                } else {
+                    false
+                };
                 while let Some(&(at, c)) = self.pending.front()
                     && at <= k
                 {
                     self.held = c;
                     self.pending.pop_front();
                 }
-                let mut ev = law.evaluate(t, &from.pose, latches, out);
-                ev.flags.switched = switched;
-                let c = match rate {
-                    Some(r) => Command {
+                let mut evaluation = law.evaluate(t, &from.pose, latches, out);
+                evaluation.flags.switched = switched;
+                let c = match change {
+                    Some(Override::Replace(r)) => Command {
                         rate: r,
                         rate_unlimited: r,
                         saturated: false,
                     },
+                    Some(Override::Add(a)) => Command {
+                        rate: self.held.rate + a,
+                        ..self.held
+                    },
                     None => self.held,
                 };
-                ev.rate = c.rate;
-                ev.rate_unlimited = c.rate_unlimited;
-                ev.flags.saturated = c.saturated;
+                let mut recorded = evaluation;
+                recorded.rate = c.rate;
+                recorded.rate_unlimited = c.rate_unlimited;
+                recorded.flags.saturated = c.saturated;
                 let to = self
                     .plant
                     .rk4_step(self.speed, wind, t, dt, &from, |_, _| c.rate);
-                (ev, to)
+                (evaluation, recorded, to)
             }
         };
         if let Some(d) = &mut self.turbulence {
             d.advance();
         }
         self.state = to;
-        self.last = evaluation.rate;
+        self.last = recorded.rate;
         Stepped {
             evaluation,
+            recorded,
             from,
             to,
             wind,
         }
+    }
+
+    /// A tick of the sampled loop at step `k`: the law at the sensed state (and wind
+    /// estimate), its command queued for step `k + delay`; whether a latch switched.
+    fn tick<L: TurnRateLaw>(
+        &mut self,
+        law: &L,
+        sampling: Sampling,
+        k: usize,
+        t: f64,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+    ) -> bool {
+        let sensed = self.sense(sampling.noise);
+        let (switched, e) = if sampling.noise.wind > 0.0 {
+            let n = sampling.noise.wind;
+            let w = Vec2::new(
+                n * gaussian(&mut self.noise_rng),
+                n * gaussian(&mut self.noise_rng),
+            );
+            law.with_wind(law.assumed_wind() + w)
+                .update_and_evaluate(t, &sensed, latches, out)
+        } else {
+            law.update_and_evaluate(t, &sensed, latches, out)
+        };
+        self.pending.push_back((
+            k + sampling.delay,
+            Command {
+                rate: e.rate,
+                rate_unlimited: e.rate_unlimited,
+                saturated: e.flags.saturated,
+            },
+        ));
+        switched
+    }
+
+    /// The continuous loop: the law at every RK4 stage (the core's unicycle step, bit for bit,
+    /// for the ideal vehicle).
+    #[allow(clippy::too_many_arguments)]
+    fn continuous<L: TurnRateLaw>(
+        &self,
+        law: &L,
+        t: f64,
+        dt: f64,
+        wind: Vec2<f64>,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+        change: Option<Override>,
+    ) -> (Evaluation<f64>, Evaluation<f64>, PlantState) {
+        let from = self.state;
+        let (switched, mut evaluation) = law.update_and_evaluate(t, &from.pose, latches, out);
+        evaluation.flags.switched = switched;
+        let mut recorded = evaluation;
+        match change {
+            Some(Override::Replace(r)) => recorded.rate = r,
+            Some(Override::Add(a)) => recorded.rate += a,
+            None => {}
+        }
+        let latches = &*latches;
+        let mut first = Some(evaluation.rate);
+        let control = |tau: f64, s: &VehicleState<f64>| {
+            let mut law_rate = || match first.take() {
+                Some(r) => r,
+                None => law.rate(tau, s, latches),
+            };
+            match change {
+                Some(Override::Replace(r)) => r,
+                Some(Override::Add(a)) => law_rate() + a,
+                None => law_rate(),
+            }
+        };
+        let to = if self.plant == Plant::Unicycle {
+            let pose = Unicycle {
+                speed: self.speed,
+                wind,
+            }
+            .rk4_step(t, dt, &from.pose, control);
+            PlantState {
+                pose,
+                internal: 0.0,
+            }
+        } else {
+            self.plant.rk4_step(self.speed, wind, t, dt, &from, control)
+        };
+        (evaluation, recorded, to)
+    }
+
+    /// The state the law sees at a tick: the pose with Gaussian noise.
+    fn sense(&mut self, noise: Noise) -> VehicleState<f64> {
+        let mut pose = self.state.pose;
+        if noise.position > 0.0 {
+            pose.position += Vec2::new(
+                noise.position * gaussian(&mut self.noise_rng),
+                noise.position * gaussian(&mut self.noise_rng),
+            );
+        }
+        if noise.heading > 0.0 {
+            pose.heading = gvf_core::math::wrap_angle(
+                pose.heading + noise.heading * gaussian(&mut self.noise_rng),
+            );
+        }
+        pose
     }
 
     /// Records the model's part of the instant `t` at `state` under the command `rate` in the
@@ -438,64 +538,5 @@ impl Autopilot {
                 gust: gust.into(),
             },
         );
-    }
-
-    /// The continuous loop: the law at every RK4 stage (the core's unicycle step, bit for bit,
-    /// for the ideal vehicle).
-    #[allow(clippy::too_many_arguments)]
-    fn continuous<L: TurnRateLaw>(
-        &self,
-        law: &L,
-        t: f64,
-        dt: f64,
-        wind: Vec2<f64>,
-        latches: &mut [Latch],
-        out: &mut [ObstacleEval<f64>],
-        rate: Option<f64>,
-    ) -> (Evaluation<f64>, PlantState) {
-        let from = self.state;
-        let (switched, mut ev) = law.update_and_evaluate(t, &from.pose, latches, out);
-        ev.flags.switched = switched;
-        if let Some(r) = rate {
-            ev.rate = r;
-        }
-        let latches = &*latches;
-        let mut first = Some(ev.rate);
-        let control = |tau: f64, s: &VehicleState<f64>| match (rate, first.take()) {
-            (Some(r), _) => r,
-            (None, Some(r)) => r,
-            (None, None) => law.rate(tau, s, latches),
-        };
-        let to = if self.plant == Plant::Unicycle {
-            let pose = Unicycle {
-                speed: self.speed,
-                wind,
-            }
-            .rk4_step(t, dt, &from.pose, control);
-            PlantState {
-                pose,
-                internal: 0.0,
-            }
-        } else {
-            self.plant.rk4_step(self.speed, wind, t, dt, &from, control)
-        };
-        (ev, to)
-    }
-
-    /// The state the law sees at a tick: the pose with Gaussian noise.
-    fn sense(&mut self, noise: Noise) -> VehicleState<f64> {
-        let mut pose = self.state.pose;
-        if noise.position > 0.0 {
-            pose.position += Vec2::new(
-                noise.position * gaussian(&mut self.noise_rng),
-                noise.position * gaussian(&mut self.noise_rng),
-            );
-        }
-        if noise.heading > 0.0 {
-            pose.heading = gvf_core::math::wrap_angle(
-                pose.heading + noise.heading * gaussian(&mut self.noise_rng),
-            );
-        }
-        pose
     }
 }

@@ -11,6 +11,7 @@
 //! Text is set in DejaVu Sans, bundled in `assets/` and registered with plotters' `ab_glyph`
 //! font support, so the PNG needs no system fonts.
 
+mod bank;
 mod legend;
 mod phi;
 mod raster;
@@ -81,6 +82,8 @@ const WIDTH: u32 = 1400;
 const TITLE_H: u32 = 78;
 const LEGEND_W: u32 = 300;
 const BOTTOM_H: u32 = 340;
+/// Height of the bank panel (fixed-wing runs only).
+const BANK_H: u32 = 260;
 const MARGIN: u32 = 16;
 const X_LABEL_AREA: u32 = 52;
 const Y_LABEL_AREA: u32 = 72;
@@ -184,7 +187,8 @@ fn draw_title<DB: DrawingBackend>(
 
 impl Drawing for Figure {
     fn size(&self) -> (u32, u32) {
-        (WIDTH, TITLE_H + world_box(&self.bounds).2 + BOTTOM_H)
+        let bank = if bank::any(self) { BANK_H } else { 0 };
+        (WIDTH, TITLE_H + world_box(&self.bounds).2 + BOTTOM_H + bank)
     }
 
     /// The scenario's name and each vehicle's verdicts, each piece with its colour.
@@ -204,15 +208,23 @@ impl Drawing for Figure {
         (pieces, self.subtitle.clone())
     }
 
-    /// The world panel over the φ panel, each with its legend.
+    /// The world panel over the φ panel (over the bank panel of fixed-wing runs), each with
+    /// its legend.
     fn draw<DB: DrawingBackend>(&self, charts: &Area<DB>, legend: &Area<DB>, k: u32) -> Drawn<DB> {
         let top_h = world_box(&self.bounds).2;
         let (top, bottom) = charts.split_vertically(top_h * k);
         let (top_legend, bottom_legend) = legend.split_vertically(top_h * k);
         world::draw_world(self, &top, k)?;
         draw_legend(&top_legend, &world::world_legend(self), k)?;
-        phi::draw_phi(self, &bottom, k)?;
-        draw_legend(&bottom_legend, &phi::phi_legend(self), k)
+        let (phi_area, bank_area) = bottom.split_vertically(BOTTOM_H * k);
+        let (phi_legend, bank_legend) = bottom_legend.split_vertically(BOTTOM_H * k);
+        phi::draw_phi(self, &phi_area, k)?;
+        draw_legend(&phi_legend, &phi::phi_legend(self), k)?;
+        if bank::any(self) {
+            bank::draw_bank(self, &bank_area, k)?;
+            draw_legend(&bank_legend, &bank::bank_legend(self), k)?;
+        }
+        Ok(())
     }
 }
 
@@ -312,5 +324,24 @@ repulsive_radius = 1.0
         // A white square per switch, and one in the legend.
         let squares = text.matches(r##"width="8" height="8" opacity="1" fill="#FFFFFF""##);
         assert_eq!(squares.count(), n + 1);
+    }
+
+    #[test]
+    fn a_fixed_wing_run_has_a_bank_panel_and_a_unicycle_run_none() {
+        let case2 = std::fs::read_to_string(shipped("paper-case2-moving-circle.toml")).unwrap();
+        let plane = case2.replace(
+            "speed = 1.0",
+            "speed = 1.0\nmodel = \"fixed-wing\"\nmax_bank = 0.1\nguidance_rate = 10.0",
+        );
+        let s = Scenario::from_toml(&plane).unwrap();
+        let fig = Figure::new(&s, &gvf_sim::run(&s));
+        assert!(bank::any(&fig));
+        let su = Scenario::from_toml(&case2).unwrap();
+        let uni = Figure::new(&su, &gvf_sim::run(&su));
+        assert_eq!(fig.size().1, uni.size().1 + BANK_H);
+        let text = String::from_utf8(render(&fig, Format::Svg).unwrap()).unwrap();
+        assert!(text.contains("bank (°)") && text.contains("uav1 bank command φ_c"));
+        let text = String::from_utf8(render(&case2_and_more(), Format::Svg).unwrap()).unwrap();
+        assert!(!text.contains("bank (°)"));
     }
 }

@@ -567,11 +567,15 @@ class Simulator:
 
     Each ``step()`` does what one step of ``Scenario.run()`` does: at the step boundary the
     ``"auto"`` circulation latches are updated and the law is evaluated (that evaluation is
-    returned: it is what the run logs), then the unicycle with the true wind advances ``dt`` by
-    RK4 with the law evaluated again at every stage (continuous feedback; the target and the
-    obstacles move inside the step). With no argument the trajectory is ``Scenario.run()``'s bit
-    for bit. ``rate=`` replaces the commanded turn rate for the whole step (held over the
-    stages); ``add=`` adds a term to the law's rate at every stage. ``live=port`` also serves
+    returned: it is what the run logs), then the vehicle's model (``model``: the unicycle by
+    default, a fixed-wing, a boat) in the true wind advances ``dt`` by RK4 with the law evaluated
+    again at every stage (continuous feedback; the target and the obstacles move inside the
+    step), or, with the vehicle's ``guidance_rate``, with the command of the loop's last tick
+    held. With no argument the trajectory is ``Scenario.run()``'s bit for bit. ``rate=``
+    replaces the command ``r_c`` for the whole step (held over the stages): the unicycle's turn
+    rate itself, a fixed-wing's bank command ``atan(u r_c / g)``, a boat's yaw-rate reference;
+    ``add=`` adds a term to the law's command (at every stage of a continuous loop, to the held
+    one of a sampled loop). ``live=port`` also serves
     the run as it goes over the Foxglove WebSocket protocol on 127.0.0.1 (the log's channels,
     each sample as it is recorded; port 0: any free port, see ``live_port``)."""
 
@@ -584,14 +588,15 @@ class Simulator:
     ) -> Self: ...
     def step(self, rate: Optional[float] = None, *, add: Optional[float] = None) -> Evaluation:
         """Advances one step ``dt`` and returns the law's evaluation at the step's start.
-        ``rate`` (rad/s): the turn rate applied during the whole step instead of the law's;
-        ``add`` (rad/s): added to the law's rate at every RK4 stage."""
+        ``rate`` (rad/s): the command ``r_c`` applied during the whole step instead of the
+        law's (the unicycle's turn rate; a fixed-wing's bank command ``atan(u r_c / g)``, a
+        boat's yaw-rate reference); ``add`` (rad/s): added to the law's command."""
     def evaluate(self) -> Evaluation:
         """The law at the current state, with the latches the next ``step()`` will use (the
         simulator is not changed)."""
     def set_state(self, x: float, y: float, psi: float) -> None:
-        """Sets the state (m, m, rad), e.g. from your own vehicle model; time and latches are
-        kept."""
+        """Sets the state (m, m, rad), e.g. from your own vehicle model; time, latches and the
+        model's own state (``model_state``) are kept."""
     def reset(self) -> None:
         """Back to the scenario's initial state, ``t = 0``, latches free, nothing recorded."""
     def result(self) -> RunResult:
@@ -631,6 +636,13 @@ class Simulator:
     @property
     def state(self) -> Tuple[float, float, float]:
         """The state ``(x, y, psi)``: m, m, rad."""
+    @property
+    def model(self) -> str:
+        """The vehicle model: ``"unicycle"``, ``"fixed-wing"`` or ``"boat"``."""
+    @property
+    def model_state(self) -> float:
+        """The model's own state: a fixed-wing's bank angle (rad), a boat's yaw rate (rad/s); 0
+        for the unicycle."""
     @property
     def latches(self) -> List[int]:
         """The ``"auto"`` circulation latches held, per obstacle: ``1`` ccw, ``-1`` cw, ``0``

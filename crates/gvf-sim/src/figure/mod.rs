@@ -51,6 +51,10 @@ pub struct VehicleTrack {
     pub o1: bool,
     /// Objective O2 met.
     pub o2: bool,
+    /// A fixed-wing's bank angle at the samples, `(t, φ)`: s, rad (empty for other models).
+    pub bank: Vec<Point>,
+    /// Its bank command `φ_c` at the samples, `(t, φ_c)`: s, rad.
+    pub bank_command: Vec<Point>,
 }
 
 /// One obstacle's part of the figure.
@@ -235,7 +239,20 @@ impl Figure {
                     .filter_map(|&ts| sample_at(&t, &xy, ts))
                     .filter(|&p| finite_pt(p))
                     .collect();
+                let fixed_wing = report
+                    .plant
+                    .as_ref()
+                    .is_some_and(|p| p.max_abs_bank.is_some());
+                let series = |f: fn(&crate::sample::PlantSample) -> f64| -> Vec<Point> {
+                    if fixed_wing {
+                        v.plant.iter().map(|p| (p.t, f(p))).collect()
+                    } else {
+                        Vec::new()
+                    }
+                };
                 VehicleTrack {
+                    bank: series(|p| p.bank),
+                    bank_command: series(|p| p.bank_command),
                     name: v.name.clone(),
                     phi: s.iter().map(|p| p.phi).collect(),
                     distance: s.iter().map(|p| p.distance).collect(),

@@ -158,7 +158,7 @@ fn steps(s: &Scenario) -> Vec<(f64, VehicleState<f64>)> {
                 &mut out,
                 None,
             );
-            (st.evaluation.rate, st.from.pose)
+            (st.recorded.rate, st.from.pose)
         })
         .collect()
 }

@@ -5,8 +5,9 @@
 
 Reads criterion's estimates of `cargo bench -p gvf-sim --bench plants` (the group `step`, one
 benchmark per model: the runner's whole step on the fixed-wing case 2 x 15, 6000 steps per
-iteration) from target/criterion/step/NAME/new/estimates.json and prints one Markdown row per
-model: the mean time per step (ns) and its ratio to the unicycle's. With `--run`, runs the bench
+iteration; and the group `step-from-states`, one step from each of the same 600 states) from
+target/criterion/GROUP/NAME/new/estimates.json and prints one Markdown row per model and group:
+the mean time per step (ns) and its ratio to the unicycle's. With `--run`, runs the bench
 first (`--warm-up-time 1 --measurement-time 5`).
 
 Standard library only.
@@ -29,10 +30,13 @@ MODELS = [
 ]
 
 
-def mean_ns(name):
-    path = os.path.join(ROOT, "target", "criterion", "step", name, "new", "estimates.json")
+GROUPS = [("step", STEPS, MODELS), ("step-from-states", 600, MODELS[:4])]
+
+
+def mean_ns(group, steps, name):
+    path = os.path.join(ROOT, "target", "criterion", group, name, "new", "estimates.json")
     with open(path, encoding="utf-8") as f:
-        return json.load(f)["mean"]["point_estimate"] / STEPS
+        return json.load(f)["mean"]["point_estimate"] / steps
 
 
 def main(argv):
@@ -43,12 +47,13 @@ def main(argv):
             cwd=ROOT, check=True)
     elif argv[1:]:
         sys.exit(__doc__)
-    base = mean_ns("unicycle")
-    print("| model | ns per step | ratio to the unicycle |")
-    print("|---|---|---|")
-    for name in MODELS:
-        t = mean_ns(name)
-        print(f"| {name} | {t:.0f} | {t / base:.2f} |")
+    print("| bench | model | ns per step | ratio to the unicycle |")
+    print("|---|---|---|---|")
+    for group, steps, models in GROUPS:
+        base = mean_ns(group, steps, "unicycle")
+        for name in models:
+            t = mean_ns(group, steps, name)
+            print(f"| {group} | {name} | {t:.0f} | {t / base:.2f} |")
 
 
 if __name__ == "__main__":

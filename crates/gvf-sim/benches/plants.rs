@@ -2,8 +2,13 @@
 //! plant, metrics; no signals kept, as a sweep runs) on the fixed-wing case 2 × 15 of
 //! `tests/plants/fixed-wing-case2-x15.toml`, 60 s (6000 steps) per iteration.
 //!
+//! A second group, `step-from-states`, times one step from each of the same 600 states for every
+//! model (the continuous loop), so that the models' different trajectories, which change what
+//! the law costs, do not enter the ratio.
+//!
 //! `cargo bench -p gvf-sim --bench plants -- --warm-up-time 1 --measurement-time 5`; the time
-//! per step is the reported time divided by 6000 (criterion also prints it as throughput), and
+//! per step is the reported time divided by 6000 (600 for the second group; criterion also
+//! prints it as throughput), and
 //! `scripts/plants-bench.py` prints each model's ratio to the unicycle from criterion's
 //! estimates.
 
@@ -13,6 +18,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use gvf_core::{Latch, ObstacleEval};
 use gvf_sim::{RunOptions, Scenario, run_with};
 
 /// The vehicle lines of the base file that each variant replaces.
@@ -75,5 +81,47 @@ fn steps(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, steps);
+/// One step of the loop from each of the same 600 states (every 10th step of the unicycle's
+/// run), per model: the cost of a step with the trajectory's influence on the law's cost
+/// removed (the continuous loop: the law at every RK4 stage).
+fn steps_from_states(c: &mut Criterion) {
+    let uni = scenario(VARIANTS[0].0, VARIANTS[0].1);
+    let (law, mut pilot) = (uni.law(0), uni.autopilot(0));
+    let n = uni.obstacles().len();
+    let (mut latches, mut out) = (vec![Latch::Free; n], vec![ObstacleEval::default(); n]);
+    let mut states = Vec::new();
+    for k in 0..STEPS as usize {
+        if k % 10 == 0 {
+            states.push((k as f64 * uni.dt(), pilot.state, latches.clone()));
+        }
+        pilot.step(
+            &law,
+            k as f64 * uni.dt(),
+            uni.dt(),
+            &mut latches,
+            &mut out,
+            None,
+        );
+    }
+    let mut group = c.benchmark_group("step-from-states");
+    group.throughput(Throughput::Elements(states.len() as u64));
+    for (name, lines) in &VARIANTS[..4] {
+        let s = scenario(name, lines);
+        let law = s.law(0);
+        let mut pilot = s.autopilot(0);
+        let dt = s.dt();
+        group.bench_function(*name, |b| {
+            b.iter(|| {
+                for (t, state, l) in &states {
+                    latches.clone_from(l);
+                    pilot.set_state(*state);
+                    black_box(pilot.step(&law, *t, dt, &mut latches, &mut out, None));
+                }
+            });
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, steps, steps_from_states);
 criterion_main!(benches);

@@ -14,6 +14,8 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::SimPath;
 use crate::plant::{Plant, PlantState};
+use crate::record::Recorder;
+use crate::sample::PlantSample;
 use crate::scenario::Scenario;
 
 /// A law that gives the turn-rate command `r_c` (rad/s) from the state it sees: where a law
@@ -281,21 +283,37 @@ pub struct Autopilot {
     turbulence: Option<Dryden>,
     pending: VecDeque<(usize, Command)>,
     held: Command,
+    /// The command of the last step, rad/s.
+    last: f64,
     steps: usize,
     /// The state now.
     pub state: PlantState,
 }
 
-/// What one step did: the evaluation to record (at the state of the step's start, its rate
-/// the command applied) and the state reached.
+/// A change of the law's command over one step (a controller or disturbance of one's own).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Override {
+    /// The command is this rate, rad/s.
+    Replace(f64),
+    /// This rate (rad/s) is added to the law's command.
+    Add(f64),
+}
+
+/// What one step did: the law's evaluation, what the recording logs, the states.
 #[derive(Clone, Copy, Debug)]
 pub struct Stepped {
-    /// The law's evaluation at the step's start (its `rate`: the command in force).
+    /// The law's evaluation at the true state of the step's start (in a continuous loop the
+    /// one the step starts with; in a sampled loop not the command, which is held).
     pub evaluation: Evaluation<f64>,
+    /// What the run records: `evaluation` with the command in force (`rate`,
+    /// `rate_unlimited`, `saturated`).
+    pub recorded: Evaluation<f64>,
     /// The state at the step's start.
     pub from: PlantState,
     /// The state at its end.
     pub to: PlantState,
+    /// The true wind over the step, m/s.
+    pub wind: Vec2<f64>,
 }
 
 impl Autopilot {
@@ -319,9 +337,15 @@ impl Autopilot {
             turbulence,
             pending: VecDeque::new(),
             held: Command::default(),
+            last: 0.0,
             steps: 0,
             state,
         }
+    }
+
+    /// The command applied over the last step, rad/s (0 before the first).
+    pub fn command(&self) -> f64 {
+        self.last
     }
 
     /// The model.
@@ -343,8 +367,8 @@ impl Autopilot {
     }
 
     /// Advances one step `dt` from time `t` under `law` (its discrete state `latches`, the
-    /// obstacles' parts `out` filled for recording); `rate` replaces the law's command over the
-    /// whole step when given (the plant's input `r_c`).
+    /// obstacles' parts `out` filled for recording); `change` replaces the law's command or
+    /// adds to it (the plant's input `r_c`; at every RK4 stage of a continuous loop).
     pub fn step<L: TurnRateLaw>(
         &mut self,
         law: &L,
@@ -352,77 +376,100 @@ impl Autopilot {
         dt: f64,
         latches: &mut [Latch],
         out: &mut [ObstacleEval<f64>],
-        rate: Option<f64>,
+        change: Option<Override>,
     ) -> Stepped {
         let from = self.state;
         let wind = self.true_wind();
         let k = self.steps;
         self.steps += 1;
-        let (evaluation, to) = match self.sampling {
-            None => self.continuous(law, t, dt, wind, latches, out, rate),
+        let (evaluation, recorded, to) = match self.sampling {
+            None => self.continuous(law, t, dt, wind, latches, out, change),
             Some(sampling) => {
-                let mut switched = false;
-                if k.is_multiple_of(sampling.every) {
-                    let sensed = self.sense(sampling.noise);
-                    let measured =
-                        self.plant
-                            .yaw_rate(self.speed, self.state.internal, self.held.rate);
-                    let seen = if sampling.noise.wind > 0.0 {
-                        let n = sampling.noise.wind;
-                        let w = Vec2::new(
-                            n * gaussian(&mut self.noise_rng),
-                            n * gaussian(&mut self.noise_rng),
-                        );
-                        law.with_wind(law.assumed_wind() + w)
-                            .command(t, &sensed, measured, latches, out)
-                    } else {
-                        law.command(t, &sensed, measured, latches, out)
-                    };
-                    switched = seen.0;
-                    let e = seen.1;
-                    self.pending.push_back((
-                        k + sampling.delay,
-                        Command {
-                            rate: e.rate,
-                            rate_unlimited: e.rate_unlimited,
-                            saturated: e.flags.saturated,
-                        },
-                    ));
-                }
+                let switched = if k.is_multiple_of(sampling.every) {
+                    self.tick(law, sampling, k, t, latches, out)
+                } else {
+                    false
+                };
                 while let Some(&(at, c)) = self.pending.front()
                     && at <= k
                 {
                     self.held = c;
                     self.pending.pop_front();
                 }
-                let mut ev = law.evaluate(t, &from.pose, latches, out);
-                ev.flags.switched = switched;
-                let c = match rate {
-                    Some(r) => Command {
+                let mut evaluation = law.evaluate(t, &from.pose, latches, out);
+                evaluation.flags.switched = switched;
+                let c = match change {
+                    Some(Override::Replace(r)) => Command {
                         rate: r,
                         rate_unlimited: r,
                         saturated: false,
                     },
+                    Some(Override::Add(a)) => Command {
+                        rate: self.held.rate + a,
+                        ..self.held
+                    },
                     None => self.held,
                 };
-                ev.rate = c.rate;
-                ev.rate_unlimited = c.rate_unlimited;
-                ev.flags.saturated = c.saturated;
+                let mut recorded = evaluation;
+                recorded.rate = c.rate;
+                recorded.rate_unlimited = c.rate_unlimited;
+                recorded.flags.saturated = c.saturated;
                 let to = self
                     .plant
                     .rk4_step(self.speed, wind, t, dt, &from, |_, _| c.rate);
-                (ev, to)
+                (evaluation, recorded, to)
             }
         };
         if let Some(d) = &mut self.turbulence {
             d.advance();
         }
         self.state = to;
+        self.last = recorded.rate;
         Stepped {
             evaluation,
+            recorded,
             from,
             to,
+            wind,
         }
+    }
+
+    /// A tick of the sampled loop at step `k`: the law at the sensed state (and wind
+    /// estimate), its command queued for step `k + delay`; whether a latch switched.
+    fn tick<L: TurnRateLaw>(
+        &mut self,
+        law: &L,
+        sampling: Sampling,
+        k: usize,
+        t: f64,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+    ) -> bool {
+        let sensed = self.sense(sampling.noise);
+        // The turn rate now, as a gyro measures it (the lag-compensated law uses it).
+        let measured = self
+            .plant
+            .yaw_rate(self.speed, self.state.internal, self.held.rate);
+        let (switched, e) = if sampling.noise.wind > 0.0 {
+            let n = sampling.noise.wind;
+            let w = Vec2::new(
+                n * gaussian(&mut self.noise_rng),
+                n * gaussian(&mut self.noise_rng),
+            );
+            law.with_wind(law.assumed_wind() + w)
+                .command(t, &sensed, measured, latches, out)
+        } else {
+            law.command(t, &sensed, measured, latches, out)
+        };
+        self.pending.push_back((
+            k + sampling.delay,
+            Command {
+                rate: e.rate,
+                rate_unlimited: e.rate_unlimited,
+                saturated: e.flags.saturated,
+            },
+        ));
+        switched
     }
 
     /// The continuous loop: the law at every RK4 stage (the core's unicycle step, bit for bit,
@@ -436,20 +483,29 @@ impl Autopilot {
         wind: Vec2<f64>,
         latches: &mut [Latch],
         out: &mut [ObstacleEval<f64>],
-        rate: Option<f64>,
-    ) -> (Evaluation<f64>, PlantState) {
+        change: Option<Override>,
+    ) -> (Evaluation<f64>, Evaluation<f64>, PlantState) {
         let from = self.state;
-        let (switched, mut ev) = law.update_and_evaluate(t, &from.pose, latches, out);
-        ev.flags.switched = switched;
-        if let Some(r) = rate {
-            ev.rate = r;
+        let (switched, mut evaluation) = law.update_and_evaluate(t, &from.pose, latches, out);
+        evaluation.flags.switched = switched;
+        let mut recorded = evaluation;
+        match change {
+            Some(Override::Replace(r)) => recorded.rate = r,
+            Some(Override::Add(a)) => recorded.rate += a,
+            None => {}
         }
         let latches = &*latches;
-        let mut first = Some(ev.rate);
-        let control = |tau: f64, s: &VehicleState<f64>| match (rate, first.take()) {
-            (Some(r), _) => r,
-            (None, Some(r)) => r,
-            (None, None) => law.rate(tau, s, latches),
+        let mut first = Some(evaluation.rate);
+        let control = |tau: f64, s: &VehicleState<f64>| {
+            let mut law_rate = || match first.take() {
+                Some(r) => r,
+                None => law.rate(tau, s, latches),
+            };
+            match change {
+                Some(Override::Replace(r)) => r,
+                Some(Override::Add(a)) => law_rate() + a,
+                None => law_rate(),
+            }
         };
         let to = if self.plant == Plant::Unicycle {
             let pose = Unicycle {
@@ -464,7 +520,7 @@ impl Autopilot {
         } else {
             self.plant.rk4_step(self.speed, wind, t, dt, &from, control)
         };
-        (ev, to)
+        (evaluation, recorded, to)
     }
 
     /// The state the law sees at a tick: the pose with Gaussian noise.
@@ -482,5 +538,53 @@ impl Autopilot {
             );
         }
         pose
+    }
+
+    /// Records the model's part of the instant `t` at `state` under the command `rate` in the
+    /// true wind `wind` (nothing for the unicycle).
+    pub fn record(
+        &self,
+        rec: &mut Recorder,
+        t: f64,
+        state: &PlantState,
+        rate: f64,
+        wind: Vec2<f64>,
+    ) {
+        let x = state.internal;
+        let (bank, bank_command, rudder, limited) = match self.plant {
+            Plant::Unicycle => return,
+            Plant::FixedWing { max_bank, .. } => (
+                Some(x),
+                Plant::bank_command(max_bank, self.speed, rate),
+                0.0,
+                x.abs() >= max_bank * (1.0 - 1e-9),
+            ),
+            Plant::Boat {
+                rudder_gain,
+                max_rudder,
+                yaw_rate_gain,
+                ..
+            } => {
+                let d = Plant::rudder(rudder_gain, max_rudder, yaw_rate_gain, rate, x);
+                (None, 0.0, d, d.abs() >= max_rudder)
+            }
+        };
+        let yaw_rate = self.plant.yaw_rate(self.speed, x, rate);
+        let gust = wind - self.wind;
+        rec.plant(
+            self.plant.name(),
+            bank,
+            yaw_rate,
+            gust.norm(),
+            limited,
+            || PlantSample {
+                t,
+                bank: bank.unwrap_or(0.0),
+                bank_command,
+                yaw_rate,
+                rudder,
+                gust: gust.into(),
+            },
+        );
     }
 }

@@ -165,7 +165,8 @@ fn steps(s: &Scenario) -> Vec<(f64, VehicleState<f64>)> {
 
 #[test]
 fn a_sampled_loop_holds_the_command_between_its_ticks() {
-    let s = open_sky("model = \"fixed-wing\"\nguidance_rate = 20.0");
+    // The plain law, so that the held command is the law's rate at the tick.
+    let s = open_sky("model = \"fixed-wing\"\nguidance_rate = 20.0\nlag_compensation = false");
     let law = s.law(0);
     let run = steps(&s);
     for (k, (rate, _)) in run.iter().enumerate() {
@@ -183,7 +184,9 @@ fn a_sampled_loop_holds_the_command_between_its_ticks() {
 
 #[test]
 fn latency_delays_the_command_by_whole_steps() {
-    let s = open_sky("model = \"fixed-wing\"\nguidance_rate = 20.0\nlatency = 0.12");
+    let s = open_sky(
+        "model = \"fixed-wing\"\nguidance_rate = 20.0\nlatency = 0.12\nlag_compensation = false",
+    );
     let law = s.law(0);
     let run = steps(&s);
     for (k, (rate, _)) in run.iter().enumerate() {

@@ -121,7 +121,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// `turn_rate` is the vehicle's measured turn rate `r_a` (rad/s; a gyro's yaw rate, a
     /// fixed-wing's `g tan φ / V`).
     ///
-    /// `ṙ` is the difference of the ideal law's rate over `h = T` (or `h = τ / 1000` when
+    /// `ṙ` is the difference of the ideal law's rate over `h = T` (or `h = max(τ, L) / 1000` when
     /// `T = 0`) along the motion `η̇ = u m + w`, `ψ̇ = r_a`, the target and the obstacles moving
     /// with time, the latches held. The returned evaluation is `evaluate`'s with `rate` the
     /// command (clamped to `±r_max` with a turn-rate limit; `rate_unlimited` stays the ideal

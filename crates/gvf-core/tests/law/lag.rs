@@ -230,7 +230,7 @@ fn lagged_barrier_keeps_out_from_every_avoidable_start() {
         let per_tick = (period / dt).round() as usize;
         let mut least = f64::INFINITY;
         for tick in 0..600 {
-            let t = tick as f64 * period;
+            let t = f64::from(tick) * period;
             g.update_latches(t, &x.0, &mut latches);
             let rc = if aware {
                 g.evaluate_lagged(&lag, t, &x.0, x.1, &latches, &mut out)

@@ -211,8 +211,8 @@ fn the_position_noise_the_law_sees_has_its_standard_deviation() {
     let draws: Vec<f64> = (0..n)
         .map(|_| gvf_sim::autopilot::gaussian(&mut rng))
         .collect();
-    let mean = draws.iter().sum::<f64>() / n as f64;
-    let var = draws.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
+    let mean = draws.iter().sum::<f64>() / f64::from(n);
+    let var = draws.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / f64::from(n);
     assert!(
         mean.abs() < 0.01 && (var - 1.0).abs() < 0.01,
         "{mean} {var}"

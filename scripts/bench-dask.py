@@ -1,4 +1,4 @@
-"""Dask against a local run (issue "Sweeps": a 2-worker LocalCluster within 1.5x the local
+"""Dask against a local run (the target: a 2-worker LocalCluster within 1.5x the local
 time): the runs of scenarios/sweeps/case2-random-starts.toml (10,000 case-2 runs of 450 s) with
 ``Sweep.run(threads=2)`` and with ``Sweep.run(client=...)`` on a ``LocalCluster(n_workers=2,
 threads_per_worker=1, processes=True)``, each timed from the call to the table (the cluster's

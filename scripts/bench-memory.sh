@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Peak memory of a sweep of 1,000,000 runs (issue "Sweeps": a sweep keeps no time series, so
-# memory does not grow with the runs): paper case 2 from random starts, shortened to 10 steps
+# Peak memory of a sweep of 1,000,000 runs (a sweep keeps no time series, so memory does
+# not grow with the runs): paper case 2 from random starts, shortened to 10 steps
 # so that the runs are cheap; the maximum resident set size from /usr/bin/time -v (GNU time).
 # The table (about 0.5 GB) goes to a temporary directory, deleted at the end. Environment:
 # RUNS (default 1000000).

@@ -10,6 +10,13 @@ export CARGO_TERM_COLOR=never
 
 step() { printf '\n== %s\n' "$*"; }
 
+step "the files speak of the project, not of the tracker"
+# The brackets keep this line from matching its own pattern.
+if git grep -nIiE 'issu[e][- ]?[0-9]|the issu[e]|befor[e] the fix'; then
+  echo "error: the lines above speak of the tracker; say what the code is and does" >&2
+  exit 1
+fi
+
 step "cargo fmt --check"
 cargo fmt --all --check
 

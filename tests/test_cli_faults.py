@@ -1,4 +1,4 @@
-"""Faults and hostile use of `gvf-cli` (issue 9): an output never replaces the scenario, another
+"""Faults and hostile use of `gvf-cli`: an output never replaces the scenario, another
 output or a file that is not a regular file; outputs are committed together or not at all; a
 signal or a file-size limit leaves no temporary; a closed or full stdout/stderr is an exit
 status, never a panic; an endless input is refused; a long name cannot hang the plot."""

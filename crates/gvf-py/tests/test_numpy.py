@@ -43,7 +43,7 @@ def test_any_memory_layout_is_read_in_logical_order(layout):
     assert np.array_equal(grad[..., 0], 2 * x)
 
 
-def test_issue_example_fortran_order():
+def test_fortran_order_grid_reads_each_element_at_its_index():
     g = guidance()
     x = np.arange(6.0).reshape(3, 2).T
     y = np.zeros((2, 3))

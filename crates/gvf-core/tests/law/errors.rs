@@ -118,8 +118,8 @@ macro_rules! error_tests {
 
             /// `TargetMotion`, `Gains` and `Blend` have public fields (and serde derives), so
             /// they can be built without their constructors; `Guidance::new` checks them again.
-            /// Before the fix a NaN target velocity passed the speed check (`NaN >= u` is false)
-            /// and every evaluation returned NaN.
+            /// A NaN target velocity would pass a speed check written `speed >= u` (`NaN >= u`
+            /// is false) and make every evaluation NaN.
             #[test]
             fn guidance_rechecks_fields_set_without_constructors() {
                 use GvfError::*;

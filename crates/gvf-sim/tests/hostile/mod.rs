@@ -1,4 +1,4 @@
-//! Hostile scenarios (issue 9), one line each: every one is refused with a one-line error
+//! Hostile scenarios, one line each: every one is refused with a one-line error
 //! naming its key, or (for the warnings) bounded.
 
 use std::fmt::Write as _;

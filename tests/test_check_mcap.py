@@ -3,9 +3,7 @@ one, so that a passing check of gvf's logs means something."""
 
 from __future__ import annotations
 
-import os
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -13,11 +11,8 @@ from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
 from google.protobuf import descriptor_pb2
 from mcap.writer import CompressionType, Writer
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from check_mcap import McapCheckError, check_mcap  # noqa: E402
-
-ROOT = Path(__file__).resolve().parents[1]
-CLI = os.environ.get("GVF_CLI", str(ROOT / "target" / "release" / "gvf-cli"))
+from check_mcap import McapCheckError, check_mcap
+from gvf_cli import CLI, ROOT
 
 
 def file_set(descriptor) -> descriptor_pb2.FileDescriptorSet:

@@ -5,25 +5,14 @@ exit status 2 and no output file."""
 from __future__ import annotations
 
 import json
-import os
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from check_mcap import check_mcap  # noqa: E402
+from check_mcap import check_mcap
+from gvf_cli import CASE1, CASE2, ROOT, cli
 
-CLI = os.environ.get("GVF_CLI", str(ROOT / "target" / "release" / "gvf-cli"))
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.toml"))
-CASE1 = ROOT / "scenarios" / "paper-case1-static-sinusoid.toml"
-CASE2 = ROOT / "scenarios" / "paper-case2-moving-circle.toml"
-
-
-def cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([CLI, *args], capture_output=True, text=True, cwd=cwd, timeout=300)
 
 
 def run_scenario(path: Path, tmp: Path, *extra: str):

@@ -15,13 +15,8 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-CLI = os.environ.get("GVF_CLI", str(ROOT / "target" / "release" / "gvf-cli"))
-CASE1 = ROOT / "scenarios" / "paper-case1-static-sinusoid.toml"
+from gvf_cli import CASE1, CLI, cli
 
-
-def cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([CLI, *args], capture_output=True, text=True, cwd=cwd, timeout=300)
 
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"

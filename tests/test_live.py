@@ -7,10 +7,8 @@ from __future__ import annotations
 import asyncio
 import base64
 import json
-import os
 import struct
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -19,12 +17,9 @@ websockets = pytest.importorskip("websockets")
 from mcap.records import Schema  # noqa: E402
 from mcap_protobuf.decoder import DecoderFactory  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
 from check_mcap import _published_class  # noqa: E402
+from gvf_cli import CASE2, CLI  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-CLI = os.environ.get("GVF_CLI", str(ROOT / "target" / "release" / "gvf-cli"))
-CASE2 = ROOT / "scenarios" / "paper-case2-moving-circle.toml"
 TOPICS = {"/tf", "/scene", "/trails", "/vehicle/uav1/state"}
 #: Wall-clock bound of the whole exchange, s.
 BOUND_S = 60

@@ -4,19 +4,13 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from check_mcap import decoded_messages  # noqa: E402
+from check_mcap import decoded_messages
+from gvf_cli import CASE2, CLI
 
-ROOT = Path(__file__).resolve().parents[1]
-CLI = os.environ.get("GVF_CLI", str(ROOT / "target" / "release" / "gvf-cli"))
-CASE2 = ROOT / "scenarios" / "paper-case2-moving-circle.toml"
 #: The static scene is re-sent at least this often (s of log time).
 SCENE_PERIOD_S = 10.0
 

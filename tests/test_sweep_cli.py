@@ -9,18 +9,14 @@ import json
 import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from check_mcap import check_mcap  # noqa: E402
+from check_mcap import check_mcap
+from gvf_cli import CASE1, CLI, ROOT, cli
 
-CLI = os.environ.get("GVF_CLI", str(ROOT / "target" / "release" / "gvf-cli"))
-CASE1 = ROOT / "scenarios" / "paper-case1-static-sinusoid.toml"
 SWEEPS = sorted((ROOT / "scenarios" / "sweeps").glob("*.toml"))
 
 # Case 1 shortened to 60 s so that a few dozen runs take a moment; starts from both sides of
@@ -35,10 +31,6 @@ heading = [0.0, 3.14159]
 key = "obstacles[1].circulation"
 values = ["ccw", "auto"]
 """
-
-
-def cli(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([CLI, *args], capture_output=True, text=True, timeout=300)
 
 
 def case1(tmp: Path, sweep: str, name: str = "s.toml") -> Path:

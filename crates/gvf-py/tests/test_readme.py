@@ -1,5 +1,5 @@
-"""The Python code in the README's "From Python" section runs as written (from the repository
-root, here a temporary directory that links `scenarios/`)."""
+"""The Python code of the README ("Python") and of `docs/python.md` (all but its "Sweeps") runs
+as written from the repository root, here a temporary directory that links `scenarios/`."""
 
 import re
 
@@ -8,20 +8,42 @@ import pytest
 import conftest
 
 
-def test_readme_python_section_runs(tmp_path, monkeypatch, capsys):
+def python_blocks(path, start, stop):
+    """The ```python blocks of a file of the repository between `start` and `stop`."""
+    section = (conftest.REPO / path).read_text().split(start, 1)[1].split(stop, 1)[0]
+    return re.findall(r"```python\n(.*?)```", section, re.S)
+
+
+@pytest.fixture
+def in_tmp(tmp_path, monkeypatch):
     pytest.importorskip("pandas")
     pytest.importorskip("matplotlib")
-    readme = (conftest.REPO / "README.md").read_text()
-    section = readme.split("## From Python", 1)[1].split("\n## ", 1)[0]
-    blocks = re.findall(r"```python\n(.*?)```", section, re.S)
-    assert len(blocks) >= 4
     (tmp_path / "scenarios").symlink_to(conftest.REPO / "scenarios")
     monkeypatch.chdir(tmp_path)
+    return tmp_path
+
+
+def run(blocks, name):
     namespace = {}
     for code in blocks:
-        exec(compile(code, "README.md", "exec"), namespace)
+        exec(compile(code, name, "exec"), namespace)
+
+
+def test_readme_python_section_runs(in_tmp, capsys):
+    blocks = python_blocks("README.md", "\n## Python\n", "\n## ")
+    assert len(blocks) == 1
+    run(blocks, "README.md")
+    out = capsys.readouterr().out
+    assert "final_distance_m" in out and "phi_o[O1]" in out
+    assert (in_tmp / "case2.png").stat().st_size > 1000
+
+
+def test_python_doc_runs(in_tmp, capsys):
+    blocks = python_blocks("docs/python.md", "\n", "\n## Sweeps")
+    assert len(blocks) >= 4
+    run(blocks, "docs/python.md")
     out = capsys.readouterr().out
     assert "final_distance_m" in out and "phi_o[O1]" in out
     assert "-1.0" in out
     for f in ("case2.mcap", "field.png", "case2.png"):
-        assert (tmp_path / f).stat().st_size > 1000, f
+        assert (in_tmp / f).stat().st_size > 1000, f

@@ -3,167 +3,16 @@
 
 use crate::GvfError;
 use crate::blend::Blend;
-use crate::error::{finite, finite_vec, non_negative, positive};
+use crate::error::{finite_vec, positive};
+use crate::evaluation::{Evaluation, Flags, ObstacleEval};
 use crate::frame::{FrameState, TargetMotion};
-use crate::hybrid::{
-    self, DEFAULT_TURN_RATE, DWELL_OCTANTS, Hybrid, Mode, WINDING_TRIGGER, barrier_bound,
-    circulation_gain, circulation_radius, depth_trigger, leaves_outward, motion_sign, octant,
-    octant_step, turning_clearance,
-};
+use crate::gains::Gains;
+use crate::hybrid::{Mode, circulation_gain, circulation_radius};
 use crate::law::{PathTerms, path_law};
 use crate::level_set::LevelSet;
-use crate::math::{Real, Rot2, Vec2, angle_between, heading_vector, lit, perp};
+use crate::math::{Real, Rot2, Vec2, heading_vector, lit, perp};
 use crate::obstacle::{Circulation, Latch, Obstacle, Region, avoidance_law};
-
-/// The four gains of the law.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-// As a scenario's table: every key optional (the default's), no other key.
-#[cfg_attr(
-    feature = "serde",
-    serde(
-        deny_unknown_fields,
-        default,
-        bound(deserialize = "T: Real + serde::Deserialize<'de>")
-    )
-)]
-pub struct Gains<T> {
-    /// `k_p1`: convergence of the path field (14), units 1/\[φ\] so that `k_p1 φ` is a pure
-    /// number (case 1: 1, case 2: 0.1).
-    pub k_p1: T,
-    /// `k_p2`: heading-error decay rate of the path law (19), 1/s.
-    pub k_p2: T,
-    /// `k_o1`: convergence of the avoidance field (21) to the reactive circle, 1/m².
-    pub k_o1: T,
-    /// `k_o2`: heading-error decay rate of the avoidance law (24), 1/s.
-    pub k_o2: T,
-}
-
-impl<T: Real> Default for Gains<T> {
-    /// The paper's case 2: `k_p1 = 0.1`, `k_p2 = 1`, `k_o1 = 0.1`, `k_o2 = 1`.
-    fn default() -> Self {
-        Self {
-            k_p1: lit(0.1),
-            k_p2: T::one(),
-            k_o1: lit(0.1),
-            k_o2: T::one(),
-        }
-    }
-}
-
-impl<T: Real> Gains<T> {
-    /// Validated gains: all finite and `≥ 0`, `k_p2 > 0` and `k_o2 > 0`.
-    pub fn new(k_p1: T, k_p2: T, k_o1: T, k_o2: T) -> Result<Self, GvfError> {
-        Ok(Self {
-            k_p1: non_negative(k_p1, "k_p1")?,
-            k_p2: positive(k_p2, "k_p2")?,
-            k_o1: non_negative(k_o1, "k_o1")?,
-            k_o2: positive(k_o2, "k_o2")?,
-        })
-    }
-}
-
-/// Flags raised by one evaluation.
-// Independent flags: any combination can be raised by one evaluation.
-#[allow(clippy::struct_excessive_bools)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub struct Flags {
-    /// A degenerate point (`‖∇φ‖`, `‖m_pd‖`, `‖m_pr‖`, `‖m_od‖` or `‖m_or‖` below `ε`): the
-    /// affected law held the course (rate 0) (guidance-math.md, "Degenerate points").
-    pub singular: bool,
-    /// The path law's denominator `u m_pr · Rᵀ m` fell below `ε u²` and was clamped.
-    pub infeasible: bool,
-    /// `|r_d| > r_max`: the commanded rate is the limit.
-    pub saturated: bool,
-    /// A `hybrid` obstacle's barrier filter changed the commanded rate
-    /// ([`hybrid::barrier_bound`]).
-    pub filtered: bool,
-    /// A `hybrid` obstacle switched mode (or sign) at the step boundary before this evaluation
-    /// (set by [`Unicycle::step`](crate::Unicycle::step) from
-    /// [`Guidance::update_latches`]).
-    pub switched: bool,
-}
-
-/// One obstacle's part of an evaluation.
-#[derive(Clone, Copy, Debug, PartialEq)]
-// The layout of the C ABI's `GvfObstacleEval` (gvf-ffi), so that the law writes the caller's
-// array in place.
-#[repr(C)]
-pub struct ObstacleEval<T> {
-    /// `φ_o = ‖η − c_i‖² − R1²` (7), m².
-    pub phi_o: T,
-    /// `S_p,i` (28): 1 when safe, 0 inside the repulsive circle.
-    pub s_p: T,
-    /// `r_od,i` (24), rad/s; 0 when the obstacle is not active (safe).
-    pub r_od: T,
-    /// The circulation sign `s_i` used (`±1`).
-    pub sign: T,
-    /// The field `m_od,i` (21) in `I`; zero when safe.
-    pub m_od: Vec2<T>,
-    /// The region `φ_o` falls in.
-    pub region: Region,
-    /// The avoidance mode ([`Mode::Circulate`] only for a circulating `hybrid` obstacle).
-    pub mode: Mode,
-}
-
-impl<T: Real> Default for ObstacleEval<T> {
-    fn default() -> Self {
-        Self {
-            phi_o: T::zero(),
-            region: Region::Safe,
-            s_p: T::one(),
-            r_od: T::zero(),
-            sign: T::one(),
-            m_od: Vec2::zeros(),
-            mode: Mode::Blend,
-        }
-    }
-}
-
-/// Everything one evaluation of the composite law computed.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Evaluation<T> {
-    /// The commanded turn rate `r`, rad/s: `r_d` after the optional turn-rate limit.
-    pub rate: T,
-    /// `r_d`, the composite rate before the limit, rad/s.
-    pub rate_unlimited: T,
-    /// `r_pd` (19), rad/s.
-    pub r_pd: T,
-    /// The dominant obstacle's `r_od` (24), rad/s; 0 when none is active.
-    pub r_od: T,
-    /// The active obstacle with the largest `S_o,i`, if any.
-    pub dominant: Option<usize>,
-    /// The path weight `W_p = Π_i S_p,i` (`S_p` of (28) with one obstacle).
-    pub w_p: T,
-    /// `φ(p)`, the path's level-set value at the vehicle.
-    pub phi: T,
-    /// `‖∇φ(p)‖`, the gradient's norm at the vehicle.
-    pub grad_norm: T,
-    /// The path field `R(ψ_T) m_pd` (14) in `I`.
-    pub m_pd: Vec2<T>,
-    /// The relative velocity `R(ψ_T) m_pr` (13) in `I`, m/s.
-    pub m_pr: Vec2<T>,
-    /// Degenerate / infeasible / saturated.
-    pub flags: Flags,
-}
-
-impl<T: Real> Evaluation<T> {
-    /// `θ_pr − ψ_pd`: the signed angle from the desired path field to the relative velocity,
-    /// rad, in `(−π, π]`. The path law drives it to 0 like `exp(−k_p2 t)`.
-    pub fn heading_error(&self) -> T {
-        angle_between(&self.m_pd, &self.m_pr)
-    }
-
-    /// The first-order distance to the path, `|φ| / ‖∇φ‖` (in the units of `p`); infinite where
-    /// `∇φ = 0`.
-    pub fn distance(&self) -> T {
-        if self.grad_norm > T::zero() {
-            self.phi.abs() / self.grad_norm
-        } else {
-            T::one() / T::zero()
-        }
-    }
-}
+use crate::vehicle::VehicleState;
 
 /// The path law's part of one evaluation.
 struct PathPart<T> {
@@ -184,33 +33,6 @@ struct Blended<T> {
     /// `(index, S_o, r_od)` of the active obstacle with the largest `S_o`.
     dominant: Option<(usize, T, T)>,
     any_hybrid: bool,
-}
-
-/// The state of the vehicle: position `η` in `I` (m) and heading `ψ` (rad).
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(
-        serialize = "T: crate::Real + serde::Serialize",
-        deserialize = "T: crate::Real + serde::Deserialize<'de>"
-    ))
-)]
-pub struct VehicleState<T> {
-    /// `η`, m.
-    pub position: Vec2<T>,
-    /// `ψ`, rad.
-    pub heading: T,
-}
-
-impl<T: Real> VehicleState<T> {
-    /// A state; rejects non-finite values.
-    pub fn new(position: Vec2<T>, heading: T) -> Result<Self, GvfError> {
-        Ok(Self {
-            position: finite_vec(position, "position")?,
-            heading: finite(heading, "heading")?,
-        })
-    }
 }
 
 /// The feasibility condition of (19) and (24) for one moving frame: `‖w − v‖` (m/s) when a
@@ -239,14 +61,14 @@ fn hybrid_mode<T: Real>(o: &Obstacle<T>) -> bool {
 pub struct Guidance<T, L, O> {
     path: L,
     direction: T,
-    target: TargetMotion<T>,
-    obstacles: O,
+    pub(crate) target: TargetMotion<T>,
+    pub(crate) obstacles: O,
     gains: Gains<T>,
     blend: Blend<T>,
-    speed: T,
-    wind: Vec2<T>,
-    max_turn_rate: Option<T>,
-    eps: T,
+    pub(crate) speed: T,
+    pub(crate) wind: Vec2<T>,
+    pub(crate) max_turn_rate: Option<T>,
+    pub(crate) eps: T,
 }
 
 impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
@@ -375,7 +197,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
 
     /// The automatic circulation sign `sign((E n_o) · R(ψ_T) m_pd)`, ties → `+1`.
     #[inline]
-    fn auto_sign(q: &Vec2<T>, m_pd_world: &Vec2<T>) -> T {
+    pub(crate) fn auto_sign(q: &Vec2<T>, m_pd_world: &Vec2<T>) -> T {
         if perp(q).dot(m_pd_world) < T::zero() {
             -T::one()
         } else {
@@ -649,194 +471,11 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         }
     }
 
-    /// The full turn rate of the barrier, `r_max` or [`DEFAULT_TURN_RATE`], rad/s.
-    #[inline]
-    fn barrier_rate(&self) -> T {
-        self.max_turn_rate.unwrap_or_else(|| lit(DEFAULT_TURN_RATE))
-    }
-
-    /// The barrier filter of every `hybrid` obstacle holding a sign `s`: keeps the turning
-    /// circle of the turn away, `σ = −s`, outside the repulsive circle by raising `σ r` to
-    /// [`barrier_bound`] (capped at the full rate) when it is below it.
-    fn barrier_filter(
-        &self,
-        t: T,
-        eta: &Vec2<T>,
-        m: &Vec2<T>,
-        latches: &[Latch],
-        mut rate: T,
-        flags: &mut Flags,
-    ) -> T {
-        let r_ref = self.barrier_rate();
-        let rho = self.speed / r_ref;
-        for (o, latch) in self.obstacles.as_ref().iter().zip(latches) {
-            let (Circulation::Hybrid, Some(s)) = (o.circulation(), latch.sign()) else {
-                continue;
-            };
-            let sigma: T = -lit::<T>(f64::from(s));
-            if sigma * rate >= r_ref {
-                // Already turning away at the full rate: the bound (at most r_ref) cannot bind.
-                continue;
-            }
-            let q = eta - o.center_at(t);
-            let drift = self.wind - o.velocity();
-            if rate.abs() <= r_ref {
-                // Far out the bound is at most −r_ref (`hybrid::barrier_reach`): nothing to do.
-                let q2 = q.norm_squared();
-                let still = drift == Vec2::zeros();
-                let d = if still { T::zero() } else { drift.norm() };
-                let reach = hybrid::barrier_reach(o.repulsive_radius(), rho, d, r_ref);
-                if q2 >= reach * reach {
-                    continue;
-                }
-            }
-            let (h, zh) = turning_clearance(&q, m, rho, sigma, o.repulsive_radius());
-            if let Some(bound) = barrier_bound(h, &zh, m, &drift, self.speed, r_ref) {
-                let bound = bound.min(r_ref);
-                if sigma * rate < bound {
-                    rate = sigma * bound;
-                    flags.filtered = true;
-                }
-            }
-        }
-        rate
-    }
-
-    /// The velocity relative to obstacle `o` that following the path field `f` would give,
-    /// `u f̂ + v_T − v_i` (m/s; exact for a vehicle aligned with the field without wind).
-    fn flow_of(&self, frame: &FrameState<T>, f: Vec2<T>, o: &Obstacle<T>) -> Vec2<T> {
-        let n = f.norm();
-        let dir = if n > self.eps { f / n } else { f };
-        dir * self.speed + frame.velocity - o.velocity()
-    }
-
-    /// Whether a circulating vehicle at `q` from obstacle `o` may leave: the path flow points
-    /// outward here and, followed for [`hybrid::LOOKAHEAD_STEPS`] steps of `R1 / 2`, stays
-    /// outside the circulation circle.
-    fn exit_clear(&self, t: T, q: &Vec2<T>, o: &Obstacle<T>, field: Vec2<T>) -> bool {
-        let frame = self.target.state_at(t);
-        let c = o.center_at(t);
-        let mut p = c + q;
-        let mut v = self.flow_of(&frame, field, o);
-        if !leaves_outward(q, &v) {
-            return false;
-        }
-        let rot = frame.rotation();
-        let (r1, r2) = (o.reactive_radius(), o.repulsive_radius());
-        let rc = circulation_radius(r1, r2);
-        let step = r1 * lit(0.5);
-        for _ in 0..hybrid::LOOKAHEAD_STEPS {
-            let n = v.norm();
-            if n <= self.eps {
-                return false;
-            }
-            p += v * (step / n);
-            if (p - c).norm_squared() < rc * rc {
-                return false;
-            }
-            v = self.flow_of(&frame, self.field_in(&frame, &rot, &p), o);
-        }
-        true
-    }
-
-    /// `s` unless the turn away for `s` (`σ = −s`) is within `ρ/4` of the repulsive circle and
-    /// the other one is clearer: then `−s`.
-    fn safest_sign(&self, q: &Vec2<T>, m: &Vec2<T>, o: &Obstacle<T>, s: i8) -> i8 {
-        let rho = self.speed / self.barrier_rate();
-        let r2 = o.repulsive_radius();
-        let h = |s: i8| turning_clearance(q, m, rho, -lit::<T>(f64::from(s)), r2).0;
-        let (keep, flip) = (h(s), h(-s));
-        if keep < rho * lit(0.25) && flip > keep {
-            -s
-        } else {
-            s
-        }
-    }
-
-    /// One `hybrid` obstacle's transition at a step boundary (module [`hybrid`]); `true` when
-    /// its mode or sign switched.
-    fn update_hybrid(
-        &self,
-        t: T,
-        state: &VehicleState<T>,
-        o: &Obstacle<T>,
-        latch: &mut Latch,
-        m_pd: &mut Option<Vec2<T>>,
-    ) -> bool {
-        let q = state.position - o.center_at(t);
-        let (r1, r2) = (o.reactive_radius(), o.repulsive_radius());
-        let phi_o = q.norm_squared() - r1 * r1;
-        if *latch == Latch::Free && phi_o >= T::zero() {
-            return false;
-        }
-        let m = || heading_vector(state.heading);
-        let oct = octant(&q);
-        let here = || self.path_field(t, &state.position);
-        let Latch::Hybrid(hs) = *latch else {
-            *latch = if phi_o < T::zero() {
-                let field = *m_pd.get_or_insert_with(here);
-                let s = if Self::auto_sign(&q, &field) > T::zero() {
-                    1
-                } else {
-                    -1
-                };
-                Latch::Hybrid(Hybrid {
-                    mode: Mode::Blend,
-                    sign: self.safest_sign(&q, &m(), o, s),
-                    octant: oct,
-                    winding: 0,
-                })
-            } else {
-                Latch::Free
-            };
-            return false;
-        };
-        let winding = hs.winding.saturating_add(octant_step(hs.octant, oct));
-        match hs.mode {
-            Mode::Blend => {
-                if phi_o >= T::zero() {
-                    *latch = Latch::Free;
-                    return false;
-                }
-                let wound = winding.abs() >= WINDING_TRIGGER;
-                if wound || q.norm_squared() <= depth_trigger(r1, r2) {
-                    let s = if wound {
-                        winding.signum()
-                    } else {
-                        motion_sign(&q, &(m() * self.speed + self.wind - o.velocity()))
-                    };
-                    *latch = Latch::Hybrid(Hybrid {
-                        mode: Mode::Circulate,
-                        sign: self.safest_sign(&q, &m(), o, s),
-                        octant: oct,
-                        winding: 0,
-                    });
-                    return true;
-                }
-            }
-            Mode::Circulate => {
-                if hs.sign * winding >= DWELL_OCTANTS
-                    && phi_o >= T::zero()
-                    && self.exit_clear(t, &q, o, *m_pd.get_or_insert_with(here))
-                {
-                    *latch = Latch::Free;
-                    return true;
-                }
-            }
-        }
-        *latch = Latch::Hybrid(Hybrid {
-            octant: oct,
-            winding,
-            ..hs
-        });
-        false
-    }
-
     /// Updates the discrete state of the obstacles at a step boundary: the `auto` circulation
     /// latches (guidance-math.md, "Obstacles": inside the reactive area with no sign held, latch
     /// `sign((E n_o) · R(ψ_T) m_pd)`; outside (`φ_o ≥ 0`), release) and the `hybrid` modes
-    /// (module [`hybrid`]). Obstacles with a fixed circulation keep [`Latch::Free`]. Returns
-    /// whether a `hybrid` obstacle switched mode or sign.
+    /// (module [`hybrid`](crate::hybrid)). Obstacles with a fixed circulation keep
+    /// [`Latch::Free`]. Returns whether a `hybrid` obstacle switched mode or sign.
     pub fn update_latches(&self, t: T, state: &VehicleState<T>, latches: &mut [Latch]) -> bool {
         self.update_latches_from(t, state, latches, None)
     }
@@ -883,7 +522,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
 
     /// [`path_field`](Self::path_field) in the frame `frame` with rotation `rot = R(ψ_T)`.
     #[inline]
-    fn field_in(&self, frame: &FrameState<T>, rot: &Rot2<T>, eta: &Vec2<T>) -> Vec2<T> {
+    pub(crate) fn field_in(&self, frame: &FrameState<T>, rot: &Rot2<T>, eta: &Vec2<T>) -> Vec2<T> {
         let ls = self.path.eval(&rot.apply_inv(&(eta - frame.position)));
         let n = ls.gradient;
         rot.apply(&(perp(&n) * self.direction - n * (self.gains.k_p1 * ls.value)))

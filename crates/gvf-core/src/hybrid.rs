@@ -1,11 +1,12 @@
-//! The hybrid avoidance mode ([`Circulation::Hybrid`](crate::Circulation::Hybrid)): the paper's
+//! The hybrid avoidance mode ([`Circulation::Hybrid`]): the paper's
 //! blend plus a discrete *circulate* mode with hysteresis, and a turning-circle barrier filter on
 //! the commanded rate. The math, its assumptions and the argument for each guarantee are in
-//! `docs/hybrid-avoidance.md`; this module holds the caller-owned discrete state and the closed
-//! forms the law uses.
+//! `docs/hybrid-avoidance.md`; this module holds the caller-owned discrete state, the closed
+//! forms the law uses and, with the feature `hybrid`, the state machine and the barrier filter
+//! of [`Guidance`].
 //!
 //! Per obstacle, updated at step boundaries only
-//! ([`Guidance::update_latches`](crate::Guidance::update_latches)):
+//! ([`Guidance::update_latches`]):
 //!
 //! ```text
 //! Free ──(φ_o < 0)──▶ Blend(s) ──(|winding| ≥ 3π/2  or  ‖q‖ ≤ (R1+R2)/2)──▶ Circulate(s)
@@ -17,6 +18,16 @@
 //! obstacle (direction `σ = −s`) outside the repulsive circle.
 
 use crate::math::{Real, Vec2, cross, lit, perp};
+#[cfg(feature = "hybrid")]
+use crate::{
+    evaluation::Flags,
+    frame::FrameState,
+    guidance::Guidance,
+    level_set::LevelSet,
+    math::heading_vector,
+    obstacle::{Circulation, Latch, Obstacle},
+    vehicle::VehicleState,
+};
 
 /// The avoidance mode an obstacle is in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -46,7 +57,7 @@ impl Mode {
 
 /// The discrete state of one `hybrid` obstacle during an encounter (from entering its reactive
 /// area until leaving it, or leaving the circulation circle), held by the caller inside
-/// [`Latch::Hybrid`](crate::Latch::Hybrid).
+/// [`Latch::Hybrid`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 // Four bytes in this order: the C ABI's `GvfObstacleState` after its `latch` byte.
 #[repr(C)]
@@ -223,4 +234,220 @@ pub fn leaves_outward<T: Real>(q: &Vec2<T>, v: &Vec2<T>) -> bool {
 #[inline]
 pub fn motion_sign<T: Real>(q: &Vec2<T>, v: &Vec2<T>) -> i8 {
     if cross(q, v) < T::zero() { -1 } else { 1 }
+}
+
+#[cfg(feature = "hybrid")]
+impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
+    /// The full turn rate of the barrier, `r_max` or [`DEFAULT_TURN_RATE`], rad/s.
+    #[inline]
+    fn barrier_rate(&self) -> T {
+        self.max_turn_rate.unwrap_or_else(|| lit(DEFAULT_TURN_RATE))
+    }
+
+    /// The barrier filter of every `hybrid` obstacle holding a sign `s`: keeps the turning
+    /// circle of the turn away, `σ = −s`, outside the repulsive circle by raising `σ r` to
+    /// [`barrier_bound`] (capped at the full rate) when it is below it.
+    pub(crate) fn barrier_filter(
+        &self,
+        t: T,
+        eta: &Vec2<T>,
+        m: &Vec2<T>,
+        latches: &[Latch],
+        mut rate: T,
+        flags: &mut Flags,
+    ) -> T {
+        let r_ref = self.barrier_rate();
+        let rho = self.speed / r_ref;
+        for (o, latch) in self.obstacles.as_ref().iter().zip(latches) {
+            let (Circulation::Hybrid, Some(s)) = (o.circulation(), latch.sign()) else {
+                continue;
+            };
+            let sigma: T = -lit::<T>(f64::from(s));
+            if sigma * rate >= r_ref {
+                // Already turning away at the full rate: the bound (at most r_ref) cannot bind.
+                continue;
+            }
+            let q = eta - o.center_at(t);
+            let drift = self.wind - o.velocity();
+            if rate.abs() <= r_ref {
+                // Far out the bound is at most −r_ref (`barrier_reach`): nothing to do.
+                let q2 = q.norm_squared();
+                let still = drift == Vec2::zeros();
+                let d = if still { T::zero() } else { drift.norm() };
+                let reach = barrier_reach(o.repulsive_radius(), rho, d, r_ref);
+                if q2 >= reach * reach {
+                    continue;
+                }
+            }
+            let (h, zh) = turning_clearance(&q, m, rho, sigma, o.repulsive_radius());
+            if let Some(bound) = barrier_bound(h, &zh, m, &drift, self.speed, r_ref) {
+                let bound = bound.min(r_ref);
+                if sigma * rate < bound {
+                    rate = sigma * bound;
+                    flags.filtered = true;
+                }
+            }
+        }
+        rate
+    }
+
+    /// The velocity relative to obstacle `o` that following the path field `f` would give,
+    /// `u f̂ + v_T − v_i` (m/s; exact for a vehicle aligned with the field without wind).
+    fn flow_of(&self, frame: &FrameState<T>, f: Vec2<T>, o: &Obstacle<T>) -> Vec2<T> {
+        let n = f.norm();
+        let dir = if n > self.eps { f / n } else { f };
+        dir * self.speed + frame.velocity - o.velocity()
+    }
+
+    /// Whether a circulating vehicle at `q` from obstacle `o` may leave: the path flow points
+    /// outward here and, followed for [`LOOKAHEAD_STEPS`] steps of `R1 / 2`, stays
+    /// outside the circulation circle.
+    fn exit_clear(&self, t: T, q: &Vec2<T>, o: &Obstacle<T>, field: Vec2<T>) -> bool {
+        let frame = self.target.state_at(t);
+        let c = o.center_at(t);
+        let mut p = c + q;
+        let mut v = self.flow_of(&frame, field, o);
+        if !leaves_outward(q, &v) {
+            return false;
+        }
+        let rot = frame.rotation();
+        let (r1, r2) = (o.reactive_radius(), o.repulsive_radius());
+        let rc = circulation_radius(r1, r2);
+        let step = r1 * lit(0.5);
+        for _ in 0..LOOKAHEAD_STEPS {
+            let n = v.norm();
+            if n <= self.eps {
+                return false;
+            }
+            p += v * (step / n);
+            if (p - c).norm_squared() < rc * rc {
+                return false;
+            }
+            v = self.flow_of(&frame, self.field_in(&frame, &rot, &p), o);
+        }
+        true
+    }
+
+    /// `s` unless the turn away for `s` (`σ = −s`) is within `ρ/4` of the repulsive circle and
+    /// the other one is clearer: then `−s`.
+    fn safest_sign(&self, q: &Vec2<T>, m: &Vec2<T>, o: &Obstacle<T>, s: i8) -> i8 {
+        let rho = self.speed / self.barrier_rate();
+        let r2 = o.repulsive_radius();
+        let h = |s: i8| turning_clearance(q, m, rho, -lit::<T>(f64::from(s)), r2).0;
+        let (keep, flip) = (h(s), h(-s));
+        if keep < rho * lit(0.25) && flip > keep {
+            -s
+        } else {
+            s
+        }
+    }
+
+    /// One `hybrid` obstacle's transition at a step boundary (this module); `true` when
+    /// its mode or sign switched.
+    pub(crate) fn update_hybrid(
+        &self,
+        t: T,
+        state: &VehicleState<T>,
+        o: &Obstacle<T>,
+        latch: &mut Latch,
+        m_pd: &mut Option<Vec2<T>>,
+    ) -> bool {
+        let q = state.position - o.center_at(t);
+        let (r1, r2) = (o.reactive_radius(), o.repulsive_radius());
+        let phi_o = q.norm_squared() - r1 * r1;
+        if *latch == Latch::Free && phi_o >= T::zero() {
+            return false;
+        }
+        let m = || heading_vector(state.heading);
+        let oct = octant(&q);
+        let here = || self.path_field(t, &state.position);
+        let Latch::Hybrid(hs) = *latch else {
+            *latch = if phi_o < T::zero() {
+                let field = *m_pd.get_or_insert_with(here);
+                let s = if Self::auto_sign(&q, &field) > T::zero() {
+                    1
+                } else {
+                    -1
+                };
+                Latch::Hybrid(Hybrid {
+                    mode: Mode::Blend,
+                    sign: self.safest_sign(&q, &m(), o, s),
+                    octant: oct,
+                    winding: 0,
+                })
+            } else {
+                Latch::Free
+            };
+            return false;
+        };
+        let winding = hs.winding.saturating_add(octant_step(hs.octant, oct));
+        match hs.mode {
+            Mode::Blend => {
+                if phi_o >= T::zero() {
+                    *latch = Latch::Free;
+                    return false;
+                }
+                let wound = winding.abs() >= WINDING_TRIGGER;
+                if wound || q.norm_squared() <= depth_trigger(r1, r2) {
+                    let s = if wound {
+                        winding.signum()
+                    } else {
+                        motion_sign(&q, &(m() * self.speed + self.wind - o.velocity()))
+                    };
+                    *latch = Latch::Hybrid(Hybrid {
+                        mode: Mode::Circulate,
+                        sign: self.safest_sign(&q, &m(), o, s),
+                        octant: oct,
+                        winding: 0,
+                    });
+                    return true;
+                }
+            }
+            Mode::Circulate => {
+                if hs.sign * winding >= DWELL_OCTANTS
+                    && phi_o >= T::zero()
+                    && self.exit_clear(t, &q, o, *m_pd.get_or_insert_with(here))
+                {
+                    *latch = Latch::Free;
+                    return true;
+                }
+            }
+        }
+        *latch = Latch::Hybrid(Hybrid {
+            octant: oct,
+            winding,
+            ..hs
+        });
+        false
+    }
+}
+
+/// Without the feature `hybrid` no obstacle flies the mode (`Guidance::new` refuses one), so the
+/// law never calls these: the filter passes the rate, the state machine never switches.
+#[cfg(not(feature = "hybrid"))]
+impl<T: Real, L: crate::LevelSet<T>, O: AsRef<[crate::Obstacle<T>]>> crate::Guidance<T, L, O> {
+    #[allow(clippy::unused_self)]
+    pub(crate) fn barrier_filter(
+        &self,
+        _: T,
+        _: &Vec2<T>,
+        _: &Vec2<T>,
+        _: &[crate::Latch],
+        rate: T,
+        _: &mut crate::Flags,
+    ) -> T {
+        rate
+    }
+
+    #[allow(clippy::unused_self)]
+    pub(crate) fn update_hybrid(
+        &self,
+        _: T,
+        _: &crate::VehicleState<T>,
+        _: &crate::Obstacle<T>,
+        _: &mut crate::Latch,
+        _: &mut Option<Vec2<T>>,
+    ) -> bool {
+        false
+    }
 }

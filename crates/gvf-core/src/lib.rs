@@ -43,9 +43,11 @@ extern crate std;
 
 pub mod blend;
 mod error;
+pub mod evaluation;
 #[cfg(feature = "foxglove")]
 mod foxglove;
 pub mod frame;
+pub mod gains;
 pub mod guidance;
 pub mod hybrid;
 pub mod law;
@@ -58,14 +60,16 @@ pub mod vehicle;
 
 pub use blend::Blend;
 pub use error::GvfError;
+pub use evaluation::{Evaluation, Flags, ObstacleEval};
 pub use frame::{FrameState, TargetMotion};
-pub use guidance::{Evaluation, Flags, Gains, Guidance, ObstacleEval, VehicleState};
+pub use gains::Gains;
+pub use guidance::Guidance;
 pub use hybrid::{Hybrid, Mode};
 pub use level_set::{LevelSet, LevelSetEval, Placed};
 pub use math::{Mat2, Real, Vec2};
 pub use obstacle::{Circulation, Latch, Obstacle, Region};
 pub use path::{Circle, Ellipse, Line, Shape, Sinusoid};
-pub use vehicle::Unicycle;
+pub use vehicle::{Unicycle, VehicleState};
 
 /// The README's Rust example, compiled and run as a doctest.
 #[cfg(doctest)]

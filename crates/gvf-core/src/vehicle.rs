@@ -1,8 +1,9 @@
 //! The unicycle with wind (3) and a fixed-step RK4 integrator with continuous feedback.
 
 use crate::GvfError;
-use crate::error::{finite_vec, positive};
-use crate::guidance::{Evaluation, Guidance, ObstacleEval, VehicleState};
+use crate::error::{finite, finite_vec, positive};
+use crate::evaluation::{Evaluation, ObstacleEval};
+use crate::guidance::Guidance;
 use crate::level_set::LevelSet;
 use crate::math::{Real, Vec2, heading_vector, lit, wrap_angle};
 use crate::obstacle::{Latch, Obstacle};
@@ -91,5 +92,32 @@ impl<T: Real> Unicycle<T> {
             None => guidance.rate(tau, s, latches),
         });
         (next, start)
+    }
+}
+
+/// The state of the vehicle: position `η` in `I` (m) and heading `ψ` (rad).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: crate::Real + serde::Serialize",
+        deserialize = "T: crate::Real + serde::Deserialize<'de>"
+    ))
+)]
+pub struct VehicleState<T> {
+    /// `η`, m.
+    pub position: Vec2<T>,
+    /// `ψ`, rad.
+    pub heading: T,
+}
+
+impl<T: Real> VehicleState<T> {
+    /// A state; rejects non-finite values.
+    pub fn new(position: Vec2<T>, heading: T) -> Result<Self, GvfError> {
+        Ok(Self {
+            position: finite_vec(position, "position")?,
+            heading: finite(heading, "heading")?,
+        })
     }
 }

@@ -14,8 +14,8 @@ use std::hint::black_box;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use gvf_core::math::lit;
 use gvf_core::{
-    Blend, Circle, Circulation, Gains, Guidance, Latch, Mode, Obstacle, ObstacleEval, Placed, Real,
-    Shape, Sinusoid, TargetMotion, Unicycle, Vec2, VehicleState,
+    Blend, Circle, Circulation, Gains, Guidance, Mode, Obstacle, ObstacleEval, ObstacleState,
+    Placed, Real, Shape, Sinusoid, TargetMotion, Unicycle, Vec2, VehicleState,
 };
 
 const STATES: usize = 1024;
@@ -95,13 +95,13 @@ fn evaluate_all<T: Real, L: gvf_core::LevelSet<T>>(
     g: &Guidance<T, L, [Obstacle<T>; 2]>,
     states: &[(T, VehicleState<T>)],
 ) -> T {
-    evaluate_with(g, states, [Latch::Free; 2])
+    evaluate_with(g, states, [ObstacleState::Free; 2])
 }
 
 fn evaluate_with<T: Real, L: gvf_core::LevelSet<T>>(
     g: &Guidance<T, L, [Obstacle<T>; 2]>,
     states: &[(T, VehicleState<T>)],
-    latches: [Latch; 2],
+    latches: [ObstacleState; 2],
 ) -> T {
     let mut out = [ObstacleEval::default(); 2];
     let mut acc = T::zero();
@@ -167,10 +167,10 @@ fn bench_circulation(c: &mut Criterion) {
     let ccw = case_2_with(Circulation::Ccw);
     group.bench_function("ccw", |b| b.iter(|| evaluate_all(&ccw, &s64)));
     let hybrid = case_2_with(Circulation::Hybrid);
-    let held: Vec<[Latch; 2]> = s64
+    let held: Vec<[ObstacleState; 2]> = s64
         .iter()
         .map(|(t, s)| {
-            let mut l = [Latch::Free; 2];
+            let mut l = [ObstacleState::Free; 2];
             hybrid.update_latches(*t, s, &mut l);
             l
         })
@@ -185,9 +185,9 @@ fn bench_circulation(c: &mut Criterion) {
             acc
         });
     });
-    let mut circulating = [Latch::Free; 2];
+    let mut circulating = [ObstacleState::Free; 2];
     for (i, o) in hybrid.obstacles().iter().enumerate() {
-        let mut l = [Latch::Free; 2];
+        let mut l = [ObstacleState::Free; 2];
         let edge = o.center() + Vec2::new(0.0, o.reactive_radius() - 0.5);
         hybrid.update_latches(0.0, &VehicleState::new(edge, 0.0).unwrap(), &mut l);
         let deep = o.center() + Vec2::new(0.0, o.repulsive_radius() + 0.5);
@@ -212,7 +212,7 @@ fn bench_circulation(c: &mut Criterion) {
             (rng.range(0.0, 450.0), VehicleState::new(eta, psi).unwrap())
         })
         .collect();
-    let o1_circulating = [circulating[0], Latch::Free];
+    let o1_circulating = [circulating[0], ObstacleState::Free];
     group.bench_function("ccw_on_circulation_circle", |b| {
         b.iter(|| evaluate_all(&ccw, &on_circle));
     });
@@ -225,7 +225,7 @@ fn bench_circulation(c: &mut Criterion) {
     let mut group = c.benchmark_group("rk4_steps_on_circulation_circle");
     group.throughput(Throughput::Elements(STATES as u64));
     for (name, g, latches) in [
-        ("ccw", &ccw, [Latch::Free; 2]),
+        ("ccw", &ccw, [ObstacleState::Free; 2]),
         ("hybrid", &hybrid, o1_circulating),
     ] {
         group.bench_function(name, |b| {
@@ -248,7 +248,7 @@ fn bench_circulation(c: &mut Criterion) {
     let mut group = c.benchmark_group("rk4_step_case2_circulation");
     for (name, g) in [("ccw", &ccw), ("hybrid", &hybrid)] {
         group.bench_function(name, |b| {
-            let (mut latches, mut out) = ([Latch::Free; 2], [ObstacleEval::default(); 2]);
+            let (mut latches, mut out) = ([ObstacleState::Free; 2], [ObstacleEval::default(); 2]);
             b.iter(|| {
                 vehicle.step(
                     g,
@@ -268,7 +268,7 @@ fn bench_step(c: &mut Criterion) {
     let g = case_2::<f64, _>(Circle::new(6.0).unwrap());
     let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
     let state = VehicleState::new(Vec2::new(25.0, 22.0), -1.5).unwrap();
-    let (mut latches, mut out) = ([Latch::Free; 2], [ObstacleEval::default(); 2]);
+    let (mut latches, mut out) = ([ObstacleState::Free; 2], [ObstacleEval::default(); 2]);
     c.bench_function("rk4_step_case2_f64", |b| {
         b.iter(|| {
             vehicle.step(
@@ -291,7 +291,7 @@ fn bench_run(c: &mut Criterion) {
     group.bench_function("f64_450s_dt0.02", |b| {
         b.iter(|| {
             let mut state = VehicleState::new(Vec2::new(20.0, 60.0), -1.5).unwrap();
-            let (mut latches, mut out) = ([Latch::Free; 2], [ObstacleEval::default(); 2]);
+            let (mut latches, mut out) = ([ObstacleState::Free; 2], [ObstacleEval::default(); 2]);
             let dt = 0.02;
             for k in 0..22_500 {
                 (state, _) =
@@ -329,7 +329,8 @@ fn bench_case1_run(c: &mut Criterion) {
         group.bench_function(name, |b| {
             b.iter(|| {
                 let mut state = VehicleState::new(Vec2::new(75.0, -7.5), PI).unwrap();
-                let (mut latches, mut out) = ([Latch::Free; 2], [ObstacleEval::default(); 2]);
+                let (mut latches, mut out) =
+                    ([ObstacleState::Free; 2], [ObstacleEval::default(); 2]);
                 for k in 0..15_000 {
                     (state, _) = vehicle.step(
                         &g,

@@ -2,8 +2,8 @@
 //! obstacle storage and caller-owned latches, no heap:
 //! `cargo run -p gvf-core --example firmware_f32`.
 use gvf_core::{
-    Blend, Circle, Circulation, Gains, Guidance, Latch, Obstacle, ObstacleEval, TargetMotion, Vec2,
-    VehicleState,
+    Blend, Circle, Circulation, Gains, Guidance, Obstacle, ObstacleEval, ObstacleState,
+    TargetMotion, Vec2, VehicleState,
 };
 
 fn main() -> Result<(), gvf_core::GvfError> {
@@ -22,7 +22,7 @@ fn main() -> Result<(), gvf_core::GvfError> {
         Vec2::zeros(),
     )?
     .with_max_turn_rate(0.8)?;
-    let mut latches = [Latch::Free; 2];
+    let mut latches = [ObstacleState::Free; 2];
     let mut out = [ObstacleEval::default(); 2];
     // A state inside O1's reactive area.
     let state = VehicleState::new(Vec2::new(36.0f32, 20.0), 3.0)?;

@@ -11,7 +11,7 @@ use crate::hybrid::{Mode, circulation_gain, circulation_radius};
 use crate::law::{PathTerms, path_law};
 use crate::level_set::LevelSet;
 use crate::math::{Real, Rot2, Vec2, heading_vector, lit, perp};
-use crate::obstacle::{Circulation, Latch, Obstacle, Region, avoidance_law};
+use crate::obstacle::{Circulation, Obstacle, ObstacleState, Region, avoidance_law};
 use crate::vehicle::VehicleState;
 
 /// The path law's part of one evaluation.
@@ -213,8 +213,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// Evaluates the composite law at time `t` (s) and state `state`.
     ///
     /// `latches[i]` is obstacle `i`'s held circulation sign (see
-    /// [`update_latches`](Self::update_latches)); a missing entry counts as [`Latch::Free`], for which an `auto`
-    /// obstacle uses the sign of this very state. `out[i]` receives obstacle `i`'s part (pass
+    /// [`update_latches`](Self::update_latches)); a missing entry counts as
+    /// [`ObstacleState::Free`], for which an `auto` obstacle uses the sign of this very state. `out[i]` receives obstacle `i`'s part (pass
     /// `&mut []` when not needed). With `W_p = Π S_p,i` over all obstacles and the active ones
     /// (`φ_o,i < 0`) sharing `1 − W_p` in proportion to `S_o,i`:
     ///
@@ -230,7 +230,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         &self,
         t: T,
         state: &VehicleState<T>,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         out: &mut [ObstacleEval<T>],
     ) -> Evaluation<T> {
         self.evaluate_path(t, state, latches, out, self.path_terms(t, state))
@@ -243,7 +243,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         &self,
         t: T,
         state: &VehicleState<T>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<T>],
     ) -> (bool, Evaluation<T>) {
         let path = self.path_terms(t, state);
@@ -285,7 +285,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         &self,
         t: T,
         state: &VehicleState<T>,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         out: &mut [ObstacleEval<T>],
         PathPart { pt, m_pd, rot, m }: PathPart<T>,
     ) -> Evaluation<T> {
@@ -322,7 +322,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// obstacle circulates: the path law then has weight `W_p = 0` and is skipped (its field
     /// is evaluated only if an unlatched obstacle needs it for its sign). The integrator's
     /// stages call this.
-    pub fn rate(&self, t: T, state: &VehicleState<T>, latches: &[Latch]) -> T {
+    pub fn rate(&self, t: T, state: &VehicleState<T>, latches: &[ObstacleState]) -> T {
         let circulating = self
             .obstacles
             .as_ref()
@@ -353,7 +353,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         t: T,
         eta: &Vec2<T>,
         m: &Vec2<T>,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         out: &mut [ObstacleEval<T>],
         mut m_pd: F,
         flags: &mut Flags,
@@ -452,7 +452,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         t: T,
         eta: &Vec2<T>,
         m: &Vec2<T>,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         r_d: T,
         any_hybrid: bool,
         flags: &mut Flags,
@@ -475,8 +475,13 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// latches (guidance-math.md, "Obstacles": inside the reactive area with no sign held, latch
     /// `sign((E n_o) · R(ψ_T) m_pd)`; outside (`φ_o ≥ 0`), release) and the `hybrid` modes
     /// (module [`hybrid`](crate::hybrid)). Obstacles with a fixed circulation keep
-    /// [`Latch::Free`]. Returns whether a `hybrid` obstacle switched mode or sign.
-    pub fn update_latches(&self, t: T, state: &VehicleState<T>, latches: &mut [Latch]) -> bool {
+    /// [`ObstacleState::Free`]. Returns whether a `hybrid` obstacle switched mode or sign.
+    pub fn update_latches(
+        &self,
+        t: T,
+        state: &VehicleState<T>,
+        latches: &mut [ObstacleState],
+    ) -> bool {
         self.update_latches_from(t, state, latches, None)
     }
 
@@ -486,7 +491,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         &self,
         t: T,
         state: &VehicleState<T>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         mut m_pd: Option<Vec2<T>>,
     ) -> bool {
         let mut switched = false;
@@ -496,18 +501,18 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                 continue;
             }
             if o.circulation() != Circulation::Auto {
-                *latch = Latch::Free;
+                *latch = ObstacleState::Free;
                 continue;
             }
             let q = state.position - o.center_at(t);
             if q.norm_squared() >= o.reactive_radius() * o.reactive_radius() {
-                *latch = Latch::Free;
-            } else if latch.sign().is_none() || matches!(latch, Latch::Hybrid(_)) {
+                *latch = ObstacleState::Free;
+            } else if latch.sign().is_none() || matches!(latch, ObstacleState::Hybrid(_)) {
                 let field = *m_pd.get_or_insert_with(|| self.path_field(t, &state.position));
                 *latch = if Self::auto_sign(&q, &field) > T::zero() {
-                    Latch::Ccw
+                    ObstacleState::Ccw
                 } else {
-                    Latch::Cw
+                    ObstacleState::Cw
                 };
             }
         }

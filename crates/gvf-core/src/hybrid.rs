@@ -25,7 +25,7 @@ use crate::{
     guidance::Guidance,
     level_set::LevelSet,
     math::heading_vector,
-    obstacle::{Circulation, Latch, Obstacle},
+    obstacle::{Circulation, Obstacle, ObstacleState},
     vehicle::VehicleState,
 };
 
@@ -33,7 +33,7 @@ use crate::{
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 // A byte with the values 0 and 1, so that the C ABI (gvf-ffi) can hand the law its caller's
-// per-obstacle states and output arrays in place (see `Latch`, `ObstacleEval`).
+// per-obstacle states and output arrays in place (see `ObstacleState`, `ObstacleEval`).
 #[repr(u8)]
 pub enum Mode {
     /// The paper's blend (27)–(29) (every circulation but `hybrid`, and `hybrid` outside its
@@ -57,7 +57,7 @@ impl Mode {
 
 /// The discrete state of one `hybrid` obstacle during an encounter (from entering its reactive
 /// area until leaving it, or leaving the circulation circle), held by the caller inside
-/// [`Latch::Hybrid`].
+/// [`ObstacleState::Hybrid`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 // Four bytes in this order: the C ABI's `GvfObstacleState` after its `latch` byte.
 #[repr(C)]
@@ -252,7 +252,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         t: T,
         eta: &Vec2<T>,
         m: &Vec2<T>,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         mut rate: T,
         flags: &mut Flags,
     ) -> T {
@@ -349,19 +349,19 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         t: T,
         state: &VehicleState<T>,
         o: &Obstacle<T>,
-        latch: &mut Latch,
+        latch: &mut ObstacleState,
         m_pd: &mut Option<Vec2<T>>,
     ) -> bool {
         let q = state.position - o.center_at(t);
         let (r1, r2) = (o.reactive_radius(), o.repulsive_radius());
         let phi_o = q.norm_squared() - r1 * r1;
-        if *latch == Latch::Free && phi_o >= T::zero() {
+        if *latch == ObstacleState::Free && phi_o >= T::zero() {
             return false;
         }
         let m = || heading_vector(state.heading);
         let oct = octant(&q);
         let here = || self.path_field(t, &state.position);
-        let Latch::Hybrid(hs) = *latch else {
+        let ObstacleState::Hybrid(hs) = *latch else {
             *latch = if phi_o < T::zero() {
                 let field = *m_pd.get_or_insert_with(here);
                 let s = if Self::auto_sign(&q, &field) > T::zero() {
@@ -369,14 +369,14 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                 } else {
                     -1
                 };
-                Latch::Hybrid(Hybrid {
+                ObstacleState::Hybrid(Hybrid {
                     mode: Mode::Blend,
                     sign: self.safest_sign(&q, &m(), o, s),
                     octant: oct,
                     winding: 0,
                 })
             } else {
-                Latch::Free
+                ObstacleState::Free
             };
             return false;
         };
@@ -384,7 +384,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         match hs.mode {
             Mode::Blend => {
                 if phi_o >= T::zero() {
-                    *latch = Latch::Free;
+                    *latch = ObstacleState::Free;
                     return false;
                 }
                 let wound = winding.abs() >= WINDING_TRIGGER;
@@ -394,7 +394,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                     } else {
                         motion_sign(&q, &(m() * self.speed + self.wind - o.velocity()))
                     };
-                    *latch = Latch::Hybrid(Hybrid {
+                    *latch = ObstacleState::Hybrid(Hybrid {
                         mode: Mode::Circulate,
                         sign: self.safest_sign(&q, &m(), o, s),
                         octant: oct,
@@ -408,12 +408,12 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                     && phi_o >= T::zero()
                     && self.exit_clear(t, &q, o, *m_pd.get_or_insert_with(here))
                 {
-                    *latch = Latch::Free;
+                    *latch = ObstacleState::Free;
                     return true;
                 }
             }
         }
-        *latch = Latch::Hybrid(Hybrid {
+        *latch = ObstacleState::Hybrid(Hybrid {
             octant: oct,
             winding,
             ..hs
@@ -432,7 +432,7 @@ impl<T: Real, L: crate::LevelSet<T>, O: AsRef<[crate::Obstacle<T>]>> crate::Guid
         _: T,
         _: &Vec2<T>,
         _: &Vec2<T>,
-        _: &[crate::Latch],
+        _: &[crate::ObstacleState],
         rate: T,
         _: &mut crate::Flags,
     ) -> T {
@@ -445,7 +445,7 @@ impl<T: Real, L: crate::LevelSet<T>, O: AsRef<[crate::Obstacle<T>]>> crate::Guid
         _: T,
         _: &crate::VehicleState<T>,
         _: &crate::Obstacle<T>,
-        _: &mut crate::Latch,
+        _: &mut crate::ObstacleState,
         _: &mut Option<Vec2<T>>,
     ) -> bool {
         false

@@ -12,7 +12,7 @@
 //!
 //! ```
 //! use gvf_core::{Blend, Circle, Gains, Guidance, Obstacle, TargetMotion, Unicycle, Vec2,
-//!                VehicleState, Latch, ObstacleEval};
+//!                VehicleState, ObstacleState, ObstacleEval};
 //! // The paper's case 2: a circle of 6 m around a target moving at 0.3 m/s.
 //! let target = TargetMotion::new(Vec2::zeros(), Vec2::new(0.3, 0.0), 0.0, 0.0)?;
 //! let obstacles = [Obstacle::new(Vec2::new(30.0, 20.0), 8.0, 3.0)?,
@@ -22,7 +22,7 @@
 //!                              1.0, Vec2::zeros())?;
 //! let vehicle = Unicycle::new(1.0, Vec2::zeros())?;
 //! let mut state = VehicleState::new(Vec2::new(20.0, 60.0), -1.5)?;
-//! let (mut latches, mut out) = ([Latch::Free; 2], [ObstacleEval::default(); 2]);
+//! let (mut latches, mut out) = ([ObstacleState::Free; 2], [ObstacleEval::default(); 2]);
 //! let dt = 0.02;
 //! for k in 0..22_500 {
 //!     (state, _) = vehicle.step(&guidance, k as f64 * dt, dt, &state, &mut latches, &mut out);
@@ -67,7 +67,7 @@ pub use guidance::Guidance;
 pub use hybrid::{Hybrid, Mode};
 pub use level_set::{LevelSet, LevelSetEval, Placed};
 pub use math::{Mat2, Real, Vec2};
-pub use obstacle::{Circulation, Latch, Obstacle, Region};
+pub use obstacle::{Circulation, Obstacle, ObstacleState, Region};
 pub use path::{Circle, Ellipse, Line, Shape, Sinusoid};
 pub use vehicle::{Unicycle, VehicleState};
 

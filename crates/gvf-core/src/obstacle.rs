@@ -20,13 +20,13 @@ pub enum Circulation {
     /// `s_i = −1`, clockwise.
     Cw,
     /// Chosen per encounter: on entering the reactive area, `s_i = sign((E n_o) · R(ψ_T) m_pd)`
-    /// (ties → `+1`), held by a [`Latch`] until the vehicle is back outside.
+    /// (ties → `+1`), held by a [`ObstacleState`] until the vehicle is back outside.
     Auto,
     /// The sign chosen per encounter as for `Auto` (or for safety), plus a discrete circulate
     /// mode with hysteresis that removes the circling deadlocks, and a turning-circle barrier
     /// filter on the commanded rate that keeps the vehicle out of the repulsive circle under a
     /// turn-rate limit ([`hybrid`](crate::hybrid), `docs/hybrid-avoidance.md`). Its discrete
-    /// state is a [`Latch::Hybrid`].
+    /// state is a [`ObstacleState::Hybrid`].
     Hybrid,
 }
 
@@ -52,7 +52,7 @@ impl Circulation {
 // A tag byte (0 to 3 in this order) followed by the `Hybrid` bytes: the layout of the C ABI's
 // `GvfObstacleState` (gvf-ffi), so that it reads the caller's array in place.
 #[repr(u8)]
-pub enum Latch {
+pub enum ObstacleState {
     /// No sign held: outside the reactive area, or not yet decided.
     #[default]
     Free,
@@ -64,7 +64,7 @@ pub enum Latch {
     Hybrid(Hybrid),
 }
 
-impl Latch {
+impl ObstacleState {
     /// The held sign, if any.
     pub fn sign(self) -> Option<i8> {
         match self {

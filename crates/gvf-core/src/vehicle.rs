@@ -6,7 +6,7 @@ use crate::evaluation::{Evaluation, ObstacleEval};
 use crate::guidance::Guidance;
 use crate::level_set::LevelSet;
 use crate::math::{Real, Vec2, heading_vector, lit, wrap_angle};
-use crate::obstacle::{Latch, Obstacle};
+use crate::obstacle::{Obstacle, ObstacleState};
 
 /// The vehicle as it really moves: airspeed `u` (m/s) and the true wind `w` (m/s).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -81,7 +81,7 @@ impl<T: Real> Unicycle<T> {
         t: T,
         dt: T,
         state: &VehicleState<T>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<T>],
     ) -> (VehicleState<T>, Evaluation<T>) {
         let (switched, mut start) = guidance.update_and_evaluate(t, state, latches, out);

@@ -30,8 +30,8 @@ use criterion::measurement::WallTime;
 use criterion::{BenchmarkGroup, Criterion, Throughput, criterion_group};
 use gvf_core::math::lit;
 use gvf_core::{
-    Blend, Circle, Evaluation, Gains, Guidance, GvfError, Latch, Obstacle, ObstacleEval, Placed,
-    Shape, TargetMotion, Vec2, VehicleState,
+    Blend, Circle, Evaluation, Gains, Guidance, GvfError, Obstacle, ObstacleEval, ObstacleState,
+    Placed, Shape, TargetMotion, Vec2, VehicleState,
 };
 use gvf_ffi::{GvfCirculation, GvfConfig, GvfObstacle, GvfObstacleState, GvfPathKind, GvfState};
 
@@ -145,7 +145,7 @@ fn evaluate_call<T: Abi>(
     g: &RustLaw<T>,
     t: T,
     s: &GvfState<T>,
-    latches: &[Latch],
+    latches: &[ObstacleState],
     parts: &mut [ObstacleEval<T>],
 ) -> Result<Evaluation<T>, GvfError> {
     let s = VehicleState::new(Vec2::new(s.position[0], s.position[1]), s.heading)?;
@@ -182,7 +182,7 @@ impl<T: Abi> Setup<T> {
         match via {
             Via::Inlined => {
                 // The caller's latches, as the ABI's states: not constants the compiler sees.
-                let latches = black_box([Latch::Free; 2]);
+                let latches = black_box([ObstacleState::Free; 2]);
                 let mut out = [ObstacleEval::default(); 2];
                 for (t, s) in &self.c_states {
                     // The same numbers as the ABI's, validated per call as the ABI does (a
@@ -201,7 +201,7 @@ impl<T: Abi> Setup<T> {
                 }
             }
             Via::RustCall => {
-                let latches = black_box([Latch::Free; 2]);
+                let latches = black_box([ObstacleState::Free; 2]);
                 let mut parts = [ObstacleEval::default(); 2];
                 for (t, s) in &self.c_states {
                     let ev =

@@ -12,8 +12,8 @@ use gvf_core::Line;
 #[cfg(feature = "sinusoid")]
 use gvf_core::Sinusoid;
 use gvf_core::{
-    Blend, Circulation, Gains, Guidance, Hybrid, Latch, LevelSet, LevelSetEval, Mode, Obstacle,
-    ObstacleEval, Placed, Real, Region, TargetMotion, Vec2, VehicleState,
+    Blend, Circulation, Gains, Guidance, Hybrid, LevelSet, LevelSetEval, Mode, Obstacle,
+    ObstacleEval, ObstacleState, Placed, Real, Region, TargetMotion, Vec2, VehicleState,
 };
 
 use crate::status::{Fault, GvfStatus};
@@ -445,7 +445,7 @@ fn state<T: Real>(s: &GvfState<T>) -> Result<VehicleState<T>, Fault> {
 /// The caller's first `n` obstacle states as the core's latches, read in place (see
 /// `as_latches`), each checked to hold values an encounter has.
 #[inline(always)]
-fn latches(states: &[GvfObstacleState], n: usize) -> Result<&[Latch], Fault> {
+fn latches(states: &[GvfObstacleState], n: usize) -> Result<&[ObstacleState], Fault> {
     let Some(states) = states.get(..n) else {
         return Err(Fault::new(GvfStatus::GvfStatusTooShort, "n_states"));
     };
@@ -457,21 +457,21 @@ fn latches(states: &[GvfObstacleState], n: usize) -> Result<&[Latch], Fault> {
     Ok(unsafe { as_latches(states) })
 }
 
-/// The obstacle states as the core's latches, in place: the core's `Latch` has the layout of
+/// The obstacle states as the core's, in place: the core's `ObstacleState` has the layout of
 /// `GvfObstacleState` (asserted below).
 ///
 /// # Safety
 /// Every state is `known`.
 #[inline(always)]
-unsafe fn as_latches(states: &[GvfObstacleState]) -> &[Latch] {
-    // SAFETY: `Latch` is `repr(u8)` with the tags 0 (`Free`), 1 (`Ccw`), 2 (`Cw`) and 3
+unsafe fn as_latches(states: &[GvfObstacleState]) -> &[ObstacleState] {
+    // SAFETY: `ObstacleState` is `repr(u8)` with the tags 0 (`Free`), 1 (`Ccw`), 2 (`Cw`) and 3
     // (`Hybrid`), the last followed by the `repr(C)` bytes of `Hybrid` (a `repr(u8)` `Mode`,
     // then `sign`, `octant`, `winding`): the size, alignment and field order of
     // `GvfObstacleState` (asserted below). Each state is `known` (the caller's promise): its
     // tag is one of these and, for `Hybrid`, `mode` is a `Mode` and `sign`, `octant` hold
     // values the core's `Hybrid::from_parts` accepts; the other bytes of a dataless variant
     // are not read. The slice borrows `states`, so nothing writes them while it lives.
-    unsafe { &*(core::ptr::from_ref(states) as *const [Latch]) }
+    unsafe { &*(core::ptr::from_ref(states) as *const [ObstacleState]) }
 }
 
 /// Whether an obstacle state holds values an encounter has (the values of `GvfLatch` and
@@ -510,8 +510,8 @@ const _: () = assert!(
         && GvfRegion::GvfRegionSafe as u32 == Region::Safe as u32
         && GvfRegion::GvfRegionReactive as u32 == Region::Reactive as u32
         && GvfRegion::GvfRegionRepulsive as u32 == Region::Repulsive as u32
-        && size_of::<Latch>() == size_of::<GvfObstacleState>()
-        && align_of::<Latch>() == align_of::<GvfObstacleState>()
+        && size_of::<ObstacleState>() == size_of::<GvfObstacleState>()
+        && align_of::<ObstacleState>() == align_of::<GvfObstacleState>()
         && size_of::<Hybrid>() == 4
 );
 /// `ObstacleEval<T>` and `GvfObstacleEval<T>` field by field (both `repr(C)`).
@@ -542,7 +542,7 @@ fn mode_out(m: Mode) -> GvfMode {
     }
 }
 
-fn latch_out(l: Latch) -> GvfObstacleState {
+fn latch_out(l: ObstacleState) -> GvfObstacleState {
     let plain = |latch: GvfLatch| GvfObstacleState {
         latch: latch as u8,
         mode: 0,
@@ -551,10 +551,10 @@ fn latch_out(l: Latch) -> GvfObstacleState {
         winding: 0,
     };
     match l {
-        Latch::Free => plain(GvfLatch::GvfLatchFree),
-        Latch::Ccw => plain(GvfLatch::GvfLatchCcw),
-        Latch::Cw => plain(GvfLatch::GvfLatchCw),
-        Latch::Hybrid(h) => GvfObstacleState {
+        ObstacleState::Free => plain(GvfLatch::GvfLatchFree),
+        ObstacleState::Ccw => plain(GvfLatch::GvfLatchCcw),
+        ObstacleState::Cw => plain(GvfLatch::GvfLatchCw),
+        ObstacleState::Hybrid(h) => GvfObstacleState {
             latch: GvfLatch::GvfLatchHybrid as u8,
             mode: mode_out(h.mode()) as u8,
             sign: h.sign(),
@@ -600,7 +600,7 @@ pub(crate) unsafe fn update_states<T: Scalar>(
     // At most `GVF_MAX_OBSTACLES` (init checked it); the `min` lets the compiler see it, so
     // that the slicing below has no panic path.
     let n = g.obstacles().len().min(GVF_MAX_OBSTACLES);
-    let mut l = [Latch::Free; GVF_MAX_OBSTACLES];
+    let mut l = [ObstacleState::Free; GVF_MAX_OBSTACLES];
     l[..n].copy_from_slice(latches(states, n)?);
     let changed = g.update_latches(t, &s, &mut l[..n]);
     for (slot, &latch) in states.iter_mut().zip(&l[..n]) {

@@ -9,8 +9,8 @@
 use core::panic::PanicInfo;
 
 use gvf_core::{
-    Blend, Circle, Circulation, Gains, Guidance, Latch, Obstacle, ObstacleEval, TargetMotion, Vec2,
-    VehicleState,
+    Blend, Circle, Circulation, Gains, Guidance, Obstacle, ObstacleEval, ObstacleState,
+    TargetMotion, Vec2, VehicleState,
 };
 
 #[panic_handler]
@@ -47,7 +47,7 @@ fn rate(t: f32, x: f32, y: f32, psi: f32) -> Result<f32, gvf_core::GvfError> {
     )?
     .with_max_turn_rate(1.0)?;
     let state = VehicleState::new(Vec2::new(x, y), psi)?;
-    let mut latches = [Latch::Free; 2];
+    let mut latches = [ObstacleState::Free; 2];
     guidance.update_latches(t, &state, &mut latches);
     let mut out = [ObstacleEval::default(); 2];
     Ok(guidance.evaluate(t, &state, &latches, &mut out).rate)

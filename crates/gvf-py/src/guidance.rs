@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use gvf_core::obstacle::Latch;
+use gvf_core::obstacle::ObstacleState;
 use gvf_core::{Guidance, GvfError, Obstacle, ObstacleEval, Vec2};
 use gvf_sim::{Scenario, SimPath};
 use pyo3::IntoPyObjectExt;
@@ -48,9 +48,9 @@ fn with_limits(
     g.map_err(|e| core_error(e, &[]))
 }
 
-fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>> {
+fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<ObstacleState>> {
     let Some(obj) = obj else {
-        return Ok(vec![Latch::Free; n]);
+        return Ok(vec![ObstacleState::Free; n]);
     };
     let items = sequence(obj, "latches", "a sequence of -1, 0, 1 or None")?;
     if items.len() != n {
@@ -70,9 +70,9 @@ fn latches_from(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Vec<Latch>
             _ => return Err(type_error(&name, "-1, 0, 1 or None", item)),
         };
         match v {
-            0 => Ok(Latch::Free),
-            1 => Ok(Latch::Ccw),
-            -1 => Ok(Latch::Cw),
+            0 => Ok(ObstacleState::Free),
+            1 => Ok(ObstacleState::Ccw),
+            -1 => Ok(ObstacleState::Cw),
             v => Err(value_error(
                 &name,
                 format!("must be -1, 0 or 1 (or None), got {v}"),

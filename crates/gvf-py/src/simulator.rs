@@ -4,7 +4,7 @@
 
 use std::sync::Arc;
 
-use gvf_core::obstacle::Latch;
+use gvf_core::obstacle::ObstacleState;
 use gvf_core::{Evaluation, ObstacleEval, VehicleState};
 use gvf_sim::record::Recorder;
 use gvf_sim::{RunResult, Scenario};
@@ -36,7 +36,7 @@ pub(crate) struct PySimulator {
     scenario: Arc<Scenario>,
     state: VehicleState<f64>,
     step: usize,
-    latches: Vec<Latch>,
+    latches: Vec<ObstacleState>,
     out: Vec<ObstacleEval<f64>>,
     /// Per step taken: time, state at the step start and the rate applied at its start.
     log: Vec<[f64; 5]>,
@@ -103,7 +103,7 @@ impl PySimulator {
             rec: Recorder::new(&inner, 0, true),
             scenario: inner,
             step: 0,
-            latches: vec![Latch::Free; n],
+            latches: vec![ObstacleState::Free; n],
             out: vec![ObstacleEval::default(); n],
             log: Vec::new(),
         })
@@ -197,7 +197,7 @@ impl PySimulator {
     fn reset(&mut self) {
         self.state = self.scenario.vehicles()[0].start;
         self.step = 0;
-        self.latches.fill(Latch::Free);
+        self.latches.fill(ObstacleState::Free);
         self.log.clear();
         self.rec = Recorder::new(&self.scenario, 0, true);
     }

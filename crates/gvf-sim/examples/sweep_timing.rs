@@ -10,7 +10,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use gvf_core::{Latch, ObstacleEval};
+use gvf_core::{ObstacleEval, ObstacleState};
 use gvf_sim::{Scenario, Sweep};
 use rayon::prelude::*;
 
@@ -20,7 +20,7 @@ fn bare(s: &Scenario) -> f64 {
     let guidance = s.guidance(0);
     let vehicle = s.unicycle(0);
     let n_obs = s.obstacles().len();
-    let mut latches = vec![Latch::Free; n_obs];
+    let mut latches = vec![ObstacleState::Free; n_obs];
     let mut out = vec![ObstacleEval::default(); n_obs];
     let dt = s.dt();
     let mut state = s.vehicles()[0].start;

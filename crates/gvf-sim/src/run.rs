@@ -3,7 +3,7 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use gvf_core::{Latch, ObstacleEval};
+use gvf_core::{ObstacleEval, ObstacleState};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -132,7 +132,7 @@ fn run_vehicle(
     let guidance = scenario.guidance(i);
     let vehicle = scenario.unicycle(i);
     let n_obs = scenario.obstacles().len();
-    let mut latches = vec![Latch::Free; n_obs];
+    let mut latches = vec![ObstacleState::Free; n_obs];
     let mut out = vec![ObstacleEval::default(); n_obs];
     let mut rec = Recorder::new(scenario, i, options.signals);
     let mut state = scenario.vehicles()[i].start;

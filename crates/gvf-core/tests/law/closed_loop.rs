@@ -270,7 +270,7 @@ fn case_2_from_the_north() {
     let mut state =
         VehicleState::new(Vec2::new(40.0, 70.0), -core::f64::consts::FRAC_PI_2).unwrap();
     let (mut latches, mut out) = (
-        [gvf_core::Latch::default(); 2],
+        [gvf_core::ObstacleState::default(); 2],
         [ObstacleEval::default(); 2],
     );
     let dt = 0.02;

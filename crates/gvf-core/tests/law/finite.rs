@@ -6,8 +6,8 @@
 use crate::common::{PlacedSpec, TargetSpec, config, f, placed_spec, target_spec, v2};
 use gvf_core::math::lit;
 use gvf_core::{
-    Blend, Circle, Circulation, Evaluation, Gains, Guidance, Latch, Obstacle, ObstacleEval, Placed,
-    Real, Region, Shape, TargetMotion, Unicycle, Vec2, VehicleState,
+    Blend, Circle, Circulation, Evaluation, Gains, Guidance, Obstacle, ObstacleEval, ObstacleState,
+    Placed, Real, Region, Shape, TargetMotion, Unicycle, Vec2, VehicleState,
 };
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
@@ -134,8 +134,8 @@ impl LawSpec {
     }
 }
 
-fn latch(i: u8) -> Latch {
-    [Latch::Free, Latch::Ccw, Latch::Cw][usize::from(i % 3)]
+fn latch(i: u8) -> ObstacleState {
+    [ObstacleState::Free, ObstacleState::Ccw, ObstacleState::Cw][usize::from(i % 3)]
 }
 
 fn finite_eval<T: Real>(ev: &Evaluation<T>, out: &[ObstacleEval<T>]) -> Result<(), TestCaseError> {
@@ -195,7 +195,7 @@ fn check_state<T: Real>(
     );
     for (o, l) in law.obstacles().iter().zip(latches) {
         if !matches!(o.circulation(), Circulation::Auto | Circulation::Hybrid) {
-            prop_assert_eq!(l, Latch::Free);
+            prop_assert_eq!(l, ObstacleState::Free);
         }
     }
     // The discrete state the step left (a `hybrid` encounter held) evaluates finitely too.
@@ -306,7 +306,7 @@ macro_rules! finite_tests {
                     let t = lit::<T>(2.5);
                     let state = VehicleState::new(o.center_at(t), lit(1.0)).unwrap();
                     let mut out = [ObstacleEval::default()];
-                    let ev = g.evaluate(t, &state, &[Latch::Free], &mut out);
+                    let ev = g.evaluate(t, &state, &[ObstacleState::Free], &mut out);
                     assert_eq!(out[0].region, Region::Repulsive);
                     assert_eq!(out[0].s_p, 0.0);
                     assert!(ev.flags.singular);

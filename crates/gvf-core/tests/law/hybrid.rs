@@ -5,8 +5,8 @@
 use gvf_core::hybrid::{barrier_bound, barrier_reach, octant, octant_step, turning_clearance};
 use gvf_core::math::heading_vector;
 use gvf_core::{
-    Blend, Circulation, Gains, Guidance, Latch, Line, Mode, Obstacle, ObstacleEval, Sinusoid,
-    TargetMotion, Unicycle, Vec2, VehicleState,
+    Blend, Circulation, Gains, Guidance, Line, Mode, Obstacle, ObstacleEval, ObstacleState,
+    Sinusoid, TargetMotion, Unicycle, Vec2, VehicleState,
 };
 use std::f64::consts::{FRAC_PI_4, FRAC_PI_8, PI, TAU};
 
@@ -83,7 +83,7 @@ fn least_clearance(
     start: VehicleState<f64>,
 ) -> f64 {
     let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
-    let (mut latches, mut out) = ([Latch::Free], [ObstacleEval::default()]);
+    let (mut latches, mut out) = ([ObstacleState::Free], [ObstacleEval::default()]);
     let (mut s, dt, mut least) = (start, 0.02, f64::INFINITY);
     for k in 0..6_000 {
         (s, _) = vehicle.step(g, f64::from(k) * dt, dt, &s, &mut latches, &mut out);
@@ -138,7 +138,7 @@ fn hybrid_flags_every_switch_and_rejoins_case_1() {
     )
     .unwrap();
     let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
-    let (mut latches, mut out) = ([Latch::Free; 2], [ObstacleEval::default(); 2]);
+    let (mut latches, mut out) = ([ObstacleState::Free; 2], [ObstacleEval::default(); 2]);
     let mut s = VehicleState::new(Vec2::new(75.0, -7.5), PI).unwrap();
     let (dt, mut switches, mut circulated) = (0.02, 0, false);
     for k in 0..12_500 {

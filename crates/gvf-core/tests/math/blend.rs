@@ -7,8 +7,8 @@ use gvf_core::law::path_law;
 use gvf_core::math::{heading_vector, lit};
 use gvf_core::obstacle::avoidance_law;
 use gvf_core::{
-    Blend, Circle, Gains, Guidance, Latch, Obstacle, ObstacleEval, Real, Region, TargetMotion,
-    VehicleState,
+    Blend, Circle, Gains, Guidance, Obstacle, ObstacleEval, ObstacleState, Real, Region,
+    TargetMotion, VehicleState,
 };
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
@@ -94,7 +94,7 @@ fn check_composite<T: Real>(x: f64, y: f64, psi: f64, tol: f64) -> Result<(), Te
     let t = lit::<T>(3.0);
     let state = VehicleState::new(v2(x, y), lit(psi)).unwrap();
     let mut out = [ObstacleEval::default()];
-    let ev = g.evaluate(t, &state, &[Latch::Free], &mut out);
+    let ev = g.evaluate(t, &state, &[ObstacleState::Free], &mut out);
 
     let eps = T::default_epsilon().sqrt();
     let m = heading_vector(state.heading);

@@ -2,8 +2,8 @@
 //! every field of the configuration mapped onto the core's own constructors.
 
 use gvf_core::{
-    Blend, Circulation, Ellipse, Gains, Guidance, Latch, Mode, Obstacle, ObstacleEval, Placed,
-    Region, Shape, Sinusoid, TargetMotion, Unicycle, Vec2, VehicleState,
+    Blend, Circulation, Ellipse, Gains, Guidance, Mode, Obstacle, ObstacleEval, ObstacleState,
+    Placed, Region, Shape, Sinusoid, TargetMotion, Unicycle, Vec2, VehicleState,
 };
 use gvf_ffi::{
     GvfCirculation, GvfConfig, GvfEvaluation, GvfObstacle, GvfObstacleState, GvfPathKind,
@@ -141,18 +141,18 @@ fn core_law(
 }
 
 /// The C state the core's latch must be stored as.
-fn state_of(l: Latch) -> GvfObstacleState {
+fn state_of(l: ObstacleState) -> GvfObstacleState {
     match l {
-        Latch::Free => GvfObstacleState::default(),
-        Latch::Ccw => GvfObstacleState {
+        ObstacleState::Free => GvfObstacleState::default(),
+        ObstacleState::Ccw => GvfObstacleState {
             latch: 1,
             ..Default::default()
         },
-        Latch::Cw => GvfObstacleState {
+        ObstacleState::Cw => GvfObstacleState {
             latch: 2,
             ..Default::default()
         },
-        Latch::Hybrid(h) => GvfObstacleState {
+        ObstacleState::Hybrid(h) => GvfObstacleState {
             latch: 3,
             mode: u8::from(h.mode() == Mode::Circulate),
             sign: h.sign(),
@@ -195,7 +195,7 @@ fn double_law_is_the_core_law_bit_for_bit() {
     let law = f64::init(&c, &obstacles).unwrap();
     let g = core_law(&c, &obstacles);
     let mut rng = Rng(0x1234_5678_9abc_def1);
-    let mut latches = [Latch::Free; 3];
+    let mut latches = [ObstacleState::Free; 3];
     let mut states = [GvfObstacleState::default(); 3];
     let (mut saturated, mut active) = (0, 0);
     for i in 0..4000 {
@@ -284,7 +284,7 @@ fn float_law_is_the_core_law_bit_for_bit() {
     .with_max_turn_rate(0.2)
     .unwrap();
     let mut rng = Rng(7);
-    let mut latches = [Latch::Free; 2];
+    let mut latches = [ObstacleState::Free; 2];
     let mut states = [GvfObstacleState::default(); 2];
     for i in 0..2000 {
         let t = rng.range(0.0, 100.0) as f32;
@@ -371,7 +371,7 @@ fn hybrid_closed_loop_is_the_core_bit_for_bit() {
     .with_max_turn_rate(0.2)
     .unwrap();
     let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
-    let (mut latches, mut out) = ([Latch::Free; 2], [ObstacleEval::default(); 2]);
+    let (mut latches, mut out) = ([ObstacleState::Free; 2], [ObstacleEval::default(); 2]);
     let mut states = [GvfObstacleState::default(); 2];
     let start = VehicleState::new(Vec2::new(75.0, -7.5), std::f64::consts::PI).unwrap();
     let (mut s, mut cs) = (start, start);

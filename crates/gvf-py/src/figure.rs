@@ -1,7 +1,7 @@
 //! `RunResult.figure()`: the figure model of `gvf-sim` (what `gvf-cli run --plot` draws) as
 //! dicts and NumPy arrays, which `gvf.plot` draws with matplotlib.
 
-use gvf_sim::draw::Polyline;
+use gvf_sim::contour::Polyline;
 use gvf_sim::figure::{Figure, Point};
 use numpy::PyArray1;
 use pyo3::prelude::*;

@@ -97,7 +97,7 @@ impl PyScenario {
             return Err(type_error("d", "a dict", d));
         }
         let plain = plain(d)?;
-        let file: ScenarioFile = gvf_sim::scenario::deserialize_named(
+        let file: ScenarioFile = gvf_sim::error::deserialize_named(
             &mut Depythonizer::from_object(&plain),
             ToString::to_string,
         )

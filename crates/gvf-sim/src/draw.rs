@@ -1,7 +1,6 @@
 //! Geometry for drawing a scenario (shared by the MCAP scene and the plots).
 
-pub use crate::contour::Polyline;
-use crate::contour::zero_level_set;
+use crate::contour::{Polyline, zero_level_set};
 
 use crate::scenario::Scenario;
 

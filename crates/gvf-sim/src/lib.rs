@@ -6,7 +6,7 @@
 
 pub mod contour;
 pub mod draw;
-mod error;
+pub mod error;
 mod exact;
 pub mod figure;
 #[cfg(feature = "live")]

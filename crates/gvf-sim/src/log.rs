@@ -36,9 +36,7 @@ use foxglove::{Channel, Context, FoxgloveError, McapCompression, McapWriteOption
 
 use crate::run::RunResult;
 use crate::sample::Sample;
-use crate::scenario::Scenario;
-
-pub use crate::scenario::{TARGET, WORLD};
+use crate::scenario::{Scenario, TARGET, WORLD};
 /// Seconds between re-sends of the static scene.
 pub const SCENE_PERIOD_S: f64 = 10.0;
 /// Seconds between trail updates.
@@ -222,7 +220,7 @@ impl Channels {
 /// (drawn once), when the next scene and trail are due, and the trails' stride.
 #[derive(Clone, Debug)]
 pub struct LogState {
-    path_lines: Vec<crate::draw::Polyline>,
+    path_lines: Vec<crate::contour::Polyline>,
     stride: usize,
     next_scene: f64,
     next_trail: f64,
@@ -262,7 +260,11 @@ fn transforms(scenario: &Scenario, vehicles: &[&[Sample]], k: usize, ns: u64) ->
     FrameTransforms { transforms: tf }
 }
 
-fn static_scene(scenario: &Scenario, path_lines: &[crate::draw::Polyline], ns: u64) -> SceneUpdate {
+fn static_scene(
+    scenario: &Scenario,
+    path_lines: &[crate::contour::Polyline],
+    ns: u64,
+) -> SceneUpdate {
     let mut path = entity(ns, TARGET, "path".to_string(), true);
     for pl in path_lines {
         path.lines

@@ -7,8 +7,7 @@ use gvf_core::{ObstacleEval, ObstacleState};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::record::Recorder;
-pub use crate::record::{VehicleReport, VehicleRun};
+use crate::record::{Recorder, VehicleReport, VehicleRun};
 use crate::scenario::Scenario;
 
 /// The target frame at the sample times.

@@ -2,8 +2,7 @@
 //! state channel serialises it (`#[derive(foxglove::Encode)]`: protobuf, its schema derived from
 //! these types; `Region` and `Mode` as their index) and the Python signals are its columns.
 
-use gvf_core::{Evaluation, ObstacleEval, Vec2, VehicleState};
-pub use gvf_core::{Mode, Region};
+use gvf_core::{Evaluation, Mode, ObstacleEval, Region, Vec2, VehicleState};
 use schemars::{JsonSchema, Schema, SchemaGenerator, json_schema};
 use serde::{Serialize, Serializer};
 

@@ -10,10 +10,9 @@ use gvf_core::{
 };
 use serde::{Deserialize, Serialize};
 
-pub use crate::error::{MAX_MAGNITUDE, deserialize_named};
-use crate::error::{ScenarioError, dotted, ensure, finite, one_line, positive};
+use crate::error::{ScenarioError, deserialize_named, dotted, ensure, finite, one_line, positive};
 use crate::exact;
-pub use crate::path::{PathKind, PathSpec, SimPath};
+use crate::path::{PathKind, PathSpec, SimPath};
 
 /// Most work one run may take, in vehicle-steps weighted by the obstacles each step evaluates:
 /// `vehicles × steps × (1 + obstacles)`. About 0.1–0.2 µs each, so 10⁹ is a few minutes on one

@@ -27,7 +27,7 @@ fn text(name: &str) -> String {
     std::fs::read_to_string(scenario_path(name)).unwrap()
 }
 
-fn only_vehicle(r: &RunResult) -> &gvf_sim::run::VehicleReport {
+fn only_vehicle(r: &RunResult) -> &gvf_sim::record::VehicleReport {
     assert_eq!(r.report.vehicles.len(), 1);
     &r.report.vehicles[0]
 }

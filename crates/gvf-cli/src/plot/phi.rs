@@ -1,8 +1,8 @@
 //! The bottom panel: `|φ|` and the distance estimate `|φ| / ‖∇φ‖` over time on a log scale,
 //! the tolerance, each convergence time, and (one vehicle) the time spent inside an area.
 
+use gvf_core::Region;
 use gvf_sim::figure::{Figure, Point, thin_log};
-use gvf_sim::sample::Region;
 use plotters::prelude::*;
 
 use super::legend::{Key, LegendEntry, entry, over_white};

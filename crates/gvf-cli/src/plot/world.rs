@@ -1,7 +1,7 @@
 //! The world panel at equal scale: obstacles, the path (at the instants when the target moves)
 //! and the trajectories; the obstacles and the path are shared with the sweep's outcome map.
 
-use gvf_sim::draw::Polyline;
+use gvf_sim::contour::Polyline;
 use gvf_sim::figure::{
     Bounds, Figure, ObstacleCircles, Point, circle_points, clip, finite_pt, finite_runs, sample_at,
     thin,

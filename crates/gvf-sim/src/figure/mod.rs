@@ -13,8 +13,8 @@ pub use geom::{
 pub use sweep::{METRICS, ParameterRun, Start, SweepFigure, SweepView, number};
 
 use crate::contour::Polyline;
-use crate::sample::Region;
 use crate::{RunResult, Scenario};
+use gvf_core::Region;
 
 /// A time span `[t0, t1]` (s) spent inside some obstacle's area.
 #[derive(Clone, Copy, Debug, PartialEq)]

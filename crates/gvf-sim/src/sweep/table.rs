@@ -4,7 +4,7 @@ use serde::Serialize;
 
 use super::spec::Level;
 use crate::metrics::ObstacleMetrics;
-use crate::run::VehicleReport;
+use crate::record::VehicleReport;
 
 /// What became of a run, the first that applies in this order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]

@@ -156,7 +156,7 @@ proptest! {
         exercise(&text);
         // The same text as JSON, through the one serde path Python's dicts take.
         let mut de = serde_json::Deserializer::from_str(&text);
-        if let Ok(file) = gvf_sim::scenario::deserialize_named::<gvf_sim::ScenarioFile, _>(&mut de, ToString::to_string) {
+        if let Ok(file) = gvf_sim::error::deserialize_named::<gvf_sim::ScenarioFile, _>(&mut de, ToString::to_string) {
             let _ = Scenario::from_file_spec(file, text.clone());
         }
     }

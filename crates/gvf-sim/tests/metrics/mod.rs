@@ -3,7 +3,7 @@
 use gvf_core::{Evaluation, Flags, ObstacleEval, Region, Vec2, VehicleState};
 use gvf_sim::Scenario;
 use gvf_sim::record::Recorder;
-use gvf_sim::run::VehicleReport;
+use gvf_sim::record::VehicleReport;
 
 /// A scenario of `steps` steps of 1 s with the obstacles `obstacles` (TOML entries).
 fn scenario(steps: u32, obstacles: &str) -> Scenario {

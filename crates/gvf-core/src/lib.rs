@@ -68,7 +68,14 @@ pub use hybrid::{Hybrid, Mode};
 pub use level_set::{LevelSet, LevelSetEval, Placed};
 pub use math::{Mat2, Real, Vec2};
 pub use obstacle::{Circulation, Obstacle, ObstacleState, Region};
-pub use path::{Circle, Ellipse, Line, Shape, Sinusoid};
+#[cfg(any(
+    feature = "line",
+    feature = "circle",
+    feature = "ellipse",
+    feature = "sinusoid"
+))]
+pub use path::Shape;
+pub use path::{Circle, Ellipse, Line, Sinusoid};
 pub use vehicle::{Unicycle, VehicleState};
 
 /// The README's Rust example, compiled and run as a doctest.

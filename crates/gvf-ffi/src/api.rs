@@ -33,7 +33,12 @@ macro_rules! entry_points {
             error: *mut GvfError,
         ) -> GvfStatus {
             // SAFETY: the caller's contract above is the one `init` and `finish` need.
-            unsafe { finish(law::init(law.cast(), config, obstacles, n_obstacles), error) }
+            unsafe {
+                finish(
+                    law::build::init(law.cast(), config, obstacles, n_obstacles),
+                    error,
+                )
+            }
         }
 
         /// At a step boundary, before `gvf_*_evaluate`: for each `auto` obstacle, latches the
@@ -122,7 +127,7 @@ macro_rules! entry_points {
         /// zero: set the path (its kind is 0, which init refuses), the target and the speed.
         #[unsafe(no_mangle)]
         pub extern "C" fn $config_default() -> GvfConfig<$t> {
-            law::config_default()
+            law::build::config_default()
         }
     };
 }

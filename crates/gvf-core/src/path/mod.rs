@@ -5,11 +5,23 @@
 mod circle;
 mod ellipse;
 mod line;
+#[cfg(any(
+    feature = "line",
+    feature = "circle",
+    feature = "ellipse",
+    feature = "sinusoid"
+))]
 mod shape;
 mod sinusoid;
 
 pub use circle::Circle;
 pub use ellipse::Ellipse;
 pub use line::Line;
+#[cfg(any(
+    feature = "line",
+    feature = "circle",
+    feature = "ellipse",
+    feature = "sinusoid"
+))]
 pub use shape::Shape;
 pub use sinusoid::Sinusoid;

@@ -1,4 +1,11 @@
-use super::{Circle, Ellipse, Line, Sinusoid};
+#[cfg(feature = "circle")]
+use super::Circle;
+#[cfg(feature = "ellipse")]
+use super::Ellipse;
+#[cfg(feature = "line")]
+use super::Line;
+#[cfg(feature = "sinusoid")]
+use super::Sinusoid;
 use crate::math::{Real, Vec2};
 use crate::{LevelSet, LevelSetEval};
 
@@ -12,14 +19,20 @@ use crate::{LevelSet, LevelSetEval};
         deserialize = "T: crate::Real + serde::Deserialize<'de>"
     ))
 )]
+// One variant per cargo feature (`line`, `circle`, `ellipse`, `sinusoid`): a kind left out is not
+// linked.
 pub enum Shape<T> {
     /// A [`Line`].
+    #[cfg(feature = "line")]
     Line(Line<T>),
     /// A [`Circle`].
+    #[cfg(feature = "circle")]
     Circle(Circle<T>),
     /// An [`Ellipse`].
+    #[cfg(feature = "ellipse")]
     Ellipse(Ellipse<T>),
     /// A [`Sinusoid`].
+    #[cfg(feature = "sinusoid")]
     Sinusoid(Sinusoid<T>),
 }
 
@@ -27,9 +40,13 @@ impl<T: Real> LevelSet<T> for Shape<T> {
     #[inline]
     fn eval(&self, p: &Vec2<T>) -> LevelSetEval<T> {
         match self {
+            #[cfg(feature = "line")]
             Self::Line(l) => l.eval(p),
+            #[cfg(feature = "circle")]
             Self::Circle(c) => c.eval(p),
+            #[cfg(feature = "ellipse")]
             Self::Ellipse(e) => e.eval(p),
+            #[cfg(feature = "sinusoid")]
             Self::Sinusoid(s) => s.eval(p),
         }
     }

@@ -41,7 +41,7 @@ pub(crate) fn to_dict<'py>(py: Python<'py>, f: &Figure) -> PyResult<Bound<'py, P
         );
     }
     let mut vehicles = Vec::with_capacity(f.vehicles.len());
-    for v in &f.vehicles {
+    for (i, v) in f.vehicles.iter().enumerate() {
         let inside: Vec<_> = v
             .inside
             .iter()
@@ -49,6 +49,7 @@ pub(crate) fn to_dict<'py>(py: Python<'py>, f: &Figure) -> PyResult<Bound<'py, P
             .collect();
         vehicles.push(dict!(py,
             "name" => &v.name,
+            "colour" => gvf_sim::figure::vehicle_colour(i),
             "xy" => xy(&v.xy)?,
             "t" => PyArray1::from_slice(py, &v.t),
             "phi" => PyArray1::from_slice(py, &v.phi),

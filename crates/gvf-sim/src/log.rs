@@ -64,15 +64,9 @@ const fn rgb(r: f32, g: f32, b: f32) -> Color {
 const PATH_COLOR: Color = rgb(0.1, 0.6, 0.2);
 const REACTIVE_COLOR: Color = rgb(1.0, 0.6, 0.0);
 const REPULSIVE_COLOR: Color = rgb(0.9, 0.1, 0.1);
-const VEHICLE_COLORS: [Color; 4] = [
-    rgb(0.1, 0.4, 0.9),
-    rgb(0.6, 0.2, 0.8),
-    rgb(0.0, 0.7, 0.7),
-    rgb(0.5, 0.5, 0.5),
-];
-
 fn vehicle_color(i: usize) -> Color {
-    VEHICLE_COLORS[i % VEHICLE_COLORS.len()]
+    let [r, g, b] = crate::figure::vehicle_colour(i);
+    rgb(r, g, b)
 }
 
 fn obstacle_frame(name: &str) -> String {

@@ -52,20 +52,13 @@ const REPULSIVE: RGBColor = RGBColor(205, 30, 35);
 const PASS: RGBColor = RGBColor(0, 130, 60);
 const FAIL: RGBColor = RGBColor(200, 20, 20);
 
-/// Vehicle colours (no red or orange: those are the obstacles').
-const VEHICLE_COLOURS: [RGBColor; 8] = [
-    RGBColor(31, 119, 180),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(23, 190, 207),
-    RGBColor(188, 189, 34),
-    RGBColor(127, 127, 127),
-];
-
+/// The figure model's colour of vehicle `i`, in bytes.
 fn vehicle_colour(i: usize) -> RGBColor {
-    VEHICLE_COLOURS[i % VEHICLE_COLOURS.len()]
+    // In `0..=1`, so the rounded value fits a byte.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let byte = |c: f32| (c * 255.0).round() as u8;
+    let [r, g, b] = gvf_sim::figure::vehicle_colour(i);
+    RGBColor(byte(r), byte(g), byte(b))
 }
 
 /// Shade of instant `k` of `n` (light → dark) as an opacity.

@@ -547,8 +547,9 @@ class RunResult:
         """The figure of the run as data, the model ``gvf-cli run --plot`` draws (and ``gvf.plot``
         with matplotlib): ``title``, ``subtitle``, ``instants`` (s), ``target_moves``, ``paths``
         (per instant a list of ``(N, 2)`` arrays, m), ``target_marks`` and ``target_track``
-        (``(N, 2)``), ``vehicles`` (dicts: ``name``, ``xy``, ``t``, ``phi``, ``distance``,
-        ``convergence_time``, ``inside`` as ``(t0, t1, region)``, ``switches``, ``o1``, ``o2``),
+        (``(N, 2)``), ``vehicles`` (dicts: ``name``, ``colour`` (RGB in 0..1, the palette the CLI
+        plot and the MCAP log use), ``xy``, ``t``, ``phi``, ``distance``, ``convergence_time``,
+        ``inside`` as ``(t0, t1, region)``, ``switches``, ``o1``, ``o2``),
         ``obstacles`` (dicts: ``name``, ``moving``, ``centres``, ``reactive``, ``repulsive``),
         ``tolerance``, ``duration`` and ``bounds`` (``[x0, x1, y0, y1]`` or ``None``)."""
     def __getitem__(self, key: Union[str, int], /) -> VehicleResult:

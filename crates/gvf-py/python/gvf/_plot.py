@@ -13,10 +13,6 @@ from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
 
-#: Vehicle colours (no red or orange: those are the obstacles').
-COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22"]
-
-
 def _fading(n: int) -> Sequence[float]:
     """Opacities for ``n`` instants, the latest darkest."""
     return [0.35 + 0.65 * (k + 1) / n for k in range(n)]
@@ -49,7 +45,7 @@ def world(result: Any, ax: Any, instants: Optional[Sequence[float]] = None, fig:
     ax.plot([], [], color="orange", label="reactive circle R1")
     ax.plot([], [], color="red", alpha=0.4, lw=6, label="repulsive disc R2")
     for i, v in enumerate(fig["vehicles"]):
-        xy, colour = v["xy"], COLOURS[i % len(COLOURS)]
+        xy, colour = v["xy"], v["colour"]
         ax.plot(xy[:, 0], xy[:, 1], color=colour, lw=1.2, label=f"vehicle {v['name']}")
         ax.plot(xy[:1, 0], xy[:1, 1], "o", color=colour, ms=4)
         s, first = v["switches"], not any(v["switches"].size for v in fig["vehicles"][:i])
@@ -72,8 +68,8 @@ def phi(result: Any, ax: Any, fig: Optional[Dict[str, Any]] = None) -> Any:
             colour = "red" if region == "repulsive" else "orange"
             ax.axvspan(t0, t1, color=colour, alpha=0.12, lw=0)
     ax.axhline(fig["tolerance"], color="black", ls="--", lw=0.8, label=f"tolerance {fig['tolerance']:g} m")
-    for i, v in enumerate(vehicles):
-        colour = COLOURS[i % len(COLOURS)]
+    for v in vehicles:
+        colour = v["colour"]
         ax.semilogy(v["t"], np.abs(v["phi"]), color=colour, lw=1.0, label=f"|phi| {v['name']}")
         ax.semilogy(v["t"], v["distance"], color=colour, lw=1.0, ls=":", label=f"distance {v['name']} (m)")
         if v["convergence_time"] is not None:

@@ -16,6 +16,25 @@ use crate::contour::Polyline;
 use crate::{RunResult, Scenario};
 use gvf_core::Region;
 
+/// The vehicle colours as RGB in `0..=1`, vehicle `i` taking entry `i` modulo the length: the
+/// same in every front end (the CLI's plot, Python's `gvf.plot`, the MCAP log). No red or
+/// orange: those are the obstacles'.
+pub const VEHICLE_PALETTE: [[f32; 3]; 8] = [
+    [0.1, 0.4, 0.9],
+    [0.6, 0.2, 0.8],
+    [0.0, 0.7, 0.7],
+    [0.5, 0.5, 0.5],
+    [0.55, 0.35, 0.3],
+    [0.9, 0.45, 0.75],
+    [0.75, 0.75, 0.15],
+    [0.15, 0.6, 0.15],
+];
+
+/// The colour of vehicle `i` ([`VEHICLE_PALETTE`]).
+pub fn vehicle_colour(i: usize) -> [f32; 3] {
+    VEHICLE_PALETTE[i % VEHICLE_PALETTE.len()]
+}
+
 /// A time span `[t0, t1]` (s) spent inside some obstacle's area.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Span {

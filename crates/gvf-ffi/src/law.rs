@@ -3,19 +3,18 @@
 
 pub(crate) mod build;
 
-use core::mem::{MaybeUninit, align_of, offset_of, size_of};
+use core::mem::{align_of, offset_of, size_of};
 
 use gvf_core::{
-    Blend, Circulation, Gains, Guidance, Hybrid, Mode, Obstacle, ObstacleEval, ObstacleState,
-    Placed, Real, Region, Shape, TargetMotion, Vec2, VehicleState,
+    Guidance, Hybrid, Mode, Obstacle, ObstacleEval, ObstacleState, Placed, Real, Region, Shape,
+    Vec2, VehicleState,
 };
 
 use crate::status::{Fault, GvfStatus};
 use crate::types::{
     GVF_FLAG_FILTERED, GVF_FLAG_INFEASIBLE, GVF_FLAG_SATURATED, GVF_FLAG_SINGULAR,
-    GVF_MAX_OBSTACLES, GvfBlend, GvfConfig, GvfEvaluation, GvfGains, GvfLatch, GvfMode,
-    GvfObstacle, GvfObstacleEval, GvfObstacleState, GvfPath, GvfPathKind, GvfRegion, GvfState,
-    GvfTarget,
+    GVF_MAX_OBSTACLES, GvfEvaluation, GvfLatch, GvfMode, GvfObstacleEval, GvfObstacleState,
+    GvfRegion, GvfState,
 };
 
 /// Size of [`GvfLawF32`] in 8-byte words.

@@ -11,9 +11,11 @@ use gvf_core::Ellipse;
 use gvf_core::Line;
 #[cfg(feature = "sinusoid")]
 use gvf_core::Sinusoid;
-use gvf_core::{Blend, Circulation, Gains, Guidance, Obstacle, Placed, Real, Shape, TargetMotion};
+use gvf_core::{
+    Blend, Circulation, Gains, Guidance, Obstacle, Placed, Real, Shape, TargetMotion, Vec2,
+};
 
-use super::{Built, Law, LawPath, Obstacles, Scalar, slice, v2};
+use super::{Built, Law, LawGuidance, LawPath, Obstacles, Scalar, slice, v2};
 use crate::status::{Fault, GvfStatus};
 use crate::types::{
     GVF_MAX_OBSTACLES, GvfBlend, GvfConfig, GvfGains, GvfObstacle, GvfPath, GvfPathKind, GvfTarget,

@@ -16,12 +16,14 @@
 
 use crate::GvfError;
 use crate::error::non_negative;
-use crate::guidance::{Evaluation, Flags, Guidance, ObstacleEval, VehicleState};
+use crate::evaluation::{Evaluation, Flags, ObstacleEval};
+use crate::guidance::Guidance;
 use crate::hybrid::Hybrid;
 use crate::hybrid::{DEFAULT_TURN_RATE, turning_clearance};
 use crate::level_set::LevelSet;
 use crate::math::{Real, heading_vector, lit};
-use crate::obstacle::{Circulation, Latch, Obstacle};
+use crate::obstacle::{Circulation, Obstacle, ObstacleState};
+use crate::vehicle::VehicleState;
 
 /// What the law knows of the vehicle's turn-rate response and of its own loop: all times in
 /// seconds, all `≥ 0`; all zero is the ideal unicycle (and [`Guidance::evaluate_lagged`] is
@@ -132,7 +134,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         t: T,
         state: &VehicleState<T>,
         turn_rate: T,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         out: &mut [ObstacleEval<T>],
     ) -> Evaluation<T> {
         let mut ev = self.evaluate(t, state, latches, out);
@@ -179,8 +181,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         t: T,
         state: &VehicleState<T>,
         turn_rate: T,
-        latches: &mut [Latch],
-        previous: &mut [Latch],
+        latches: &mut [ObstacleState],
+        previous: &mut [ObstacleState],
     ) -> bool {
         for (p, l) in previous.iter_mut().zip(latches.iter()) {
             *p = *l;
@@ -197,7 +199,9 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
             .zip(latches.iter_mut())
             .zip(previous.iter())
         {
-            let Latch::Hybrid(hs) = *l else { continue };
+            let ObstacleState::Hybrid(hs) = *l else {
+                continue;
+            };
             if p.sign() == Some(hs.sign()) {
                 continue;
             }
@@ -209,7 +213,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                 && let Some(f) =
                     Hybrid::from_parts(hs.mode(), -hs.sign(), hs.octant(), hs.winding())
             {
-                *l = Latch::Hybrid(f);
+                *l = ObstacleState::Hybrid(f);
             }
         }
         switched
@@ -260,7 +264,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         t: T,
         state: &VehicleState<T>,
         turn_rate: T,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         mut rate: T,
         flags: &mut Flags,
     ) -> T {

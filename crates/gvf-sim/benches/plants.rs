@@ -18,7 +18,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use gvf_core::{Latch, ObstacleEval};
+use gvf_core::{ObstacleEval, ObstacleState};
 use gvf_sim::{RunOptions, Scenario, run_with};
 
 /// The vehicle lines of the base file that each variant replaces.
@@ -88,7 +88,10 @@ fn steps_from_states(c: &mut Criterion) {
     let uni = scenario(VARIANTS[0].0, VARIANTS[0].1);
     let (law, mut pilot) = (uni.law(0), uni.autopilot(0));
     let n = uni.obstacles().len();
-    let (mut latches, mut out) = (vec![Latch::Free; n], vec![ObstacleEval::default(); n]);
+    let (mut latches, mut out) = (
+        vec![ObstacleState::Free; n],
+        vec![ObstacleEval::default(); n],
+    );
     let mut states = Vec::new();
     for k in 0..STEPS as usize {
         if k % 10 == 0 {

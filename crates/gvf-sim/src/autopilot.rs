@@ -7,7 +7,7 @@
 use std::collections::VecDeque;
 
 use gvf_core::{
-    Evaluation, Guidance, Lag, Latch, Obstacle, ObstacleEval, Unicycle, Vec2, VehicleState,
+    Evaluation, Guidance, Lag, Obstacle, ObstacleEval, ObstacleState, Unicycle, Vec2, VehicleState,
 };
 use rand::{Rng as _, SeedableRng as _};
 use rand_chacha::ChaCha8Rng;
@@ -27,7 +27,7 @@ pub trait TurnRateLaw: Sized {
         &self,
         t: f64,
         state: &VehicleState<f64>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> (bool, Evaluation<f64>);
     /// The evaluation at `state` without updating anything (what the run records of the true
@@ -36,7 +36,7 @@ pub trait TurnRateLaw: Sized {
         &self,
         t: f64,
         state: &VehicleState<f64>,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> Evaluation<f64>;
     /// At a loop tick: [`update_and_evaluate`](Self::update_and_evaluate) for a vehicle that
@@ -47,14 +47,14 @@ pub trait TurnRateLaw: Sized {
         t: f64,
         state: &VehicleState<f64>,
         turn_rate: f64,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> (bool, Evaluation<f64>) {
         let _ = turn_rate;
         self.update_and_evaluate(t, state, latches, out)
     }
     /// The command alone (inside an RK4 step of the continuous loop).
-    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[Latch]) -> f64;
+    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[ObstacleState]) -> f64;
     /// The wind the law assumes, m/s.
     fn assumed_wind(&self) -> Vec2<f64>;
     /// The same law assuming the wind `wind` (m/s): a noisy wind estimate.
@@ -97,7 +97,7 @@ impl TurnRateLaw for GvfLaw<'_> {
         &self,
         t: f64,
         state: &VehicleState<f64>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> (bool, Evaluation<f64>) {
         self.guidance.update_and_evaluate(t, state, latches, out)
@@ -106,7 +106,7 @@ impl TurnRateLaw for GvfLaw<'_> {
         &self,
         t: f64,
         state: &VehicleState<f64>,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> Evaluation<f64> {
         self.guidance.evaluate(t, state, latches, out)
@@ -116,7 +116,7 @@ impl TurnRateLaw for GvfLaw<'_> {
         t: f64,
         state: &VehicleState<f64>,
         turn_rate: f64,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> (bool, Evaluation<f64>) {
         if self.lag.is_none() {
@@ -131,7 +131,7 @@ impl TurnRateLaw for GvfLaw<'_> {
             g.evaluate_lagged(&self.lag, t, state, turn_rate, latches, out),
         )
     }
-    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[Latch]) -> f64 {
+    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[ObstacleState]) -> f64 {
         self.guidance.rate(t, state, latches)
     }
     fn assumed_wind(&self) -> Vec2<f64> {
@@ -374,7 +374,7 @@ impl Autopilot {
         law: &L,
         t: f64,
         dt: f64,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
         change: Option<Override>,
     ) -> Stepped {
@@ -442,7 +442,7 @@ impl Autopilot {
         sampling: Sampling,
         k: usize,
         t: f64,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> bool {
         let sensed = self.sense(sampling.noise);
@@ -481,7 +481,7 @@ impl Autopilot {
         t: f64,
         dt: f64,
         wind: Vec2<f64>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
         change: Option<Override>,
     ) -> (Evaluation<f64>, Evaluation<f64>, PlantState) {

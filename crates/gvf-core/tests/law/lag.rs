@@ -6,8 +6,8 @@
 
 use gvf_core::math::{heading_vector, perp};
 use gvf_core::{
-    Blend, Circulation, Gains, Guidance, Lag, Latch, Line, Obstacle, ObstacleEval, Sinusoid,
-    TargetMotion, Vec2, VehicleState,
+    Blend, Circulation, Gains, Guidance, Lag, Line, Obstacle, ObstacleEval, ObstacleState,
+    Sinusoid, TargetMotion, Vec2, VehicleState,
 };
 use std::f64::consts::TAU;
 
@@ -224,7 +224,7 @@ fn lagged_barrier_keeps_out_from_every_avoidable_start() {
             VehicleState::new(p, bearing + std::f64::consts::PI).unwrap(),
             r0,
         );
-        let mut latches = [Latch::Free];
+        let mut latches = [ObstacleState::Free];
         let mut out = [ObstacleEval::default()];
         let dt: f64 = 0.01;
         let per_tick = (period / dt).round() as usize;

@@ -5,7 +5,7 @@
 use std::sync::Arc;
 
 use gvf_core::obstacle::ObstacleState;
-use gvf_core::{Evaluation, ObstacleEval, VehicleState};
+use gvf_core::{Evaluation, ObstacleEval};
 use gvf_sim::autopilot::{Autopilot, Override};
 use gvf_sim::plant::PlantState;
 use gvf_sim::record::Recorder;

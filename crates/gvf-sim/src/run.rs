@@ -145,11 +145,11 @@ fn run_vehicle(
         }
         let t = rec.time();
         let step = vehicle.step(&law, t, scenario.dt(), &mut latches, &mut out, None);
-        vehicle.record(&mut rec, t, &step.from, step.evaluation.rate, step.wind);
+        vehicle.record(&mut rec, t, &step.from, step.recorded.rate, step.wind);
         if !rec.step(
             scenario,
             &step.from.pose,
-            &step.evaluation,
+            &step.recorded,
             &out,
             &step.to.pose,
         ) {

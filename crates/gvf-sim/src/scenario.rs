@@ -364,6 +364,11 @@ pub struct Scenario {
     turbulence: Option<(f64, f64)>,
     /// The stream of the seed this run draws from (a sweep's run index).
     stream: u64,
+    /// The index in the file it came from of the first vehicle (a [`single_vehicle`]
+    /// scenario's), which keys its noise and turbulence.
+    ///
+    /// [`single_vehicle`]: Self::single_vehicle
+    first_vehicle: usize,
 }
 
 /// Checks every number under `key` of the file as a TOML value (its dotted key, tables in
@@ -671,6 +676,7 @@ impl Scenario {
         Ok(Self {
             turbulence,
             stream: 0,
+            first_vehicle: 0,
             source,
             path,
             target,
@@ -687,7 +693,10 @@ impl Scenario {
     pub fn single_vehicle(&self, i: usize) -> Self {
         let mut file = self.file.clone();
         file.vehicles = vec![file.vehicles[i].clone()];
-        Self::from_spec(file).expect("one vehicle of a valid scenario is valid")
+        let mut one = Self::from_spec(file).expect("one vehicle of a valid scenario is valid");
+        one.stream = self.stream;
+        one.first_vehicle = self.first_vehicle + i;
+        one
     }
 
     /// The file as parsed (defaults filled in), for serialising and comparing it.
@@ -790,13 +799,14 @@ impl Scenario {
     pub fn autopilot(&self, i: usize) -> Autopilot {
         let v = &self.vehicles[i];
         let seed = self.file.simulation.seed;
+        let key = self.first_vehicle + i;
         let turbulence = self.turbulence.map(|(sigma, length)| {
             Dryden::new(
                 sigma,
                 length,
                 v.speed,
                 self.dt(),
-                generator(seed, self.stream, i, 1),
+                generator(seed, self.stream, key, 1),
             )
         });
         Autopilot::new(
@@ -805,7 +815,7 @@ impl Scenario {
             self.wind(),
             PlantState::at(v.start),
             v.sampling,
-            generator(seed, self.stream, i, 0),
+            generator(seed, self.stream, key, 0),
             turbulence,
         )
     }
@@ -932,7 +942,7 @@ fn plant_of(v: &VehicleSpec, pre: &str) -> Result<Plant, ScenarioError> {
             ),
         )
     };
-    let time_constant = |k: &str, x: Option<f64>, default: f64| match x {
+    let positive_or = |k: &str, x: Option<f64>, default: f64| match x {
         Some(x) => positive(&key(k), x),
         None => Ok(default),
     };
@@ -950,13 +960,13 @@ fn plant_of(v: &VehicleSpec, pre: &str) -> Result<Plant, ScenarioError> {
                 ),
             )?;
             Plant::FixedWing {
-                bank_time_constant: time_constant(
+                bank_time_constant: positive_or(
                     "bank_time_constant",
                     v.bank_time_constant,
                     BANK_TIME_CONSTANT,
                 )?,
                 max_bank,
-                max_roll_rate: time_constant("max_roll_rate", v.max_roll_rate, MAX_ROLL_RATE)?,
+                max_roll_rate: positive_or("max_roll_rate", v.max_roll_rate, MAX_ROLL_RATE)?,
             }
         }
         ModelSpec::Boat => {
@@ -974,12 +984,12 @@ fn plant_of(v: &VehicleSpec, pre: &str) -> Result<Plant, ScenarioError> {
                 format!("{}; must be >= 0", short(yaw_rate_gain)),
             )?;
             Plant::Boat {
-                yaw_time_constant: time_constant(
+                yaw_time_constant: positive_or(
                     "yaw_time_constant",
                     v.yaw_time_constant,
                     YAW_TIME_CONSTANT,
                 )?,
-                rudder_gain: time_constant("rudder_gain", v.rudder_gain, RUDDER_GAIN)?,
+                rudder_gain: positive_or("rudder_gain", v.rudder_gain, RUDDER_GAIN)?,
                 max_rudder,
                 yaw_rate_gain,
             }

@@ -479,3 +479,39 @@ fn a_sweep_varies_the_new_keys_and_its_noisy_table_does_not_depend_on_the_thread
     assert!(text.contains("bank_time_constant") && text.contains("turbulence_sigma"));
     assert!(s.vehicles()[0].sampling.is_some());
 }
+
+#[test]
+fn a_vehicle_run_alone_draws_the_same_noise_and_gusts_as_in_its_scenario() {
+    let text = here("fixed-wing-case2-x15.toml")
+        .replace("duration = 450.0", "duration = 30.0")
+        .replace("[gains]", "[wind]\nturbulence = \"moderate\"\n\n[gains]")
+        .replace(
+            "guidance_rate = 20.0\n",
+            "guidance_rate = 20.0\nnoise = { position = 2.0, heading = 0.05 }\n",
+        );
+    let second = "\n[[vehicles]]\nname = \"two\"\nposition = [700.0, 900.0]\nheading = 0.0\nspeed = 15.0\nmodel = \"fixed-wing\"\nguidance_rate = 20.0\nnoise = { position = 2.0 }\n";
+    let s = Scenario::from_toml(&(text + second)).unwrap();
+    let both = run(&s);
+    let alone = run(&s.single_vehicle(1));
+    assert_eq!(both.vehicles[1], alone.vehicles[0]);
+    assert_ne!(both.vehicles[0].samples[100].x, both.vehicles[1].samples[100].x);
+}
+
+#[test]
+fn a_run_records_the_command_in_force_and_its_effort() {
+    // Logged every step: the run's rate column is the loop's held, delayed command.
+    let s = open_sky(
+        "model = \"fixed-wing\"\nguidance_rate = 20.0\nlatency = 0.12\n",
+    );
+    let mut file = s.spec().clone();
+    file.simulation.log_rate = 100.0;
+    let s = Scenario::from_spec(file).unwrap();
+    let flown = steps(&s);
+    let r = run(&s);
+    let logged: Vec<f64> = r.vehicles[0].samples.iter().map(|x| x.rate).collect();
+    let applied: Vec<f64> = flown.iter().map(|f| f.0).collect();
+    assert_eq!(logged[..applied.len()], applied[..]);
+    let effort: f64 = applied.iter().map(|r| r * r * s.dt()).sum();
+    let m = &r.report.vehicles[0].metrics;
+    assert!((m.control_effort - effort).abs() < 1e-9 * effort.max(1.0));
+}

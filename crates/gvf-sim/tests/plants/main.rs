@@ -208,8 +208,8 @@ fn the_position_noise_the_law_sees_has_its_standard_deviation() {
     let draws: Vec<f64> = (0..n)
         .map(|_| gvf_sim::autopilot::gaussian(&mut rng))
         .collect();
-    let mean = draws.iter().sum::<f64>() / n as f64;
-    let var = draws.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
+    let mean = draws.iter().sum::<f64>() / f64::from(n);
+    let var = draws.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / f64::from(n);
     assert!(
         mean.abs() < 0.01 && (var - 1.0).abs() < 0.01,
         "{mean} {var}"
@@ -494,15 +494,16 @@ fn a_vehicle_run_alone_draws_the_same_noise_and_gusts_as_in_its_scenario() {
     let both = run(&s);
     let alone = run(&s.single_vehicle(1));
     assert_eq!(both.vehicles[1], alone.vehicles[0]);
-    assert_ne!(both.vehicles[0].samples[100].x, both.vehicles[1].samples[100].x);
+    assert_ne!(
+        both.vehicles[0].samples[100].x,
+        both.vehicles[1].samples[100].x
+    );
 }
 
 #[test]
 fn a_run_records_the_command_in_force_and_its_effort() {
     // Logged every step: the run's rate column is the loop's held, delayed command.
-    let s = open_sky(
-        "model = \"fixed-wing\"\nguidance_rate = 20.0\nlatency = 0.12\n",
-    );
+    let s = open_sky("model = \"fixed-wing\"\nguidance_rate = 20.0\nlatency = 0.12\n");
     let mut file = s.spec().clone();
     file.simulation.log_rate = 100.0;
     let s = Scenario::from_spec(file).unwrap();

@@ -1,4 +1,4 @@
-"""Faults and hostile use of `gvf-cli` (issue 9): an output never replaces the scenario, another
+"""Faults and hostile use of `gvf-cli`: an output never replaces the scenario, another
 output or a file that is not a regular file; outputs are committed together or not at all; a
 signal or a file-size limit leaves no temporary; a closed or full stdout/stderr is an exit
 status, never a panic; an endless input is refused; a long name cannot hang the plot."""
@@ -15,13 +15,8 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-CLI = os.environ.get("GVF_CLI", str(ROOT / "target" / "release" / "gvf-cli"))
-CASE1 = ROOT / "scenarios" / "paper-case1-static-sinusoid.toml"
+from gvf_cli import CASE1, CLI, cli
 
-
-def cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([CLI, *args], capture_output=True, text=True, cwd=cwd, timeout=300)
 
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"

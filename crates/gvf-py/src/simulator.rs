@@ -4,7 +4,7 @@
 
 use std::sync::Arc;
 
-use gvf_core::obstacle::Latch;
+use gvf_core::obstacle::ObstacleState;
 use gvf_core::{Evaluation, ObstacleEval};
 use gvf_sim::autopilot::{Autopilot, Override};
 use gvf_sim::plant::PlantState;
@@ -43,7 +43,7 @@ pub(crate) struct PySimulator {
     /// The vehicle model in its loop, with its state.
     pilot: Autopilot,
     step: usize,
-    latches: Vec<Latch>,
+    latches: Vec<ObstacleState>,
     out: Vec<ObstacleEval<f64>>,
     /// Per step taken: time, state at the step start and the rate applied at its start.
     log: Vec<[f64; 5]>,
@@ -111,7 +111,7 @@ impl PySimulator {
             rec: Recorder::new(&inner, 0, true),
             scenario: inner,
             step: 0,
-            latches: vec![Latch::Free; n],
+            latches: vec![ObstacleState::Free; n],
             out: vec![ObstacleEval::default(); n],
             log: Vec::new(),
         })
@@ -187,7 +187,7 @@ impl PySimulator {
     fn reset(&mut self) {
         self.pilot = self.scenario.autopilot(0);
         self.step = 0;
-        self.latches.fill(Latch::Free);
+        self.latches.fill(ObstacleState::Free);
         self.log.clear();
         self.rec = Recorder::new(&self.scenario, 0, true);
     }

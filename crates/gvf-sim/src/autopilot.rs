@@ -6,7 +6,9 @@
 
 use std::collections::VecDeque;
 
-use gvf_core::{Evaluation, Guidance, Latch, Obstacle, ObstacleEval, Unicycle, Vec2, VehicleState};
+use gvf_core::{
+    Evaluation, Guidance, Obstacle, ObstacleEval, ObstacleState, Unicycle, Vec2, VehicleState,
+};
 use rand::{Rng as _, SeedableRng as _};
 use rand_chacha::ChaCha8Rng;
 
@@ -25,7 +27,7 @@ pub trait TurnRateLaw: Sized {
         &self,
         t: f64,
         state: &VehicleState<f64>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> (bool, Evaluation<f64>);
     /// The evaluation at `state` without updating anything (what the run records of the true
@@ -34,11 +36,11 @@ pub trait TurnRateLaw: Sized {
         &self,
         t: f64,
         state: &VehicleState<f64>,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> Evaluation<f64>;
     /// The command alone (inside an RK4 step of the continuous loop).
-    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[Latch]) -> f64;
+    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[ObstacleState]) -> f64;
     /// The wind the law assumes, m/s.
     fn assumed_wind(&self) -> Vec2<f64>;
     /// The same law assuming the wind `wind` (m/s): a noisy wind estimate.
@@ -73,7 +75,7 @@ impl TurnRateLaw for GvfLaw<'_> {
         &self,
         t: f64,
         state: &VehicleState<f64>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> (bool, Evaluation<f64>) {
         self.guidance.update_and_evaluate(t, state, latches, out)
@@ -82,12 +84,12 @@ impl TurnRateLaw for GvfLaw<'_> {
         &self,
         t: f64,
         state: &VehicleState<f64>,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> Evaluation<f64> {
         self.guidance.evaluate(t, state, latches, out)
     }
-    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[Latch]) -> f64 {
+    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[ObstacleState]) -> f64 {
         self.guidance.rate(t, state, latches)
     }
     fn assumed_wind(&self) -> Vec2<f64> {
@@ -330,7 +332,7 @@ impl Autopilot {
         law: &L,
         t: f64,
         dt: f64,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
         change: Option<Override>,
     ) -> Stepped {
@@ -398,7 +400,7 @@ impl Autopilot {
         sampling: Sampling,
         k: usize,
         t: f64,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> bool {
         let sensed = self.sense(sampling.noise);
@@ -433,7 +435,7 @@ impl Autopilot {
         t: f64,
         dt: f64,
         wind: Vec2<f64>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
         change: Option<Override>,
     ) -> (Evaluation<f64>, Evaluation<f64>, PlantState) {

@@ -38,9 +38,7 @@ use foxglove::{Channel, Context, FoxgloveError, McapCompression, McapWriteOption
 use crate::plant::Plant;
 use crate::run::RunResult;
 use crate::sample::{PlantSample, Sample};
-use crate::scenario::Scenario;
-
-pub use crate::scenario::{TARGET, WORLD};
+use crate::scenario::{Scenario, TARGET, WORLD};
 /// Seconds between re-sends of the static scene.
 pub const SCENE_PERIOD_S: f64 = 10.0;
 /// Seconds between trail updates.
@@ -68,15 +66,9 @@ const fn rgb(r: f32, g: f32, b: f32) -> Color {
 const PATH_COLOR: Color = rgb(0.1, 0.6, 0.2);
 const REACTIVE_COLOR: Color = rgb(1.0, 0.6, 0.0);
 const REPULSIVE_COLOR: Color = rgb(0.9, 0.1, 0.1);
-const VEHICLE_COLORS: [Color; 4] = [
-    rgb(0.1, 0.4, 0.9),
-    rgb(0.6, 0.2, 0.8),
-    rgb(0.0, 0.7, 0.7),
-    rgb(0.5, 0.5, 0.5),
-];
-
 fn vehicle_color(i: usize) -> Color {
-    VEHICLE_COLORS[i % VEHICLE_COLORS.len()]
+    let [r, g, b] = crate::figure::vehicle_colour(i);
+    rgb(r, g, b)
 }
 
 fn obstacle_frame(name: &str) -> String {
@@ -245,7 +237,7 @@ impl Channels {
 /// (drawn once), when the next scene and trail are due, and the trails' stride.
 #[derive(Clone, Debug)]
 pub struct LogState {
-    path_lines: Vec<crate::draw::Polyline>,
+    path_lines: Vec<crate::contour::Polyline>,
     stride: usize,
     next_scene: f64,
     next_trail: f64,
@@ -285,7 +277,11 @@ fn transforms(scenario: &Scenario, vehicles: &[&[Sample]], k: usize, ns: u64) ->
     FrameTransforms { transforms: tf }
 }
 
-fn static_scene(scenario: &Scenario, path_lines: &[crate::draw::Polyline], ns: u64) -> SceneUpdate {
+fn static_scene(
+    scenario: &Scenario,
+    path_lines: &[crate::contour::Polyline],
+    ns: u64,
+) -> SceneUpdate {
     let mut path = entity(ns, TARGET, "path".to_string(), true);
     for pl in path_lines {
         path.lines

@@ -3,12 +3,11 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use gvf_core::{Latch, ObstacleEval};
+use gvf_core::{ObstacleEval, ObstacleState};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::record::Recorder;
-pub use crate::record::{VehicleReport, VehicleRun};
+use crate::record::{Recorder, VehicleReport, VehicleRun};
 use crate::scenario::Scenario;
 
 /// The target frame at the sample times.
@@ -132,7 +131,7 @@ fn run_vehicle(
     let law = scenario.law(i);
     let mut vehicle = scenario.autopilot(i);
     let n_obs = scenario.obstacles().len();
-    let mut latches = vec![Latch::Free; n_obs];
+    let mut latches = vec![ObstacleState::Free; n_obs];
     let mut out = vec![ObstacleEval::default(); n_obs];
     let mut rec = Recorder::new(scenario, i, options.signals);
     for k in 0..scenario.steps() {

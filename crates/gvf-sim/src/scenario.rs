@@ -11,10 +11,9 @@ use gvf_core::{
 use serde::{Deserialize, Serialize};
 
 use crate::autopilot::{Autopilot, Dryden, GvfLaw, Noise, Sampling, generator};
-pub use crate::error::{MAX_MAGNITUDE, deserialize_named};
-use crate::error::{ScenarioError, dotted, ensure, finite, one_line, positive};
+use crate::error::{ScenarioError, deserialize_named, dotted, ensure, finite, one_line, positive};
 use crate::exact;
-pub use crate::path::{PathKind, PathSpec, SimPath};
+use crate::path::{PathKind, PathSpec, SimPath};
 use crate::plant::{Plant, PlantState};
 
 /// Most work one run may take, in vehicle-steps weighted by the obstacles each step evaluates:

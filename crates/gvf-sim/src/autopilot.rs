@@ -416,7 +416,7 @@ impl Autopilot {
             law.update_and_evaluate(t, &sensed, latches, out)
         };
         self.pending.push_back((
-            k + sampling.delay,
+            k.saturating_add(sampling.delay),
             Command {
                 rate: e.rate,
                 rate_unlimited: e.rate_unlimited,

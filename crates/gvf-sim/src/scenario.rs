@@ -603,7 +603,7 @@ impl Scenario {
                 positive(&format!("{pre}.max_turn_rate"), r)?;
             }
             let plant = plant_of(v, &pre)?;
-            let (sampling, sampling_warning) = sampling_of(v, &pre, sim.dt)?;
+            let (sampling, sampling_warning) = sampling_of(v, &pre, sim.dt, sim.duration)?;
             loop_warnings.extend(sampling_warning);
             // The path law (19) needs u > |w - v_T|, the avoidance law (24) u > |w - v_i|.
             let frames = std::iter::once(("the target".to_string(), target.velocity, "v_T"));
@@ -996,12 +996,13 @@ fn plant_of(v: &VehicleSpec, pre: &str) -> Result<Plant, ScenarioError> {
     })
 }
 
-/// The digital loop of `[[vehicles]]` entry `v` (key prefix `pre`) at the step `dt`, and a
-/// warning when its rate is not a whole number of steps.
+/// The digital loop of `[[vehicles]]` entry `v` (key prefix `pre`) at the step `dt` in a run of
+/// `duration` (s), and a warning when its rate is not a whole number of steps.
 fn sampling_of(
     v: &VehicleSpec,
     pre: &str,
     dt: f64,
+    duration: f64,
 ) -> Result<(Option<Sampling>, Option<String>), ScenarioError> {
     let key = |k: &str| format!("{pre}.{k}");
     let Some(rate) = v.guidance_rate else {
@@ -1032,9 +1033,12 @@ fn sampling_of(
     )?;
     let latency = v.latency.unwrap_or(0.0);
     ensure(
-        latency >= 0.0,
+        (0.0..=duration).contains(&latency),
         key("latency"),
-        format!("{} s; must be >= 0", short(latency)),
+        format!(
+            "{} s; must be >= 0 and at most simulation.duration",
+            short(latency)
+        ),
     )?;
     let n = v.noise.unwrap_or_default();
     for (k, x) in [

@@ -99,7 +99,9 @@ impl SweepFigure {
             "vehicles[0].heading",
         ];
         let start_axes = start_keys.map(|k| keys.iter().position(|&key| key == k));
-        let axis = keys.iter().position(|k| !start_keys.contains(k));
+        // A key given one value is not varied.
+        let varied = |k: usize| sweep.values(k).is_none_or(|v| v.len() > 1);
+        let axis = (0..keys.len()).find(|&k| !start_keys.contains(&keys[k]) && varied(k));
         let s = sweep.scenario(0)?;
         let v = &s.vehicles()[0].start;
         let view = match axis {

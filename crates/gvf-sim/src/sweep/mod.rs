@@ -171,6 +171,12 @@ impl Sweep {
         self.axes.iter().map(|a| a.name.as_str()).collect()
     }
 
+    /// The values of column `k` of [`Sweep::keys`] (`None` for one drawn from a continuum).
+    pub fn values(&self, k: usize) -> Option<Vec<Level>> {
+        let a = &self.axes[k];
+        a.len().map(|n| (0..n).map(|j| a.at(j)).collect())
+    }
+
     /// The number of variants each random draw is run with (1 in a grid, whose every run is one).
     pub fn variants(&self) -> u64 {
         match self.mode {

@@ -340,8 +340,9 @@ impl SweepSpec {
         let random = mode == Mode::Random;
         let mut axes: Vec<Axis> = Vec::new();
         let mut push = |axis: Axis| -> Result<(), ScenarioError> {
-            for k in &axis.keys {
-                let twice = axes.iter().flat_map(|a| &a.keys).any(|o| o == k);
+            for (j, k) in axis.keys.iter().enumerate() {
+                let before = axes.iter().flat_map(|a| &a.keys).chain(&axis.keys[..j]);
+                let twice = before.into_iter().any(|o| o == k);
                 ensure(!twice, "sweep", format!("{} is varied twice", k.as_str()))?;
             }
             axes.push(axis);

@@ -4,6 +4,8 @@
 use gvf_sim::sweep::{Outcome, Row, clears_head_on, wilson};
 use gvf_sim::{Scenario, Sweep, run};
 
+mod compose;
+
 /// Paper case 1, shortened (60 s) so that a sweep of a few dozen runs takes a moment.
 fn case1(sweep: &str) -> String {
     let base = std::fs::read_to_string(super::scenario_path("paper-case1-static-sinusoid"))

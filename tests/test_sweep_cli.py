@@ -247,3 +247,16 @@ def test_outputs_get_the_permissions_of_a_new_file(tmp_path: Path):
     )
     assert p.returncode == 0, p.stderr
     assert [oct(os.stat(x).st_mode & 0o777) for x in (table, summary)] == ["0o644", "0o644"]
+
+
+def test_base_is_relative_to_the_sweep_file(tmp_path: Path):
+    (tmp_path / "sweeps").mkdir()
+    (tmp_path / "case1.toml").write_text(CASE1.read_text().replace("duration = 250.0", "duration = 30.0"))
+    f = tmp_path / "sweeps" / "s.toml"
+    f.write_text('# a sweep\nbase = "../case1.toml"\n' + SMALL)
+    p = cli("check", str(f))
+    assert p.returncode == 0 and p.stdout.startswith("ok: sweep of 60 runs"), p.stdout + p.stderr
+    f.write_text('base = "../nope.toml"\n' + SMALL)
+    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"))
+    assert p.returncode == 2 and p.stderr.count("\n") == 1 and "base: " in p.stderr, p.stderr
+    assert not (tmp_path / "t.csv").exists()

@@ -7,6 +7,7 @@ from __future__ import annotations
 import csv
 import math
 import os
+import pickle
 import signal
 import subprocess
 import threading
@@ -121,6 +122,58 @@ def test_table_equals_the_cli_csv(cli, tmp_path):
 def test_bad_specs_name_the_key(spec, key):
     with pytest.raises(gvf.ScenarioError, match=rf"^{key.replace('[', '.').replace(']', '.')}:"):
         gvf.Sweep.from_toml(case1("\n" + spec)).run(progress=False)
+
+
+SMALL = """
+[simulation]
+duration = 30.0
+[sweep]
+[sweep.start]
+x = [55.0, 95.0, 2]
+y = [-30.0, 10.0, 2]
+[[sweep.vary]]
+key = "obstacles[*].circulation"
+values = ["ccw", "hybrid"]
+[[sweep.vary]]
+key = "vehicles[0].max_turn_rate"
+values = [{ unset = true }, 1.5]
+"""
+
+
+def test_base_is_found_relative_to_the_file_or_base_dir(tmp_path, monkeypatch):
+    (tmp_path / "sweeps").mkdir()
+    f = tmp_path / "sweeps" / "s.toml"
+    f.write_text('base = "../case1.toml"\n' + SMALL)
+    (tmp_path / "case1.toml").write_text(CASE1.read_text())
+    s = gvf.Sweep.from_toml(f)
+    assert len(s) == 2 * 2 * 2 * 2
+    assert s.keys[-2:] == ["obstacles[*].circulation", "vehicles[0].max_turn_rate"]
+    r = s.run(progress=False)
+    assert list(r.table["obstacles[*].circulation"][:4]) == ["ccw", "ccw", "hybrid", "hybrid"]
+    limit = r.table["vehicles[0].max_turn_rate"]
+    assert np.isnan(limit[0]) and limit[1] == 1.5
+    assert "max_turn_rate" not in s._inner.scenario_toml(0)
+    assert "max_turn_rate = 1.5" in s._inner.scenario_toml(1)
+    # The text is whole: it makes the same sweep anywhere, and the sweep pickles.
+    assert not any(line.startswith("base") for line in s.text.splitlines())
+    same_table(gvf.Sweep.from_toml(s.text).run(progress=False).table, r.table)
+
+    inner = pickle.loads(pickle.dumps(s._inner))
+    assert inner.text == s._inner.text
+    # From a dict: relative to base_dir, or to the working directory.
+    d = {"base": "case1.toml", "sweep": {"start": {"x": [55.0, 95.0, 2]}}}
+    assert len(gvf.Sweep.from_dict(d, base_dir=tmp_path)) == 2
+    monkeypatch.chdir(tmp_path)
+    assert len(gvf.Sweep.from_dict(d)) == 2
+    assert len(gvf.Sweep.from_toml('base = "case1.toml"\n' + SMALL)) == 16
+
+
+def test_bad_base_names_base(tmp_path):
+    with pytest.raises(gvf.ScenarioError, match=r"^base: .*nope.toml: cannot read"):
+        gvf.Sweep.from_dict({"base": "nope.toml", "sweep": {"start": {"x": [0.0, 1.0, 2]}}}, base_dir=tmp_path)
+    (tmp_path / "a.toml").write_text('base = "a.toml"\n')
+    with pytest.raises(gvf.ScenarioError, match=r"^base: .*cycle"):
+        gvf.Sweep.from_toml(tmp_path / "a.toml")
 
 
 def interrupt_after(seconds: float) -> threading.Timer:

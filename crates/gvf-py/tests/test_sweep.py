@@ -7,7 +7,6 @@ from __future__ import annotations
 import csv
 import math
 import os
-import pickle
 import signal
 import subprocess
 import threading
@@ -154,12 +153,10 @@ def test_base_is_found_relative_to_the_file_or_base_dir(tmp_path, monkeypatch):
     assert np.isnan(limit[0]) and limit[1] == 1.5
     assert "max_turn_rate" not in s._inner.scenario_toml(0)
     assert "max_turn_rate = 1.5" in s._inner.scenario_toml(1)
-    # The text is whole: it makes the same sweep anywhere, and the sweep pickles.
+    # The text is whole: it makes the same sweep anywhere (a Dask worker gets only the text).
     assert not any(line.startswith("base") for line in s.text.splitlines())
     same_table(gvf.Sweep.from_toml(s.text).run(progress=False).table, r.table)
 
-    inner = pickle.loads(pickle.dumps(s._inner))
-    assert inner.text == s._inner.text
     # From a dict: relative to base_dir, or to the working directory.
     d = {"base": "case1.toml", "sweep": {"start": {"x": [55.0, 95.0, 2]}}}
     assert len(gvf.Sweep.from_dict(d, base_dir=tmp_path)) == 2

@@ -52,7 +52,10 @@ fn main() {
     let runs: u64 = args.next().map_or(1000, |r| r.parse().expect("RUNS"));
     let pairs: usize = args.next().map_or(3, |r| r.parse().expect("PAIRS"));
     let text = std::fs::read_to_string(&path).expect("readable sweep file");
-    let sweep = Sweep::from_toml(&text).unwrap_or_else(|e| {
+    let dir = std::path::Path::new(&path)
+        .parent()
+        .unwrap_or(std::path::Path::new("."));
+    let sweep = Sweep::from_toml_in(&text, dir).unwrap_or_else(|e| {
         eprintln!("error: {path}: {e}");
         std::process::exit(2);
     });

@@ -135,10 +135,11 @@ impl Sweep {
         &self.text
     }
 
-    /// Whether `text` is TOML with a `[sweep]` table (what [`Sweep::from_toml`] reads).
+    /// Whether `text` is TOML with a `[sweep]` table or a `base` (what [`Sweep::from_toml`]
+    /// reads; only a sweep file has a base).
     pub fn is_sweep(text: &str) -> bool {
         text.parse::<DocumentMut>()
-            .is_ok_and(|d| d.contains_key("sweep"))
+            .is_ok_and(|d| d.contains_key("sweep") || d.contains_key("base"))
     }
 
     /// Number of runs.

@@ -462,7 +462,7 @@ impl Autopilot {
             law.command(t, &sensed, measured, latches, out)
         };
         self.pending.push_back((
-            k + sampling.delay,
+            k.saturating_add(sampling.delay),
             Command {
                 rate: e.rate,
                 rate_unlimited: e.rate_unlimited,

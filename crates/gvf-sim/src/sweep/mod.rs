@@ -135,10 +135,11 @@ impl Sweep {
         &self.text
     }
 
-    /// Whether `text` is TOML with a `[sweep]` table (what [`Sweep::from_toml`] reads).
+    /// Whether `text` is TOML with a `[sweep]` table or a `base` (what [`Sweep::from_toml`]
+    /// reads; only a sweep file has a base).
     pub fn is_sweep(text: &str) -> bool {
         text.parse::<DocumentMut>()
-            .is_ok_and(|d| d.contains_key("sweep"))
+            .is_ok_and(|d| d.contains_key("sweep") || d.contains_key("base"))
     }
 
     /// Number of runs.
@@ -169,6 +170,12 @@ impl Sweep {
     /// The varied entries' columns, in order: each entry's `name` or its one key.
     pub fn keys(&self) -> Vec<&str> {
         self.axes.iter().map(|a| a.name.as_str()).collect()
+    }
+
+    /// The values of column `k` of [`Sweep::keys`] (`None` for one drawn from a continuum).
+    pub fn values(&self, k: usize) -> Option<Vec<Level>> {
+        let a = &self.axes[k];
+        a.len().map(|n| (0..n).map(|j| a.at(j)).collect())
     }
 
     /// The number of variants each random draw is run with (1 in a grid, whose every run is one).

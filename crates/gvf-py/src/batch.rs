@@ -99,6 +99,7 @@ columns! {
     dominant: i64, false;
     w_p: f64, false;
     phi: f64, false;
+    distance: f64, false;
     heading_error: f64, false;
     m_pd_x: f64, false;
     m_pd_y: f64, false;
@@ -107,6 +108,8 @@ columns! {
     singular: bool, false;
     infeasible: bool, false;
     saturated: bool, false;
+    filtered: bool, false;
+    switched: bool, false;
     psi_d: f64, false;
     course_x: f64, false;
     course_y: f64, false;
@@ -204,6 +207,7 @@ fn fill<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(
         put(out.dominant, k, ev.dominant.map_or(-1, |d| d as i64));
         put(out.w_p, k, ev.w_p);
         put(out.phi, k, ev.phi);
+        put(out.distance, k, ev.distance());
         if heading_error {
             // atan2 is a third of the cost of an evaluation: only when asked for.
             out.heading_error[k] = ev.heading_error();
@@ -215,6 +219,8 @@ fn fill<L: LevelSet<f64>, O: AsRef<[Obstacle<f64>]>>(
         put(out.singular, k, ev.flags.singular);
         put(out.infeasible, k, ev.flags.infeasible);
         put(out.saturated, k, ev.flags.saturated);
+        put(out.filtered, k, ev.flags.filtered);
+        put(out.switched, k, ev.flags.switched);
         if course {
             let (psi_d, ground) = desired_course(g, &s, &ev, &parts);
             put(out.psi_d, k, psi_d);
@@ -272,4 +278,27 @@ where
         }
     });
     Ok(cols)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Columns;
+    use gvf_sim::sample::EVALUATION_FIELDS;
+
+    /// The columns open with the evaluation's fields, in their order (a vector as its `_x`
+    /// and `_y` columns).
+    #[test]
+    fn columns_open_with_the_evaluation_fields() {
+        let fields: Vec<String> = EVALUATION_FIELDS
+            .iter()
+            .flat_map(|f| {
+                if f.kind == "vector" {
+                    vec![format!("{}_x", f.name), format!("{}_y", f.name)]
+                } else {
+                    vec![f.name.to_string()]
+                }
+            })
+            .collect();
+        assert_eq!(Columns::NAMES[..fields.len()], fields);
+    }
 }

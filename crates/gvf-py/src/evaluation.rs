@@ -33,42 +33,38 @@ impl PyObstacleEvaluation {
     }
 }
 
-/// Everything one evaluation of the composite law computed.
-#[pyclass(name = "Evaluation", module = "gvf", frozen, get_all)]
-#[allow(clippy::struct_excessive_bools)] // the core's flags, one attribute each for Python
-pub(crate) struct PyEvaluation {
-    /// The commanded turn rate `r`, rad/s (after the turn-rate limit).
-    rate: f64,
-    /// `r_d` before the limit, rad/s.
-    rate_unlimited: f64,
-    /// `r_pd` (19), rad/s.
-    r_pd: f64,
-    /// The dominant obstacle's `r_od` (24), rad/s; 0 when none is active.
-    r_od: f64,
-    /// Index of the active obstacle with the largest `S_o,i`, or `None`.
-    dominant: Option<usize>,
-    /// The path weight `W_p = Π S_p,i`.
-    w_p: f64,
-    /// `φ` at the vehicle.
-    phi: f64,
-    /// Angle from `m_pd` to `m_pr`, rad, in (−π, π].
-    heading_error: f64,
-    /// The path field `m_pd` (14) in the world frame.
-    m_pd: (f64, f64),
-    /// The relative velocity `m_pr` (13) in the world frame, m/s.
-    m_pr: (f64, f64),
-    /// A degenerate point: the affected law held the course.
-    singular: bool,
-    /// The path law's denominator was clamped.
-    infeasible: bool,
-    /// The rate was limited by `max_turn_rate`.
-    saturated: bool,
-    /// A `"hybrid"` obstacle switched mode or sign at the step boundary before this
-    /// evaluation (from `Simulator.step`; always `False` from `course_rate`).
-    switched: bool,
-    /// Per obstacle, in order.
-    obstacles: Vec<PyObstacleEvaluation>,
+/// `gvf.Evaluation`: the fields of `gvf_sim::evaluation_fields!` (a muncher, so that
+/// `#[pyclass]` sees each kind's concrete type), then the obstacles' parts.
+macro_rules! py_evaluation {
+    (@ [$($acc:tt)*]) => {
+        /// Everything one evaluation of the composite law computed.
+        #[pyclass(name = "Evaluation", module = "gvf", frozen, get_all)]
+        #[allow(clippy::struct_excessive_bools)] // the core's flags, one attribute each for Python
+        pub(crate) struct PyEvaluation {
+            $($acc)*
+            /// Per obstacle, in order.
+            obstacles: Vec<PyObstacleEvaluation>,
+        }
+    };
+    (@ [$($acc:tt)*] $(#[$meta:meta])* $name:ident: real = |$e:ident| $get:expr,
+        $unit:literal, $doc:literal; $($rest:tt)*) => {
+        py_evaluation!(@ [$($acc)* #[doc = $doc] $name: f64,] $($rest)*);
+    };
+    (@ [$($acc:tt)*] $(#[$meta:meta])* $name:ident: index = |$e:ident| $get:expr,
+        $unit:literal, $doc:literal; $($rest:tt)*) => {
+        py_evaluation!(@ [$($acc)* #[doc = $doc] $name: Option<usize>,] $($rest)*);
+    };
+    (@ [$($acc:tt)*] $(#[$meta:meta])* $name:ident: vector = |$e:ident| $get:expr,
+        $unit:literal, $doc:literal; $($rest:tt)*) => {
+        py_evaluation!(@ [$($acc)* #[doc = $doc] $name: (f64, f64),] $($rest)*);
+    };
+    (@ [$($acc:tt)*] $(#[$meta:meta])* $name:ident: flag = |$e:ident| $get:expr,
+        $unit:literal, $doc:literal; $($rest:tt)*) => {
+        py_evaluation!(@ [$($acc)* #[doc = $doc] $name: bool,] $($rest)*);
+    };
+    ($($entries:tt)*) => { py_evaluation!(@ [] $($entries)*); };
 }
+gvf_sim::evaluation_fields!(py_evaluation);
 
 #[pymethods]
 impl PyEvaluation {
@@ -88,32 +84,75 @@ impl PyEvaluation {
     }
 }
 
-pub(crate) fn evaluation(ev: &Evaluation<f64>, out: &[ObstacleEval<f64>]) -> PyEvaluation {
-    PyEvaluation {
-        rate: ev.rate,
-        rate_unlimited: ev.rate_unlimited,
-        r_pd: ev.r_pd,
-        r_od: ev.r_od,
-        dominant: ev.dominant,
-        w_p: ev.w_p,
-        phi: ev.phi,
-        heading_error: ev.heading_error(),
-        m_pd: tuple(&ev.m_pd),
-        m_pr: tuple(&ev.m_pr),
-        singular: ev.flags.singular,
-        infeasible: ev.flags.infeasible,
-        saturated: ev.flags.saturated,
-        switched: ev.flags.switched,
-        obstacles: out
-            .iter()
-            .map(|o| PyObstacleEvaluation {
-                phi_o: o.phi_o,
-                region: o.region.as_str(),
-                s_p: o.s_p,
-                r_od: o.r_od,
-                sign: o.sign,
-                m_od: tuple(&o.m_od),
+macro_rules! py_evaluation_new {
+    ($($(#[$meta:meta])* $name:ident: $kind:ident = |$e:ident| $get:expr, $unit:literal, $doc:literal;)*) => {
+        pub(crate) fn evaluation(ev: &Evaluation<f64>, out: &[ObstacleEval<f64>]) -> PyEvaluation {
+            PyEvaluation {
+                $($name: py_evaluation_new!(@$kind (|$e: &Evaluation<f64>| $get)(ev)),)*
+                obstacles: out.iter().map(obstacle_evaluation).collect(),
+            }
+        }
+    };
+    (@vector $v:expr) => { tuple(&$v) };
+    (@$kind:ident $v:expr) => { $v };
+}
+gvf_sim::evaluation_fields!(py_evaluation_new);
+
+fn obstacle_evaluation(o: &ObstacleEval<f64>) -> PyObstacleEvaluation {
+    PyObstacleEvaluation {
+        phi_o: o.phi_o,
+        region: o.region.as_str(),
+        s_p: o.s_p,
+        r_od: o.r_od,
+        sign: o.sign,
+        m_od: tuple(&o.m_od),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use gvf_sim::sample::EVALUATION_FIELDS;
+
+    /// `(name, return type, docstring)` of each property of class `class` in the stub, the
+    /// docstring's lines joined by spaces.
+    fn stub_properties(stub: &str, class: &str) -> Vec<(String, String, String)> {
+        let body = stub
+            .split(&format!("\nclass {class}:\n"))
+            .nth(1)
+            .expect("the class is in the stub");
+        let body = body.split("\nclass ").next().unwrap_or(body);
+        body.split("    @property\n    def ")
+            .skip(1)
+            .map(|prop| {
+                let (sig, doc) = prop.split_once(":\n").expect("a property body");
+                let (name, ty) = sig.split_once("(self) -> ").expect("a property signature");
+                let doc = doc.split("\"\"\"").nth(1).expect("a docstring");
+                let doc = doc.split_whitespace().collect::<Vec<_>>().join(" ");
+                (name.to_string(), ty.to_string(), doc)
             })
-            .collect(),
+            .collect()
+    }
+
+    /// `gvf.Evaluation` in `_gvf.pyi`: the table's fields in its order, each with its kind's
+    /// Python type and its doc (the stub's ``code`` for the table's `code`), then `obstacles`.
+    #[test]
+    fn the_stub_declares_the_evaluation_fields() {
+        let stub = include_str!("../python/gvf/_gvf.pyi");
+        let props = stub_properties(stub, "Evaluation");
+        let expected: Vec<(String, String, String)> = EVALUATION_FIELDS
+            .iter()
+            .map(|f| {
+                let ty = match f.kind {
+                    "real" => "float",
+                    "index" => "Optional[int]",
+                    "vector" => "_Vec2",
+                    "flag" => "bool",
+                    other => panic!("no Python type for kind {other}"),
+                };
+                (f.name.to_string(), ty.to_string(), f.doc.replace('`', "``"))
+            })
+            .collect();
+        assert_eq!(props[..props.len() - 1], expected);
+        assert_eq!(props.last().map(|p| p.0.as_str()), Some("obstacles"));
     }
 }

@@ -257,8 +257,9 @@ impl PyGuidance {
     /// The law for many states at once: `x`, `y`, `psi` (and `t`, a scalar or an array)
     /// broadcast together to a shape `S`; returns a dict of arrays of shape `S`: `rate`,
     /// `rate_unlimited`, `r_pd`, `r_od`, `dominant` (int64, -1 for none), `w_p` (`W_p`), `phi`,
-    /// `heading_error`, `m_pd_x`, `m_pd_y`, `m_pr_x`, `m_pr_y`, `singular`, `infeasible`,
-    /// `saturated` (bool); the field to draw: `psi_d` (rad), the heading the composite field
+    /// `distance`, `heading_error`, `m_pd_x`, `m_pd_y`, `m_pr_x`, `m_pr_y`, `singular`,
+    /// `infeasible`, `saturated`, `filtered`, `switched` (bool; `switched` always false: no
+    /// step boundary); the field to draw: `psi_d` (rad), the heading the composite field
     /// points to (each law's zero-heading-error heading blended with the law's weights; where
     /// only the path law acts, flying `psi_d` makes `heading_error` 0) and `course_x`,
     /// `course_y`, the unit ground course flying `psi_d` in the guidance's wind gives (NaN

@@ -23,57 +23,142 @@ impl From<Vec2<f64>> for Xy {
     }
 }
 
-/// One vehicle's state and one evaluation of the composite guidance law at one instant.
-// The core's independent flags, one column each.
-#[allow(clippy::struct_excessive_bools)]
-#[derive(Clone, Debug, Default, PartialEq, Serialize, JsonSchema, foxglove::Encode)]
-pub struct Sample {
-    /// Time, s.
-    pub t: f64,
-    /// Position `η` x (in `I`), m.
-    pub x: f64,
-    /// Position `η` y (in `I`), m.
-    pub y: f64,
-    /// Heading `ψ`, rad.
-    pub psi: f64,
-    /// The commanded turn rate `r` (after the optional limit), rad/s.
-    pub rate: f64,
-    /// `r_d`, the composite rate before the limit, rad/s.
-    pub rate_unlimited: f64,
-    /// The path law's rate `r_pd`, rad/s.
-    pub r_pd: f64,
-    /// The dominant obstacle's `r_od`, rad/s (0 when none).
-    pub r_od: f64,
-    /// Index of the dominant obstacle, −1 when none.
-    #[schemars(range(min = -1))]
-    pub dominant: i64,
-    /// The path weight `W_p = Π_i S_p,i` (`S_p` with one obstacle).
-    #[schemars(range(min = 0, max = 1))]
-    pub w_p: f64,
-    /// `φ` at the vehicle.
-    pub phi: f64,
-    /// Distance estimate `|φ| / ‖∇φ‖`, m; null where `∇φ = 0`.
-    #[schemars(with = "Option<f64>")]
-    pub distance: f64,
-    /// Angle from `m_pd` to `m_pr`, rad.
-    pub heading_error: f64,
-    /// The path field `m_pd` (in `I`).
-    pub m_pd: Xy,
-    /// The relative velocity `m_pr` (in `I`), m/s.
-    pub m_pr: Xy,
-    /// A degenerate point: the affected law held the course.
-    pub singular: bool,
-    /// The path law's denominator was clamped.
-    pub infeasible: bool,
-    /// The commanded rate is the turn-rate limit.
-    pub saturated: bool,
-    /// A `hybrid` obstacle's barrier filter changed the commanded rate.
-    pub filtered: bool,
-    /// A `hybrid` obstacle switched mode (or sign) at the step before this sample.
-    pub switched: bool,
-    /// Per obstacle, in scenario order.
-    pub obstacles: Vec<ObstacleSample>,
+/// The evaluation's fields as the std side shows them, declared once: the log's [`Sample`]
+/// row, Python's `gvf.Evaluation` getters and signals come from this table, and tests hold
+/// the batch columns (`Guidance.course_rates`), the `.pyi` stub and the C ABI's
+/// `GvfEvaluation` to it.
+///
+/// Calls `$callback!` with one entry per field, in the row's order:
+/// `#[schema attributes] name: kind = |ev| value, "unit", "doc";` where `kind` is `real`
+/// (`f64`), `index` (`Option<usize>`, −1 for none in the log), `vector` (`Vec2<f64>`) or
+/// `flag` (`bool`), `value` reads the field from an `&Evaluation<f64>` and `unit` is empty
+/// for a pure number.
+#[macro_export]
+macro_rules! evaluation_fields {
+    ($callback:ident) => {
+        $callback! {
+            rate: real = |e| e.rate, "rad/s",
+                "The commanded turn rate `r` (after the optional limit), rad/s.";
+            rate_unlimited: real = |e| e.rate_unlimited, "rad/s",
+                "`r_d`, the composite rate before the limit, rad/s.";
+            r_pd: real = |e| e.r_pd, "rad/s", "The path law's rate `r_pd`, rad/s.";
+            r_od: real = |e| e.r_od, "rad/s",
+                "The dominant obstacle's `r_od`, rad/s (0 when none).";
+            #[schemars(range(min = -1))]
+            dominant: index = |e| e.dominant, "", "Index of the dominant obstacle, −1 when none.";
+            #[schemars(range(min = 0, max = 1))]
+            w_p: real = |e| e.w_p, "",
+                "The path weight `W_p = Π_i S_p,i` (`S_p` with one obstacle).";
+            phi: real = |e| e.phi, "", "`φ` at the vehicle.";
+            #[schemars(with = "Option<f64>")]
+            distance: real = |e| e.distance(), "m",
+                "Distance estimate `|φ| / ‖∇φ‖`, m; null where `∇φ = 0`.";
+            heading_error: real = |e| e.heading_error(), "rad",
+                "Angle from `m_pd` to `m_pr`, rad.";
+            m_pd: vector = |e| e.m_pd, "", "The path field `m_pd` (in `I`).";
+            m_pr: vector = |e| e.m_pr, "m/s", "The relative velocity `m_pr` (in `I`), m/s.";
+            singular: flag = |e| e.flags.singular, "",
+                "A degenerate point: the affected law held the course.";
+            infeasible: flag = |e| e.flags.infeasible, "",
+                "The path law's denominator was clamped.";
+            saturated: flag = |e| e.flags.saturated, "",
+                "The commanded rate is the turn-rate limit.";
+            filtered: flag = |e| e.flags.filtered, "",
+                "A `hybrid` obstacle's barrier filter changed the commanded rate.";
+            switched: flag = |e| e.flags.switched, "",
+                "A `hybrid` obstacle switched mode (or sign) at the step boundary before this evaluation.";
+        }
+    };
 }
+
+/// One field of [`evaluation_fields!`](crate::evaluation_fields).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Field {
+    /// The field's name (the log's, Python's).
+    pub name: &'static str,
+    /// `real`, `index`, `vector` or `flag`.
+    pub kind: &'static str,
+    /// Its unit, empty for a pure number.
+    pub unit: &'static str,
+    /// What it is.
+    pub doc: &'static str,
+}
+
+macro_rules! field_table {
+    ($($(#[$meta:meta])* $name:ident: $kind:ident = |$e:ident| $get:expr, $unit:literal, $doc:literal;)*) => {
+        /// The fields of [`evaluation_fields!`](crate::evaluation_fields), in order.
+        pub const EVALUATION_FIELDS: &[Field] = &[$(Field {
+            name: stringify!($name),
+            kind: stringify!($kind),
+            unit: $unit,
+            doc: $doc,
+        },)*];
+    };
+}
+evaluation_fields!(field_table);
+
+/// The sample row: a muncher, so that the derives see each kind's concrete type.
+macro_rules! sample_struct {
+    (@ [$($acc:tt)*]) => {
+        /// One vehicle's state and one evaluation of the composite guidance law at one instant.
+        // The core's independent flags, one column each.
+        #[allow(clippy::struct_excessive_bools)]
+        #[derive(Clone, Debug, Default, PartialEq, Serialize, JsonSchema, foxglove::Encode)]
+        pub struct Sample {
+            /// Time, s.
+            pub t: f64,
+            /// Position `η` x (in `I`), m.
+            pub x: f64,
+            /// Position `η` y (in `I`), m.
+            pub y: f64,
+            /// Heading `ψ`, rad.
+            pub psi: f64,
+            $($acc)*
+            /// Per obstacle, in scenario order.
+            pub obstacles: Vec<ObstacleSample>,
+        }
+    };
+    (@ [$($acc:tt)*] $(#[$meta:meta])* $name:ident: real = |$e:ident| $get:expr,
+        $unit:literal, $doc:literal; $($rest:tt)*) => {
+        sample_struct!(@ [$($acc)* #[doc = $doc] $(#[$meta])* pub $name: f64,] $($rest)*);
+    };
+    (@ [$($acc:tt)*] $(#[$meta:meta])* $name:ident: index = |$e:ident| $get:expr,
+        $unit:literal, $doc:literal; $($rest:tt)*) => {
+        sample_struct!(@ [$($acc)* #[doc = $doc] $(#[$meta])* pub $name: i64,] $($rest)*);
+    };
+    (@ [$($acc:tt)*] $(#[$meta:meta])* $name:ident: vector = |$e:ident| $get:expr,
+        $unit:literal, $doc:literal; $($rest:tt)*) => {
+        sample_struct!(@ [$($acc)* #[doc = $doc] $(#[$meta])* pub $name: Xy,] $($rest)*);
+    };
+    (@ [$($acc:tt)*] $(#[$meta:meta])* $name:ident: flag = |$e:ident| $get:expr,
+        $unit:literal, $doc:literal; $($rest:tt)*) => {
+        sample_struct!(@ [$($acc)* #[doc = $doc] $(#[$meta])* pub $name: bool,] $($rest)*);
+    };
+    ($($entries:tt)*) => { sample_struct!(@ [] $($entries)*); };
+}
+evaluation_fields!(sample_struct);
+
+macro_rules! sample_row {
+    ($($(#[$meta:meta])* $name:ident: $kind:ident = |$e:ident| $get:expr, $unit:literal, $doc:literal;)*) => {
+        impl Sample {
+            /// The row of state `s` and evaluation `ev` at time `t` with the obstacles' parts.
+            fn row(t: f64, s: &VehicleState<f64>, ev: &Evaluation<f64>, obstacles: Vec<ObstacleSample>) -> Self {
+                Self {
+                    t,
+                    x: s.position.x,
+                    y: s.position.y,
+                    psi: s.heading,
+                    $($name: sample_row!(@$kind (|$e: &Evaluation<f64>| $get)(ev)),)*
+                    obstacles,
+                }
+            }
+        }
+    };
+    (@index $v:expr) => { $v.map_or(-1, |d| d as i64) };
+    (@vector $v:expr) => { Xy::from($v) };
+    (@$kind:ident $v:expr) => { $v };
+}
+evaluation_fields!(sample_row);
 
 /// One obstacle's part of a sample.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, JsonSchema, foxglove::Encode)]
@@ -137,44 +222,23 @@ impl Sample {
         out: &[ObstacleEval<f64>],
         scenario: &Scenario,
     ) -> Self {
-        Self {
-            t,
-            x: s.position.x,
-            y: s.position.y,
-            psi: s.heading,
-            rate: ev.rate,
-            rate_unlimited: ev.rate_unlimited,
-            r_pd: ev.r_pd,
-            r_od: ev.r_od,
-            dominant: ev.dominant.map_or(-1, |d| d as i64),
-            w_p: ev.w_p,
-            phi: ev.phi,
-            distance: ev.distance(),
-            heading_error: ev.heading_error(),
-            m_pd: ev.m_pd.into(),
-            m_pr: ev.m_pr.into(),
-            singular: ev.flags.singular,
-            infeasible: ev.flags.infeasible,
-            saturated: ev.flags.saturated,
-            filtered: ev.flags.filtered,
-            switched: ev.flags.switched,
-            obstacles: out
-                .iter()
-                .zip(scenario.obstacle_names())
-                .zip(scenario.obstacles())
-                .map(|((o, name), ob)| ObstacleSample {
-                    name: name.clone(),
-                    phi_o: o.phi_o,
-                    region: o.region,
-                    s_p: o.s_p,
-                    r_od: o.r_od,
-                    sign: o.sign,
-                    center: ob.center_at(t).into(),
-                    clearance_m: ob.clearance(o.phi_o),
-                    mode: o.mode,
-                })
-                .collect(),
-        }
+        let obstacles = out
+            .iter()
+            .zip(scenario.obstacle_names())
+            .zip(scenario.obstacles())
+            .map(|((o, name), ob)| ObstacleSample {
+                name: name.clone(),
+                phi_o: o.phi_o,
+                region: o.region,
+                s_p: o.s_p,
+                r_od: o.r_od,
+                sign: o.sign,
+                center: ob.center_at(t).into(),
+                clearance_m: ob.clearance(o.phi_o),
+                mode: o.mode,
+            })
+            .collect();
+        Self::row(t, s, ev, obstacles)
     }
 
     /// The most inward region of any obstacle (safe when there are none).

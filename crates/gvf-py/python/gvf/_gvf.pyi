@@ -302,34 +302,37 @@ class Evaluation:
 
     @property
     def rate(self) -> float:
-        """The commanded turn rate ``r``, rad/s (after the turn-rate limit)."""
+        """The commanded turn rate ``r`` (after the optional limit), rad/s."""
     @property
     def rate_unlimited(self) -> float:
-        """``r_d`` before the limit, rad/s."""
+        """``r_d``, the composite rate before the limit, rad/s."""
     @property
     def r_pd(self) -> float:
-        """``r_pd`` (19), rad/s."""
+        """The path law's rate ``r_pd``, rad/s."""
     @property
     def r_od(self) -> float:
-        """The dominant obstacle's ``r_od`` (24), rad/s; 0 when none is active."""
+        """The dominant obstacle's ``r_od``, rad/s (0 when none)."""
     @property
     def dominant(self) -> Optional[int]:
-        """Index of the active obstacle with the largest ``S_o,i``, or ``None``."""
+        """Index of the dominant obstacle, −1 when none."""
     @property
     def w_p(self) -> float:
-        """The path weight ``W_p = Π S_p,i``."""
+        """The path weight ``W_p = Π_i S_p,i`` (``S_p`` with one obstacle)."""
     @property
     def phi(self) -> float:
         """``φ`` at the vehicle."""
     @property
+    def distance(self) -> float:
+        """Distance estimate ``|φ| / ‖∇φ‖``, m; null where ``∇φ = 0``."""
+    @property
     def heading_error(self) -> float:
-        """Angle from ``m_pd`` to ``m_pr``, rad, in (−π, π]."""
+        """Angle from ``m_pd`` to ``m_pr``, rad."""
     @property
     def m_pd(self) -> _Vec2:
-        """The path field ``m_pd`` (14) in the world frame."""
+        """The path field ``m_pd`` (in ``I``)."""
     @property
     def m_pr(self) -> _Vec2:
-        """The relative velocity ``m_pr`` (13) in the world frame, m/s."""
+        """The relative velocity ``m_pr`` (in ``I``), m/s."""
     @property
     def singular(self) -> bool:
         """A degenerate point: the affected law held the course."""
@@ -338,11 +341,14 @@ class Evaluation:
         """The path law's denominator was clamped."""
     @property
     def saturated(self) -> bool:
-        """The rate was limited by ``max_turn_rate``."""
+        """The commanded rate is the turn-rate limit."""
+    @property
+    def filtered(self) -> bool:
+        """A ``hybrid`` obstacle's barrier filter changed the commanded rate."""
     @property
     def switched(self) -> bool:
-        """A ``"hybrid"`` obstacle switched mode or sign at the step boundary before this
-        evaluation (from ``Simulator.step``; always ``False`` from ``course_rate``)."""
+        """A ``hybrid`` obstacle switched mode (or sign) at the step boundary before this
+        evaluation."""
     @property
     def obstacles(self) -> List[ObstacleEvaluation]:
         """Per obstacle, in order."""
@@ -391,8 +397,9 @@ class Guidance:
         """The law for many states at once: ``x``, ``y``, ``psi`` (and ``t``, a scalar or an
         array) broadcast together to a shape ``S``; returns a dict of arrays of shape ``S``:
         ``rate``, ``rate_unlimited``, ``r_pd``, ``r_od``, ``dominant`` (int64, -1 for none),
-        ``w_p`` (``W_p``), ``phi``, ``heading_error``, ``m_pd_x``, ``m_pd_y``, ``m_pr_x``, ``m_pr_y``,
-        ``singular``, ``infeasible``, ``saturated`` (bool); the field to draw: ``psi_d`` (rad),
+        ``w_p`` (``W_p``), ``phi``, ``distance``, ``heading_error``, ``m_pd_x``, ``m_pd_y``,
+        ``m_pr_x``, ``m_pr_y``, ``singular``, ``infeasible``, ``saturated``, ``filtered``,
+        ``switched`` (bool; ``switched`` always ``False``: no step boundary); the field to draw: ``psi_d`` (rad),
         the heading the composite field points to (each law's zero-heading-error heading blended
         with the law's weights; where only the path law acts, flying ``psi_d`` makes
         ``heading_error`` 0) and ``course_x``, ``course_y``, the unit ground course flying

@@ -479,21 +479,13 @@ mod api {
 
 /// Fuzzing by proptest: arbitrary text (and text built from the formula alphabet, which reaches
 /// deeper into the parser) never panics, and whatever parses evaluates without panicking.
-/// `GVF_FUZZ_CASES` sets the number of inputs per test (a long campaign: `GVF_FUZZ_CASES=1000000`).
+/// `PROPTEST_CASES` sets the number of inputs per test (a long campaign: `PROPTEST_CASES=1000000`).
 mod fuzz {
     use super::*;
     use proptest::prelude::*;
 
     fn config() -> ProptestConfig {
-        let cases = std::env::var("GVF_FUZZ_CASES")
-            .ok()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(20_000);
-        ProptestConfig {
-            cases,
-            failure_persistence: None,
-            ..ProptestConfig::default()
-        }
+        gvf_testkit::proptest_config(20_000)
     }
 
     fn exercise(src: &str) {

@@ -37,20 +37,7 @@ use gvf_ffi::{GvfCirculation, GvfConfig, GvfObstacle, GvfObstacleState, GvfPathK
 
 const STATES: usize = 1024;
 
-/// xorshift64*: a fixed, dependency-free sequence.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
+use gvf_testkit::Rng;
 
 /// `(t, x, y, psi)`: every fourth inside one obstacle's reactive annulus.
 fn states() -> Vec<[f64; 4]> {

@@ -5,21 +5,9 @@ use gvf_core::{Circle, Ellipse, Line, Placed, Real, Shape, Sinusoid, TargetMotio
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 
-/// Moderate case count (256, or `PROPTEST_CASES` when set, for a longer search), no regression
-/// files written into the source tree (regressions found are kept as named tests instead).
+/// Moderate case count: 256 (gvf-testkit's configuration).
 pub fn config() -> Config {
-    let default = Config::default();
-    let cases = if std::env::var_os("PROPTEST_CASES").is_some() {
-        default.cases
-    } else {
-        256
-    };
-    Config {
-        cases,
-        max_global_rejects: cases.max(1024),
-        failure_persistence: None,
-        ..default
-    }
+    gvf_testkit::proptest_config(256)
 }
 
 /// `T → f64`.

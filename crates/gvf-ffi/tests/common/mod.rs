@@ -8,22 +8,7 @@ use gvf_ffi::{GvfConfig, GvfError, GvfObstacle, GvfPathKind};
 
 pub use abi::{Abi, no_error, part};
 
-/// xorshift64*: a fixed, dependency-free sequence.
-pub struct Rng(pub u64);
-
-impl Rng {
-    /// Uniform in `[0, 1)`.
-    pub fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Uniform in `[lo, hi)`.
-    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
+pub use gvf_testkit::Rng;
 
 /// Case 2: a circle of 6 m around a target moving east at 0.3 m/s, u = 1 m/s.
 pub fn case2_config<T: Abi>() -> GvfConfig<T> {

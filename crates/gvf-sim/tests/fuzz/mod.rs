@@ -1,23 +1,13 @@
 //! Fuzzing the scenario loader by proptest (`cargo fuzz` needs nightly): arbitrary text, and the
 //! shipped scenarios with values replaced by hostile ones, lines dropped or repeated. Loading
 //! never panics; whatever loads and is small enough also runs, reports and logs without
-//! panicking. `GVF_FUZZ_CASES` sets the number of inputs per test (default: a few seconds;
-//! the long campaign: `GVF_FUZZ_CASES=1000000`).
+//! panicking. `PROPTEST_CASES` sets the number of inputs per test (default: a few seconds;
+//! the long campaign: `PROPTEST_CASES=1000000`).
 
 use gvf_sim::Scenario;
 use proptest::prelude::*;
 
-fn config(default: u32) -> ProptestConfig {
-    let cases = std::env::var("GVF_FUZZ_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default);
-    ProptestConfig {
-        cases,
-        failure_persistence: None,
-        ..ProptestConfig::default()
-    }
-}
+use gvf_testkit::proptest_config as config;
 
 /// The shipped scenarios, shortened to 4 s so that a mutant that loads can be run.
 fn bases() -> &'static [String] {

@@ -9,18 +9,14 @@ import json
 import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from check_mcap import check_mcap  # noqa: E402
+from check_mcap import check_mcap
+from gvf_cli import CASE1, CLI, ROOT, cli
 
-CLI = os.environ.get("GVF_CLI", str(ROOT / "target" / "release" / "gvf-cli"))
-CASE1 = ROOT / "scenarios" / "paper-case1-static-sinusoid.toml"
 SWEEPS = sorted((ROOT / "scenarios" / "sweeps").glob("*.toml"))
 
 # Case 1 shortened to 60 s so that a few dozen runs take a moment; starts from both sides of
@@ -35,10 +31,6 @@ heading = [0.0, 3.14159]
 key = "obstacles[1].circulation"
 values = ["ccw", "auto"]
 """
-
-
-def cli(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([CLI, *args], capture_output=True, text=True, timeout=300)
 
 
 def case1(tmp: Path, sweep: str, name: str = "s.toml") -> Path:
@@ -255,3 +247,16 @@ def test_outputs_get_the_permissions_of_a_new_file(tmp_path: Path):
     )
     assert p.returncode == 0, p.stderr
     assert [oct(os.stat(x).st_mode & 0o777) for x in (table, summary)] == ["0o644", "0o644"]
+
+
+def test_base_is_relative_to_the_sweep_file(tmp_path: Path):
+    (tmp_path / "sweeps").mkdir()
+    (tmp_path / "case1.toml").write_text(CASE1.read_text().replace("duration = 250.0", "duration = 30.0"))
+    f = tmp_path / "sweeps" / "s.toml"
+    f.write_text('# a sweep\nbase = "../case1.toml"\n' + SMALL)
+    p = cli("check", str(f))
+    assert p.returncode == 0 and p.stdout.startswith("ok: sweep of 60 runs"), p.stdout + p.stderr
+    f.write_text('base = "../nope.toml"\n' + SMALL)
+    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"))
+    assert p.returncode == 2 and p.stderr.count("\n") == 1 and "base: " in p.stderr, p.stderr
+    assert not (tmp_path / "t.csv").exists()

@@ -8,9 +8,11 @@ import asyncio
 import base64
 import json
 import os
+import socket
 import struct
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -154,3 +156,102 @@ def test_live_options_are_checked():
     ]:
         p = subprocess.run([CLI, "run", str(CASE2), "-o", "/dev/null", *args], capture_output=True, text=True, timeout=BOUND_S)
         assert p.returncode == 2 and needle in p.stderr, (args, p.returncode, p.stderr)
+
+
+def _frame(sock: socket.socket, buffer: bytearray) -> tuple[int, bytes]:
+    """Reads one unmasked server frame: ``(opcode, payload)``."""
+
+    def need(n: int) -> bytes:
+        while len(buffer) < n:
+            chunk = sock.recv(65536)
+            if not chunk:
+                raise ConnectionError("closed")
+            buffer.extend(chunk)
+        out = bytes(buffer[:n])
+        del buffer[:n]
+        return out
+
+    head = need(2)
+    n = head[1] & 0x7F
+    if n == 126:
+        n = struct.unpack(">H", need(2))[0]
+    elif n == 127:
+        n = struct.unpack(">Q", need(8))[0]
+    return head[0] & 0x0F, need(n)
+
+
+def _text(payload: bytes) -> bytes:
+    """A masked client text frame (RFC 6455 5.3)."""
+    mask = os.urandom(4)
+    n = len(payload)
+    head = bytes([0x81]) + (bytes([0x80 | n]) if n < 126 else bytes([0x80 | 126]) + struct.pack(">H", n))
+    return head + mask + bytes(b ^ mask[i % 4] for i, b in enumerate(payload))
+
+
+def subscribe_raw(port: int) -> socket.socket:
+    """A WebSocket client on a plain socket with a small receive buffer: it reads until the
+    channels are advertised, subscribes to every one, and returns the socket (never read
+    again by a stalled client)."""
+    sock = socket.socket()
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    sock.settimeout(BOUND_S)
+    sock.connect(("127.0.0.1", port))
+    key = base64.b64encode(os.urandom(16)).decode()
+    sock.sendall(
+        (
+            f"GET / HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+            f"Sec-WebSocket-Key: {key}\r\nSec-WebSocket-Version: 13\r\nSec-WebSocket-Protocol: foxglove.sdk.v1\r\n\r\n"
+        ).encode()
+    )
+    buffer = bytearray()
+    while b"\r\n\r\n" not in buffer:
+        buffer.extend(sock.recv(4096))
+    status, _, rest = bytes(buffer).partition(b"\r\n\r\n")
+    assert status.startswith(b"HTTP/1.1 101"), status
+    buffer = bytearray(rest)
+    while True:
+        opcode, payload = _frame(sock, buffer)
+        if opcode == 1 and json.loads(payload)["op"] == "advertise":
+            channels = json.loads(payload)["channels"]
+            break
+    subs = [{"id": i + 1, "channelId": c["id"]} for i, c in enumerate(channels)]
+    sock.sendall(_text(json.dumps({"op": "subscribe", "subscriptions": subs}).encode()))
+    return sock
+
+
+@pytest.mark.parametrize("client", ["reading", "stalled"])
+def test_a_client_never_holds_the_run_nor_changes_its_log(tmp_path: Path, client: str):
+    """A log far larger than the socket buffers (case 2, 450 s, as fast as possible): with a
+    client that reads everything and one that subscribes and then never reads, the process ends
+    and its log is the same bytes as without ``--live``."""
+    live_log, plain_log = tmp_path / "live.mcap", tmp_path / "plain.mcap"
+    proc = subprocess.Popen(
+        [CLI, "run", str(CASE2), "-o", str(live_log), "-q", "--live", "--port", "0", "--speed", "0"],
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        line = proc.stderr.readline()
+        assert line.startswith("live: ws://127.0.0.1:"), line
+        sock = subscribe_raw(int(line.split()[1].rsplit(":", 1)[1]))
+        subscribed = time.monotonic()
+        received = 0
+        if client == "reading":
+            try:
+                while chunk := sock.recv(1 << 20):
+                    received += len(chunk)
+            except (ConnectionError, socket.timeout):
+                pass
+        _, err = proc.communicate(timeout=BOUND_S)
+        ended = time.monotonic() - subscribed
+        sock.close()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 0, err
+    print(f"{client} client: the process ended {ended:.2f} s after subscribing ({received} bytes read)")
+    p = subprocess.run([CLI, "run", str(CASE2), "-o", str(plain_log), "-q"], capture_output=True, text=True, timeout=BOUND_S)
+    assert p.returncode == 0, p.stderr
+    assert plain_log.stat().st_size > 1 << 20, "the log is larger than any socket buffer"
+    assert live_log.read_bytes() == plain_log.read_bytes()

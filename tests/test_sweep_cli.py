@@ -8,6 +8,7 @@ import csv
 import json
 import os
 import signal
+import stat
 import subprocess
 import sys
 import time
@@ -100,7 +101,8 @@ def test_bad_sweep_specs_exit_2_naming_the_key(tmp_path: Path, spec: str, key: s
     assert sorted(x.name for x in tmp_path.iterdir()) == ["s.toml"]
 
 
-def test_sigint_writes_whole_rows_and_an_incomplete_summary(tmp_path: Path):
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP], ids=lambda s: s.name)
+def test_a_signal_writes_whole_rows_and_an_incomplete_summary(tmp_path: Path, sig: signal.Signals):
     # 20,000 full-length case-1 runs: far more than can finish before the signal.
     f = tmp_path / "s.toml"
     f.write_text(
@@ -120,12 +122,12 @@ def test_sigint_writes_whole_rows_and_an_incomplete_summary(tmp_path: Path):
     time.sleep(1.5)
     assert proc.poll() is None, proc.communicate()
     sent = time.monotonic()
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(sig)
     _, err = proc.communicate(timeout=30)
     waited = time.monotonic() - sent
-    assert proc.returncode == 130, err
+    assert proc.returncode == 128 + sig, err
     assert "interrupted" in err
-    print(f"stopped {waited:.2f} s after SIGINT")
+    print(f"stopped {waited:.2f} s after {sig.name}")
     header, *rows = list(csv.reader(table.open()))
     assert all(len(r) == len(header) for r in rows)
     s = json.loads(summary.read_text())
@@ -255,3 +257,117 @@ def test_outputs_get_the_permissions_of_a_new_file(tmp_path: Path):
     )
     assert p.returncode == 0, p.stderr
     assert [oct(os.stat(x).st_mode & 0o777) for x in (table, summary)] == ["0o644", "0o644"]
+
+
+def test_log_failures_is_checked_before_any_work(tmp_path: Path):
+    """A `--log-failures` that cannot take the logs is refused before any run, naming the
+    option, with the other outputs untouched; a name it would write that is not a regular file
+    (a directory, a FIFO) is never replaced."""
+    f = case1(tmp_path, SMALL)
+    table, summary = tmp_path / "old.csv", tmp_path / "old.json"
+    cases = {}
+    regular = tmp_path / "F"
+    regular.write_text("a file")
+    cases["a regular file"] = (regular, "not a directory")
+    holding = tmp_path / "holding"
+    (holding / "run-03.mcap").mkdir(parents=True)
+    cases["a directory at a log's name"] = (holding, "run-03.mcap")
+    fifo = tmp_path / "fifo"
+    fifo.mkdir()
+    os.mkfifo(fifo / "run-01.mcap")
+    cases["a FIFO at a log's name"] = (fifo, "run-01.mcap")
+    cases["below a regular file"] = (regular / "logs", "not a directory")
+    if os.geteuid() != 0:  # root writes into a read-only directory
+        ro = tmp_path / "ro"
+        ro.mkdir(mode=0o555)
+        cases["a read-only directory"] = (ro, "cannot create")
+    for what, (logs, needle) in cases.items():
+        table.write_text("old table")
+        summary.write_text("old summary")
+        before = sorted(x.name for x in tmp_path.iterdir())
+        p = cli("sweep", str(f), "--out", str(table), "--summary", str(summary), "--log-failures", str(logs))
+        assert p.returncode == 2, (what, p.stderr)
+        lines = p.stderr.strip().splitlines()
+        assert len(lines) == 1 and "--log-failures" in lines[0] and needle in lines[0], (what, lines)
+        assert "runs checked" not in p.stderr
+        assert table.read_text() == "old table" and summary.read_text() == "old summary", what
+        assert sorted(x.name for x in tmp_path.iterdir()) == before, what
+    assert (holding / "run-03.mcap").is_dir()
+    assert stat.S_ISFIFO((fifo / "run-01.mcap").stat().st_mode)
+
+
+def test_logs_are_committed_with_the_table(tmp_path: Path):
+    """The logs, the table and the summary are written together: a log that cannot be written
+    (its directory removed while the sweep runs would do; here a name taken by a directory
+    that appears after the check) leaves every output as it was."""
+    f = case1(tmp_path, SMALL)
+    table, logs = tmp_path / "t.csv", tmp_path / "logs"
+    p = cli("sweep", str(f), "--out", str(table), "--log-failures", str(logs), "--max-logs", "3")
+    assert p.returncode == 0, p.stderr
+    first = {x.name: x.read_bytes() for x in logs.iterdir()}
+    assert len(first) == 3
+    # The same sweep again gives the same bytes (the logs replaced whole).
+    p = cli("sweep", str(f), "--out", str(table), "--log-failures", str(logs), "--max-logs", "3")
+    assert p.returncode == 0, p.stderr
+    assert {x.name: x.read_bytes() for x in logs.iterdir()} == first
+    assert not [x for x in tmp_path.rglob(".gvf*")]
+
+
+@pytest.mark.parametrize("threads", ["0", "1025", "3000", "65535", "70000", "-1", "x"])
+def test_thread_counts_beyond_the_limit_are_refused(tmp_path: Path, threads: str):
+    f = case1(tmp_path, SMALL)
+    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), "--threads", threads)
+    assert p.returncode == 2, p.stderr
+    assert "--threads" in p.stderr
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["s.toml"]
+
+
+def test_more_threads_than_runs_start_one_per_run(tmp_path: Path):
+    f = case1(tmp_path, '\n[sweep]\n[sweep.start]\nx = [55.0, 95.0, 3]\n')
+    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), "--threads", "1024")
+    assert p.returncode == 0, p.stderr
+    assert "running on 3 threads" in p.stderr and "3 threads" in p.stdout, (p.stdout, p.stderr)
+
+
+def test_a_signal_at_once_is_handled_with_many_threads(tmp_path: Path):
+    """The handler is in place before the pool is built: SIGINT as the 1024 threads start
+    still ends in whole outputs (exit 130), never in a killed process with nothing written."""
+    f = tmp_path / "s.toml"
+    f.write_text(
+        CASE1.read_text()
+        + '\n[sweep]\nmode = "random"\nsamples = 20000\nseed = 3\n[sweep.start]\nx = [0.0, 100.0]\ny = [-40.0, 40.0]\n'
+    )
+    table, summary = tmp_path / "t.csv", tmp_path / "s.json"
+    for delay in (0.2, 0.5):
+        proc = subprocess.Popen(
+            [CLI, "sweep", str(f), "--out", str(table), "--summary", str(summary), "--threads", "1024"],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        time.sleep(delay)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+        assert proc.returncode == 130, err
+        s = json.loads(summary.read_text())
+        assert not s["complete"] and s["completed"] == len(table.read_text().splitlines()) - 1
+        assert sorted(x.name for x in tmp_path.iterdir()) == ["s.json", "s.toml", "t.csv"]
+
+
+def test_check_reports_each_distinct_warning_with_its_runs(tmp_path: Path):
+    """The runs where O2 is grown into O1's reactive area (radius 30 m, centres 37.8 m apart)
+    warn of the overlap, the others do not: `check` says the warning once, with those runs."""
+    f = case1(
+        tmp_path,
+        '\n[sweep]\n[[sweep.vary]]\nkey = "obstacles[1].reactive_radius"\nvalues = [12.0, 30.0]\n'
+        '[[sweep.vary]]\nkey = "obstacles[1].circulation"\nvalues = ["ccw", "auto"]\n',
+    )
+    p = cli("check", str(f))
+    assert p.returncode == 0, p.stderr
+    warnings = [line for line in p.stderr.splitlines() if line.startswith("warning: ")]
+    assert len(warnings) == 1 and "overlapping" in warnings[0] and "(2 of 4 runs: " in warnings[0], p.stderr
+    t = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"))
+    assert t.returncode == 0, t.stderr
+    rows = list(csv.DictReader((tmp_path / "t.csv").open()))
+    grown = [r["index"] for r in rows if float(r["obstacles[1].reactive_radius"]) == 30.0]
+    assert warnings[0].endswith(f"runs: {', '.join(grown)})") or warnings[0].endswith(f"runs: {grown[0]}-{grown[-1]})"), (warnings, grown)

@@ -42,6 +42,10 @@ pub(crate) enum OutputError {
     /// The output exists and is not a regular file; it was left untouched.
     #[error("{0}: exists and is not a regular file (left untouched)")]
     NotRegular(String),
+    /// The directory an option names for its files cannot take them (bad usage): the message
+    /// says why.
+    #[error("{0}: {1}")]
+    BadDirectory(String, String),
     /// Writing or renaming failed; no destination was changed.
     #[error("{0}: cannot write: {1}")]
     Io(String, io::Error),
@@ -51,7 +55,7 @@ impl OutputError {
     /// Says the error; returns the exit status: 2 for bad usage, 1 for a failure to write.
     pub(crate) fn report(self) -> ExitCode {
         let code = match self {
-            Self::IsScenario(_) | Self::Same(..) => 2,
+            Self::IsScenario(_) | Self::Same(..) | Self::BadDirectory(..) => 2,
             Self::NotRegular(_) | Self::Io(..) => 1,
         };
         crate::error(code, self)
@@ -136,6 +140,59 @@ fn check_regular(o: &Output<'_>) -> Result<(), OutputError> {
     }
 }
 
+/// Checks, before any work, that `dir` (given by `option`) can take files named by `name(i)`,
+/// for `i` from 0: it is a directory, or it does not exist yet and its nearest existing ancestor
+/// is one; files can be created there; and no such name is taken by anything but a regular file.
+pub(crate) fn check_log_dir(
+    option: &'static str,
+    dir: &Path,
+    name: &dyn Fn(u64) -> String,
+) -> Result<(), OutputError> {
+    let bad = |why: String| OutputError::BadDirectory(format!("{option} {}", dir.display()), why);
+    let mut existing = dir;
+    loop {
+        match fs::metadata(existing) {
+            Ok(m) if m.is_dir() => break,
+            Ok(_) if existing == dir => return Err(bad("exists and is not a directory".into())),
+            Ok(_) => {
+                let why = format!("{} is not a directory", existing.display());
+                return Err(bad(why));
+            }
+            Err(_) => existing = directory(existing),
+        }
+        if existing.as_os_str().is_empty() {
+            existing = Path::new(".");
+        }
+    }
+    // A file created and removed at once (O_TMPFILE where there is one) says whether the
+    // directory takes new files.
+    tempfile::tempfile_in(existing)
+        .map_err(|e| bad(format!("cannot create files in {}: {e}", existing.display())))?;
+    if existing != dir {
+        return Ok(());
+    }
+    let entries = fs::read_dir(dir).map_err(|e| bad(format!("cannot read: {e}")))?;
+    let width = name(0).len();
+    for entry in entries.flatten() {
+        let file = entry.file_name();
+        let Some(text) = file.to_str() else { continue };
+        // One of the names (same width, the index parsed back to the same name).
+        let index = text
+            .strip_prefix("run-")
+            .and_then(|t| t.strip_suffix(".mcap"))
+            .and_then(|t| t.parse::<u64>().ok());
+        if text.len() != width || index.is_none_or(|i| name(i) != text) {
+            continue;
+        }
+        if !fs::metadata(entry.path()).is_ok_and(|m| m.is_file()) {
+            return Err(bad(format!(
+                "{text} exists and is not a regular file (left untouched)"
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// Temporaries not yet committed, removed by the signal handler. Held locked while the
 /// temporaries are renamed, so a signal waits for the commit to finish.
 static PENDING: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
@@ -166,6 +223,17 @@ pub(crate) fn stage(o: &Output<'_>) -> Result<NamedTempFile, OutputError> {
     Ok(tmp)
 }
 
+/// A temporary beside the destination of `o` holding `bytes`, for [`commit`].
+pub(crate) fn stage_bytes(o: &Output<'_>, bytes: &[u8]) -> Result<NamedTempFile, OutputError> {
+    let mut tmp = stage(o)?;
+    // Through the `File`: tempfile's own `Write` names the temporary in its errors.
+    let file = tmp.as_file_mut();
+    file.write_all(bytes)
+        .and_then(|()| file.sync_all())
+        .map_err(|e| OutputError::Io(label(o), e))?;
+    Ok(tmp)
+}
+
 /// Writes every `(output, bytes)` of `files` to a temporary beside it, then renames all of them,
 /// after the temporaries `written` (from [`stage`], already written), over their destinations.
 /// On any failure no destination has changed and no temporary is left.
@@ -183,13 +251,7 @@ fn write_and_rename<'a>(
     files: &[(Output<'a>, &[u8])],
 ) -> Result<(), OutputError> {
     for &(o, bytes) in files {
-        let mut tmp = stage(&o)?;
-        // Through the `File`: tempfile's own `Write` names the temporary in its errors.
-        let file = tmp.as_file_mut();
-        file.write_all(bytes)
-            .and_then(|()| file.sync_all())
-            .map_err(|e| OutputError::Io(label(&o), e))?;
-        staged.push((o, tmp));
+        staged.push((o, stage_bytes(&o, bytes)?));
     }
     let mut list = pending();
     for (o, tmp) in staged {

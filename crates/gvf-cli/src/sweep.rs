@@ -5,7 +5,7 @@ use std::io::IsTerminal as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
 use gvf_sim::figure::SweepFigure;
@@ -17,8 +17,51 @@ use crate::output::{self, OutputError};
 use crate::plot::Format;
 use crate::{error, say};
 
-/// Exit status when interrupted (128 + SIGINT).
-const INTERRUPTED: u8 = 130;
+/// The signals that stop a sweep: the runs that completed are written, then the process exits
+/// with 128 + the signal's number.
+#[cfg(unix)]
+const STOP_SIGNALS: [i32; 3] = [
+    signal_hook::consts::SIGINT,
+    signal_hook::consts::SIGTERM,
+    signal_hook::consts::SIGHUP,
+];
+#[cfg(not(unix))]
+const STOP_SIGNALS: [i32; 2] = [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM];
+
+/// What the signal handlers set: the flag the runs look at and the signal that came.
+struct Stop {
+    cancel: Arc<AtomicBool>,
+    signal: Arc<AtomicUsize>,
+}
+
+impl Stop {
+    /// Installs the handlers (before any work, so that a signal at any moment is handled).
+    fn install() -> Result<Self, ExitCode> {
+        let stop = Self {
+            cancel: Arc::new(AtomicBool::new(false)),
+            signal: Arc::new(AtomicUsize::new(0)),
+        };
+        for sig in STOP_SIGNALS {
+            // The signal's number first: whoever sees the flag finds it set.
+            signal_hook::flag::register_usize(sig, Arc::clone(&stop.signal), sig as usize)
+                .and_then(|_| signal_hook::flag::register(sig, Arc::clone(&stop.cancel)))
+                .map_err(|e| fail(Path::new("signal handler"), e))?;
+        }
+        Ok(stop)
+    }
+
+    /// The exit status after the signal: 128 + its number.
+    fn status(&self) -> ExitCode {
+        let sig = self.signal.load(Ordering::Relaxed);
+        ExitCode::from(u8::try_from(128 + sig).unwrap_or(130))
+    }
+}
+
+/// Parses `--threads`: 1 to [`gvf_sim::sweep::MAX_THREADS`].
+fn threads(text: &str) -> Result<usize, String> {
+    let t: usize = text.parse().map_err(|e| format!("{e}"))?;
+    gvf_sim::sweep::threads_for(Some(t), 1).map(|_| t)
+}
 
 /// `gvf-cli sweep` arguments.
 #[derive(clap::Args)]
@@ -42,9 +85,9 @@ pub(crate) struct Args {
     /// At most this many logs with `--log-failures` (the first failing runs by index).
     #[arg(long, default_value_t = 10, requires = "log_failures")]
     max_logs: usize,
-    /// Worker threads (default: every core).
-    #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
-    threads: Option<u16>,
+    /// Worker threads, 1 to 1024 (default: every core); never more than there are runs.
+    #[arg(long, value_parser = threads)]
+    threads: Option<usize>,
     /// Print nothing but errors.
     #[arg(long, short)]
     quiet: bool,
@@ -84,21 +127,50 @@ fn one_line(s: &Summary) -> String {
     )
 }
 
-/// `gvf-cli check` of a file with a `[sweep]` table: every run validated, none run.
+/// The most distinct warnings `check` prints for a sweep.
+const MAX_WARNINGS: usize = 20;
+
+/// `runs 0-3, 7` (at most ten ranges), or `every run`.
+fn runs_text(runs: &[std::ops::Range<u64>], n: u64) -> String {
+    if runs == [0..n] {
+        return "every run".to_string();
+    }
+    let mut parts: Vec<String> = runs
+        .iter()
+        .take(10)
+        .map(|r| match r.end - r.start {
+            1 => r.start.to_string(),
+            _ => format!("{}-{}", r.start, r.end - 1),
+        })
+        .collect();
+    if runs.len() > 10 {
+        parts.push("...".to_string());
+    }
+    let count: u64 = runs.iter().map(|r| r.end - r.start).sum();
+    format!("{count} of {n} runs: {}", parts.join(", "))
+}
+
+/// `gvf-cli check` of a file with a `[sweep]` table: every run validated, none run; each
+/// distinct warning is said once with the runs it applies to.
 pub(crate) fn check(path: &Path) -> Result<ExitCode, ExitCode> {
     let sweep = crate::load(path, Sweep::from_toml)?;
     let invalid = |e: gvf_sim::ScenarioError| error(2, format_args!("{}: {e}", path.display()));
-    // Every run is valid or the first invalid one is named; the scenario of run 0 stands for
-    // the rest in the description.
-    sweep.validate(None).map_err(invalid)?;
+    let n = sweep.len();
+    let warnings = sweep.warnings().map_err(invalid)?;
+    for (w, runs) in warnings.iter().take(MAX_WARNINGS) {
+        say(format_args!("warning: {w} ({})", runs_text(runs, n)));
+    }
+    if warnings.len() > MAX_WARNINGS {
+        let more = warnings.len() - MAX_WARNINGS;
+        say(format_args!("warning: and {more} other distinct warnings"));
+    }
+    // The scenario of run 0 stands for the rest in the description.
     let first = sweep.scenario(0).map_err(invalid)?;
-    crate::warn(&first);
     let seed = sweep
         .seed()
         .map_or_else(String::new, |s| format!(", seed {s}"));
     crate::print_out(&format!(
-        "ok: sweep of {} runs ({}{seed}) over {}, every run valid; run 0: {}\n",
-        sweep.len(),
+        "ok: sweep of {n} runs ({}{seed}) over {}, every run valid; run 0: {}\n",
         sweep.mode().as_str(),
         sweep.keys().join(", "),
         crate::summary(&first)
@@ -108,6 +180,8 @@ pub(crate) fn check(path: &Path) -> Result<ExitCode, ExitCode> {
 
 /// Runs the sweep.
 pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
+    let stop = Stop::install()?;
+    let cancel = &stop.cancel;
     let sweep = crate::load(&a.file, Sweep::from_toml)?;
     let format = a.plot.as_deref().map(Format::parse).transpose();
     let plot = a.plot.as_deref().zip(format.map_err(|e| error(2, e))?);
@@ -119,19 +193,20 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
         ("--plot", a.plot.as_deref()),
     ];
     let outputs = output::check(&a.file, &options).map_err(OutputError::report)?;
+    let n = sweep.len();
+    if let Some(dir) = &a.log_failures {
+        output::check_log_dir("--log-failures", dir, &log_names(n))
+            .map_err(OutputError::report)?;
+    }
+    let threads = gvf_sim::sweep::threads_for(a.threads, n).map_err(|e| error(2, e))?;
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(a.threads.map_or(0, usize::from))
+        .num_threads(threads)
         .build()
         .map_err(|e| fail(Path::new("--threads"), e))?;
-    let cancel = Arc::new(AtomicBool::new(false));
-    let flag = Arc::clone(&cancel);
-    ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed))
-        .map_err(|e| fail(Path::new("SIGINT handler"), e))?;
-    let n = sweep.len();
     let invalid = |e: gvf_sim::ScenarioError| error(2, format_args!("{}: {e}", a.file.display()));
     // Every run is checked before any runs.
     let checked = pool
-        .install(|| sweep.validate(Some(&cancel)))
+        .install(|| sweep.validate(Some(cancel)))
         .map_err(invalid)?;
     if checked && !a.quiet {
         say(format_args!(
@@ -162,9 +237,9 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
     let tick = || bar.inc(1);
     let range = if checked { 0..n } else { 0..0 };
     let complete = pool.install(|| {
-        sweep.run_range(range, Some(&cancel), &tick, |rows| {
+        sweep.run_range(range, Some(cancel), &tick, |rows| {
             for row in &rows {
-                acc.add(row);
+                acc.add(row).expect("run_range hands the rows over in index order");
                 if let Some(f) = &mut figure {
                     f.add(row);
                 }
@@ -207,16 +282,31 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
         .copied()
         .zip([json.as_deref(), drawn.as_deref()].into_iter().flatten())
         .collect();
-    output::commit(vec![(outputs[0], table)], &files).map_err(OutputError::report)?;
-    if !complete {
+    let names = log_names(n);
+    let log_paths: Vec<PathBuf> = match (&a.log_failures, complete) {
+        (Some(dir), true) => failures.iter().map(|&i| dir.join(names(i))).collect(),
+        _ => Vec::new(),
+    };
+    // The logs are staged beside the other outputs and committed with them: all or nothing.
+    let mut staged = vec![(outputs[0], table)];
+    let logged = match (&a.log_failures, complete) {
+        (Some(dir), true) => stage_logs(&sweep, &failures, dir, &log_paths, cancel)?,
+        _ => Some(Vec::new()),
+    };
+    let interrupted_in_logs = logged.is_none();
+    staged.extend(logged.into_iter().flatten());
+    output::commit(staged, &files).map_err(OutputError::report)?;
+    if !complete || interrupted_in_logs {
         let (done, out) = (acc.completed(), a.out.display());
+        let logs = if interrupted_in_logs {
+            " (no logs written)"
+        } else {
+            ""
+        };
         say(format_args!(
-            "interrupted: {done} of {n} runs completed and written to {out}"
+            "interrupted: {done} of {n} runs completed and written to {out}{logs}"
         ));
-        return Ok(ExitCode::from(INTERRUPTED));
-    }
-    if let Some(dir) = &a.log_failures {
-        write_logs(&sweep, &failures, dir, &cancel)?;
+        return Ok(stop.status());
     }
     if !a.quiet {
         let (name, threads) = (sweep.name(), pool.current_num_threads());
@@ -238,27 +328,37 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// Re-runs `runs` with signals and writes their MCAP logs into `dir`.
-fn write_logs(
+/// The name of run `i`'s log in a sweep of `n` runs (`run-07.mcap`: as wide as the last index).
+fn log_names(n: u64) -> impl Fn(u64) -> String {
+    let width = n.saturating_sub(1).to_string().len();
+    move |i| format!("run-{i:0width$}.mcap")
+}
+
+/// Re-runs `runs` with signals and writes their MCAP logs to temporaries beside `paths` (in
+/// `dir`, created if need be), for [`output::commit`]; `None` when cancelled.
+#[allow(clippy::type_complexity)]
+fn stage_logs<'a>(
     sweep: &Sweep,
     runs: &[u64],
     dir: &Path,
+    paths: &'a [PathBuf],
     cancel: &AtomicBool,
-) -> Result<(), ExitCode> {
+) -> Result<Option<Vec<(output::Output<'a>, tempfile::NamedTempFile)>>, ExitCode> {
+    let option = "--log-failures";
     std::fs::create_dir_all(dir).map_err(|e| fail(dir, format_args!("cannot create: {e}")))?;
-    for &i in runs {
+    let mut staged = Vec::with_capacity(paths.len());
+    for (&i, path) in runs.iter().zip(paths) {
         let s = sweep.scenario(i).map_err(|e| fail(dir, e))?;
         let options = gvf_sim::RunOptions {
             signals: true,
             cancel: Some(cancel),
         };
         let Some(result) = gvf_sim::run_with(&s, options) else {
-            say("interrupted while writing the logs");
-            return Err(ExitCode::from(INTERRUPTED));
+            return Ok(None);
         };
-        let width = sweep.len().saturating_sub(1).to_string().len();
-        let path = dir.join(format!("run-{i:0width$}.mcap"));
-        log::write_mcap(&s, &result, &path).map_err(|e| fail(dir, e))?;
+        let o = output::Output { option, path };
+        let bytes = log::mcap_bytes(&s, &result).map_err(|e| fail(path, e))?;
+        staged.push((o, output::stage_bytes(&o, &bytes).map_err(OutputError::report)?));
     }
-    Ok(())
+    Ok(Some(staged))
 }

@@ -137,6 +137,14 @@ fn paparazzi<T: Real>(
     if s != 1 && s != -1 {
         return Err(Fault::new(GvfStatus::GvfStatusDirection, "s"));
     }
+    // Paparazzi takes these (`kn = 0` drops the heading term, `ke < 0` drives away from the
+    // path); the law does not, and says so in Paparazzi's names rather than in `gains.*`.
+    if ke < T::zero() && ke.is_finite() {
+        return Err(Fault::new(GvfStatus::GvfStatusNegative, "ke"));
+    }
+    if kn <= T::zero() && kn.is_finite() {
+        return Err(Fault::new(GvfStatus::GvfStatusNotPositive, "kn"));
+    }
     let path = &mut config.path;
     let hundredth = lit::<T>(0.01);
     path.kind = kind;
@@ -200,10 +208,14 @@ unsafe fn paparazzi_at<T: Real>(
     }
     // SAFETY: non-null and aligned; the caller promises `n_p` readable scalars.
     let p = unsafe { core::slice::from_raw_parts(p, n_p) };
-    // SAFETY: null and misalignment are refused; otherwise one writable, initialised config
-    // that nothing else accesses during the call.
-    let config = unsafe { config.as_mut() }
-        .filter(|c| core::ptr::from_ref::<GvfConfig<T>>(c).is_aligned())
-        .ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "config"))?;
+    // The raw pointer's alignment, before any reference exists: a reference is aligned by
+    // definition, so asking one would always answer yes.
+    if !config.is_aligned() {
+        return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "config"));
+    }
+    // SAFETY: aligned, and null is refused; otherwise one writable, initialised config that
+    // nothing else accesses during the call.
+    let config =
+        unsafe { config.as_mut() }.ok_or(Fault::new(GvfStatus::GvfStatusBadPointer, "config"))?;
     paparazzi(config, kind, p, ke, kn, s)
 }

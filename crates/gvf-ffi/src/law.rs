@@ -294,6 +294,14 @@ fn options<T: Scalar>(
     if direction != 1 {
         set(dest, |g| g.with_direction(direction))?;
     }
+    // 0 is "none" for these two, so their domain here is `>= 0`: a negative number is
+    // `NEGATIVE`, not the core's `NOT_POSITIVE` (which would say 0 is refused too); an
+    // infinite one is the core's `NON_FINITE`.
+    for (value, name) in [(c.max_turn_rate, "max_turn_rate"), (c.epsilon, "epsilon")] {
+        if value < T::zero() && value.is_finite() {
+            return Err(Fault::new(GvfStatus::GvfStatusNegative, name));
+        }
+    }
     if c.max_turn_rate != T::zero() {
         set(dest, |g| g.with_max_turn_rate(c.max_turn_rate))?;
     }

@@ -2,7 +2,7 @@
 
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyBytes, PyInt, PyString};
+use pyo3::types::{PyBool, PyBytes, PyFloat, PyInt, PyString};
 
 pyo3::create_exception!(
     gvf,
@@ -53,13 +53,24 @@ pub(crate) fn type_error(name: &str, what: &str, o: &Bound<'_, PyAny>) -> PyErr 
     PyTypeError::new_err(format!("{name}: expected {what}, got {got}"))
 }
 
-/// A real number (int, float, NumPy scalar, anything with `__float__` but str, bytes and bool):
-/// `TypeError("name: ...")` otherwise. Not checked for finiteness.
+/// Whether `o` is a complex number that is not a real one (`numbers.Complex` but not
+/// `numbers.Real`: NumPy's complex scalars, whose `__float__` drops the imaginary part).
+fn complex(o: &Bound<'_, PyAny>) -> PyResult<bool> {
+    if o.is_exact_instance_of::<PyFloat>() || o.is_exact_instance_of::<PyInt>() {
+        return Ok(false);
+    }
+    let numbers = o.py().import("numbers")?;
+    Ok(o.is_instance(&numbers.getattr("Complex")?)? && !o.is_instance(&numbers.getattr("Real")?)?)
+}
+
+/// A real number (int, float, NumPy scalar, anything with `__float__` but str, bytes, bool and
+/// complex numbers): `TypeError("name: ...")` otherwise. Not checked for finiteness.
 pub(crate) fn real(o: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
     if o.is_instance_of::<PyString>()
         || o.is_instance_of::<PyBytes>()
         || o.is_instance_of::<PyBool>()
         || o.is_none()
+        || complex(o)?
     {
         return Err(type_error(name, "a real number", o));
     }

@@ -181,7 +181,7 @@ impl PyScenario {
         threads: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyRunResult> {
         let threads = crate::errors::threads(threads)?;
-        let pool = threads.map(|n| crate::sweep::pool(Some(n))).transpose()?;
+        let pool = threads.map(|n| crate::sweep::pool(Some(n), u64::MAX)).transpose()?;
         let s = &self.inner;
         // Ctrl-C cancels the run (through its flag) and raises KeyboardInterrupt.
         let result = crate::sweep::interruptible(
@@ -227,28 +227,54 @@ impl PyScenario {
     }
 }
 
+/// The deepest nesting of dicts and lists a scenario or sweep dict may have (a scenario file
+/// nests five levels at most): deeper, or a dict or list that contains itself, is refused
+/// before anything recurses into it.
+pub(crate) const MAX_DEPTH: usize = 32;
+
 /// `o` with every NumPy value made a plain Python one (arrays as lists, scalars as `int`,
-/// `float` or `bool`), so that a dict built with NumPy deserialises like one built by hand.
-fn plain<'py>(o: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+/// `float` or `bool`), so that a dict built with NumPy deserialises like one built by hand; a
+/// tree at most [`MAX_DEPTH`] deep (`ScenarioError` naming the key where it goes deeper).
+pub(crate) fn plain<'py>(o: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    plain_at(o, &mut Vec::new())
+}
+
+/// [`plain`] of `o` found at `key` (the dict keys and list indices from the top).
+fn plain_at<'py>(o: &Bound<'py, PyAny>, key: &mut Vec<String>) -> PyResult<Bound<'py, PyAny>> {
     let py = o.py();
+    let nested = o.is_instance_of::<PyDict>()
+        || o.is_instance_of::<PyList>()
+        || o.is_instance_of::<pyo3::types::PyTuple>();
+    if nested && key.len() >= MAX_DEPTH {
+        let e = gvf_sim::ScenarioError::new(
+            key.concat(),
+            format!("nested deeper than {MAX_DEPTH} levels (a dict or list that contains itself?)"),
+        );
+        return Err(scenario_error(&e));
+    }
     if let Ok(d) = o.cast::<PyDict>() {
         let out = PyDict::new(py);
         for (k, v) in d.iter() {
-            out.set_item(k, plain(&v)?)?;
+            let dot = if key.is_empty() { "" } else { "." };
+            key.push(format!("{dot}{}", k.str()?));
+            out.set_item(k, plain_at(&v, key)?)?;
+            key.pop();
         }
         return Ok(out.into_any());
     }
-    if o.is_instance_of::<PyList>() || o.is_instance_of::<pyo3::types::PyTuple>() {
-        let items = o
-            .try_iter()?
-            .map(|v| plain(&v?))
-            .collect::<PyResult<Vec<_>>>()?;
+    if nested {
+        let mut items = Vec::new();
+        for (i, v) in o.try_iter()?.enumerate() {
+            key.push(format!("[{i}]"));
+            items.push(plain_at(&v?, key)?);
+            key.pop();
+        }
         return Ok(PyList::new(py, items)?.into_any());
     }
     // An array or a NumPy scalar (`numpy.generic`): `tolist()` gives lists or a plain scalar.
     let numpy = py.import("numpy")?;
     if o.is_instance(&numpy.getattr("ndarray")?)? || o.is_instance(&numpy.getattr("generic")?)? {
-        return plain(&o.call_method0("tolist")?);
+        return plain_at(&o.call_method0("tolist")?, key);
     }
     Ok(o.clone())
 }

@@ -9,7 +9,7 @@ use std::time::Duration;
 use gvf_sim::sweep::{Cell, Kind, SummaryAcc};
 use gvf_sim::{ScenarioError, Sweep};
 use numpy::PyArray1;
-use pyo3::exceptions::{PyIndexError, PyRuntimeError, PyTypeError};
+use pyo3::exceptions::{PyIndexError, PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use pythonize::Depythonizer;
@@ -61,14 +61,13 @@ pub(crate) fn interruptible<T: Send>(
     })
 }
 
-pub(crate) fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
-    if threads == Some(0) {
-        return Err(pyo3::exceptions::PyValueError::new_err(
-            "threads: must be at least 1 (None: every core)",
-        ));
-    }
+/// The worker threads for `runs` runs: `threads` (`None`: every core) from 1 to
+/// [`gvf_sim::sweep::MAX_THREADS`], never more than the runs.
+pub(crate) fn pool(threads: Option<usize>, runs: u64) -> PyResult<rayon::ThreadPool> {
+    let n = gvf_sim::sweep::threads_for(threads, runs)
+        .map_err(|e| PyValueError::new_err(format!("threads: {e} (None: every core)")))?;
     rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
+        .num_threads(n)
         .build()
         .map_err(|e| PyRuntimeError::new_err(format!("threads: {e}")))
 }
@@ -83,7 +82,8 @@ fn kind_name(k: Kind) -> &'static str {
 }
 
 /// A validated sweep (a scenario with a `[sweep]` table); `gvf.Sweep` wraps it.
-#[pyclass(name = "_Sweep", module = "gvf", frozen)]
+// `gvf._gvf`, where pickle finds it (`gvf` does not export it).
+#[pyclass(name = "_Sweep", module = "gvf._gvf", frozen)]
 pub(crate) struct PySweep {
     inner: Arc<Sweep>,
     text: String,
@@ -109,8 +109,9 @@ impl PySweep {
         if !d.is_instance_of::<PyDict>() {
             return Err(PyTypeError::new_err("d: expected a dict"));
         }
+        let d = crate::scenario::plain(d)?;
         let value: toml::Table =
-            serde_path_to_error::deserialize(&mut Depythonizer::from_object(d)).map_err(|e| {
+            serde_path_to_error::deserialize(&mut Depythonizer::from_object(&d)).map_err(|e| {
                 let key = e.path().to_string();
                 scenario_error(&ScenarioError::new(
                     if key == "." { String::new() } else { key },
@@ -160,7 +161,7 @@ impl PySweep {
     /// Validates every run (the error names the key and the run's values).
     #[pyo3(signature = (threads=None))]
     fn validate(&self, py: Python<'_>, threads: Option<usize>) -> PyResult<()> {
-        let pool = pool(threads)?;
+        let pool = pool(threads, self.inner.len())?;
         let sweep = &self.inner;
         interruptible(
             py,
@@ -189,7 +190,7 @@ impl PySweep {
                 self.inner.len()
             )));
         }
-        let pool = pool(threads)?;
+        let pool = pool(threads, end - start)?;
         let done = AtomicU64::new(0);
         let sweep = &self.inner;
         let tick = || {
@@ -206,7 +207,7 @@ impl PySweep {
             let r = pool.install(|| {
                 sweep.run_range(start..end, Some(cancel), &bump, |chunk| {
                     for row in &chunk {
-                        acc.add(row);
+                        acc.add(row).expect("run_range hands the rows over in index order");
                     }
                     rows.extend(chunk.iter().map(gvf_sim::sweep::Row::cells));
                 })
@@ -253,13 +254,19 @@ impl PySweep {
         Ok((out, acc))
     }
 
-    /// The summary JSON of the accumulators of consecutive ranges, in order.
+    /// The summary JSON of the accumulators of consecutive ranges, in order; each run counts
+    /// once (an accumulator given twice, out of order or of runs past the sweep's end is a
+    /// `ValueError` naming it).
     fn summary(&self, accumulators: Vec<String>) -> PyResult<String> {
         let mut acc = self.inner.summary_acc();
-        for a in &accumulators {
-            let part: SummaryAcc = serde_json::from_str(a)
-                .map_err(|e| PyRuntimeError::new_err(format!("accumulator: {e}")))?;
-            acc.merge(&part);
+        let n = self.inner.len();
+        for (i, a) in accumulators.iter().enumerate() {
+            let bad = |e: String| PyValueError::new_err(format!("accumulators[{i}]: {e}"));
+            let part: SummaryAcc = serde_json::from_str(a).map_err(|e| bad(e.to_string()))?;
+            if let Some(&[_, end]) = part.held().last().filter(|r| r[1] > n) {
+                return Err(bad(format!("holds runs up to {end} of a sweep of {n}")));
+            }
+            acc.merge(&part).map_err(|e| bad(e.to_string()))?;
         }
         serde_json::to_string(&self.inner.summary(&acc))
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))

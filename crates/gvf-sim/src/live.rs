@@ -31,6 +31,11 @@ const SETTLE: Duration = Duration::from_millis(300);
 /// closes.
 const DRAIN: Duration = Duration::from_millis(500);
 
+/// How long the server's clients have to close once it stops; a client that has not (one that
+/// stopped reading: its socket is full) is cut off. [`DRAIN`] and this keep the end of a run
+/// within a second of its last sample, whatever the clients do.
+const CLOSE: Duration = Duration::from_millis(300);
+
 /// How to serve a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LiveOptions {
@@ -88,8 +93,22 @@ pub fn serve(
         server.broadcast_time(ns);
     });
     std::thread::sleep(DRAIN);
-    server.stop().wait_blocking();
+    stop_within(server, CLOSE);
     bytes
+}
+
+/// Stops `server`, waiting at most `bound` for its clients to close: the wait is dropped after
+/// it, and with it the server's tasks (a client that stopped reading would hold a graceful
+/// shutdown for ever).
+fn stop_within(server: WebSocketServerHandle, bound: Duration) {
+    let shutdown = server.stop();
+    let waited = tokio::runtime::Builder::new_current_thread()
+        .enable_time()
+        .build()
+        .map(|rt| rt.block_on(tokio::time::timeout(bound, shutdown.wait())));
+    // No runtime for the timer (out of threads): `shutdown` was dropped unwaited, which cuts
+    // every client off at once.
+    drop(waited);
 }
 
 /// The live view of a run on the log's channels: [`serve`] records a finished run through it;

@@ -253,16 +253,36 @@ fn direction_other_than_plus_or_minus_one() {
     }
 }
 
+/// `max_turn_rate` and `epsilon`: 0 is none (the default), so any negative number is
+/// `NEGATIVE` (not `NOT_POSITIVE`), an infinite one `NON_FINITE`, in both precisions.
 #[test]
-fn turn_rate_limit_zero_is_none_negative_is_refused() {
-    let mut c = case2_config::<f64>();
-    c.max_turn_rate = -0.5;
-    assert_eq!(
-        refusal(&c, &[]),
-        (GvfStatus::GvfStatusNotPositive, "max_turn_rate".into(), -1)
-    );
-    c.max_turn_rate = 0.0;
-    assert!(f64::init(&c, &[]).is_ok());
+fn turn_rate_limit_and_epsilon_zero_is_none_negative_is_negative() {
+    fn check<T: Abi + From<f32>>(set: fn(&mut gvf_ffi::GvfConfig<T>, T), name: &str) {
+        let mut c = case2_config::<T>();
+        for v in [-1e-30_f32, -1e-3, -0.5, -1.0, -1e30, -f32::MIN_POSITIVE, -0.0] {
+            set(&mut c, T::from(v));
+            match T::init(&c, &[]) {
+                // -0.0 is 0: none.
+                Ok(_) => assert!(v == 0.0, "{name} = {v} accepted"),
+                Err(e) => assert_eq!(
+                    (e.status, parameter(&e)),
+                    (GvfStatus::GvfStatusNegative, name.into()),
+                    "{name} = {v}"
+                ),
+            }
+        }
+        for v in [f32::NEG_INFINITY, f32::INFINITY, f32::NAN] {
+            set(&mut c, T::from(v));
+            let e = T::init(&c, &[]).expect_err("non-finite refused");
+            assert_eq!(e.status, GvfStatus::GvfStatusNonFinite, "{name} = {v}");
+        }
+        set(&mut c, T::from(0.0));
+        assert!(T::init(&c, &[]).is_ok());
+    }
+    check::<f64>(|c, v| c.max_turn_rate = v, "max_turn_rate");
+    check::<f64>(|c, v| c.epsilon = v, "epsilon");
+    check::<f32>(|c, v| c.max_turn_rate = v, "max_turn_rate");
+    check::<f32>(|c, v| c.epsilon = v, "epsilon");
 }
 
 #[test]

@@ -5,7 +5,10 @@
 
 use core::ptr;
 
-use gvf_ffi::{GvfPathKind, GvfState, GvfStatus, gvf_f64_paparazzi};
+use gvf_ffi::{
+    GvfConfig, GvfPathKind, GvfState, GvfStatus, gvf_f32_config_default, gvf_f32_paparazzi,
+    gvf_f64_config_default, gvf_f64_paparazzi,
+};
 
 use crate::common::{Abi, Rng, no_error, parameter};
 
@@ -255,4 +258,71 @@ fn paparazzi_parameters_are_checked() {
     let err = f64::init(&c, &[]).unwrap_err();
     assert_eq!(err.status, GvfStatus::GvfStatusNotPositive);
     assert_eq!(parameter(&err), "path.semi_axes");
+}
+
+/// A `config` pointer at every misaligned offset into a buffer (1 to 7 bytes for `double`, 1 to
+/// 3 for `float`) is `BAD_POINTER` naming `config`, and nothing is written through it.
+#[test]
+fn a_misaligned_config_is_a_bad_pointer_and_is_not_written() {
+    let line = GvfPathKind::GvfPathLine as u32;
+    let size = size_of::<GvfConfig<f64>>();
+    // u64 words: the buffer itself is aligned for either config.
+    let mut words = vec![0_u64; size / 8 + 2];
+    let p64 = [1.0_f64, 2.0, 0.3];
+    let p32 = [1.0_f32, 2.0, 0.3];
+    for offset in 1..align_of::<GvfConfig<f64>>() {
+        words.fill(0x5a5a_5a5a_5a5a_5a5a);
+        let before = words.clone();
+        let mut e = no_error();
+        // SAFETY: `config` points into `words`, with room for a config after `offset` bytes;
+        // `p64` has 3 entries.
+        let status = unsafe {
+            let config = words.as_mut_ptr().cast::<u8>().add(offset).cast::<GvfConfig<f64>>();
+            gvf_f64_paparazzi(config, line, p64.as_ptr(), 3, 1.0, 1.0, 1, &raw mut e)
+        };
+        assert_eq!((status, parameter(&e).as_str()), (GvfStatus::GvfStatusBadPointer, "config"), "+{offset}");
+        assert_eq!(words, before, "+{offset}: written through a misaligned pointer");
+        if offset % align_of::<GvfConfig<f32>>() != 0 {
+            // SAFETY: as above, for the smaller `float` config.
+            let status = unsafe {
+                let config = words.as_mut_ptr().cast::<u8>().add(offset).cast::<GvfConfig<f32>>();
+                gvf_f32_paparazzi(config, line, p32.as_ptr(), 3, 1.0, 1.0, 1, &raw mut e)
+            };
+            assert_eq!((status, parameter(&e).as_str()), (GvfStatus::GvfStatusBadPointer, "config"), "f32 +{offset}");
+            assert_eq!(words, before, "f32 +{offset}");
+        }
+    }
+}
+
+/// `ke < 0` and `kn <= 0`, which Paparazzi takes, are refused in Paparazzi's names, with the
+/// config left as it was; `ke = 0` is Paparazzi's own no-convergence gain, taken.
+#[test]
+fn negative_ke_and_non_positive_kn_are_refused_by_name() {
+    let ellipse = GvfPathKind::GvfPathEllipse as u32;
+    let p = [0.0_f64, 0.0, 60.0, 60.0, 0.0];
+    for (ke, kn, status, name) in [
+        (-1.0, 1.0, GvfStatus::GvfStatusNegative, "ke"),
+        (-1e-300, 1.0, GvfStatus::GvfStatusNegative, "ke"),
+        (1.0, 0.0, GvfStatus::GvfStatusNotPositive, "kn"),
+        (1.0, -0.0, GvfStatus::GvfStatusNotPositive, "kn"),
+        (1.0, -2.0, GvfStatus::GvfStatusNotPositive, "kn"),
+        (0.0, 1.0, GvfStatus::GvfStatusOk, ""),
+    ] {
+        let mut c = gvf_f64_config_default();
+        let before = c;
+        let mut e = no_error();
+        // SAFETY: pointers from live values; `p` has 5 entries.
+        let got = unsafe { gvf_f64_paparazzi(&raw mut c, ellipse, p.as_ptr(), 5, ke, kn, 1, &raw mut e) };
+        assert_eq!((got, parameter(&e).as_str()), (status, name), "ke {ke}, kn {kn}");
+        if status != GvfStatus::GvfStatusOk {
+            assert_eq!(c, before);
+        }
+        let mut c32 = gvf_f32_config_default();
+        let p32 = p.map(|x| x as f32);
+        // SAFETY: as above.
+        let got = unsafe {
+            gvf_f32_paparazzi(&raw mut c32, ellipse, p32.as_ptr(), 5, ke as f32, kn as f32, 1, &raw mut e)
+        };
+        assert_eq!(got, if ke < 0.0 && ke as f32 == 0.0 { GvfStatus::GvfStatusOk } else { status });
+    }
 }

@@ -74,6 +74,15 @@ class _Progress:
             sys.stderr.write("\n")
 
 
+def _from_text(text: str) -> "Sweep":
+    """A sweep from its TOML text (what a pickled ``Sweep`` holds)."""
+    return Sweep(_Sweep(text))
+
+
+#: What ``Sweep.run(client=)`` calls on its client.
+_CLIENT_METHODS = ("scheduler_info", "scatter", "map", "gather", "cancel")
+
+
 class SweepResult:
     """The table of a sweep: ``table`` (a dict of 1-D NumPy arrays, one per column of
     ``gvf-cli sweep``'s CSV), ``summary`` (its summary JSON as a dict), ``to_pandas()`` and
@@ -109,6 +118,10 @@ class Sweep:
 
     def __init__(self, inner: _Sweep) -> None:
         self._inner = inner
+
+    def __reduce__(self) -> Tuple[Callable[[str], "Sweep"], Tuple[str]]:
+        # Pickled as its text, validated again where it is unpickled (a Dask worker).
+        return (_from_text, (self.text,))
 
     @staticmethod
     def from_toml(source: Union[str, "os.PathLike[str]"]) -> "Sweep":
@@ -158,6 +171,12 @@ class Sweep:
         ``CHUNK``, and at least four tasks per worker so that the workers finish together).
         ``progress``: ``True`` shows done/total, rate and ETA on a terminal; a callable gets
         ``(done, total)``. Ctrl-C raises ``KeyboardInterrupt``."""
+        missing = [m for m in _CLIENT_METHODS if not callable(getattr(client, m, None))]
+        if client is not None and missing:
+            raise TypeError(
+                f"client: expected a dask.distributed.Client (or None), got {type(client).__name__}"
+                f" (no {', '.join(missing)})"
+            )
         n = len(self)
         self._inner.validate(threads)
         if client is not None:

@@ -25,12 +25,31 @@ use spec::{Axis, SweepSpec};
 pub use spec::{Level, MAX_RUNS, Mode};
 pub use summary::{
     AvoidableEntries, ClassSummary, Counts, EXAMPLES, Extreme, KeySummary, LevelSummary,
-    MAX_GROUPS, Rate, Summary, SummaryAcc, Tally, wilson,
+    MAX_GROUPS, MergeError, Rate, Summary, SummaryAcc, Tally, wilson,
 };
 pub use table::{Cell, Column, Kind, Outcome, Row};
 
 /// Runs done together between two looks at the cancel flag and two hand-overs of rows.
 pub const CHUNK: u64 = 512;
+
+/// The most worker threads a sweep takes (the command line's `--threads`, Python's
+/// `threads=`): more only costs stacks and start-up time (a thread per run at most is used).
+pub const MAX_THREADS: usize = 1024;
+
+/// The worker threads for `runs` runs when `threads` are asked for (`None`: every core): at most
+/// one a run, at least one; `Err` names the limit when `threads` is 0 or above [`MAX_THREADS`].
+pub fn threads_for(threads: Option<usize>, runs: u64) -> Result<usize, String> {
+    let cores = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+    match threads {
+        Some(t) if !(1..=MAX_THREADS).contains(&t) => {
+            Err(format!("must be between 1 and {MAX_THREADS}, not {t}"))
+        }
+        t => Ok(t
+            .unwrap_or(cores)
+            .min(usize::try_from(runs).unwrap_or(usize::MAX))
+            .max(1)),
+    }
+}
 
 /// A validated sweep.
 #[derive(Clone, Debug)]
@@ -244,6 +263,36 @@ impl Sweep {
                 .map_or(Ok(()), Err)?;
         }
         Ok(true)
+    }
+
+    /// Validates every run (on the current rayon pool) and gathers their warnings: each distinct
+    /// warning with the runs it applies to (consecutive runs as one range), in the order of the
+    /// first run that has it. The error is that of the first invalid run.
+    pub fn warnings(&self) -> Result<Vec<(String, Vec<Range<u64>>)>, ScenarioError> {
+        let mut out: Vec<(String, Vec<Range<u64>>)> = Vec::new();
+        for start in (0..self.runs).step_by(16 * CHUNK as usize) {
+            let end = (start + 16 * CHUNK).min(self.runs);
+            let chunk: Vec<_> = (start..end)
+                .into_par_iter()
+                .map(|i| self.scenario_to_run(i).map(|s| s.warnings().to_vec()))
+                .collect();
+            for (i, warnings) in (start..).zip(chunk) {
+                for w in warnings? {
+                    let runs = match out.iter_mut().find(|(seen, _)| *seen == w) {
+                        Some((_, runs)) => runs,
+                        None => {
+                            out.push((w, Vec::new()));
+                            &mut out.last_mut().expect("just pushed").1
+                        }
+                    };
+                    match runs.last_mut() {
+                        Some(r) if r.end == i => r.end = i + 1,
+                        _ => runs.push(i..i + 1),
+                    }
+                }
+            }
+        }
+        Ok(out)
     }
 
     /// Runs `i` and returns its row (`None` when cancelled).

@@ -208,9 +208,23 @@ fn keep_examples(examples: &mut Vec<u64>, more: &[u64]) {
     examples.extend(more.iter().take(room));
 }
 
+/// Why rows or accumulators were not added to a [`SummaryAcc`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum MergeError {
+    /// Run `.0` is not after the runs held (up to `.1`, excluded): merged twice or out of order.
+    #[error("run {0} is not after the runs already held (up to {1}): merged twice or out of order")]
+    Overlap(u64, u64),
+    /// An accumulator that counts `.0` runs but holds the index ranges of `.1` (not one this
+    /// library made).
+    #[error("counts {0} runs but holds {1}: not an accumulator of this sweep's runs")]
+    Inconsistent(u64, u64),
+}
+
 /// Builds a [`Summary`] row by row. Rows in index order, or accumulators of consecutive index
 /// ranges merged in order ([`SummaryAcc::merge`]; they travel as JSON), give the same summary
-/// however the runs were split.
+/// however the runs were split. It knows the runs it holds, so that no run counts twice: an
+/// accumulator merged twice, or out of order, is refused.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct SummaryAcc {
     /// The broken-down keys: axis and values (not sent: the receiver has the sweep).
@@ -228,6 +242,9 @@ pub struct SummaryAcc {
     avoidable_starts: u64,
     avoidable_examples: Vec<u64>,
     least: Option<Extreme>,
+    /// The index ranges of the runs held, `[start, end)`, increasing and disjoint.
+    #[serde(default)]
+    held: Vec<[u64; 2]>,
 }
 
 impl SummaryAcc {
@@ -244,8 +261,15 @@ impl SummaryAcc {
         }
     }
 
-    /// Adds a row.
-    pub fn add(&mut self, row: &Row) {
+    /// Adds a row: the rows come in increasing index order (a row at or before the last one
+    /// held is refused).
+    pub fn add(&mut self, row: &Row) -> Result<(), MergeError> {
+        let i = row.index;
+        match self.held.last_mut() {
+            Some(last) if i < last[1] => return Err(MergeError::Overlap(i, last[1])),
+            Some(last) if i == last[1] => last[1] = i + 1,
+            _ => self.held.push([i, i + 1]),
+        }
         let m = &row.report.metrics;
         let entry = row.avoidable_entry();
         let mut one = Tally {
@@ -278,6 +302,7 @@ impl SummaryAcc {
                 run: row.index,
             });
         }
+        Ok(())
     }
 
     /// Keeps `e` if it is the least clearance so far.
@@ -287,8 +312,25 @@ impl SummaryAcc {
         }
     }
 
-    /// Adds the runs of `later`, an accumulator of the index range that follows this one's.
-    pub fn merge(&mut self, later: &Self) {
+    /// Adds the runs of `later`, an accumulator of runs that all follow this one's; refused (and
+    /// nothing added) when they do not, or when `later` does not hold as many runs as it counts.
+    pub fn merge(&mut self, later: &Self) -> Result<(), MergeError> {
+        let held: u64 = later.held.iter().map(|[a, b]| b.saturating_sub(*a)).sum();
+        let ordered = later.held.windows(2).all(|w| w[0][0] < w[0][1] && w[0][1] <= w[1][0]);
+        if held != later.all.runs || !ordered {
+            return Err(MergeError::Inconsistent(later.all.runs, held));
+        }
+        if let (Some(mine), Some(theirs)) = (self.held.last(), later.held.first())
+            && theirs[0] < mine[1]
+        {
+            return Err(MergeError::Overlap(theirs[0], mine[1]));
+        }
+        for &[a, b] in &later.held {
+            match self.held.last_mut() {
+                Some(last) if last[1] == a => last[1] = b,
+                _ => self.held.push([a, b]),
+            }
+        }
         self.all.merge(&later.all);
         for (mine, theirs) in self.examples.iter_mut().zip(&later.examples) {
             keep_examples(mine, theirs);
@@ -306,6 +348,12 @@ impl SummaryAcc {
                 a.merge(b);
             }
         }
+        Ok(())
+    }
+
+    /// The index ranges of the runs held, `[start, end)`, increasing and disjoint.
+    pub fn held(&self) -> &[[u64; 2]] {
+        &self.held
     }
 
     /// Runs added so far.

@@ -142,7 +142,7 @@ uniform = [0.0005, 0.002]
     assert_eq!(pieces, rows(&s, 2));
     let mut acc = s.summary_acc();
     for r in &pieces {
-        acc.add(r);
+        acc.add(r).unwrap();
     }
     let sum = s.summary(&acc);
     assert_eq!(sum.completed, 40);
@@ -234,16 +234,16 @@ fn merged_pieces_give_the_whole_summary() {
     let all = rows(&s, 2);
     let mut whole = s.summary_acc();
     for r in &all {
-        whole.add(r);
+        whole.add(r).unwrap();
     }
     let mut merged = s.summary_acc();
     for piece in [&all[..5], &all[5..6], &all[6..]] {
         let mut acc = s.summary_acc();
         for r in piece {
-            acc.add(r);
+            acc.add(r).unwrap();
         }
         let sent = serde_json::to_string(&acc).unwrap();
-        merged.merge(&serde_json::from_str(&sent).unwrap());
+        merged.merge(&serde_json::from_str(&sent).unwrap()).unwrap();
     }
     let (a, b) = (s.summary(&whole), s.summary(&merged));
     assert_eq!(a, b);
@@ -320,7 +320,7 @@ values = [0.5, 2.0]
     assert_eq!(seen, [true, true], "both kinds of start");
     let mut acc = s.summary_acc();
     for r in &all {
-        acc.add(r);
+        acc.add(r).unwrap();
     }
     let sum = s.summary(&acc);
     let entries: Vec<u64> = all

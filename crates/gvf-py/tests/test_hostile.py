@@ -1,0 +1,136 @@
+"""Hostile values from Python: containers that contain themselves or nest without end, complex
+numbers where real ones are meant, pickled sweeps, a `client` that is not one, accumulators
+given twice, thread counts past the limit."""
+
+from __future__ import annotations
+
+import pickle
+
+import numpy as np
+import pytest
+
+import gvf
+
+from conftest import REPO
+
+CASE1 = REPO / "scenarios" / "paper-case1-static-sinusoid.toml"
+CASE2 = REPO / "scenarios" / "paper-case2-moving-circle.toml"
+
+GRID = """
+[sweep]
+[sweep.start]
+x = [55.0, 95.0, 3]
+y = [-30.0, 10.0, 2]
+"""
+
+
+def case1(sweep: str = GRID) -> str:
+    return CASE1.read_text().replace("duration = 250.0", "duration = 30.0") + sweep
+
+
+def nested(depth: int, kind: str):
+    """A dict (or list, or tuple) `depth` levels deep."""
+    inner: object = 1.0
+    for _ in range(depth):
+        inner = {"a": inner} if kind == "dict" else [inner] if kind == "list" else (inner,)
+    return inner
+
+
+FROM_DICT = [gvf.Scenario.from_dict, gvf.Sweep.from_dict]
+
+
+@pytest.mark.parametrize("from_dict", FROM_DICT, ids=["Scenario", "Sweep"])
+def test_a_dict_that_contains_itself_is_a_scenario_error(from_dict):
+    d: dict = {}
+    d["a"] = d
+    looped: list = []
+    looped.append(looped)
+    both: dict = {"obstacles": [{"center": looped}]}
+    for value in (d, {"name": "x", "obstacles": looped}, both):
+        with pytest.raises(gvf.ScenarioError, match="nested deeper than 32 levels"):
+            from_dict(value)
+
+
+@pytest.mark.parametrize("from_dict", FROM_DICT, ids=["Scenario", "Sweep"])
+@pytest.mark.parametrize("kind", ["dict", "list", "tuple"])
+@pytest.mark.parametrize("depth", [33, 40, 1000, 20000])
+def test_nesting_past_the_limit_is_a_scenario_error(from_dict, kind, depth):
+    with pytest.raises(gvf.ScenarioError, match="nested deeper than 32 levels") as e:
+        from_dict({"obstacles": nested(depth - 1, kind)})
+    assert str(e.value).startswith("obstacles")
+
+
+@pytest.mark.parametrize("depth", [1, 5, 31])
+def test_nesting_within_the_limit_reaches_the_schema(depth):
+    # Deep but within the limit: the schema, not the depth check, refuses it.
+    with pytest.raises(gvf.ScenarioError) as e:
+        gvf.Scenario.from_dict({"obstacles": nested(depth - 1, "list")})
+    assert "nested deeper" not in str(e.value)
+
+
+COMPLEX = [np.complex64(5j), np.complex128(7 + 2j), np.clongdouble(1 + 1j), np.complex128(3 + 0j), 2j]
+
+
+@pytest.mark.parametrize("z", COMPLEX, ids=lambda z: type(z).__name__ + repr(complex(z)))
+def test_complex_numbers_are_refused_where_real_ones_are_meant(z):
+    s = gvf.Scenario.from_toml(CASE2)
+    sim = gvf.Simulator(s)
+    calls = {
+        "x": lambda: sim.set_state(z, 2.0, 3.0),
+        "psi": lambda: sim.set_state(7.0, 2.0, z),
+        "add": lambda: sim.step(add=z),
+        "rate": lambda: sim.step(rate=z),
+        "radius": lambda: gvf.Circle(z),
+        "a": lambda: gvf.Ellipse(z, 2.0),
+    }
+    for name, call in calls.items():
+        with pytest.raises(TypeError, match=f"^{name}: expected a real number"):
+            call()
+
+
+def test_real_numpy_scalars_still_pass():
+    for x in (np.float32(6.0), np.float64(6.0), np.int64(6), np.longdouble(6.0)):
+        assert gvf.Circle(x) == gvf.Circle(6.0)
+
+
+def test_a_sweep_and_its_result_pickle():
+    s = gvf.Sweep.from_toml(case1())
+    back = pickle.loads(pickle.dumps(s))
+    assert back.text == s.text and len(back) == len(s) and back.columns == s.columns
+    r = s.run(progress=False)
+    r2 = pickle.loads(pickle.dumps(r))
+    assert r2.summary == r.summary and len(r2) == len(r)
+    for k in r.table:
+        assert r2.table[k].tobytes() == r.table[k].tobytes(), k
+    assert r2.scenario(3).source == r.scenario(3).source
+
+
+@pytest.mark.parametrize("client", [3, "tcp://127.0.0.1:8786", object(), [1]])
+def test_a_client_that_is_not_one_is_a_type_error_before_any_work(client):
+    # Run 1 is invalid (slower than the target): validation would say so, were it reached.
+    s = gvf.Sweep.from_toml(case1('\n[sweep]\n[[sweep.vary]]\nkey = "target.velocity[0]"\nvalues = [0.0, 30.0]\n'))
+    with pytest.raises(TypeError, match="^client: expected a dask.distributed.Client"):
+        s.run(client=client, progress=False)
+
+
+def test_accumulators_count_each_run_once():
+    s = gvf.Sweep.from_toml(case1())
+    inner = s._inner
+    a, acc_a = inner.run_range(0, 3)
+    b, acc_b = inner.run_range(3, 6)
+    whole = inner.summary([acc_a, acc_b])
+    assert '"completed":6' in whole.replace(" ", "")
+    for bad in ([acc_a, acc_a], [acc_b, acc_a], [acc_a, acc_b, acc_b], [acc_b, acc_b]):
+        with pytest.raises(ValueError, match=r"accumulators\[\d\]: .*(twice|order)"):
+            inner.summary(bad)
+    forged = acc_a.replace('"held":[[0,3]]', '"held":[[0,30]]')
+    assert forged != acc_a
+    with pytest.raises(ValueError, match=r"accumulators\[0\]"):
+        inner.summary([forged])
+
+
+@pytest.mark.parametrize("threads", [0, 1025, 3000, 65535])
+def test_thread_counts_past_the_limit_are_refused(threads):
+    s = gvf.Sweep.from_toml(case1())
+    with pytest.raises(ValueError, match="^threads: must be between 1 and 1024"):
+        s.run(threads=threads, progress=False)

@@ -316,7 +316,7 @@ def test_logs_are_committed_with_the_table(tmp_path: Path):
 @pytest.mark.parametrize("threads", ["0", "1025", "3000", "65535", "70000", "-1", "x"])
 def test_thread_counts_beyond_the_limit_are_refused(tmp_path: Path, threads: str):
     f = case1(tmp_path, SMALL)
-    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), "--threads", threads)
+    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), f"--threads={threads}")
     assert p.returncode == 2, p.stderr
     assert "--threads" in p.stderr
     assert sorted(x.name for x in tmp_path.iterdir()) == ["s.toml"]

@@ -108,7 +108,10 @@ def test_a_sweep_and_its_result_pickle():
 @pytest.mark.parametrize("client", [3, "tcp://127.0.0.1:8786", object(), [1]])
 def test_a_client_that_is_not_one_is_a_type_error_before_any_work(client):
     # Run 1 is invalid (slower than the target): validation would say so, were it reached.
-    s = gvf.Sweep.from_toml(case1('\n[sweep]\n[[sweep.vary]]\nkey = "target.velocity[0]"\nvalues = [0.0, 30.0]\n'))
+    vary = '\n[target]\nvelocity = [0.0, 0.0]\n[sweep]\n[[sweep.vary]]\nkey = "target.velocity[0]"\nvalues = [0.0, 30.0]\n'
+    s = gvf.Sweep.from_toml(case1(vary))
+    with pytest.raises(gvf.ScenarioError, match="run 1 of 2"):
+        s.run(progress=False)
     with pytest.raises(TypeError, match="^client: expected a dask.distributed.Client"):
         s.run(client=client, progress=False)
 

@@ -6,7 +6,10 @@
 //! The server advertises the channels, then waits for a client to subscribe before the run
 //! starts, so the viewer sees it from `t = 0`. It announces the simulated time (capability
 //! `time`) before each sample. The MCAP log is recorded from the same messages: it is the same
-//! bytes as [`log::mcap_bytes`](crate::log::mcap_bytes). [`LiveStream`] serves a run as it goes
+//! bytes as [`log::mcap_bytes`](crate::log::mcap_bytes), whatever the clients do: a client that
+//! reads slowly loses messages (the server's queues drop the oldest) or is dropped, and one that
+//! never reads is cut off when the server stops, so that [`serve`] returns at most `DRAIN` +
+//! `CLOSE` (0.8 s) after the last sample. [`LiveStream`] serves a run as it goes
 //! instead (the Python stepper), a sample at a time.
 
 use std::sync::{Arc, Condvar, Mutex, PoisonError};
@@ -105,7 +108,8 @@ fn stop_within(server: WebSocketServerHandle, bound: Duration) {
     let waited = tokio::runtime::Builder::new_current_thread()
         .enable_time()
         .build()
-        .map(|rt| rt.block_on(tokio::time::timeout(bound, shutdown.wait())));
+        // The timer is made inside the runtime, which it needs.
+        .map(|rt| rt.block_on(async { tokio::time::timeout(bound, shutdown.wait()).await }));
     // No runtime for the timer (out of threads): `shutdown` was dropped unwaited, which cuts
     // every client off at once.
     drop(waited);

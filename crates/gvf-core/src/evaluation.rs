@@ -13,7 +13,8 @@ pub struct Flags {
     /// A degenerate point (`‖∇φ‖`, `‖m_pd‖`, `‖m_pr‖`, `‖m_od‖` or `‖m_or‖` below `ε`): the
     /// affected law held the course (rate 0) (guidance-math.md, "Degenerate points").
     pub singular: bool,
-    /// The path law's denominator `u m_pr · Rᵀ m` fell below `ε u²` and was clamped.
+    /// The path law's denominator `u m_pr · Rᵀ m` fell below `ε u²`: its rate is the bounded
+    /// turn toward the heading that restores it ([`path_law`](crate::law::path_law)).
     pub infeasible: bool,
     /// `|r_d| > r_max`: the commanded rate is the limit.
     pub saturated: bool,

@@ -26,7 +26,9 @@ pub struct PathTerms<T> {
     pub r_pd: T,
     /// `‖n‖`, `‖m_pd‖` or `‖m_pr‖` below `ε`: `r_pd` held at 0.
     pub singular: bool,
-    /// The denominator `u m_pr · R(ψ_T)ᵀ m` fell below `ε u²` and was clamped to it.
+    /// The denominator `u m_pr · R(ψ_T)ᵀ m` fell below `ε u²`: (19) cannot steer there, and
+    /// `r_pd` is the bounded turn toward the heading that restores it instead (see
+    /// [`path_law`]).
     pub infeasible: bool,
 }
 
@@ -39,6 +41,12 @@ pub struct PathTerms<T> {
 /// d     = −Rᵀ v̇_T − ω_T E Rᵀ a − ω_T E m_pr
 /// r_pd  = [‖m_pr‖² (ψ̇_pd − k_p2 (m̂_pd × m̂_pr)) − m_pr × d] / (u m_pr · Rᵀ m)       (19)
 /// ```
+///
+/// Where the denominator is below `ε u²` the target frame outruns the vehicle there (a turning
+/// target far away, `ω_T ‖p‖ > u`): (19) would divide by almost nothing and command an unbounded
+/// rate. With `c = m_pr − u Rᵀm` (the frame-relative drift) the denominator is
+/// `u (u + c · Rᵀm)`, largest for `Rᵀm` along `c`, so the law turns toward that heading
+/// instead, `r_pd = ω_T + k_p2 (Rᵀm × ĉ)`: `|r_pd| ≤ |ω_T| + k_p2`, flagged `infeasible`.
 ///
 /// `eta` and `heading` (the unit vector `m(ψ)`) are in `I`; `speed` is `u` (m/s), `wind` the
 /// wind the guidance knows (m/s). `k_p1` has units 1/\[φ\], `k_p2` 1/s.
@@ -71,11 +79,17 @@ pub fn path_law<T: Real, L: LevelSet<T> + ?Sized>(
 
     let d = -rot.apply_inv(&frame.acceleration) - perp(&a_t) * w_t - perp(&m_pr) * w_t;
     let den = speed * m_pr.dot(&m_t);
-    let den_min = eps * speed * speed;
-    let (den, infeasible) = if den < den_min {
-        (den_min, true)
-    } else {
-        (den, false)
+    let infeasible = den < eps * speed * speed;
+    // Infeasible means `‖c‖ > u (1 − ε) > 0` for `ε < 1`; an `ε ≥ 1` may leave `c = 0`,
+    // where holding the heading in the frame is all there is.
+    let drift = m_pr - m_t * speed;
+    let toward_drift = || {
+        let norm = drift.norm();
+        if norm > T::zero() {
+            w_t + k_p2 * cross(&m_t, &drift) / norm
+        } else {
+            w_t
+        }
     };
 
     let psi_dot = if n.norm_squared() < eps * eps {
@@ -92,7 +106,11 @@ pub fn path_law<T: Real, L: LevelSet<T> + ?Sized>(
             m_pd,
             psi_dot_pd,
             sin_error,
-            r_pd: (m_pr.norm_squared() * (psi_dot_pd - k_p2 * sin_error) - cross(&m_pr, &d)) / den,
+            r_pd: if infeasible {
+                toward_drift()
+            } else {
+                (m_pr.norm_squared() * (psi_dot_pd - k_p2 * sin_error) - cross(&m_pr, &d)) / den
+            },
             singular: false,
             infeasible,
         },
@@ -104,7 +122,11 @@ pub fn path_law<T: Real, L: LevelSet<T> + ?Sized>(
             m_pd,
             psi_dot_pd: psi_dot.unwrap_or(T::zero()),
             sin_error: sin_error.unwrap_or(T::zero()),
-            r_pd: T::zero(),
+            r_pd: if infeasible {
+                toward_drift()
+            } else {
+                T::zero()
+            },
             singular: true,
             infeasible,
         },

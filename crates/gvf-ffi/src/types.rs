@@ -91,7 +91,8 @@ pub enum GvfRegion {
 /// `epsilon`); the affected law held the course (rate 0).
 pub const GVF_FLAG_SINGULAR: u32 = 1;
 /// Bit of `GvfEvaluation::flags`: the path law's denominator `u m_pr . R^T m` fell below
-/// `epsilon u^2` and was clamped.
+/// `epsilon u^2` (the target frame outruns the vehicle there); the path law's rate is then the
+/// bounded turn toward the heading that restores it, `|r_pd| <= |omega_T| + k_p2`.
 pub const GVF_FLAG_INFEASIBLE: u32 = 2;
 /// Bit of `GvfEvaluation::flags`: `|r_d| > max_turn_rate`; the commanded rate is the limit.
 pub const GVF_FLAG_SATURATED: u32 = 4;

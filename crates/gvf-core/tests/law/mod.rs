@@ -4,3 +4,4 @@ mod closed_loop;
 mod errors;
 mod finite;
 mod hybrid;
+mod infeasible;

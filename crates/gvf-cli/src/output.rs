@@ -166,8 +166,12 @@ pub(crate) fn check_log_dir(
     }
     // A file created and removed at once (O_TMPFILE where there is one) says whether the
     // directory takes new files.
-    tempfile::tempfile_in(existing)
-        .map_err(|e| bad(format!("cannot create files in {}: {e}", existing.display())))?;
+    tempfile::tempfile_in(existing).map_err(|e| {
+        bad(format!(
+            "cannot create files in {}: {e}",
+            existing.display()
+        ))
+    })?;
     if existing != dir {
         return Ok(());
     }

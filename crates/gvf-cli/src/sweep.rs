@@ -195,8 +195,7 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
     let outputs = output::check(&a.file, &options).map_err(OutputError::report)?;
     let n = sweep.len();
     if let Some(dir) = &a.log_failures {
-        output::check_log_dir("--log-failures", dir, &log_names(n))
-            .map_err(OutputError::report)?;
+        output::check_log_dir("--log-failures", dir, &log_names(n)).map_err(OutputError::report)?;
     }
     let threads = gvf_sim::sweep::threads_for(a.threads, n).map_err(|e| error(2, e))?;
     let pool = rayon::ThreadPoolBuilder::new()
@@ -239,7 +238,8 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
     let complete = pool.install(|| {
         sweep.run_range(range, Some(cancel), &tick, |rows| {
             for row in &rows {
-                acc.add(row).expect("run_range hands the rows over in index order");
+                acc.add(row)
+                    .expect("run_range hands the rows over in index order");
                 if let Some(f) = &mut figure {
                     f.add(row);
                 }
@@ -358,7 +358,10 @@ fn stage_logs<'a>(
         };
         let o = output::Output { option, path };
         let bytes = log::mcap_bytes(&s, &result).map_err(|e| fail(path, e))?;
-        staged.push((o, output::stage_bytes(&o, &bytes).map_err(OutputError::report)?));
+        staged.push((
+            o,
+            output::stage_bytes(&o, &bytes).map_err(OutputError::report)?,
+        ));
     }
     Ok(Some(staged))
 }

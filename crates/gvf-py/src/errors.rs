@@ -60,7 +60,10 @@ fn complex(o: &Bound<'_, PyAny>) -> PyResult<bool> {
         return Ok(false);
     }
     let numbers = o.py().import("numbers")?;
-    Ok(o.is_instance(&numbers.getattr("Complex")?)? && !o.is_instance(&numbers.getattr("Real")?)?)
+    Ok(
+        o.is_instance(&numbers.getattr("Complex")?)?
+            && !o.is_instance(&numbers.getattr("Real")?)?,
+    )
 }
 
 /// A real number (int, float, NumPy scalar, anything with `__float__` but str, bytes, bool and

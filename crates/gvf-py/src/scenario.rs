@@ -181,7 +181,9 @@ impl PyScenario {
         threads: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyRunResult> {
         let threads = crate::errors::threads(threads)?;
-        let pool = threads.map(|n| crate::sweep::pool(Some(n), u64::MAX)).transpose()?;
+        let pool = threads
+            .map(|n| crate::sweep::pool(Some(n), u64::MAX))
+            .transpose()?;
         let s = &self.inner;
         // Ctrl-C cancels the run (through its flag) and raises KeyboardInterrupt.
         let result = crate::sweep::interruptible(

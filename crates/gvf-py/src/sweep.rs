@@ -207,7 +207,8 @@ impl PySweep {
             let r = pool.install(|| {
                 sweep.run_range(start..end, Some(cancel), &bump, |chunk| {
                     for row in &chunk {
-                        acc.add(row).expect("run_range hands the rows over in index order");
+                        acc.add(row)
+                            .expect("run_range hands the rows over in index order");
                     }
                     rows.extend(chunk.iter().map(gvf_sim::sweep::Row::cells));
                 })

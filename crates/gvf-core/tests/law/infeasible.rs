@@ -9,7 +9,12 @@ use gvf_core::{Blend, Circle, Gains, Guidance, Obstacle, Real, TargetMotion, Veh
 use proptest::prelude::*;
 
 /// A circle of `radius` about a target at the origin turning at `turn_rate`, flown at `u`.
-fn law<T: Real>(radius: f64, turn_rate: f64, k_p2: f64, u: f64) -> Guidance<T, Circle<T>, [Obstacle<T>; 0]> {
+fn law<T: Real>(
+    radius: f64,
+    turn_rate: f64,
+    k_p2: f64,
+    u: f64,
+) -> Guidance<T, Circle<T>, [Obstacle<T>; 0]> {
     let target = TargetMotion::new(v2(0.0, 0.0), v2(0.0, 0.0), T::zero(), lit(turn_rate)).unwrap();
     Guidance::new(
         Circle::new(lit(radius)).unwrap(),
@@ -42,7 +47,10 @@ fn check<T: Real>(
     prop_assert!(rate.is_finite(), "rate {rate}");
     if ev.flags.infeasible {
         let bound = turn_rate.abs() + k_p2;
-        prop_assert!(rate.abs() <= bound * (1.0 + 1e-5), "infeasible: |{rate}| > {bound}");
+        prop_assert!(
+            rate.abs() <= bound * (1.0 + 1e-5),
+            "infeasible: |{rate}| > {bound}"
+        );
     }
     Ok(ev.flags.infeasible)
 }
@@ -76,7 +84,8 @@ fn a_vehicle_outrun_by_a_turning_frame_turns_at_a_bounded_rate() {
     for k in 0..360 {
         let heading = f64::from(k).to_radians();
         for bearing in [0.0, 1.0, 2.0, 3.0, -1.5] {
-            flagged += usize::from(check::<f64>(60.0, 0.05, 1.0, 1.0, 100.0, bearing, heading).unwrap());
+            flagged +=
+                usize::from(check::<f64>(60.0, 0.05, 1.0, 1.0, 100.0, bearing, heading).unwrap());
         }
     }
     assert!(flagged > 0, "some headings are infeasible there");

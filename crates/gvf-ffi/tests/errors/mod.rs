@@ -259,7 +259,15 @@ fn direction_other_than_plus_or_minus_one() {
 fn turn_rate_limit_and_epsilon_zero_is_none_negative_is_negative() {
     fn check<T: Abi + From<f32>>(set: fn(&mut gvf_ffi::GvfConfig<T>, T), name: &str) {
         let mut c = case2_config::<T>();
-        for v in [-1e-30_f32, -1e-3, -0.5, -1.0, -1e30, -f32::MIN_POSITIVE, -0.0] {
+        for v in [
+            -1e-30_f32,
+            -1e-3,
+            -0.5,
+            -1.0,
+            -1e30,
+            -f32::MIN_POSITIVE,
+            -0.0,
+        ] {
             set(&mut c, T::from(v));
             match T::init(&c, &[]) {
                 // -0.0 is 0: none.

@@ -277,18 +277,37 @@ fn a_misaligned_config_is_a_bad_pointer_and_is_not_written() {
         // SAFETY: `config` points into `words`, with room for a config after `offset` bytes;
         // `p64` has 3 entries.
         let status = unsafe {
-            let config = words.as_mut_ptr().cast::<u8>().add(offset).cast::<GvfConfig<f64>>();
+            let config = words
+                .as_mut_ptr()
+                .cast::<u8>()
+                .add(offset)
+                .cast::<GvfConfig<f64>>();
             gvf_f64_paparazzi(config, line, p64.as_ptr(), 3, 1.0, 1.0, 1, &raw mut e)
         };
-        assert_eq!((status, parameter(&e).as_str()), (GvfStatus::GvfStatusBadPointer, "config"), "+{offset}");
-        assert_eq!(words, before, "+{offset}: written through a misaligned pointer");
+        assert_eq!(
+            (status, parameter(&e).as_str()),
+            (GvfStatus::GvfStatusBadPointer, "config"),
+            "+{offset}"
+        );
+        assert_eq!(
+            words, before,
+            "+{offset}: written through a misaligned pointer"
+        );
         if offset % align_of::<GvfConfig<f32>>() != 0 {
             // SAFETY: as above, for the smaller `float` config.
             let status = unsafe {
-                let config = words.as_mut_ptr().cast::<u8>().add(offset).cast::<GvfConfig<f32>>();
+                let config = words
+                    .as_mut_ptr()
+                    .cast::<u8>()
+                    .add(offset)
+                    .cast::<GvfConfig<f32>>();
                 gvf_f32_paparazzi(config, line, p32.as_ptr(), 3, 1.0, 1.0, 1, &raw mut e)
             };
-            assert_eq!((status, parameter(&e).as_str()), (GvfStatus::GvfStatusBadPointer, "config"), "f32 +{offset}");
+            assert_eq!(
+                (status, parameter(&e).as_str()),
+                (GvfStatus::GvfStatusBadPointer, "config"),
+                "f32 +{offset}"
+            );
             assert_eq!(words, before, "f32 +{offset}");
         }
     }
@@ -312,8 +331,13 @@ fn negative_ke_and_non_positive_kn_are_refused_by_name() {
         let before = c;
         let mut e = no_error();
         // SAFETY: pointers from live values; `p` has 5 entries.
-        let got = unsafe { gvf_f64_paparazzi(&raw mut c, ellipse, p.as_ptr(), 5, ke, kn, 1, &raw mut e) };
-        assert_eq!((got, parameter(&e).as_str()), (status, name), "ke {ke}, kn {kn}");
+        let got =
+            unsafe { gvf_f64_paparazzi(&raw mut c, ellipse, p.as_ptr(), 5, ke, kn, 1, &raw mut e) };
+        assert_eq!(
+            (got, parameter(&e).as_str()),
+            (status, name),
+            "ke {ke}, kn {kn}"
+        );
         if status != GvfStatus::GvfStatusOk {
             assert_eq!(c, before);
         }
@@ -321,8 +345,24 @@ fn negative_ke_and_non_positive_kn_are_refused_by_name() {
         let p32 = p.map(|x| x as f32);
         // SAFETY: as above.
         let got = unsafe {
-            gvf_f32_paparazzi(&raw mut c32, ellipse, p32.as_ptr(), 5, ke as f32, kn as f32, 1, &raw mut e)
+            gvf_f32_paparazzi(
+                &raw mut c32,
+                ellipse,
+                p32.as_ptr(),
+                5,
+                ke as f32,
+                kn as f32,
+                1,
+                &raw mut e,
+            )
         };
-        assert_eq!(got, if ke < 0.0 && ke as f32 == 0.0 { GvfStatus::GvfStatusOk } else { status });
+        assert_eq!(
+            got,
+            if ke < 0.0 && ke as f32 == 0.0 {
+                GvfStatus::GvfStatusOk
+            } else {
+                status
+            }
+        );
     }
 }

@@ -316,7 +316,10 @@ impl SummaryAcc {
     /// nothing added) when they do not, or when `later` does not hold as many runs as it counts.
     pub fn merge(&mut self, later: &Self) -> Result<(), MergeError> {
         let held: u64 = later.held.iter().map(|[a, b]| b.saturating_sub(*a)).sum();
-        let ordered = later.held.windows(2).all(|w| w[0][0] < w[0][1] && w[0][1] <= w[1][0]);
+        let ordered = later
+            .held
+            .windows(2)
+            .all(|w| w[0][0] < w[0][1] && w[0][1] <= w[1][0]);
         if held != later.all.runs || !ordered {
             return Err(MergeError::Inconsistent(later.all.runs, held));
         }

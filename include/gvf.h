@@ -29,7 +29,8 @@
 
 /**
  * Bit of `GvfEvaluation::flags`: the path law's denominator `u m_pr . R^T m` fell below
- * `epsilon u^2` and was clamped.
+ * `epsilon u^2` (the target frame outruns the vehicle there); the path law's rate is then the
+ * bounded turn toward the heading that restores it, `|r_pd| <= |omega_T| + k_p2`.
  */
 #define GVF_FLAG_INFEASIBLE 2
 

@@ -281,7 +281,9 @@ fn turn_rate_limit_and_epsilon_zero_is_none_negative_is_negative() {
         }
         for v in [f32::NEG_INFINITY, f32::INFINITY, f32::NAN] {
             set(&mut c, T::from(v));
-            let e = T::init(&c, &[]).expect_err("non-finite refused");
+            let Err(e) = T::init(&c, &[]) else {
+                panic!("{name} = {v} accepted")
+            };
             assert_eq!(e.status, GvfStatus::GvfStatusNonFinite, "{name} = {v}");
         }
         set(&mut c, T::from(0.0));

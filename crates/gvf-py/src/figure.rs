@@ -1,7 +1,7 @@
 //! `RunResult.figure()`: the figure model of `gvf-sim` (what `gvf-cli run --plot` draws) as
 //! dicts and NumPy arrays, which `gvf.plot` draws with matplotlib.
 
-use gvf_sim::draw::Polyline;
+use gvf_sim::contour::Polyline;
 use gvf_sim::figure::{Figure, Point};
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -41,7 +41,7 @@ pub(crate) fn to_dict<'py>(py: Python<'py>, f: &Figure) -> PyResult<Bound<'py, P
         );
     }
     let mut vehicles = Vec::with_capacity(f.vehicles.len());
-    for v in &f.vehicles {
+    for (i, v) in f.vehicles.iter().enumerate() {
         let inside: Vec<_> = v
             .inside
             .iter()
@@ -49,6 +49,7 @@ pub(crate) fn to_dict<'py>(py: Python<'py>, f: &Figure) -> PyResult<Bound<'py, P
             .collect();
         vehicles.push(dict!(py,
             "name" => &v.name,
+            "colour" => gvf_sim::figure::vehicle_colour(i),
             "xy" => xy(&v.xy)?,
             "t" => PyArray1::from_slice(py, &v.t),
             "phi" => PyArray1::from_slice(py, &v.phi),

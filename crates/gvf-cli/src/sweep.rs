@@ -132,7 +132,9 @@ const MAX_WARNINGS: usize = 20;
 
 /// `runs 0-3, 7` (at most ten ranges), or `every run`.
 fn runs_text(runs: &[std::ops::Range<u64>], n: u64) -> String {
-    if runs == [0..n] {
+    if let [only] = runs
+        && *only == (0..n)
+    {
         return "every run".to_string();
     }
     let mut parts: Vec<String> = runs

@@ -263,6 +263,8 @@ fn paparazzi_parameters_are_checked() {
 /// A `config` pointer at every misaligned offset into a buffer (1 to 7 bytes for `double`, 1 to
 /// 3 for `float`) is `BAD_POINTER` naming `config`, and nothing is written through it.
 #[test]
+// Misaligned on purpose: what the entry point must refuse.
+#[allow(clippy::cast_ptr_alignment)]
 fn a_misaligned_config_is_a_bad_pointer_and_is_not_written() {
     let line = GvfPathKind::GvfPathLine as u32;
     let size = size_of::<GvfConfig<f64>>();

@@ -51,6 +51,10 @@ pub fn threads_for(threads: Option<usize>, runs: u64) -> Result<usize, String> {
     }
 }
 
+/// A warning of some runs of a sweep: its text and the runs it applies to (consecutive runs as
+/// one range), from [`Sweep::warnings`].
+pub type RunWarning = (String, Vec<Range<u64>>);
+
 /// A validated sweep.
 #[derive(Clone, Debug)]
 pub struct Sweep {
@@ -268,8 +272,8 @@ impl Sweep {
     /// Validates every run (on the current rayon pool) and gathers their warnings: each distinct
     /// warning with the runs it applies to (consecutive runs as one range), in the order of the
     /// first run that has it. The error is that of the first invalid run.
-    pub fn warnings(&self) -> Result<Vec<(String, Vec<Range<u64>>)>, ScenarioError> {
-        let mut out: Vec<(String, Vec<Range<u64>>)> = Vec::new();
+    pub fn warnings(&self) -> Result<Vec<RunWarning>, ScenarioError> {
+        let mut out: Vec<RunWarning> = Vec::new();
         for start in (0..self.runs).step_by(16 * CHUNK as usize) {
             let end = (start + 16 * CHUNK).min(self.runs);
             let chunk: Vec<_> = (start..end)
@@ -278,12 +282,12 @@ impl Sweep {
                 .collect();
             for (i, warnings) in (start..).zip(chunk) {
                 for w in warnings? {
-                    let runs = match out.iter_mut().find(|(seen, _)| *seen == w) {
-                        Some((_, runs)) => runs,
-                        None => {
-                            out.push((w, Vec::new()));
-                            &mut out.last_mut().expect("just pushed").1
-                        }
+                    let at = out.iter().position(|(seen, _)| *seen == w);
+                    let runs = if let Some(k) = at {
+                        &mut out[k].1
+                    } else {
+                        out.push((w, Vec::new()));
+                        &mut out.last_mut().expect("just pushed").1
                     };
                     match runs.last_mut() {
                         Some(r) if r.end == i => r.end = i + 1,

@@ -363,3 +363,16 @@ def test_check_reports_each_distinct_warning_with_its_runs(tmp_path: Path):
     rows = list(csv.DictReader((tmp_path / "t.csv").open()))
     grown = [r["index"] for r in rows if float(r["obstacles[1].reactive_radius"]) == 30.0]
     assert warnings[0].endswith(f"runs: {', '.join(grown)})") or warnings[0].endswith(f"runs: {grown[0]}-{grown[-1]})"), (warnings, grown)
+
+
+def test_base_is_relative_to_the_sweep_file(tmp_path: Path):
+    (tmp_path / "sweeps").mkdir()
+    (tmp_path / "case1.toml").write_text(CASE1.read_text().replace("duration = 250.0", "duration = 30.0"))
+    f = tmp_path / "sweeps" / "s.toml"
+    f.write_text('# a sweep\nbase = "../case1.toml"\n' + SMALL)
+    p = cli("check", str(f))
+    assert p.returncode == 0 and p.stdout.startswith("ok: sweep of 60 runs"), p.stdout + p.stderr
+    f.write_text('base = "../nope.toml"\n' + SMALL)
+    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"))
+    assert p.returncode == 2 and p.stderr.count("\n") == 1 and "base: " in p.stderr, p.stderr
+    assert not (tmp_path / "t.csv").exists()

@@ -127,6 +127,12 @@ fn one_line(s: &Summary) -> String {
     )
 }
 
+/// Reads the sweep file at `path` (its `base` relative to the file).
+fn load(path: &Path) -> Result<Sweep, ExitCode> {
+    let dir = path.parent().unwrap_or(Path::new("."));
+    crate::load(path, |text| Sweep::from_toml_in(text, dir))
+}
+
 /// The most distinct warnings `check` prints for a sweep.
 const MAX_WARNINGS: usize = 20;
 
@@ -155,7 +161,7 @@ fn runs_text(runs: &[std::ops::Range<u64>], n: u64) -> String {
 /// `gvf-cli check` of a file with a `[sweep]` table: every run validated, none run; each
 /// distinct warning is said once with the runs it applies to.
 pub(crate) fn check(path: &Path) -> Result<ExitCode, ExitCode> {
-    let sweep = crate::load(path, Sweep::from_toml)?;
+    let sweep = load(path)?;
     let invalid = |e: gvf_sim::ScenarioError| error(2, format_args!("{}: {e}", path.display()));
     let n = sweep.len();
     let warnings = sweep.warnings().map_err(invalid)?;
@@ -184,7 +190,7 @@ pub(crate) fn check(path: &Path) -> Result<ExitCode, ExitCode> {
 pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
     let stop = Stop::install()?;
     let cancel = &stop.cancel;
-    let sweep = crate::load(&a.file, Sweep::from_toml)?;
+    let sweep = load(&a.file)?;
     let format = a.plot.as_deref().map(Format::parse).transpose();
     let plot = a.plot.as_deref().zip(format.map_err(|e| error(2, e))?);
     // Bad output paths are refused before any work (the sweep file itself, twice the same

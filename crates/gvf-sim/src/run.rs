@@ -128,13 +128,12 @@ fn run_vehicle(
     i: usize,
     options: RunOptions<'_>,
 ) -> Option<(VehicleRun, VehicleReport)> {
-    let guidance = scenario.guidance(i);
-    let vehicle = scenario.unicycle(i);
+    let law = scenario.law(i);
+    let mut vehicle = scenario.autopilot(i);
     let n_obs = scenario.obstacles().len();
     let mut latches = vec![ObstacleState::Free; n_obs];
     let mut out = vec![ObstacleEval::default(); n_obs];
     let mut rec = Recorder::new(scenario, i, options.signals);
-    let mut state = scenario.vehicles()[i].start;
     for k in 0..scenario.steps() {
         if k % CANCEL_EVERY == 0 && options.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return None;
@@ -144,14 +143,25 @@ fn run_vehicle(
             continue;
         }
         let t = rec.time();
-        let (next, ev) = vehicle.step(&guidance, t, scenario.dt(), &state, &mut latches, &mut out);
-        if rec.step(scenario, &state, &ev, &out, &next) {
-            state = next;
+        let step = vehicle.step(&law, t, scenario.dt(), &mut latches, &mut out, None);
+        vehicle.record(&mut rec, t, &step.from, step.recorded.rate, step.wind);
+        if !rec.step(
+            scenario,
+            &step.from.pose,
+            &step.recorded,
+            &out,
+            &step.to.pose,
+        ) {
+            vehicle.set_state(step.from);
         }
     }
     let t_end = rec.time();
+    let state = vehicle.state.pose;
+    let guidance = law.guidance();
     guidance.update_latches(t_end, &state, &mut latches);
     let ev = guidance.evaluate(t_end, &state, &latches, &mut out);
+    let wind = vehicle.true_wind();
+    vehicle.record(&mut rec, t_end, &vehicle.state, vehicle.command(), wind);
     Some(rec.finish(scenario, &state, &ev, &out))
 }
 
@@ -220,6 +230,24 @@ impl Report {
                     "  hybrid mode switches {} (first at {:.2} s)",
                     m.switch_times_s.len(),
                     m.switch_times_s[0]
+                );
+            }
+            if let Some(p) = &v.plant {
+                let bank = p
+                    .max_abs_bank
+                    .map_or_else(String::new, |b| format!("max |bank| {b:.3} rad, "));
+                let limit = if p.max_abs_bank.is_some() {
+                    "bank"
+                } else {
+                    "rudder"
+                };
+                let _ = writeln!(
+                    s,
+                    "  {}: {bank}max |yaw rate| {:.3} rad/s, at the {limit} limit {:.1}%, max gust {:.2} m/s",
+                    p.model,
+                    p.max_abs_yaw_rate,
+                    100.0 * p.limited_fraction,
+                    p.max_gust
                 );
             }
             let _ = writeln!(

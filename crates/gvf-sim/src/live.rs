@@ -6,7 +6,10 @@
 //! The server advertises the channels, then waits for a client to subscribe before the run
 //! starts, so the viewer sees it from `t = 0`. It announces the simulated time (capability
 //! `time`) before each sample. The MCAP log is recorded from the same messages: it is the same
-//! bytes as [`log::mcap_bytes`](crate::log::mcap_bytes). [`LiveStream`] serves a run as it goes
+//! bytes as [`log::mcap_bytes`](crate::log::mcap_bytes), whatever the clients do: a client that
+//! reads slowly loses messages (the server's queues drop the oldest) or is dropped, and one that
+//! never reads is cut off when the server stops, so that [`serve`] returns at most `DRAIN` +
+//! `CLOSE` (0.8 s) after the last sample. [`LiveStream`] serves a run as it goes
 //! instead (the Python stepper), a sample at a time.
 
 use std::sync::{Arc, Condvar, Mutex, PoisonError};
@@ -30,6 +33,11 @@ const SETTLE: Duration = Duration::from_millis(300);
 /// After the last sample, how long queued messages have to reach the clients before the server
 /// closes.
 const DRAIN: Duration = Duration::from_millis(500);
+
+/// How long the server's clients have to close once it stops; a client that has not (one that
+/// stopped reading: its socket is full) is cut off. [`DRAIN`] and this keep the end of a run
+/// within a second of its last sample, whatever the clients do.
+const CLOSE: Duration = Duration::from_millis(300);
 
 /// How to serve a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -88,8 +96,23 @@ pub fn serve(
         server.broadcast_time(ns);
     });
     std::thread::sleep(DRAIN);
-    server.stop().wait_blocking();
+    stop_within(server, CLOSE);
     bytes
+}
+
+/// Stops `server`, waiting at most `bound` for its clients to close: the wait is dropped after
+/// it, and with it the server's tasks (a client that stopped reading would hold a graceful
+/// shutdown for ever).
+fn stop_within(server: WebSocketServerHandle, bound: Duration) {
+    let shutdown = server.stop();
+    let waited = tokio::runtime::Builder::new_current_thread()
+        .enable_time()
+        .build()
+        // The timer is made inside the runtime, which it needs.
+        .map(|rt| rt.block_on(async { tokio::time::timeout(bound, shutdown.wait()).await }));
+    // No runtime for the timer (out of threads): `shutdown` was dropped unwaited, which cuts
+    // every client off at once.
+    drop(waited);
 }
 
 /// The live view of a run on the log's channels: [`serve`] records a finished run through it;

@@ -4,4 +4,5 @@ mod closed_loop;
 mod errors;
 mod finite;
 mod hybrid;
+mod infeasible;
 mod lag;

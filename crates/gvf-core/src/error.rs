@@ -29,6 +29,8 @@ pub enum GvfError {
     /// The parameter's value needs a cargo feature this build of the core was made without
     /// (`circulation = hybrid` without `hybrid`).
     Unsupported(&'static str),
+    /// The angle must not exceed `π/2` (Nelson's approach angle `χ_∞`).
+    AboveRightAngle(&'static str),
 }
 
 impl GvfError {
@@ -38,7 +40,8 @@ impl GvfError {
             Self::NonFinite(p)
             | Self::NotPositive(p)
             | Self::Negative(p)
-            | Self::Unsupported(p) => p,
+            | Self::Unsupported(p)
+            | Self::AboveRightAngle(p) => p,
             Self::RadiiOrder => "repulsive_radius",
             Self::SlowerThanTarget | Self::SlowerThanObstacle => "speed",
             Self::Direction => "direction",
@@ -60,6 +63,7 @@ impl GvfError {
             }
             Self::Direction => "must be +1 or -1",
             Self::Unsupported(_) => "needs a feature this build of gvf-core was made without",
+            Self::AboveRightAngle(_) => "must not exceed pi/2 rad",
         }
     }
 }

@@ -41,6 +41,7 @@ compile_error!("gvf-core needs the `std` or the `libm` feature for its float fun
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod baseline;
 pub mod blend;
 mod error;
 #[cfg(feature = "foxglove")]

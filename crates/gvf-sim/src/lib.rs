@@ -9,6 +9,7 @@ pub mod draw;
 mod error;
 mod exact;
 pub mod figure;
+pub mod law;
 #[cfg(feature = "live")]
 pub mod live;
 pub mod log;

@@ -92,6 +92,9 @@ pub(crate) struct MetricsAcc {
     /// (`None` while the latest step is too far). At the end this is `t_c` and the maximum after
     /// it, with no history kept.
     within: Option<(f64, f64)>,
+    /// Over the same stretch: `Σ e²`, the number of records and `max |e|` of the cross-track
+    /// error `e` (m).
+    cross_track: Option<(f64, u64, f64)>,
     saturated: u64,
     obstacles: Vec<ObsAcc>,
     /// The metrics kept up to date step by step (the others are made at the end).
@@ -141,6 +144,7 @@ impl MetricsAcc {
         ev: &Evaluation<f64>,
         obs: &[ObstacleEval<f64>],
         stepped: bool,
+        cross_track: f64,
     ) {
         let d = ev.distance();
         self.finite &= ev.phi.is_finite() && ev.rate.is_finite();
@@ -153,6 +157,14 @@ impl MetricsAcc {
                     .map_or((t, abs_phi), |(tc, m)| (tc, m.max(abs_phi))),
             )
         };
+        self.cross_track = self.within.map(|_| {
+            let (sum, n, max) = self.cross_track.unwrap_or((0.0, 0, 0.0));
+            (
+                sum + cross_track * cross_track,
+                n + 1,
+                max.max(cross_track.abs()),
+            )
+        });
         let m = &mut self.m;
         (m.final_abs_phi, m.final_distance_m) = (abs_phi, d);
         if stepped {
@@ -188,6 +200,13 @@ impl MetricsAcc {
             }
             acc.region = Some(o.region);
         }
+    }
+
+    /// The cross-track error's RMS and maximum |e| from the convergence time on, m; `None`
+    /// if never converged.
+    pub(crate) fn cross_track(&self) -> Option<(f64, f64)> {
+        self.cross_track
+            .map(|(sum, n, max)| ((sum / n as f64).sqrt(), max))
     }
 
     pub(crate) fn finish(self) -> (Objectives, Metrics) {
@@ -226,5 +245,30 @@ impl MetricsAcc {
             ..self.m
         };
         (Objectives { o1, o2 }, metrics)
+    }
+}
+
+/// How a run compares with other laws' (in the report when the scenario has `[guidance]`).
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
+pub struct Comparison {
+    /// Whether the report shows it (the scenario has `[guidance]`).
+    #[serde(skip)]
+    pub shown: bool,
+    /// The law flown.
+    pub law: crate::law::LawName,
+    /// Whether the law avoids obstacles (a law that does not flies through them; their
+    /// entries are still counted).
+    pub avoids_obstacles: bool,
+    /// RMS of the cross-track error (the distance to the path, exact on a line and a circle)
+    /// from the convergence time on, m; `null` if never converged.
+    pub cross_track_rms_m: Option<f64>,
+    /// Largest |cross-track error| from the convergence time on, m; `null` if never converged.
+    pub cross_track_max_m: Option<f64>,
+}
+
+impl Comparison {
+    /// Whether the report leaves it out.
+    pub fn hidden(&self) -> bool {
+        !self.shown
     }
 }

@@ -4,6 +4,7 @@
 
 use std::collections::BTreeMap;
 
+use gvf_core::baseline::Track;
 use gvf_core::{Circle, Ellipse, LevelSet, LevelSetEval, Line, Placed, Shape, Sinusoid, Vec2};
 use gvf_expr::ExprPath;
 use serde::{Deserialize, Serialize};
@@ -184,6 +185,31 @@ pub fn check_finite_at(path: &impl LevelSet<f64>, p: &Vec2<f64>) -> Result<(), S
             "not finite at target-frame point ({}, {})",
             p.x, p.y
         ))
+    }
+}
+
+impl SimPath {
+    /// The path as a baseline flies it, in target-frame coordinates, travelled in direction
+    /// `s` as gvf's field travels it (`s E ∇φ`: a circle counter-clockwise for `s = 1`); `None`
+    /// for a kind other than a line or a circle.
+    pub fn track(&self, s: i8) -> Option<Track<f64>> {
+        let Self::Builtin(placed) = self else {
+            return None;
+        };
+        let rot = gvf_core::math::Rot2::new(placed.rotation);
+        let s = f64::from(s);
+        match &placed.shape {
+            Shape::Line(l) => Some(Track::Line {
+                point: placed.offset + rot.apply(&l.point()),
+                tangent: gvf_core::math::perp(&rot.apply(&l.normal())) * s,
+            }),
+            Shape::Circle(c) => Some(Track::Orbit {
+                center: placed.offset,
+                radius: c.radius(),
+                direction: s,
+            }),
+            _ => None,
+        }
     }
 }
 

@@ -6,7 +6,7 @@
 use gvf_core::{Evaluation, ObstacleEval, VehicleState};
 use serde::Serialize;
 
-use crate::metrics::{Metrics, MetricsAcc, Objectives};
+use crate::metrics::{Comparison, Metrics, MetricsAcc, Objectives};
 use crate::sample::Sample;
 use crate::scenario::Scenario;
 
@@ -24,6 +24,9 @@ pub struct VehicleReport {
     /// its later samples hold the last finite one, and O1 fails.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stopped: Option<String>,
+    /// The law and the comparison metrics (in the JSON when the scenario has `[guidance]`).
+    #[serde(skip_serializing_if = "Comparison::hidden")]
+    pub comparison: Comparison,
 }
 
 /// One vehicle's run.
@@ -140,7 +143,8 @@ impl Recorder {
     ) -> bool {
         let t = self.time();
         if self.stopped.is_none() && !self.stops_at(t, ev, out) {
-            self.acc.record(t, ev, out, true);
+            let e = scenario.cross_track(t, &s.position);
+            self.acc.record(t, ev, out, true, e);
             let finite = next.position.x.is_finite()
                 && next.position.y.is_finite()
                 && next.heading.is_finite();
@@ -185,7 +189,8 @@ impl Recorder {
     ) -> (VehicleRun, VehicleReport) {
         let t = self.time();
         if self.stopped.is_none() && !self.stops_at(t, ev, out) {
-            self.acc.record(t, ev, out, false);
+            self.acc
+                .record(t, ev, out, false, scenario.cross_track(t, &s.position));
             if self.logs_now() {
                 self.samples.push(Sample::new(t, s, ev, out, scenario));
             }
@@ -193,7 +198,16 @@ impl Recorder {
         if self.stopped.is_some() {
             self.hold();
         }
+        let cross_track = self.acc.cross_track();
         let (mut objectives, metrics) = self.acc.finish();
+        let law = scenario.vehicles()[self.vehicle].law;
+        let comparison = Comparison {
+            shown: scenario.compares_laws(),
+            law,
+            avoids_obstacles: law.avoids(),
+            cross_track_rms_m: cross_track.map(|c| c.0),
+            cross_track_max_m: cross_track.map(|c| c.1),
+        };
         if self.stopped.is_some() {
             objectives.o1 = false;
         }
@@ -208,6 +222,7 @@ impl Recorder {
                 objectives,
                 metrics,
                 stopped: self.stopped,
+                comparison,
             },
         )
     }

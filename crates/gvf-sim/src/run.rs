@@ -3,7 +3,7 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use gvf_core::{Latch, ObstacleEval};
+use gvf_core::ObstacleEval;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -129,11 +129,10 @@ fn run_vehicle(
     i: usize,
     options: RunOptions<'_>,
 ) -> Option<(VehicleRun, VehicleReport)> {
-    let guidance = scenario.guidance(i);
+    let mut law = crate::law::for_vehicle(scenario, i);
     let vehicle = scenario.unicycle(i);
-    let n_obs = scenario.obstacles().len();
-    let mut latches = vec![Latch::Free; n_obs];
-    let mut out = vec![ObstacleEval::default(); n_obs];
+    let dt = scenario.dt();
+    let mut out = vec![ObstacleEval::default(); scenario.obstacles().len()];
     let mut rec = Recorder::new(scenario, i, options.signals);
     let mut state = scenario.vehicles()[i].start;
     for k in 0..scenario.steps() {
@@ -145,14 +144,19 @@ fn run_vehicle(
             continue;
         }
         let t = rec.time();
-        let (next, ev) = vehicle.step(&guidance, t, scenario.dt(), &state, &mut latches, &mut out);
+        let ev = law.start(t, &state, &mut out);
+        // The first stage's rate is the evaluation's (what `Unicycle::step` does for gvf).
+        let mut first = Some(ev.rate);
+        let next = vehicle.rk4_step(t, dt, &state, |tau, s| match first.take() {
+            Some(r) => r,
+            None => law.rate(tau, s),
+        });
         if rec.step(scenario, &state, &ev, &out, &next) {
             state = next;
         }
     }
     let t_end = rec.time();
-    guidance.update_latches(t_end, &state, &mut latches);
-    let ev = guidance.evaluate(t_end, &state, &latches, &mut out);
+    let ev = law.last(t_end, &state, &mut out);
     Some(rec.finish(scenario, &state, &ev, &out))
 }
 
@@ -195,6 +199,22 @@ impl Report {
                 m.max_abs_phi_after_convergence
                     .map_or_else(|| "-".to_string(), |x| format!("{x:.3e}"))
             );
+            let c = &v.comparison;
+            if c.shown {
+                let opt = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |x| format!("{x:.3}"));
+                let _ = writeln!(
+                    s,
+                    "  law {}{}, cross-track after convergence: RMS {} m, max {} m",
+                    c.law.as_str(),
+                    if c.avoids_obstacles || m.obstacles.is_empty() {
+                        ""
+                    } else {
+                        " (no avoidance: flies through obstacles, their entries counted)"
+                    },
+                    opt(c.cross_track_rms_m),
+                    opt(c.cross_track_max_m)
+                );
+            }
             for o in &m.obstacles {
                 let _ = writeln!(
                     s,

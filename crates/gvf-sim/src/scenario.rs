@@ -6,14 +6,17 @@ use std::path::Path;
 
 use gvf_core::guidance::outpaced_by;
 use gvf_core::{
-    Blend, Circulation, Gains, Guidance, Obstacle, TargetMotion, Unicycle, Vec2, VehicleState,
+    Blend, Circulation, Gains, Guidance, LevelSet, Obstacle, TargetMotion, Unicycle, Vec2,
+    VehicleState,
 };
 use serde::{Deserialize, Serialize};
 
 pub use crate::error::{MAX_MAGNITUDE, deserialize_named};
 use crate::error::{ScenarioError, dotted, ensure, finite, one_line, positive};
 use crate::exact;
+pub use crate::law::LawName;
 pub use crate::path::{PathKind, PathSpec, SimPath};
+use gvf_core::baseline::{Carrot, L1, Nelson, Npfg, Track};
 
 /// Most work one run may take, in vehicle-steps weighted by the obstacles each step evaluates:
 /// `vehicles × steps × (1 + obstacles)`. About 0.1–0.2 µs each, so 10⁹ is a few minutes on one
@@ -73,6 +76,71 @@ pub struct ScenarioFile {
     /// Metric settings.
     #[serde(default)]
     pub metrics: MetricsSpec,
+    /// Which law the vehicles fly and the baselines' parameters (gvf's by default; given, the
+    /// report also compares the laws).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub guidance: Option<GuidanceSpec>,
+}
+
+/// `[guidance]`: the law and each baseline's parameters in its own table.
+#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GuidanceSpec {
+    /// The law of every vehicle without its own `law` (default `"gvf"`).
+    #[serde(default)]
+    pub law: LawName,
+    /// `[guidance.l1]`: `period`, `damping`, `xtrack_i`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub l1: Option<L1<f64>>,
+    /// `[guidance.npfg]`: `period`, `damping`, `roll_time_constant`, ...
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub npfg: Option<Npfg<f64>>,
+    /// `[guidance.nelson]`: `chi_inf`, `k_line`, `k_orbit`, `kappa`, `epsilon`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nelson: Option<Nelson<f64>>,
+    /// `[guidance.carrot]`: `lookahead`, `gain`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub carrot: Option<Carrot<f64>>,
+}
+
+impl GuidanceSpec {
+    /// The law tables given, with their law.
+    fn tables(&self) -> [(LawName, bool); 4] {
+        [
+            (LawName::L1, self.l1.is_some()),
+            (LawName::Npfg, self.npfg.is_some()),
+            (LawName::Nelson, self.nelson.is_some()),
+            (LawName::Carrot, self.carrot.is_some()),
+        ]
+    }
+
+    /// Checks each table's numbers (the core's constructors), naming the key.
+    fn check(&self) -> Result<(), ScenarioError> {
+        fn key(law: &'static str) -> impl Fn(gvf_core::GvfError) -> ScenarioError {
+            move |e| ScenarioError::core(&format!("guidance.{law}"), e)
+        }
+        if let Some(l) = self.l1 {
+            L1::new(l.period, l.damping, l.xtrack_i).map_err(key("l1"))?;
+        }
+        if let Some(n) = self.npfg {
+            Npfg::new(
+                n.period,
+                n.damping,
+                n.roll_time_constant,
+                n.airspeed_buffer,
+                n.period_safety_factor,
+            )
+            .map_err(key("npfg"))?;
+        }
+        if let Some(n) = self.nelson {
+            Nelson::new(n.chi_inf, n.k_line, n.k_orbit, n.kappa, n.epsilon)
+                .map_err(key("nelson"))?;
+        }
+        if let Some(c) = self.carrot {
+            Carrot::new(c.lookahead, c.gain).map_err(key("carrot"))?;
+        }
+        Ok(())
+    }
 }
 
 /// `[simulation]`.
@@ -148,6 +216,9 @@ pub struct VehicleSpec {
     /// Turn-rate limit `r_max`, rad/s (none by default).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_turn_rate: Option<f64>,
+    /// Its own law (default: `guidance.law`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub law: Option<LawName>,
 }
 
 /// `[[obstacles]]`.
@@ -222,6 +293,8 @@ pub struct Vehicle {
     pub speed: f64,
     /// Turn-rate limit `r_max`, rad/s.
     pub max_turn_rate: Option<f64>,
+    /// The law it flies.
+    pub law: LawName,
 }
 
 /// A validated scenario, ready to run: its accessors are what everything downstream reads.
@@ -459,6 +532,7 @@ impl Scenario {
             "vehicles",
             "at least one [[vehicles]] entry is needed",
         )?;
+        let laws = check_laws(&file)?;
         let mut vehicles = Vec::with_capacity(file.vehicles.len());
         for (i, v) in file.vehicles.iter().enumerate() {
             let pre = format!("vehicles[{i}]");
@@ -470,12 +544,21 @@ impl Scenario {
             if let Some(r) = v.max_turn_rate {
                 positive(&format!("{pre}.max_turn_rate"), r)?;
             }
+            let law = laws[i];
+            // The baselines fly in any wind (above the airspeed no law stays on the path).
+            let frames: Vec<_> = if law == LawName::Gvf {
+                std::iter::once(("the target".to_string(), target.velocity, "v_T"))
+                    .chain(
+                        obstacles
+                            .iter()
+                            .enumerate()
+                            .map(|(j, o)| (format!("obstacles[{j}]"), o.velocity(), "v_i")),
+                    )
+                    .collect()
+            } else {
+                Vec::new()
+            };
             // The path law (19) needs u > |w - v_T|, the avoidance law (24) u > |w - v_i|.
-            let frames = std::iter::once(("the target".to_string(), target.velocity, "v_T"));
-            let obstacle_frames = obstacles.iter().enumerate();
-            let frames = frames.chain(
-                obstacle_frames.map(|(j, o)| (format!("obstacles[{j}]"), o.velocity(), "v_i")),
-            );
             for (what, velocity, v) in frames {
                 if let Some(rel) = outpaced_by(u, &wind, &velocity) {
                     return Err(ScenarioError::new(
@@ -496,6 +579,7 @@ impl Scenario {
                 start,
                 speed: u,
                 max_turn_rate: v.max_turn_rate,
+                law,
             });
         }
         if let Some(b) = file.view.bounds {
@@ -625,11 +709,7 @@ impl Scenario {
     /// The guidance law for vehicle `i` (validated at load, so this cannot fail).
     pub fn guidance(&self, i: usize) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
         let v = &self.vehicles[i];
-        let w = if self.file.wind.known {
-            self.wind()
-        } else {
-            Vec2::zeros()
-        };
+        let w = self.wind_estimate();
         let mut g = Guidance::new(
             &self.path,
             self.target,
@@ -645,6 +725,59 @@ impl Scenario {
             g = g.with_max_turn_rate(r).expect("validated at load");
         }
         g
+    }
+
+    /// `[guidance]` as given, else the defaults (every vehicle flies gvf).
+    pub fn guidance_spec(&self) -> GuidanceSpec {
+        self.file.guidance.clone().unwrap_or_default()
+    }
+
+    /// Whether the file has a `[guidance]` table: its report then compares the laws (the law,
+    /// whether it avoids, the cross-track error).
+    pub fn compares_laws(&self) -> bool {
+        self.file.guidance.is_some()
+    }
+
+    /// The wind the guidance assumes: `w` with `wind.known`, else 0, m/s.
+    pub fn wind_estimate(&self) -> Vec2<f64> {
+        if self.file.wind.known {
+            self.wind()
+        } else {
+            Vec2::zeros()
+        }
+    }
+
+    /// The path as the baselines fly it at time `t` (s), in `I` (where the target is then);
+    /// `None` unless a line or a circle.
+    pub fn track_at(&self, t: f64) -> Option<Track<f64>> {
+        let f = self.target.state_at(t);
+        let rot = f.rotation();
+        Some(match self.path.track(self.file.path.direction)? {
+            Track::Line { point, tangent } => Track::Line {
+                point: f.to_world(&point),
+                tangent: rot.apply(&tangent),
+            },
+            Track::Orbit {
+                center,
+                radius,
+                direction,
+            } => Track::Orbit {
+                center: f.to_world(&center),
+                radius,
+                direction,
+            },
+        })
+    }
+
+    /// The cross-track error at `eta` (m, `I`) at time `t`: exact and signed on a line (left of
+    /// the direction of travel positive) and a circle (outside positive), else the first-order
+    /// `φ / ‖∇φ‖` (signed as `φ`).
+    pub fn cross_track(&self, t: f64, eta: &Vec2<f64>) -> f64 {
+        if let Some(track) = self.track_at(t) {
+            return track.cross_track(eta);
+        }
+        let e = self.path.eval(&self.target.state_at(t).to_frame(eta));
+        e.value / e.gradient.norm()
     }
 
     /// The true dynamics of vehicle `i`.
@@ -680,6 +813,46 @@ impl Scenario {
             * 1.2;
         [-half, half, -half, half]
     }
+}
+
+/// Each vehicle's law, checked: every law table given is one a vehicle flies, and a baseline
+/// flies a line or a circle.
+fn check_laws(file: &ScenarioFile) -> Result<Vec<LawName>, ScenarioError> {
+    let spec = file.guidance.clone().unwrap_or_default();
+    spec.check()?;
+    let laws: Vec<LawName> = (file.vehicles.iter())
+        .map(|v| v.law.unwrap_or(spec.law))
+        .collect();
+    for (law, given) in spec.tables() {
+        let flown: Vec<&str> = laws.iter().map(|l| l.as_str()).collect();
+        ensure(
+            !given || laws.contains(&law),
+            format!("guidance.{}", law.as_str()),
+            format!(
+                "a table of law = \"{}\", which no vehicle flies (they fly {})",
+                law.as_str(),
+                flown.join(", ")
+            ),
+        )?;
+    }
+    let kind = file.path.kind;
+    for (i, (v, law)) in file.vehicles.iter().zip(&laws).enumerate() {
+        let key = if v.law.is_some() {
+            format!("vehicles[{i}].law")
+        } else {
+            "guidance.law".to_string()
+        };
+        ensure(
+            *law == LawName::Gvf || matches!(kind, PathKind::Line | PathKind::Circle),
+            key,
+            format!(
+                "law = \"{}\" flies a line or a circle, not path kind = \"{}\" (only \"gvf\" flies every kind)",
+                law.as_str(),
+                kind.name()
+            ),
+        )?;
+    }
+    Ok(laws)
 }
 
 /// The assumptions of the `hybrid` mode's no-entry guarantee (`docs/hybrid-avoidance.md`) that

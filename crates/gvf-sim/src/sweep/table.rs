@@ -176,6 +176,13 @@ const VEHICLE: &[(&str, Get<VehicleReport>)] = &[
     ("singular_steps", |r| n(r.metrics.singular_steps as i64)),
     ("infeasible_steps", |r| n(r.metrics.infeasible_steps as i64)),
     ("switches", |r| n(r.metrics.switch_times_s.len() as i64)),
+    ("law", |r| Cell::Str(r.comparison.law.as_str().to_string())),
+    ("cross_track_rms_m", |r| {
+        Cell::Float(r.comparison.cross_track_rms_m)
+    }),
+    ("cross_track_max_m", |r| {
+        Cell::Float(r.comparison.cross_track_max_m)
+    }),
 ];
 
 /// An obstacle's cell from its metrics and whether the start was avoidable for it.

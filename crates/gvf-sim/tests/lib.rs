@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use gvf_sim::{RunResult, Scenario, run};
 
+mod baselines;
 mod contour;
 mod fuzz;
 mod hostile;
@@ -286,4 +287,19 @@ fn unknown_wind_fails_o1_known_wind_converges() {
     assert!(!u.objectives.o1);
     assert!(u.metrics.convergence_time_s.is_none());
     assert!(k.objectives.o1 && k.metrics.final_distance_m < 1e-6);
+}
+
+/// The rows of `sweep` run on a pool of `threads`.
+fn sweep_rows(sweep: &gvf_sim::Sweep, threads: usize) -> Vec<gvf_sim::sweep::Row> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    let mut out = Vec::new();
+    let complete = pool
+        .install(|| sweep.run_range(0..sweep.len(), None, &|| {}, |r| out.extend(r)))
+        .unwrap();
+    assert!(complete);
+    out.sort_by_key(|r| r.index);
+    out
 }

@@ -449,7 +449,7 @@ fn comparison_sweep_tables_do_not_depend_on_threads() {
     let s = Sweep::from_toml(&text.replace("duration = 450.0", "duration = 60.0")).unwrap();
     let one = super::sweep_rows(&s, 1);
     let two = super::sweep_rows(&s, 2);
-    assert_eq!(one.len(), s.len());
+    assert_eq!(one.len() as u64, s.len());
     let laws: std::collections::BTreeSet<&str> = one
         .iter()
         .map(|r| r.report.comparison.law.as_str())

@@ -135,8 +135,24 @@ fn wanted_fields(fields: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<&'static str
         .collect()
 }
 
+/// An error unless vehicle `i` of `s` flies gvf's law (`what` serves no other).
+pub(crate) fn gvf_law_only(s: &Scenario, i: usize, what: &str) -> PyResult<()> {
+    let law = s.vehicles()[i].law;
+    if law == gvf_sim::law::LawName::Gvf {
+        return Ok(());
+    }
+    Err(crate::errors::value_error(
+        &format!("vehicles[{i}].law"),
+        format!(
+            "{what} serves law = \"gvf\" only; this vehicle flies {:?} (Scenario.run() flies every law)",
+            law.as_str()
+        ),
+    ))
+}
+
 impl PyGuidance {
     pub(crate) fn from_scenario(py: Python<'_>, s: &Arc<Scenario>, i: usize) -> PyResult<Self> {
+        gvf_law_only(s, i, "gvf.Guidance")?;
         let g = s.guidance(i);
         let (path, obstacles) = (s.path().clone(), g.obstacles().to_vec());
         let law = Guidance::new(

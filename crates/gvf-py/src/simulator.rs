@@ -82,6 +82,7 @@ impl PySimulator {
         let s = crate::errors::instance::<PyScenario>(scenario, "scenario", "a gvf.Scenario")?;
         let whole = s.get().arc();
         let i = vehicle.map_or(Ok(0), |v| vehicle_index(&whole, v))?;
+        crate::guidance::gvf_law_only(&whole, i, "gvf.Simulator")?;
         let port = |p| {
             u16::try_from(crate::errors::int(p, "live")?)
                 .map_err(|_| value_error("live", "must be a TCP port, 0 to 65535"))

@@ -31,7 +31,7 @@ from ._gvf import (
     VehicleResult,
     __version__,
 )
-from ._plot import plot
+from ._plot import plot, plot_comparison
 from .sweep import Sweep, SweepResult
 
 __all__ = [
@@ -58,4 +58,5 @@ __all__ = [
     "VehicleResult",
     "__version__",
     "plot",
+    "plot_comparison",
 ]

@@ -108,3 +108,26 @@ def plot(result: Any, ax: Any = None, instants: Optional[Sequence[float]] = None
     top.set_title(model["subtitle"], fontsize=9, wrap=True)
     fig.tight_layout()
     return fig
+
+
+#: Every law a scenario can choose (``[guidance] law``).
+LAWS = ("gvf", "l1", "npfg", "nelson", "carrot")
+
+
+def plot_comparison(scenario: Any, laws: Sequence[str] = LAWS, vehicle: int = 0, ax: Any = None) -> Any:
+    """Each law's trajectory from the same start on one figure (as ``gvf-cli run --plot`` draws
+    a scenario with one vehicle per law).
+
+    ``scenario`` is a ``gvf.Scenario``; its vehicle ``vehicle`` is flown once per law of
+    ``laws``, each copy named and flown by its law (its ``[guidance]`` tables kept). Returns
+    ``(result, figure_or_ax)``: the run of the comparison scenario and what :func:`plot` returns.
+    """
+    from . import Scenario
+
+    d = scenario.to_dict()
+    base = d["vehicles"][vehicle]
+    d["vehicles"] = [{**base, "name": law, "law": law} for law in laws]
+    d.setdefault("guidance", {})
+    d["guidance"].setdefault("law", "gvf")
+    result = Scenario.from_dict(d).run()
+    return result, plot(result, ax=ax)

@@ -358,7 +358,11 @@ fn l1_converges_to_a_line_with_small_overshoot() {
     let overshoot = -y.iter().copied().fold(f64::INFINITY, f64::min);
     println!("L1 overshoot {overshoot:.3} m of 200 m");
     assert!(overshoot < 0.05 * 200.0, "overshoot {overshoot} m");
-    assert!(y.last().unwrap().abs() < 0.1, "ends {} m off", y.last().unwrap());
+    assert!(
+        y.last().unwrap().abs() < 0.1,
+        "ends {} m off",
+        y.last().unwrap()
+    );
     assert!(r.report.vehicles[0].metrics.convergence_time_s.is_some());
 }
 
@@ -367,8 +371,7 @@ fn l1_converges_to_a_line_with_small_overshoot() {
 #[test]
 fn npfg_drifts_least_in_excess_wind_and_l1_faster() {
     let (u, w) = (15.0, 18.0);
-    let vehicles =
-        vehicle("npfg", "npfg", 0.0, -FRAC_PI_2) + &vehicle("l1", "l1", 0.0, -FRAC_PI_2);
+    let vehicles = vehicle("npfg", "npfg", 0.0, -FRAC_PI_2) + &vehicle("l1", "l1", 0.0, -FRAC_PI_2);
     let r = run(&line_scenario(w, 200.0, &vehicles, ""));
     let drift = |i: usize| {
         let s = &r.vehicles[i].samples;
@@ -404,7 +407,11 @@ fn law_keys_are_validated_with_the_key_named() {
         (base(line, "[guidance]\nlaw = \"pid\"", ""), "guidance.law"),
         (base(line, "", "law = \"pure_pursuit\""), "vehicles[0].law"),
         (
-            base(line, "[guidance]\nlaw = \"npfg\"\n[guidance.l1]\nperiod = 15.0", ""),
+            base(
+                line,
+                "[guidance]\nlaw = \"npfg\"\n[guidance.l1]\nperiod = 15.0",
+                "",
+            ),
             "guidance.l1",
         ),
         (
@@ -416,10 +423,17 @@ fn law_keys_are_validated_with_the_key_named() {
             "guidance.l1.roll_time_constant",
         ),
         (
-            base(line, "[guidance]\nlaw = \"l1\"\n[guidance.l1]\nperiod = -1.0", ""),
+            base(
+                line,
+                "[guidance]\nlaw = \"l1\"\n[guidance.l1]\nperiod = -1.0",
+                "",
+            ),
             "guidance.l1.period",
         ),
-        (base(ellipse, "[guidance]\nlaw = \"carrot\"", ""), "guidance.law"),
+        (
+            base(ellipse, "[guidance]\nlaw = \"carrot\"", ""),
+            "guidance.law",
+        ),
         (
             base(
                 "kind = \"sinusoid\"\namplitude = 1.0\nwavelength = 10.0",

@@ -1,16 +1,17 @@
-//! The law a vehicle flies, behind the one interface the runner calls: gvf's moving-path
-//! guidance or a baseline ([`gvf_core::baseline`]). A law is evaluated at the start of every
-//! step (where it updates its own state: gvf's circulation latches, L1's integrator), its rate
-//! at every stage of the step's RK4 (continuous feedback, the state held), and once more at
-//! the end for the report.
+//! The law a vehicle flies, behind the runner's one interface ([`TurnRateLaw`]): gvf's
+//! moving-path guidance or a baseline ([`gvf_core::baseline`]). A law updates its own state at
+//! a step boundary or a loop tick (gvf's circulation latches, L1's integrator), and its rate is
+//! evaluated at every stage of the step's RK4 (the continuous loop) or held between ticks, for
+//! every vehicle model alike.
+
+use std::cell::Cell;
+use std::rc::Rc;
 
 use gvf_core::baseline::{Carrot, L1, Nelson, Npfg, Sensed, Track};
-use gvf_core::{
-    Evaluation, Flags, Guidance, Latch, LevelSet, Obstacle, ObstacleEval, Vec2, VehicleState,
-};
+use gvf_core::{Evaluation, Flags, Latch, LevelSet, ObstacleEval, Vec2, VehicleState};
 use serde::{Deserialize, Serialize};
 
-use crate::SimPath;
+use crate::autopilot::{GvfLaw, TurnRateLaw};
 use crate::scenario::Scenario;
 
 /// `law = "gvf" | "l1" | "npfg" | "nelson" | "carrot"`.
@@ -52,58 +53,84 @@ impl LawName {
     }
 }
 
-/// A law as the runner drives it.
-pub trait Law {
-    /// At the start of a step at time `t` (s) in state `s`: updates the law's own state and
-    /// returns its evaluation (the command and what the log needs), `out` filled with the
-    /// obstacles' part.
-    fn start(
-        &mut self,
-        t: f64,
-        s: &VehicleState<f64>,
-        out: &mut [ObstacleEval<f64>],
-    ) -> Evaluation<f64>;
-    /// The commanded rate (after the turn-rate limit) at an RK4 stage, the law's state held.
-    fn rate(&self, t: f64, s: &VehicleState<f64>) -> f64;
-    /// The evaluation at the end of the run, for the report.
-    fn last(
-        &mut self,
-        t: f64,
-        s: &VehicleState<f64>,
-        out: &mut [ObstacleEval<f64>],
-    ) -> Evaluation<f64>;
+/// The law of one vehicle as the runner evaluates it ([`Scenario::law`]).
+#[derive(Clone, Debug)]
+pub enum VehicleLaw<'a> {
+    /// gvf's law.
+    Gvf(GvfLaw<'a>),
+    /// A baseline.
+    Baseline(Baseline<'a>),
 }
 
-/// gvf's guidance and its obstacles' latches.
-struct Gvf<'a> {
-    guidance: Guidance<f64, &'a SimPath, &'a [Obstacle<f64>]>,
-    latches: Vec<Latch>,
+impl VehicleLaw<'_> {
+    /// The evaluation at the end of the run, for the report (gvf's latches released or set
+    /// first, as at a step boundary).
+    pub fn last(
+        &self,
+        t: f64,
+        s: &VehicleState<f64>,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+    ) -> Evaluation<f64> {
+        match self {
+            Self::Gvf(g) => {
+                let guidance = g.guidance();
+                guidance.update_latches(t, s, latches);
+                guidance.evaluate(t, s, latches, out)
+            }
+            Self::Baseline(b) => b.evaluate(t, s, out),
+        }
+    }
 }
 
-impl Law for Gvf<'_> {
-    fn start(
-        &mut self,
+impl TurnRateLaw for VehicleLaw<'_> {
+    fn update_and_evaluate(
+        &self,
         t: f64,
-        s: &VehicleState<f64>,
+        state: &VehicleState<f64>,
+        latches: &mut [Latch],
+        out: &mut [ObstacleEval<f64>],
+    ) -> (bool, Evaluation<f64>) {
+        match self {
+            Self::Gvf(g) => g.update_and_evaluate(t, state, latches, out),
+            Self::Baseline(b) => {
+                b.tick(t, state);
+                (false, b.evaluate(t, state, out))
+            }
+        }
+    }
+    fn evaluate(
+        &self,
+        t: f64,
+        state: &VehicleState<f64>,
+        latches: &[Latch],
         out: &mut [ObstacleEval<f64>],
     ) -> Evaluation<f64> {
-        let (switched, mut ev) = self
-            .guidance
-            .update_and_evaluate(t, s, &mut self.latches, out);
-        ev.flags.switched = switched;
-        ev
+        match self {
+            Self::Gvf(g) => g.evaluate(t, state, latches, out),
+            Self::Baseline(b) => b.evaluate(t, state, out),
+        }
     }
-    fn rate(&self, t: f64, s: &VehicleState<f64>) -> f64 {
-        self.guidance.rate(t, s, &self.latches)
+    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[Latch]) -> f64 {
+        match self {
+            Self::Gvf(g) => g.rate(t, state, latches),
+            Self::Baseline(b) => b.rate(t, state),
+        }
     }
-    fn last(
-        &mut self,
-        t: f64,
-        s: &VehicleState<f64>,
-        out: &mut [ObstacleEval<f64>],
-    ) -> Evaluation<f64> {
-        self.guidance.update_latches(t, s, &mut self.latches);
-        self.guidance.evaluate(t, s, &self.latches, out)
+    fn assumed_wind(&self) -> Vec2<f64> {
+        match self {
+            Self::Gvf(g) => g.assumed_wind(),
+            Self::Baseline(b) => b.assumed_wind,
+        }
+    }
+    fn with_wind(&self, wind: Vec2<f64>) -> Self {
+        match self {
+            Self::Gvf(g) => Self::Gvf(g.with_wind(wind)),
+            Self::Baseline(b) => Self::Baseline(Baseline {
+                assumed_wind: wind,
+                ..b.clone()
+            }),
+        }
     }
 }
 
@@ -117,16 +144,20 @@ enum Which {
 }
 
 /// A baseline flying the scenario's line or circle where the target is at each instant.
-struct Baseline<'a> {
+#[derive(Clone, Debug)]
+pub struct Baseline<'a> {
     which: Which,
     scenario: &'a Scenario,
     speed: f64,
+    /// The mean wind, m/s: the ground velocity the law senses is `u m(ψ) + w` (what GPS
+    /// measures of the state it sees, gusts aside).
     wind: Vec2<f64>,
-    wind_estimate: Vec2<f64>,
+    assumed_wind: Vec2<f64>,
     max_turn_rate: Option<f64>,
-    dt: f64,
-    /// L1's cross-track integrator, rad.
-    integral: f64,
+    /// Time between two ticks (the loop's period, else `dt`), s.
+    tick: f64,
+    /// L1's cross-track integrator, rad: shared by the copies a noisy wind estimate makes.
+    integral: Rc<Cell<f64>>,
 }
 
 impl Baseline<'_> {
@@ -136,14 +167,14 @@ impl Baseline<'_> {
             s.heading,
             self.speed,
             self.wind,
-            self.wind_estimate,
+            self.assumed_wind,
         )
     }
 
     /// The unlimited rate and the bearing.
     fn command(&self, track: &Track<f64>, s: &Sensed<f64>) -> (f64, Vec2<f64>) {
         let c = match self.which {
-            Which::L1(l) => l.command(track, s, self.integral).command,
+            Which::L1(l) => l.command(track, s, self.integral.get()).command,
             Which::Npfg(n) => n.command(track, s),
             Which::Nelson(n) => n.command(track, s),
             Which::Carrot(c) => c.command(track, s),
@@ -158,6 +189,24 @@ impl Baseline<'_> {
         }
     }
 
+    /// A tick at `t` in state `s`: L1 integrates this tick's `η₁`, then flies it (ArduPilot's
+    /// order).
+    fn tick(&self, t: f64, s: &VehicleState<f64>) {
+        if let Which::L1(l) = self.which {
+            let track = self.scenario.track_at(t).expect("validated at load");
+            let c = l.command(&track, &self.sensed(s), self.integral.get());
+            self.integral
+                .set(l.integrate(self.integral.get(), &c, self.tick));
+        }
+    }
+
+    fn rate(&self, t: f64, s: &VehicleState<f64>) -> f64 {
+        let track = self.scenario.track_at(t).expect("validated at load");
+        self.limited(self.command(&track, &self.sensed(s)).0).0
+    }
+
+    /// The evaluation as the log and the metrics read it: the command, the path's `φ` at the
+    /// vehicle, the bearing as the desired field, each obstacle's region (no avoidance).
     fn evaluate(
         &self,
         t: f64,
@@ -197,59 +246,30 @@ impl Baseline<'_> {
     }
 }
 
-impl Law for Baseline<'_> {
-    fn start(
-        &mut self,
-        t: f64,
-        s: &VehicleState<f64>,
-        out: &mut [ObstacleEval<f64>],
-    ) -> Evaluation<f64> {
-        if let Which::L1(l) = self.which {
-            // ArduPilot's tick: this tick's η₁ is integrated, then flown.
-            let track = self.scenario.track_at(t).expect("validated at load");
-            let c = l.command(&track, &self.sensed(s), self.integral);
-            self.integral = l.integrate(self.integral, &c, self.dt);
-        }
-        self.evaluate(t, s, out)
-    }
-    fn rate(&self, t: f64, s: &VehicleState<f64>) -> f64 {
-        let track = self.scenario.track_at(t).expect("validated at load");
-        self.limited(self.command(&track, &self.sensed(s)).0).0
-    }
-    fn last(
-        &mut self,
-        t: f64,
-        s: &VehicleState<f64>,
-        out: &mut [ObstacleEval<f64>],
-    ) -> Evaluation<f64> {
-        self.evaluate(t, s, out)
-    }
-}
-
 /// The law of vehicle `i` of `scenario` (validated at load, so this cannot fail).
-pub fn for_vehicle(scenario: &Scenario, i: usize) -> Box<dyn Law + Send + '_> {
+pub fn for_vehicle(scenario: &Scenario, i: usize) -> VehicleLaw<'_> {
     let v = &scenario.vehicles()[i];
     let spec = scenario.guidance_spec();
     let which = match v.law {
         LawName::Gvf => {
-            return Box::new(Gvf {
-                guidance: scenario.guidance(i),
-                latches: vec![Latch::Free; scenario.obstacles().len()],
-            });
+            return VehicleLaw::Gvf(GvfLaw::new(scenario, i, scenario.assumed_wind()));
         }
         LawName::L1 => Which::L1(spec.l1.unwrap_or_default()),
         LawName::Npfg => Which::Npfg(spec.npfg.unwrap_or_default()),
         LawName::Nelson => Which::Nelson(spec.nelson.unwrap_or_default()),
         LawName::Carrot => Which::Carrot(spec.carrot.unwrap_or_default()),
     };
-    Box::new(Baseline {
+    let tick = v
+        .sampling
+        .map_or(scenario.dt(), |s| s.every as f64 * scenario.dt());
+    VehicleLaw::Baseline(Baseline {
         which,
         scenario,
         speed: v.speed,
         wind: scenario.wind(),
-        wind_estimate: scenario.wind_estimate(),
+        assumed_wind: scenario.assumed_wind(),
         max_turn_rate: v.max_turn_rate,
-        dt: scenario.dt(),
-        integral: 0.0,
+        tick,
+        integral: Rc::new(Cell::new(0.0)),
     })
 }

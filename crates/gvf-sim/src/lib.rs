@@ -4,6 +4,7 @@
 //! (TOML / JSON), validation with errors that name the key, the simulation runner, metrics and
 //! the paper's objectives, and Foxglove MCAP logs.
 
+pub mod autopilot;
 pub mod contour;
 pub mod draw;
 mod error;
@@ -15,6 +16,7 @@ pub mod live;
 pub mod log;
 pub mod metrics;
 pub mod path;
+pub mod plant;
 pub mod record;
 pub mod run;
 pub mod sample;
@@ -24,6 +26,6 @@ pub mod sweep;
 pub use error::ScenarioError;
 pub use path::SimPath;
 pub use run::{Report, RunOptions, RunResult, run, run_with};
-pub use sample::{ObstacleSample, Sample};
+pub use sample::{ObstacleSample, PlantSample, Sample};
 pub use scenario::{Scenario, ScenarioFile, Vehicle};
 pub use sweep::Sweep;

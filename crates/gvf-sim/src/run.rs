@@ -3,7 +3,7 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use gvf_core::ObstacleEval;
+use gvf_core::{Latch, ObstacleEval};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -129,12 +129,12 @@ fn run_vehicle(
     i: usize,
     options: RunOptions<'_>,
 ) -> Option<(VehicleRun, VehicleReport)> {
-    let mut law = crate::law::for_vehicle(scenario, i);
-    let vehicle = scenario.unicycle(i);
-    let dt = scenario.dt();
-    let mut out = vec![ObstacleEval::default(); scenario.obstacles().len()];
+    let law = scenario.law(i);
+    let mut vehicle = scenario.autopilot(i);
+    let n_obs = scenario.obstacles().len();
+    let mut latches = vec![Latch::Free; n_obs];
+    let mut out = vec![ObstacleEval::default(); n_obs];
     let mut rec = Recorder::new(scenario, i, options.signals);
-    let mut state = scenario.vehicles()[i].start;
     for k in 0..scenario.steps() {
         if k % CANCEL_EVERY == 0 && options.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return None;
@@ -144,19 +144,23 @@ fn run_vehicle(
             continue;
         }
         let t = rec.time();
-        let ev = law.start(t, &state, &mut out);
-        // The first stage's rate is the evaluation's (what `Unicycle::step` does for gvf).
-        let mut first = Some(ev.rate);
-        let next = vehicle.rk4_step(t, dt, &state, |tau, s| match first.take() {
-            Some(r) => r,
-            None => law.rate(tau, s),
-        });
-        if rec.step(scenario, &state, &ev, &out, &next) {
-            state = next;
+        let step = vehicle.step(&law, t, scenario.dt(), &mut latches, &mut out, None);
+        vehicle.record(&mut rec, t, &step.from, step.evaluation.rate, step.wind);
+        if !rec.step(
+            scenario,
+            &step.from.pose,
+            &step.evaluation,
+            &out,
+            &step.to.pose,
+        ) {
+            vehicle.set_state(step.from);
         }
     }
     let t_end = rec.time();
-    let ev = law.last(t_end, &state, &mut out);
+    let state = vehicle.state.pose;
+    let ev = law.last(t_end, &state, &mut latches, &mut out);
+    let wind = vehicle.true_wind();
+    vehicle.record(&mut rec, t_end, &vehicle.state, vehicle.command(), wind);
     Some(rec.finish(scenario, &state, &ev, &out))
 }
 
@@ -241,6 +245,24 @@ impl Report {
                     "  hybrid mode switches {} (first at {:.2} s)",
                     m.switch_times_s.len(),
                     m.switch_times_s[0]
+                );
+            }
+            if let Some(p) = &v.plant {
+                let bank = p
+                    .max_abs_bank
+                    .map_or_else(String::new, |b| format!("max |bank| {b:.3} rad, "));
+                let limit = if p.max_abs_bank.is_some() {
+                    "bank"
+                } else {
+                    "rudder"
+                };
+                let _ = writeln!(
+                    s,
+                    "  {}: {bank}max |yaw rate| {:.3} rad/s, at the {limit} limit {:.1}%, max gust {:.2} m/s",
+                    p.model,
+                    p.max_abs_yaw_rate,
+                    100.0 * p.limited_fraction,
+                    p.max_gust
                 );
             }
             let _ = writeln!(

@@ -479,3 +479,23 @@ fn comparison_sweep_tables_do_not_depend_on_threads() {
     };
     assert_eq!(csv(&one), csv(&two));
 }
+
+/// Every law flies a fixed-wing model behind a 20 Hz loop as it flies the unicycle: the
+/// vehicle model and the loop rate apply to any law (here each converges to the line).
+#[test]
+fn every_law_flies_the_fixed_wing_behind_a_digital_loop() {
+    let model = "model = \"fixed-wing\"\nguidance_rate = 20.0\n";
+    let vehicles: String = ["gvf", "l1", "npfg", "nelson"]
+        .iter()
+        .map(|law| vehicle(law, law, 150.0, 0.0) + model)
+        .collect();
+    let s = Scenario::from_toml(&format!(
+        "name = \"t\"\n[simulation]\nduration = 150.0\ndt = 0.01\n[path]\nkind = \"line\"\nangle = 0.0\ndirection = -1\n[gains]\nk_p1 = 0.02\n[metrics]\nconvergence_tolerance = 1.0\n[guidance]\n{vehicles}"
+    ))
+    .unwrap();
+    let r = run(&s);
+    for v in &r.report.vehicles {
+        assert!(v.objectives.o1, "{}: {:?}", v.name, v.metrics.final_distance_m);
+        assert_eq!(v.plant.as_ref().map(|p| p.model.as_str()), Some("fixed-wing"));
+    }
+}

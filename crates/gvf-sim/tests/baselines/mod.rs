@@ -472,7 +472,8 @@ fn comparison_sweep_tables_do_not_depend_on_threads() {
     let csv = |rows: &[gvf_sim::sweep::Row]| -> Vec<String> {
         rows.iter()
             .map(|r| {
-                let cells: Vec<String> = r.cells().iter().map(|c| c.to_csv()).collect();
+                let cells: Vec<String> =
+                    r.cells().iter().map(gvf_sim::sweep::Cell::to_csv).collect();
                 cells.join(",")
             })
             .collect()
@@ -495,7 +496,14 @@ fn every_law_flies_the_fixed_wing_behind_a_digital_loop() {
     .unwrap();
     let r = run(&s);
     for v in &r.report.vehicles {
-        assert!(v.objectives.o1, "{}: {:?}", v.name, v.metrics.final_distance_m);
-        assert_eq!(v.plant.as_ref().map(|p| p.model.as_str()), Some("fixed-wing"));
+        assert!(
+            v.objectives.o1,
+            "{}: {:?}",
+            v.name, v.metrics.final_distance_m
+        );
+        assert_eq!(
+            v.plant.as_ref().map(|p| p.model.as_str()),
+            Some("fixed-wing")
+        );
     }
 }

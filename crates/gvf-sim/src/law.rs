@@ -8,7 +8,7 @@ use std::cell::Cell;
 use std::rc::Rc;
 
 use gvf_core::baseline::{Carrot, L1, Nelson, Npfg, Sensed, Track};
-use gvf_core::{Evaluation, Flags, Latch, LevelSet, ObstacleEval, Vec2, VehicleState};
+use gvf_core::{Evaluation, Flags, LevelSet, ObstacleEval, ObstacleState, Vec2, VehicleState};
 use serde::{Deserialize, Serialize};
 
 use crate::autopilot::{GvfLaw, TurnRateLaw};
@@ -69,7 +69,7 @@ impl VehicleLaw<'_> {
         &self,
         t: f64,
         s: &VehicleState<f64>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> Evaluation<f64> {
         match self {
@@ -88,7 +88,7 @@ impl TurnRateLaw for VehicleLaw<'_> {
         &self,
         t: f64,
         state: &VehicleState<f64>,
-        latches: &mut [Latch],
+        latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> (bool, Evaluation<f64>) {
         match self {
@@ -103,7 +103,7 @@ impl TurnRateLaw for VehicleLaw<'_> {
         &self,
         t: f64,
         state: &VehicleState<f64>,
-        latches: &[Latch],
+        latches: &[ObstacleState],
         out: &mut [ObstacleEval<f64>],
     ) -> Evaluation<f64> {
         match self {
@@ -111,7 +111,7 @@ impl TurnRateLaw for VehicleLaw<'_> {
             Self::Baseline(b) => b.evaluate(t, state, out),
         }
     }
-    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[Latch]) -> f64 {
+    fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[ObstacleState]) -> f64 {
         match self {
             Self::Gvf(g) => g.rate(t, state, latches),
             Self::Baseline(b) => b.rate(t, state),

@@ -7,7 +7,7 @@
 pub mod autopilot;
 pub mod contour;
 pub mod draw;
-mod error;
+pub mod error;
 mod exact;
 pub mod figure;
 pub mod law;

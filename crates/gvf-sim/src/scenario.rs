@@ -12,11 +12,10 @@ use gvf_core::{
 use serde::{Deserialize, Serialize};
 
 use crate::autopilot::{Autopilot, Dryden, Noise, Sampling, generator};
-pub use crate::error::{MAX_MAGNITUDE, deserialize_named};
-use crate::error::{ScenarioError, dotted, ensure, finite, one_line, positive};
+use crate::error::{ScenarioError, deserialize_named, dotted, ensure, finite, one_line, positive};
 use crate::exact;
-pub use crate::law::LawName;
-pub use crate::path::{PathKind, PathSpec, SimPath};
+use crate::law::LawName;
+use crate::path::{PathKind, PathSpec, SimPath};
 use crate::plant::{Plant, PlantState};
 use gvf_core::baseline::{Carrot, L1, Nelson, Npfg, Track};
 

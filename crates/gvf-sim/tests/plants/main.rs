@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use gvf_core::{Latch, ObstacleEval, Vec2, VehicleState};
+use gvf_core::{ObstacleEval, ObstacleState, Vec2, VehicleState};
 use gvf_sim::autopilot::{Dryden, TurnRateLaw, generator};
 use gvf_sim::plant::{GRAVITY, Plant, PlantState};
 use gvf_sim::{Scenario, run};
@@ -146,7 +146,7 @@ speed = 15.0
 fn steps(s: &Scenario) -> Vec<(f64, VehicleState<f64>)> {
     let law = s.law(0);
     let mut ap = s.autopilot(0);
-    let mut latches: Vec<Latch> = vec![];
+    let mut latches: Vec<ObstacleState> = vec![];
     let mut out: Vec<ObstacleEval<f64>> = vec![];
     (0..s.steps())
         .map(|k| {

@@ -450,7 +450,35 @@ fn law_keys_are_validated_with_the_key_named() {
     }
     // gvf flies every kind; a law's table is accepted where a vehicle flies the law.
     Scenario::from_toml(&base(ellipse, "[guidance]\nlaw = \"gvf\"", "")).unwrap();
-    Scenario::from_toml(&base(line, "[guidance.l1]\nperiod = 15.0", "law = \"l1\"")).unwrap();
+    let s =
+        Scenario::from_toml(&base(line, "[guidance.l1]\nperiod = 15.0", "law = \"l1\"")).unwrap();
+    // A vehicle alone keeps its own law's table only.
+    let two = s.spec().vehicles[0].clone();
+    let mut file = s.spec().clone();
+    file.vehicles.push(gvf_sim::scenario::VehicleSpec {
+        name: "w".into(),
+        law: Some(gvf_sim::law::LawName::Npfg),
+        ..two
+    });
+    let s = Scenario::from_spec(file).unwrap();
+    assert!(
+        s.single_vehicle(1)
+            .spec()
+            .guidance
+            .as_ref()
+            .unwrap()
+            .l1
+            .is_none()
+    );
+    assert!(
+        s.single_vehicle(0)
+            .spec()
+            .guidance
+            .as_ref()
+            .unwrap()
+            .l1
+            .is_some()
+    );
 }
 
 /// The comparison sweep's table is the same on 1 and 2 threads, and every law is in it.

@@ -222,6 +222,24 @@ impl Recorder {
             self.steps += 1;
             return finite;
         }
+        if self.keep && self.held.is_none() {
+            // Stopped before any sample was kept: the log repeats the start state (its command
+            // zero), so that every vehicle has a sample at every log time.
+            let zero = Evaluation {
+                rate: 0.0,
+                rate_unlimited: 0.0,
+                r_pd: 0.0,
+                r_od: 0.0,
+                w_p: 1.0,
+                phi: 0.0,
+                grad_norm: 0.0,
+                m_pd: gvf_core::Vec2::zeros(),
+                m_pr: gvf_core::Vec2::zeros(),
+                ..*ev
+            };
+            let free = vec![ObstacleEval::default(); out.len()];
+            self.held = Some(Sample::new(t, s, &zero, &free, scenario));
+        }
         self.hold();
         false
     }

@@ -11,6 +11,7 @@ pub mod error;
 mod exact;
 pub mod figure;
 pub mod lag;
+pub mod law;
 #[cfg(feature = "live")]
 pub mod live;
 pub mod log;

@@ -157,9 +157,7 @@ fn run_vehicle(
     }
     let t_end = rec.time();
     let state = vehicle.state.pose;
-    let guidance = law.guidance();
-    guidance.update_latches(t_end, &state, &mut latches);
-    let ev = guidance.evaluate(t_end, &state, &latches, &mut out);
+    let ev = law.last(t_end, &state, &mut latches, &mut out);
     let wind = vehicle.true_wind();
     vehicle.record(&mut rec, t_end, &vehicle.state, vehicle.command(), wind);
     Some(rec.finish(scenario, &state, &ev, &out))
@@ -204,6 +202,22 @@ impl Report {
                 m.max_abs_phi_after_convergence
                     .map_or_else(|| "-".to_string(), |x| format!("{x:.3e}"))
             );
+            let c = &v.comparison;
+            if c.shown {
+                let opt = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |x| format!("{x:.3}"));
+                let _ = writeln!(
+                    s,
+                    "  law {}{}, cross-track after convergence: RMS {} m, max {} m",
+                    c.law.as_str(),
+                    if c.avoids_obstacles || m.obstacles.is_empty() {
+                        ""
+                    } else {
+                        " (no avoidance: flies through obstacles, their entries counted)"
+                    },
+                    opt(c.cross_track_rms_m),
+                    opt(c.cross_track_max_m)
+                );
+            }
             for o in &m.obstacles {
                 let _ = writeln!(
                     s,

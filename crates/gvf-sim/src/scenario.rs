@@ -6,16 +6,19 @@ use std::path::Path;
 
 use gvf_core::guidance::outpaced_by;
 use gvf_core::{
-    Blend, Circulation, Gains, Guidance, Lag, Obstacle, TargetMotion, Unicycle, Vec2, VehicleState,
+    Blend, Circulation, Gains, Guidance, Lag, LevelSet, Obstacle, TargetMotion, Unicycle, Vec2,
+    VehicleState,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::autopilot::{Autopilot, Dryden, GvfLaw, Noise, Sampling, generator};
+use crate::autopilot::{Autopilot, Dryden, Noise, Sampling, generator};
 use crate::error::{ScenarioError, deserialize_named, dotted, ensure, finite, one_line, positive};
 use crate::exact;
 use crate::lag::lag_of;
+use crate::law::LawName;
 use crate::path::{PathKind, PathSpec, SimPath};
 use crate::plant::{Plant, PlantState};
+use gvf_core::baseline::{Carrot, L1, Nelson, Npfg, Track};
 
 /// Most work one run may take, in vehicle-steps weighted by the obstacles each step evaluates:
 /// `vehicles × steps × (1 + obstacles)`. About 0.1–0.2 µs each, so 10⁹ is a few minutes on one
@@ -75,6 +78,88 @@ pub struct ScenarioFile {
     /// Metric settings.
     #[serde(default)]
     pub metrics: MetricsSpec,
+    /// Which law the vehicles fly and the baselines' parameters (gvf's by default; given, the
+    /// report also compares the laws).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub guidance: Option<GuidanceSpec>,
+}
+
+/// `[guidance]`: the law and each baseline's parameters in its own table.
+#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GuidanceSpec {
+    /// The law of every vehicle without its own `law` (default `"gvf"`).
+    #[serde(default)]
+    pub law: LawName,
+    /// `[guidance.l1]`: `period`, `damping`, `xtrack_i`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub l1: Option<L1<f64>>,
+    /// `[guidance.npfg]`: `period`, `damping`, `roll_time_constant`, ...
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub npfg: Option<Npfg<f64>>,
+    /// `[guidance.nelson]`: `chi_inf`, `k_line`, `k_orbit`, `kappa`, `epsilon`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nelson: Option<Nelson<f64>>,
+    /// `[guidance.carrot]`: `lookahead`, `gain`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub carrot: Option<Carrot<f64>>,
+}
+
+impl GuidanceSpec {
+    /// The law tables given, with their law.
+    fn tables(&self) -> [(LawName, bool); 4] {
+        [
+            (LawName::L1, self.l1.is_some()),
+            (LawName::Npfg, self.npfg.is_some()),
+            (LawName::Nelson, self.nelson.is_some()),
+            (LawName::Carrot, self.carrot.is_some()),
+        ]
+    }
+
+    /// Drops every law table but `law`'s.
+    fn keep_only(&mut self, law: LawName) {
+        let keep = |l: LawName| l == law;
+        if !keep(LawName::L1) {
+            self.l1 = None;
+        }
+        if !keep(LawName::Npfg) {
+            self.npfg = None;
+        }
+        if !keep(LawName::Nelson) {
+            self.nelson = None;
+        }
+        if !keep(LawName::Carrot) {
+            self.carrot = None;
+        }
+    }
+
+    /// Checks each table's numbers (the core's constructors), naming the key.
+    fn check(&self) -> Result<(), ScenarioError> {
+        fn key(law: &'static str) -> impl Fn(gvf_core::GvfError) -> ScenarioError {
+            move |e| ScenarioError::core(&format!("guidance.{law}"), e)
+        }
+        if let Some(l) = self.l1 {
+            L1::new(l.period, l.damping, l.xtrack_i).map_err(key("l1"))?;
+        }
+        if let Some(n) = self.npfg {
+            Npfg::new(
+                n.period,
+                n.damping,
+                n.roll_time_constant,
+                n.airspeed_buffer,
+                n.period_safety_factor,
+            )
+            .map_err(key("npfg"))?;
+        }
+        if let Some(n) = self.nelson {
+            Nelson::new(n.chi_inf, n.k_line, n.k_orbit, n.kappa, n.epsilon)
+                .map_err(key("nelson"))?;
+        }
+        if let Some(c) = self.carrot {
+            Carrot::new(c.lookahead, c.gain).map_err(key("carrot"))?;
+        }
+        Ok(())
+    }
 }
 
 /// `[simulation]`.
@@ -199,6 +284,9 @@ pub struct VehicleSpec {
     /// Turn-rate limit `r_max`, rad/s (none by default; a unicycle's only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_turn_rate: Option<f64>,
+    /// Its own law (default: `guidance.law`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub law: Option<LawName>,
     /// The vehicle model: `"unicycle"` (default), `"fixed-wing"`, `"boat"`.
     #[serde(default, skip_serializing_if = "ModelSpec::is_unicycle")]
     pub model: ModelSpec,
@@ -344,6 +432,8 @@ pub struct Vehicle {
     /// The law's turn-rate limit `r_max`, rad/s (a fixed-wing's `g tan φ_max / u`, a boat's
     /// `K δ_max`).
     pub max_turn_rate: Option<f64>,
+    /// The law it flies.
+    pub law: LawName,
     /// The model.
     pub plant: Plant,
     /// The digital loop, if any.
@@ -599,6 +689,7 @@ impl Scenario {
             "vehicles",
             "at least one [[vehicles]] entry is needed",
         )?;
+        let laws = check_laws(&file)?;
         let turbulence = turbulence_of(&file.wind)?;
         let mut loop_warnings = Vec::new();
         let mut vehicles = Vec::with_capacity(file.vehicles.len());
@@ -612,10 +703,25 @@ impl Scenario {
             if let Some(r) = v.max_turn_rate {
                 positive(&format!("{pre}.max_turn_rate"), r)?;
             }
+            let law = laws[i];
+            // The baselines fly in any wind (above the airspeed no law stays on the path).
+            let frames: Vec<_> = if law == LawName::Gvf {
+                std::iter::once(("the target".to_string(), target.velocity, "v_T"))
+                    .chain(
+                        obstacles
+                            .iter()
+                            .enumerate()
+                            .map(|(j, o)| (format!("obstacles[{j}]"), o.velocity(), "v_i")),
+                    )
+                    .collect()
+            } else {
+                Vec::new()
+            };
             let plant = plant_of(v, &pre)?;
             let (mut sampling, sampling_warning) = sampling_of(v, &pre, sim.dt, sim.duration)?;
             loop_warnings.extend(sampling_warning);
-            let lag_compensation = v.lag_compensation.unwrap_or(true);
+            // gvf's law compensates the lag; the baselines fly as their sources define them.
+            let lag_compensation = law == LawName::Gvf && v.lag_compensation.unwrap_or(true);
             if lag_compensation && sampling.is_none() && !lag_of(&plant, None, sim.dt).is_none() {
                 // The compensated law needs the measured turn rate, which the runner has at
                 // step boundaries: it ticks every step.
@@ -627,11 +733,6 @@ impl Scenario {
             }
             let lag = lag_of(&plant, sampling.as_ref(), sim.dt);
             // The path law (19) needs u > |w - v_T|, the avoidance law (24) u > |w - v_i|.
-            let frames = std::iter::once(("the target".to_string(), target.velocity, "v_T"));
-            let obstacle_frames = obstacles.iter().enumerate();
-            let frames = frames.chain(
-                obstacle_frames.map(|(j, o)| (format!("obstacles[{j}]"), o.velocity(), "v_i")),
-            );
             for (what, velocity, v) in frames {
                 if let Some(rel) = outpaced_by(u, &wind, &velocity) {
                     return Err(ScenarioError::new(
@@ -652,6 +753,7 @@ impl Scenario {
                 start,
                 speed: u,
                 max_turn_rate: v.max_turn_rate.or(plant.implied_max_turn_rate(u)),
+                law,
                 plant,
                 sampling,
                 lag,
@@ -716,6 +818,11 @@ impl Scenario {
     pub fn single_vehicle(&self, i: usize) -> Self {
         let mut file = self.file.clone();
         file.vehicles = vec![file.vehicles[i].clone()];
+        if let Some(g) = &mut file.guidance {
+            // Only its own law's table (another's would name a law no vehicle flies).
+            let law = file.vehicles[0].law.unwrap_or(g.law);
+            g.keep_only(law);
+        }
         let mut one = Self::from_spec(file).expect("one vehicle of a valid scenario is valid");
         one.stream = self.stream;
         one.first_vehicle = self.first_vehicle + i;
@@ -804,9 +911,9 @@ impl Scenario {
         self.guidance_assuming(i, self.assumed_wind())
     }
 
-    /// The law of vehicle `i` as the runner evaluates it.
-    pub fn law(&self, i: usize) -> GvfLaw<'_> {
-        GvfLaw::new(self, i, self.assumed_wind())
+    /// The law of vehicle `i` as the runner evaluates it: gvf's or a baseline.
+    pub fn law(&self, i: usize) -> crate::law::VehicleLaw<'_> {
+        crate::law::for_vehicle(self, i)
     }
 
     /// The same run drawing its noise and turbulence from stream `stream` of the seed (a
@@ -872,6 +979,50 @@ impl Scenario {
         g
     }
 
+    /// `[guidance]` as given, else the defaults (every vehicle flies gvf).
+    pub fn guidance_spec(&self) -> GuidanceSpec {
+        self.file.guidance.clone().unwrap_or_default()
+    }
+
+    /// Whether the file has a `[guidance]` table: its report then compares the laws (the law,
+    /// whether it avoids, the cross-track error).
+    pub fn compares_laws(&self) -> bool {
+        self.file.guidance.is_some()
+    }
+
+    /// The path as the baselines fly it at time `t` (s), in `I` (where the target is then);
+    /// `None` unless a line or a circle.
+    pub fn track_at(&self, t: f64) -> Option<Track<f64>> {
+        let f = self.target.state_at(t);
+        let rot = f.rotation();
+        Some(match self.path.track(self.file.path.direction)? {
+            Track::Line { point, tangent } => Track::Line {
+                point: f.to_world(&point),
+                tangent: rot.apply(&tangent),
+            },
+            Track::Orbit {
+                center,
+                radius,
+                direction,
+            } => Track::Orbit {
+                center: f.to_world(&center),
+                radius,
+                direction,
+            },
+        })
+    }
+
+    /// The cross-track error at `eta` (m, `I`) at time `t`: exact and signed on a line (left of
+    /// the direction of travel positive) and a circle (outside positive), else the first-order
+    /// `φ / ‖∇φ‖` (signed as `φ`).
+    pub fn cross_track(&self, t: f64, eta: &Vec2<f64>) -> f64 {
+        if let Some(track) = self.track_at(t) {
+            return track.cross_track(eta);
+        }
+        let e = self.path.eval(&self.target.state_at(t).to_frame(eta));
+        e.value / e.gradient.norm()
+    }
+
     /// The true dynamics of vehicle `i`.
     pub fn unicycle(&self, i: usize) -> Unicycle<f64> {
         Unicycle::new(self.vehicles[i].speed, self.wind()).expect("validated at load")
@@ -905,6 +1056,46 @@ impl Scenario {
             * 1.2;
         [-half, half, -half, half]
     }
+}
+
+/// Each vehicle's law, checked: every law table given is one a vehicle flies, and a baseline
+/// flies a line or a circle.
+fn check_laws(file: &ScenarioFile) -> Result<Vec<LawName>, ScenarioError> {
+    let spec = file.guidance.clone().unwrap_or_default();
+    spec.check()?;
+    let laws: Vec<LawName> = (file.vehicles.iter())
+        .map(|v| v.law.unwrap_or(spec.law))
+        .collect();
+    for (law, given) in spec.tables() {
+        let flown: Vec<&str> = laws.iter().map(|l| l.as_str()).collect();
+        ensure(
+            !given || laws.contains(&law),
+            format!("guidance.{}", law.as_str()),
+            format!(
+                "a table of law = \"{}\", which no vehicle flies (they fly {})",
+                law.as_str(),
+                flown.join(", ")
+            ),
+        )?;
+    }
+    let kind = file.path.kind;
+    for (i, (v, law)) in file.vehicles.iter().zip(&laws).enumerate() {
+        let key = if v.law.is_some() {
+            format!("vehicles[{i}].law")
+        } else {
+            "guidance.law".to_string()
+        };
+        ensure(
+            *law == LawName::Gvf || matches!(kind, PathKind::Line | PathKind::Circle),
+            key,
+            format!(
+                "law = \"{}\" flies a line or a circle, not path kind = \"{}\" (only \"gvf\" flies every kind)",
+                law.as_str(),
+                kind.name()
+            ),
+        )?;
+    }
+    Ok(laws)
 }
 
 /// Default bank time constant `τ_φ`, s (PX4 `NPFG_ROLL_TC`, ArduPilot `RLL2SRV_TCONST`).
@@ -1193,7 +1384,10 @@ fn lag_warnings(
         .map(|o| o.gains().map_or(gains.k_o2, |g| g.1))
         .fold(gains.k_p2, f64::max);
     let mut out = Vec::new();
-    for v in vehicles.iter().filter(|v| !v.lag.is_none()) {
+    for v in vehicles
+        .iter()
+        .filter(|v| v.law == LawName::Gvf && !v.lag.is_none())
+    {
         let lag = &v.lag;
         let delay = lag.lead_time() - lag.time_constant();
         if v.lag_compensation && k * delay > (-1.0f64).exp() {

@@ -1,0 +1,102 @@
+//! Checks of the file as written: magnitudes of every number, names.
+
+use super::{MAX_NAME_CHARS, ScenarioFile, TARGET, WORLD};
+use crate::error::{ScenarioError, dotted, ensure, finite};
+
+/// Checks every number under `key` of the file as a TOML value (its dotted key, tables in
+/// arrays indexed): the magnitude check that the core's own validation (finite, positive,
+/// ordered) does not make.
+pub(super) fn check_numbers(key: &str, v: &toml::Value) -> Result<(), ScenarioError> {
+    match v {
+        toml::Value::Float(x) => finite(key, *x).map(drop),
+        toml::Value::Table(t) => t
+            .iter()
+            .try_for_each(|(k, v)| check_numbers(&dotted(key, k), v)),
+        toml::Value::Array(a) => a.iter().enumerate().try_for_each(|(i, v)| match v {
+            toml::Value::Table(_) => check_numbers(&format!("{key}[{i}]"), v),
+            _ => check_numbers(key, v),
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// A name is a frame id, a topic and a report line: not blank, no control characters (a
+/// newline would forge a report line; an escape would reach the terminal), not too long.
+pub(super) fn check_name(key: &str, name: &str) -> Result<(), ScenarioError> {
+    ensure(!name.trim().is_empty(), key, "must not be empty or blank")?;
+    let quoted = || format!("{:?}", shortened(name));
+    ensure(
+        !name.chars().any(char::is_control),
+        key,
+        format!(
+            "{} contains a control character (a newline, a tab, an escape)",
+            quoted()
+        ),
+    )?;
+    ensure(
+        name.chars().count() <= MAX_NAME_CHARS,
+        key,
+        format!("{} is longer than {MAX_NAME_CHARS} characters", quoted()),
+    )
+}
+
+/// `x` for a message: plain when short, else in scientific notation (never 150 digits).
+pub(super) fn short(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+        format!("{}", (x * 1e6).round() / 1e6)
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
+/// The first 40 characters of `s`, `…` when cut.
+pub(super) fn shortened(s: &str) -> String {
+    let mut out: String = s.chars().take(40).collect();
+    if s.chars().nth(40).is_some() {
+        out.push('…');
+    }
+    out
+}
+
+/// Names must not collide with the log's frames: `world`, `target`, `obstacle/NAME` (the
+/// obstacles' frames) and each other. Returns the obstacles' names (`O1`, `O2`, ... by
+/// position when unnamed).
+pub(super) fn check_names(file: &ScenarioFile) -> Result<Vec<String>, ScenarioError> {
+    check_name("name", &file.name)?;
+    let names: Vec<String> = (file.obstacles.iter().enumerate())
+        .map(|(i, o)| o.name.clone().unwrap_or_else(|| format!("O{}", i + 1)))
+        .collect();
+    let mut obstacles = std::collections::BTreeMap::new();
+    for (i, name) in names.iter().enumerate() {
+        let key = format!("obstacles[{i}].name");
+        check_name(&key, name)?;
+        if let Some(j) = obstacles.insert(name, i) {
+            return Err(ScenarioError::new(
+                key,
+                format!(
+                    "{name:?} is also the name of obstacles[{j}] (unnamed obstacles are O1, O2, ... by position)"
+                ),
+            ));
+        }
+    }
+    let mut vehicles = std::collections::BTreeMap::new();
+    for (i, v) in file.vehicles.iter().enumerate() {
+        let key = format!("vehicles[{i}].name");
+        check_name(&key, &v.name)?;
+        let frame = v.name.as_str();
+        ensure(
+            ![WORLD, TARGET].contains(&frame) && !frame.starts_with("obstacle/"),
+            &key,
+            format!(
+                "{frame:?} is a frame of the log (world, target, obstacle/NAME); choose another name"
+            ),
+        )?;
+        if let Some(j) = vehicles.insert(frame, i) {
+            return Err(ScenarioError::new(
+                key,
+                format!("duplicate vehicle name {frame:?} (also vehicles[{j}])"),
+            ));
+        }
+    }
+    Ok(names)
+}

@@ -136,6 +136,41 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         })
     }
 
+    /// The same law avoiding `obstacles` instead (moving obstacles rebuilt at every loop tick:
+    /// the other vehicles of a team, each seen at its position and velocity of the tick).
+    ///
+    /// Unlike [`new`](Self::new) this does not refuse an obstacle as fast as the vehicle
+    /// (`u ≤ ‖w − v_i‖`, another vehicle of the same airspeed): the denominator
+    /// `u m_or · m` of (24) then vanishes where the relative velocity `m_or` does or is
+    /// perpendicular to the heading, and there [`avoidance_law`] holds `r_od` at 0 and flags the
+    /// evaluation singular. Fails on a `hybrid` obstacle in a build without the feature
+    /// `hybrid`, as `new` does.
+    pub fn with_obstacles<P: AsRef<[Obstacle<T>]>>(
+        self,
+        obstacles: P,
+    ) -> Result<Guidance<T, L, P>, GvfError> {
+        if !cfg!(feature = "hybrid")
+            && obstacles
+                .as_ref()
+                .iter()
+                .any(|o| o.circulation() == Circulation::Hybrid)
+        {
+            return Err(GvfError::Unsupported("circulation"));
+        }
+        Ok(Guidance {
+            path: self.path,
+            direction: self.direction,
+            target: self.target,
+            obstacles,
+            gains: self.gains,
+            blend: self.blend,
+            speed: self.speed,
+            wind: self.wind,
+            max_turn_rate: self.max_turn_rate,
+            eps: self.eps,
+        })
+    }
+
     /// The same law travelling the path in direction `s` (`+1`, the paper's, or `−1`).
     pub fn with_direction(mut self, s: i8) -> Result<Self, GvfError> {
         self.direction = match s {

@@ -91,6 +91,12 @@ impl PySimulator {
         let whole = s.get().arc();
         let i = vehicle.map_or(Ok(0), |v| vehicle_index(&whole, v))?;
         crate::guidance::gvf_law_only(&whole, i, "gvf.Simulator")?;
+        if whole.is_team() {
+            return Err(value_error(
+                "scenario",
+                "its vehicles see each other (a vehicle has a separation) and step together: run it with Scenario.run(); gvf.Simulator steps one vehicle alone",
+            ));
+        }
         let port = |p| {
             u16::try_from(crate::errors::int(p, "live")?)
                 .map_err(|_| value_error("live", "must be a TCP port, 0 to 65535"))

@@ -4,6 +4,7 @@
 //! [`Noise`]) and held, applied `latency` later. The plant ([`Plant`]) is integrated at `dt` in
 //! the true wind, the constant wind plus turbulence ([`Dryden`]).
 
+use std::borrow::Cow;
 use std::collections::VecDeque;
 
 use gvf_core::{
@@ -66,7 +67,9 @@ pub trait TurnRateLaw: Sized {
 pub struct GvfLaw<'a> {
     scenario: &'a Scenario,
     vehicle: usize,
-    guidance: Guidance<f64, &'a SimPath, &'a [Obstacle<f64>]>,
+    /// Its obstacles: the scenario's, borrowed, or those and the other vehicles a team member
+    /// sees ([`with_neighbours`](Self::with_neighbours)).
+    guidance: Guidance<f64, &'a SimPath, Cow<'a, [Obstacle<f64>]>>,
     /// The lag the law compensates ([`Lag::none`] when it does not).
     lag: Lag<f64>,
 }
@@ -78,7 +81,7 @@ impl<'a> GvfLaw<'a> {
         Self {
             scenario,
             vehicle,
-            guidance: scenario.guidance_assuming(vehicle, wind),
+            guidance: Self::borrowing(scenario, scenario.guidance_assuming(vehicle, wind)),
             lag: if v.lag_compensation {
                 v.lag
             } else {
@@ -87,8 +90,29 @@ impl<'a> GvfLaw<'a> {
         }
     }
     /// The core's law.
-    pub fn guidance(&self) -> &Guidance<f64, &'a SimPath, &'a [Obstacle<f64>]> {
+    pub fn guidance(&self) -> &Guidance<f64, &'a SimPath, Cow<'a, [Obstacle<f64>]>> {
         &self.guidance
+    }
+
+    fn borrowing(
+        scenario: &'a Scenario,
+        g: Guidance<f64, &'a SimPath, &'a [Obstacle<f64>]>,
+    ) -> Guidance<f64, &'a SimPath, Cow<'a, [Obstacle<f64>]>> {
+        (g.with_obstacles(Cow::Borrowed(scenario.obstacles()))).expect("validated at load")
+    }
+
+    /// The same law avoiding the scenario's obstacles and then `neighbours` (the other vehicles
+    /// as this one sees them; their indices in the law's obstacles follow the scenario's).
+    #[must_use]
+    pub fn with_neighbours(&self, neighbours: &[Obstacle<f64>]) -> Self {
+        let own = self.scenario.obstacles();
+        let obstacles: Vec<Obstacle<f64>> = own.iter().chain(neighbours).copied().collect();
+        Self {
+            guidance: (self.guidance.clone())
+                .with_obstacles(Cow::Owned(obstacles))
+                .expect("the scenario's circulations, validated at load"),
+            ..self.clone()
+        }
     }
 }
 
@@ -138,7 +162,12 @@ impl TurnRateLaw for GvfLaw<'_> {
         self.guidance.wind()
     }
     fn with_wind(&self, wind: Vec2<f64>) -> Self {
-        Self::new(self.scenario, self.vehicle, wind)
+        let law = Self::new(self.scenario, self.vehicle, wind);
+        let own = self.scenario.obstacles().len();
+        match self.guidance.obstacles().get(own..) {
+            Some(neighbours) if !neighbours.is_empty() => law.with_neighbours(neighbours),
+            _ => law,
+        }
     }
 }
 

@@ -23,6 +23,7 @@ pub mod run;
 pub mod sample;
 pub mod scenario;
 pub mod sweep;
+pub mod team;
 
 pub use error::ScenarioError;
 pub use path::SimPath;

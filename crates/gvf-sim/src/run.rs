@@ -9,6 +9,7 @@ use serde::Serialize;
 
 use crate::record::{Recorder, VehicleReport, VehicleRun};
 use crate::scenario::Scenario;
+use crate::team::{TeamReport, run_team};
 
 /// The target frame at the sample times.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -32,6 +33,9 @@ pub struct Report {
     pub vehicles: Vec<VehicleReport>,
     /// Validation warnings.
     pub warnings: Vec<String>,
+    /// The team's part: the distances between the vehicles (when one has a `separation`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub team: Option<TeamReport>,
 }
 
 impl Report {
@@ -74,16 +78,20 @@ impl Default for RunOptions<'_> {
 }
 
 /// Steps between two looks at [`RunOptions::cancel`].
-const CANCEL_EVERY: usize = 4096;
+pub(crate) const CANCEL_EVERY: usize = 4096;
 
 /// Runs every vehicle of `scenario` (in parallel on rayon's pool when there are several; the
-/// result does not depend on it).
+/// result does not depend on it); a team, in which a vehicle sees the others, steps them
+/// together ([`crate::team`]).
 pub fn run(scenario: &Scenario) -> RunResult {
     run_with(scenario, RunOptions::default()).expect("no cancel flag, so never cancelled")
 }
 
 /// [`run`] with options; `None` when cancelled.
 pub fn run_with(scenario: &Scenario, options: RunOptions<'_>) -> Option<RunResult> {
+    if scenario.is_team() {
+        return run_team(scenario, options);
+    }
     let n = scenario.vehicles().len();
     let vehicles: Vec<(VehicleRun, VehicleReport)> = if n == 1 {
         vec![run_vehicle(scenario, 0, options)?]
@@ -118,6 +126,7 @@ impl RunResult {
                 scenario: scenario.name().to_string(),
                 vehicles: reports,
                 warnings: scenario.warnings().to_vec(),
+                team: None,
             },
         }
     }
@@ -273,6 +282,27 @@ impl Report {
                 m.singular_steps,
                 m.infeasible_steps
             );
+        }
+        if let Some(team) = &self.team {
+            let _ = writeln!(
+                s,
+                "team: least distance {:.2} m, separations lost {}",
+                team.min_distance_m, team.separations_lost
+            );
+            for p in &team.pairs {
+                let _ = writeln!(
+                    s,
+                    "  {} - {}: least distance {:.2} m at {:.2} s{}",
+                    p.vehicles[0],
+                    p.vehicles[1],
+                    p.min_distance_m,
+                    p.min_distance_at_s,
+                    p.repulsive_radius_m.map_or_else(String::new, |r| format!(
+                        ", within {r:.2} m: {} entries",
+                        p.repulsive_entries
+                    ))
+                );
+            }
         }
         s
     }

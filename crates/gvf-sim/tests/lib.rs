@@ -13,6 +13,7 @@ mod hostile;
 mod hybrid;
 mod metrics;
 mod sweep;
+mod team;
 
 fn scenario_path(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

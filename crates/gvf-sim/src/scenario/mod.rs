@@ -41,6 +41,7 @@ pub const MAX_DURATION: f64 = 1e9;
 
 mod check;
 mod model;
+mod separation;
 mod spec;
 mod warnings;
 
@@ -52,6 +53,8 @@ pub use spec::{
     ObstacleSpec, ScenarioFile, SimulationSpec, TURBULENCE_LENGTH, TargetSpec, Turbulence,
     VehicleSpec, ViewSpec, WindSpec,
 };
+
+pub use separation::{Separation, SeparationSpec};
 
 use check::{check_names, check_numbers, short};
 use model::{check_laws, plant_of, sampling_of, turbulence_of};
@@ -80,6 +83,8 @@ pub struct Vehicle {
     pub lag: Lag<f64>,
     /// Whether the law compensates it ([`Guidance::evaluate_lagged`]).
     pub lag_compensation: bool,
+    /// The separation it keeps from the other vehicles, if it sees them.
+    pub separation: Option<Separation>,
 }
 
 /// A validated scenario, ready to run: its accessors are what everything downstream reads.
@@ -297,6 +302,9 @@ impl Scenario {
                 sampling,
                 lag,
                 lag_compensation,
+                separation: (v.separation.as_ref())
+                    .map(|sp| Separation::from_spec(sp, &pre, law, (g.k_o1, g.k_o2)))
+                    .transpose()?,
             });
         }
         if let Some(b) = file.view.bounds {
@@ -337,6 +345,7 @@ impl Scenario {
         warnings.extend(hybrid_warnings(&vehicles, &obstacles, wind, &names));
         warnings.extend(lag_warnings(&vehicles, &obstacles, &file.gains));
         warnings.extend(loop_warnings);
+        warnings.extend(separation::separation_warnings(&vehicles));
         Ok(Self {
             turbulence,
             stream: 0,
@@ -448,6 +457,12 @@ impl Scenario {
     /// The guidance law for vehicle `i` (validated at load, so this cannot fail).
     pub fn guidance(&self, i: usize) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
         self.guidance_assuming(i, self.assumed_wind())
+    }
+
+    /// Whether a vehicle sees the others (has a `separation`): the vehicles are then stepped
+    /// together ([`crate::team`]).
+    pub fn is_team(&self) -> bool {
+        self.vehicles.iter().any(|v| v.separation.is_some())
     }
 
     /// The law of vehicle `i` as the runner evaluates it: gvf's or a baseline.

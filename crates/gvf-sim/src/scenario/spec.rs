@@ -293,6 +293,10 @@ pub struct VehicleSpec {
     /// (`docs/real-vehicles.md`; default `true`; no effect on the ideal unicycle).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub lag_compensation: Option<bool>,
+    /// The other vehicles as moving obstacles of this one (`docs/cooperative.md`; default:
+    /// none, the vehicle does not see them).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub separation: Option<super::SeparationSpec>,
 }
 
 /// `vehicles[i].model`.

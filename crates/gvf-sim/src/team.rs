@@ -1,0 +1,213 @@
+//! A team: the vehicles of a scenario in which one sees the others (`vehicles[i].separation`),
+//! stepped together. At step `k` (time `t = k dt`) every vehicle first is seen where it is at
+//! `t`; then each steps from `t` to `t + dt`, a vehicle with a separation avoiding every other
+//! as a circular obstacle at the position and ground velocity seen at its own loop's last tick
+//! (every step without `guidance_rate`), moving on at that velocity (`docs/cooperative.md`);
+//! the others follow the scenario's obstacles in its law, in name order. No vehicle ever sees
+//! another's state after `t`, so the result does not depend on the order of the vehicles.
+
+use std::sync::atomic::Ordering;
+
+use gvf_core::math::heading_vector;
+use gvf_core::{Obstacle, ObstacleEval, ObstacleState, Vec2};
+use serde::Serialize;
+
+use crate::autopilot::Autopilot;
+use crate::law::VehicleLaw;
+use crate::record::Recorder;
+use crate::run::{CANCEL_EVERY, RunOptions, RunResult};
+use crate::scenario::Scenario;
+
+/// One pair of vehicles over a team run.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct PairReport {
+    /// The two vehicles' names, in scenario order.
+    pub vehicles: [String; 2],
+    /// The least distance between them over the run (at the steps' starts and the end), m.
+    pub min_distance_m: f64,
+    /// When it was reached, s.
+    pub min_distance_at_s: f64,
+    /// The distance they must keep: the larger `separation.repulsive_radius` of the two (none
+    /// when neither has a separation), m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub repulsive_radius_m: Option<f64>,
+    /// Entries into that distance (one if they start within it): separations lost.
+    pub repulsive_entries: usize,
+}
+
+/// The team's part of a run's report (scenarios in which a vehicle has a `separation`).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct TeamReport {
+    /// Every pair of vehicles, `(0, 1), (0, 2), …, (1, 2), …`.
+    pub pairs: Vec<PairReport>,
+    /// The least distance between any two vehicles, m.
+    pub min_distance_m: f64,
+    /// Entries into a pair's repulsive radius, all pairs together.
+    pub separations_lost: usize,
+}
+
+/// A pair's running record.
+struct Pair {
+    a: usize,
+    b: usize,
+    radius: Option<f64>,
+    min: f64,
+    at: f64,
+    inside: bool,
+    entries: usize,
+}
+
+impl Pair {
+    fn see(&mut self, t: f64, d: f64) {
+        if d < self.min {
+            self.min = d;
+            self.at = t;
+        }
+        let inside = self.radius.is_some_and(|r| d < r);
+        self.entries += usize::from(inside && !self.inside);
+        self.inside = inside;
+    }
+}
+
+/// Where a vehicle is and how fast it moves over the ground (`u m(ψ) + w`, the true wind with
+/// its gust), m and m/s.
+fn seen(pilot: &Autopilot, speed: f64) -> (Vec2<f64>, Vec2<f64>) {
+    let pose = pilot.state.pose;
+    (
+        pose.position,
+        heading_vector(pose.heading) * speed + pilot.true_wind(),
+    )
+}
+
+/// One vehicle of the team in the loop.
+struct Member<'a> {
+    law: VehicleLaw<'a>,
+    /// The law with the other vehicles as last seen (the law itself without a separation).
+    seeing: VehicleLaw<'a>,
+    pilot: Autopilot,
+    latches: Vec<ObstacleState>,
+    out: Vec<ObstacleEval<f64>>,
+    rec: Recorder,
+    /// Steps between two looks at the others.
+    every: usize,
+}
+
+/// Runs the team of `scenario` (every vehicle sequentially, stepped together).
+pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<RunResult> {
+    let vehicles = scenario.vehicles();
+    let n = vehicles.len();
+    let n_obs = scenario.obstacles().len();
+    let mut members: Vec<Member<'_>> = (0..n)
+        .map(|i| {
+            let v = &vehicles[i];
+            let law = scenario.law(i);
+            let slots = n_obs + if v.separation.is_some() { n - 1 } else { 0 };
+            Member {
+                seeing: law.clone(),
+                law,
+                pilot: scenario.autopilot(i),
+                latches: vec![ObstacleState::Free; slots],
+                out: vec![ObstacleEval::default(); slots],
+                rec: Recorder::new(scenario, i, options.signals),
+                every: v.sampling.map_or(1, |s| s.every),
+            }
+        })
+        .collect();
+    let mut pairs: Vec<Pair> = (0..n)
+        .flat_map(|a| (a + 1..n).map(move |b| (a, b)))
+        .map(|(a, b)| Pair {
+            a,
+            b,
+            radius: [&vehicles[a], &vehicles[b]]
+                .iter()
+                .filter_map(|v| v.separation.map(|s| s.repulsive_radius))
+                .reduce(f64::max),
+            min: f64::INFINITY,
+            at: 0.0,
+            inside: false,
+            entries: 0,
+        })
+        .collect();
+    // Every vehicle sees the others in name order: its law's sums over its obstacles then do not
+    // depend on the order of the scenario's vehicles, nor does its run.
+    let mut by_name: Vec<usize> = (0..n).collect();
+    by_name.sort_by(|&a, &b| vehicles[a].name.cmp(&vehicles[b].name));
+    let mut states = vec![(Vec2::zeros(), Vec2::zeros()); n];
+    let mut neighbours: Vec<Obstacle<f64>> = Vec::with_capacity(n);
+    let observe = |members: &[Member<'_>], states: &mut [(Vec2<f64>, Vec2<f64>)], pairs: &mut [Pair], t: f64| {
+        for (s, (m, v)) in states.iter_mut().zip(members.iter().zip(vehicles)) {
+            *s = seen(&m.pilot, v.speed);
+        }
+        for p in pairs.iter_mut() {
+            p.see(t, (states[p.a].0 - states[p.b].0).norm());
+        }
+    };
+    for k in 0..scenario.steps() {
+        if k % CANCEL_EVERY == 0 && options.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+            return None;
+        }
+        let t = k as f64 * scenario.dt();
+        observe(&members, &mut states, &mut pairs, t);
+        for (i, m) in members.iter_mut().enumerate() {
+            if m.rec.stopped().is_some() {
+                m.rec.hold();
+                continue;
+            }
+            if let (Some(sep), VehicleLaw::Gvf(g)) = (vehicles[i].separation, &m.law)
+                && k.is_multiple_of(m.every)
+            {
+                neighbours.clear();
+                neighbours.extend(
+                    (by_name.iter())
+                        .filter(|&&j| j != i)
+                        .filter_map(|&j| sep.obstacle(t, states[j].0, states[j].1)),
+                );
+                m.seeing = VehicleLaw::Gvf(g.with_neighbours(&neighbours));
+            }
+            let step = m
+                .pilot
+                .step(&m.seeing, t, scenario.dt(), &mut m.latches, &mut m.out, None);
+            m.pilot
+                .record(&mut m.rec, t, &step.from, step.recorded.rate, step.wind);
+            if !m.rec.step(
+                scenario,
+                &step.from.pose,
+                &step.recorded,
+                &m.out[..n_obs],
+                &step.to.pose,
+            ) {
+                m.pilot.set_state(step.from);
+            }
+        }
+    }
+    let t_end = scenario.steps() as f64 * scenario.dt();
+    observe(&members, &mut states, &mut pairs, t_end);
+    let runs = members
+        .into_iter()
+        .map(|mut m| {
+            let state = m.pilot.state.pose;
+            let ev = m.seeing.last(t_end, &state, &mut m.latches, &mut m.out);
+            let wind = m.pilot.true_wind();
+            let (pilot, rec) = (&m.pilot, &mut m.rec);
+            pilot.record(rec, t_end, &pilot.state, pilot.command(), wind);
+            m.rec.finish(scenario, &state, &ev, &m.out[..n_obs])
+        })
+        .collect();
+    let mut result = RunResult::new(scenario, runs);
+    let pairs: Vec<PairReport> = pairs
+        .into_iter()
+        .map(|p| PairReport {
+            vehicles: [vehicles[p.a].name.clone(), vehicles[p.b].name.clone()],
+            min_distance_m: p.min,
+            min_distance_at_s: p.at,
+            repulsive_radius_m: p.radius,
+            repulsive_entries: p.entries,
+        })
+        .collect();
+    result.report.team = Some(TeamReport {
+        min_distance_m: pairs.iter().map(|p| p.min_distance_m).fold(f64::INFINITY, f64::min),
+        separations_lost: pairs.iter().map(|p| p.repulsive_entries).sum(),
+        pairs,
+    });
+    Some(result)
+}

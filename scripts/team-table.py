@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""The separation table of docs/cooperative.md: teams of four from random starts.
+
+    scripts/team-table.py [RUNS]
+
+Each run puts four vehicles (unicycles at 1 m/s, turn-rate limit 0.6 rad/s) at random starts
+15 to 30 m from paper case 2's moving target (uniform bearing and heading, Python's `random`
+seeded with the run's index, so every run is the same every time) on the circle of
+`scenarios/team-case2-separation.toml`, and runs them twice with `gvf-cli run` (the binary
+$GVF_CLI names, else `cargo run --release -p gvf-cli`):
+
+- blind: a separation of 2 mm / 1 mm, which acts on nothing but makes the report measure every
+  pair's least distance;
+- seeing: `separation = { reactive_radius = 2.5, repulsive_radius = 1 }` (the scenario's).
+
+Prints one Markdown row per case: runs, runs in which a pair came within 1 m, separations lost
+(entries into 1 m, all runs), runs in which every vehicle converged (O1), the least distance
+over all runs. RUNS defaults to 40. Standard library only.
+"""
+
+import json
+import math
+import os
+import random
+import shlex
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+SCENARIO = os.path.join(ROOT, "scenarios", "team-case2-separation.toml")
+
+
+def cli():
+    if os.environ.get("GVF_CLI"):
+        return shlex.split(os.environ["GVF_CLI"])
+    return ["cargo", "run", "--quiet", "--release", "-p", "gvf-cli", "--"]
+
+
+def scenario(index, reactive, repulsive):
+    with open(SCENARIO, encoding="utf-8") as f:
+        text = f.read()
+    text = text[: text.index("[[vehicles]]")]
+    rng = random.Random(index)
+    for i in range(4):
+        bearing, distance = rng.uniform(0, 2 * math.pi), rng.uniform(15, 30)
+        x, y = distance * math.cos(bearing), distance * math.sin(bearing)
+        text += (
+            f'\n[[vehicles]]\nname = "uav{i + 1}"\nposition = [{x:.2f}, {y:.2f}]\n'
+            f"heading = {rng.uniform(-math.pi, math.pi):.3f}\nspeed = 1.0\n"
+            f"max_turn_rate = 0.6\n"
+            f"separation = {{ reactive_radius = {reactive}, repulsive_radius = {repulsive} }}\n"
+        )
+    return text
+
+
+def report(text, tmp):
+    path = os.path.join(tmp, "team.toml")
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text)
+    out = os.path.join(tmp, "team.json")
+    subprocess.run(
+        cli() + ["run", path, "-o", os.path.join(tmp, "team.mcap"), "--report", out, "-q"],
+        check=True,
+        cwd=ROOT,
+    )
+    with open(out, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def main():
+    runs = int(sys.argv[1]) if len(sys.argv) > 1 else 40
+    cases = {"blind": (0.002, 0.001), "seeing (2.5 m / 1 m)": (2.5, 1.0)}
+    print("| case | runs | runs within 1 m | separations lost | all converged | least distance (m) |")
+    print("|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, (reactive, repulsive) in cases.items():
+            within = lost = converged = 0
+            least = math.inf
+            for i in range(runs):
+                r = report(scenario(i, reactive, repulsive), tmp)
+                team = r["team"]
+                d = team["min_distance_m"]
+                within += d < 1.0
+                lost += sum(p["repulsive_entries"] for p in team["pairs"] if repulsive == 1.0)
+                converged += all(v["objectives"]["O1"] for v in r["vehicles"])
+                least = min(least, d)
+            shown_lost = str(lost) if repulsive == 1.0 else "-"
+            print(f"| {name} | {runs} | {within} | {shown_lost} | {converged} | {least:.3f} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -107,11 +107,13 @@ impl<'a> GvfLaw<'a> {
     pub fn with_neighbours(&self, neighbours: &[Obstacle<f64>]) -> Self {
         let own = self.scenario.obstacles();
         let obstacles: Vec<Obstacle<f64>> = own.iter().chain(neighbours).copied().collect();
+        let guidance = Guidance::clone(&self.guidance);
         Self {
-            guidance: (self.guidance.clone())
-                .with_obstacles(Cow::Owned(obstacles))
+            scenario: self.scenario,
+            vehicle: self.vehicle,
+            guidance: (guidance.with_obstacles(Cow::Owned(obstacles)))
                 .expect("the scenario's circulations, validated at load"),
-            ..self.clone()
+            lag: self.lag,
         }
     }
 }

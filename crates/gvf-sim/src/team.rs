@@ -134,7 +134,10 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
     by_name.sort_by(|&a, &b| vehicles[a].name.cmp(&vehicles[b].name));
     let mut states = vec![(Vec2::zeros(), Vec2::zeros()); n];
     let mut neighbours: Vec<Obstacle<f64>> = Vec::with_capacity(n);
-    let observe = |members: &[Member<'_>], states: &mut [(Vec2<f64>, Vec2<f64>)], pairs: &mut [Pair], t: f64| {
+    let observe = |members: &[Member<'_>],
+                   states: &mut [(Vec2<f64>, Vec2<f64>)],
+                   pairs: &mut [Pair],
+                   t: f64| {
         for (s, (m, v)) in states.iter_mut().zip(members.iter().zip(vehicles)) {
             *s = seen(&m.pilot, v.speed);
         }
@@ -164,9 +167,14 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
                 );
                 m.seeing = VehicleLaw::Gvf(g.with_neighbours(&neighbours));
             }
-            let step = m
-                .pilot
-                .step(&m.seeing, t, scenario.dt(), &mut m.latches, &mut m.out, None);
+            let step = m.pilot.step(
+                &m.seeing,
+                t,
+                scenario.dt(),
+                &mut m.latches,
+                &mut m.out,
+                None,
+            );
             m.pilot
                 .record(&mut m.rec, t, &step.from, step.recorded.rate, step.wind);
             if !m.rec.step(
@@ -205,7 +213,10 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
         })
         .collect();
     result.report.team = Some(TeamReport {
-        min_distance_m: pairs.iter().map(|p| p.min_distance_m).fold(f64::INFINITY, f64::min),
+        min_distance_m: pairs
+            .iter()
+            .map(|p| p.min_distance_m)
+            .fold(f64::INFINITY, f64::min),
         separations_lost: pairs.iter().map(|p| p.repulsive_entries).sum(),
         pairs,
     });

@@ -98,8 +98,10 @@ fn a_vehicle_without_separation_is_seen_but_does_not_see() {
     let r = run(&Scenario::from_toml(&one).unwrap());
     let team = r.report.team.unwrap();
     let north1 = "north1".to_string();
-    let (with, without): (Vec<_>, Vec<_>) =
-        team.pairs.iter().partition(|p| p.vehicles.contains(&north1));
+    let (with, without): (Vec<_>, Vec<_>) = team
+        .pairs
+        .iter()
+        .partition(|p| p.vehicles.contains(&north1));
     assert!(with.iter().all(|p| p.repulsive_radius_m == Some(2.0)));
     assert!(with.iter().all(|p| p.repulsive_entries == 0));
     assert!(without.iter().all(|p| p.repulsive_radius_m.is_none()));

@@ -17,11 +17,10 @@ use gvf_sim::{RunOptions, Scenario, run_with};
 fn scenarios() -> (Scenario, Vec<Scenario>) {
     let text = include_str!("../../../scenarios/team-case2-separation.toml")
         .replace("duration = 300.0", "duration = 60.0");
-    let blind: String = text
-        .lines()
+    let blind = (text.lines())
         .filter(|l| !l.starts_with("separation"))
-        .map(|l| format!("{l}\n"))
-        .collect();
+        .collect::<Vec<_>>()
+        .join("\n");
     let team = Scenario::from_toml(&text).unwrap();
     assert!(team.is_team());
     let blind = Scenario::from_toml(&blind).unwrap();

@@ -63,11 +63,10 @@ fn team_run_does_not_depend_on_the_vehicles_order() {
     let t = text("team-crossing");
     let head = &t[..t.find("[[vehicles]]").unwrap()];
     let blocks: Vec<&str> = t[head.len()..].split("[[vehicles]]").skip(1).collect();
-    let reversed: String = blocks
-        .iter()
-        .rev()
-        .map(|b| format!("[[vehicles]]{}\n\n", b.trim_end()))
-        .collect();
+    let reversed = (blocks.iter().rev())
+        .map(|b| format!("[[vehicles]]{}\n", b.trim_end()))
+        .collect::<Vec<_>>()
+        .join("\n");
     let a = run(&Scenario::from_toml(&t).unwrap());
     let b = run(&Scenario::from_toml(&format!("{head}{reversed}")).unwrap());
     let n = a.vehicles.len();
@@ -167,4 +166,26 @@ fn a_separation_without_turn_rate_limit_is_warned() {
     assert_eq!(s.warnings().len(), 1, "{:?}", s.warnings());
     assert!(s.warnings()[0].starts_with("vehicle north1: a separation without a turn-rate limit"));
     assert!(Scenario::from_toml(&t).unwrap().warnings().is_empty());
+}
+
+#[test]
+fn a_sampled_loop_sees_the_others_at_its_ticks_and_keeps_the_separation() {
+    // At 5 Hz each vehicle sees the others every 10 steps and holds what it saw (and its
+    // command) in between: the team still loses no separation, and flies otherwise than the
+    // continuous loop that sees them at every step.
+    let t = text("team-crossing");
+    let sampled = t.replace(
+        "max_turn_rate = 0.6\n",
+        "max_turn_rate = 0.6\nguidance_rate = 5.0\n",
+    );
+    let a = run(&Scenario::from_toml(&t).unwrap());
+    let b = run(&Scenario::from_toml(&sampled).unwrap());
+    let team = b.report.team.as_ref().unwrap();
+    println!(
+        "5 Hz: least distance {:.3} m, separations lost {}",
+        team.min_distance_m, team.separations_lost
+    );
+    assert_eq!(team.separations_lost, 0);
+    assert!(team.min_distance_m > 2.0);
+    assert_ne!(a.vehicles[0].samples, b.vehicles[0].samples);
 }

@@ -2,6 +2,7 @@
 """The separation table of docs/cooperative.md: teams of four from random starts.
 
     scripts/team-table.py [RUNS]
+    scripts/team-table.py --rates
 
 Each run puts four vehicles (unicycles at 1 m/s, turn-rate limit 0.6 rad/s) at random starts
 15 to 30 m from paper case 2's moving target (uniform bearing and heading, Python's `random`
@@ -15,7 +16,12 @@ $GVF_CLI names, else `cargo run --release -p gvf-cli`):
 
 Prints one Markdown row per case: runs, runs in which a pair came within 1 m, separations lost
 (entries into 1 m, all runs), runs in which every vehicle converged (O1), the least distance
-over all runs. RUNS defaults to 40. Standard library only.
+over all runs. RUNS defaults to 40.
+
+With `--rates`, runs `scenarios/team-crossing.toml` with every vehicle's loop at each
+`guidance_rate` (none, 50, 20, 10, 5 Hz; the line added after each `max_turn_rate`) and prints
+one row per rate: the steps between ticks, the least distance, the separations lost.
+Standard library only.
 """
 
 import json
@@ -68,7 +74,34 @@ def report(text, tmp):
         return json.load(f)
 
 
+def rates():
+    with open(os.path.join(ROOT, "scenarios", "team-crossing.toml"), encoding="utf-8") as f:
+        text = f.read()
+    dt = 0.02
+    print("| `guidance_rate` | ticks every | least distance | separations lost |")
+    print("|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        for hz in (None, 50.0, 20.0, 10.0, 5.0):
+            lines = "max_turn_rate = 0.6\n" + (f"guidance_rate = {hz}\n" if hz else "")
+            team = report(text.replace("max_turn_rate = 0.6\n", lines), tmp)["team"]
+            if hz:
+                every = max(1, math.floor(1 / (hz * dt) + 0.5))  # as Rust rounds, half away from 0
+                actual = 1 / (every * dt)
+                shown = f"{every} step{'s' if every > 1 else ''}"
+                if abs(actual - hz) > 1e-6 * hz:
+                    shown += f" ({actual:.1f} Hz)"
+                name = f"{hz:g} Hz"
+            else:
+                name, shown = "none (every RK4 stage)", ""
+            print(
+                f"| {name} | {shown} | {team['min_distance_m']:.2f} m | {team['separations_lost']} |"
+            )
+
+
 def main():
+    if sys.argv[1:] == ["--rates"]:
+        rates()
+        return
     runs = int(sys.argv[1]) if len(sys.argv) > 1 else 40
     cases = {"blind": (0.002, 0.001), "seeing (2.5 m / 1 m)": (2.5, 1.0)}
     print("| case | runs | runs within 1 m | separations lost | all converged | least distance (m) |")

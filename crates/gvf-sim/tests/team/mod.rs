@@ -169,23 +169,26 @@ fn a_separation_without_turn_rate_limit_is_warned() {
 }
 
 #[test]
-fn a_sampled_loop_sees_the_others_at_its_ticks_and_keeps_the_separation() {
-    // At 5 Hz each vehicle sees the others every 10 steps and holds what it saw (and its
-    // command) in between: the team still loses no separation, and flies otherwise than the
-    // continuous loop that sees them at every step.
+fn a_sampled_loop_sees_the_others_at_its_ticks() {
+    // At 50 Hz each vehicle sees the others every step and holds its command; at 5 Hz it sees
+    // them every 10 steps and holds both what it saw and its command for 0.2 s: the crossing
+    // keeps its separation at 50 Hz and loses it at 5 Hz (docs/cooperative.md, "Where it
+    // fails"), and neither flies as the continuous loop does.
     let t = text("team-crossing");
-    let sampled = t.replace(
-        "max_turn_rate = 0.6\n",
-        "max_turn_rate = 0.6\nguidance_rate = 5.0\n",
-    );
-    let a = run(&Scenario::from_toml(&t).unwrap());
-    let b = run(&Scenario::from_toml(&sampled).unwrap());
-    let team = b.report.team.as_ref().unwrap();
+    let at = |hz: &str| {
+        let lines = format!("max_turn_rate = 0.6\nguidance_rate = {hz}\n");
+        run(&Scenario::from_toml(&t.replace("max_turn_rate = 0.6\n", &lines)).unwrap())
+    };
+    let continuous = run(&Scenario::from_toml(&t).unwrap());
+    let (fast, slow) = (at("50.0"), at("5.0"));
+    let (f, s) = (fast.report.team.unwrap(), slow.report.team.unwrap());
     println!(
-        "5 Hz: least distance {:.3} m, separations lost {}",
-        team.min_distance_m, team.separations_lost
+        "50 Hz: least distance {:.3} m, lost {}; 5 Hz: {:.3} m, lost {}",
+        f.min_distance_m, f.separations_lost, s.min_distance_m, s.separations_lost
     );
-    assert_eq!(team.separations_lost, 0);
-    assert!(team.min_distance_m > 2.0);
-    assert_ne!(a.vehicles[0].samples, b.vehicles[0].samples);
+    assert_eq!(f.separations_lost, 0);
+    assert!(f.min_distance_m > 2.0);
+    assert!(s.separations_lost > 0);
+    assert_ne!(continuous.vehicles[0].samples, fast.vehicles[0].samples);
+    assert_ne!(fast.vehicles[0].samples, slow.vehicles[0].samples);
 }

@@ -31,6 +31,16 @@ pub enum GvfError {
     Unsupported(&'static str),
     /// The angle must not exceed `π/2` (Nelson's approach angle `χ_∞`).
     AboveRightAngle(&'static str),
+    /// A trefoil's lobe amplitude `r` must be below its mean radius `R`, so that the curve
+    /// never passes through its centre and stays regular (docs/parametric.md).
+    AmplitudeOrder,
+    /// The parametric curve is not regular (`f′ = 0` somewhere: two consecutive waypoints of a
+    /// spline coincide, or a curve stalls), or not finite; the law divides by `‖f′‖`.
+    NotRegular(&'static str),
+    /// The parameter must be below 1 (the parametric law's singular threshold `δ`).
+    NotBelowOne(&'static str),
+    /// More entries than the fixed capacity of the type, or fewer than it needs.
+    Capacity(&'static str),
 }
 
 impl GvfError {
@@ -41,7 +51,11 @@ impl GvfError {
             | Self::NotPositive(p)
             | Self::Negative(p)
             | Self::Unsupported(p)
-            | Self::AboveRightAngle(p) => p,
+            | Self::AboveRightAngle(p)
+            | Self::NotRegular(p)
+            | Self::Capacity(p)
+            | Self::NotBelowOne(p) => p,
+            Self::AmplitudeOrder => "amplitude",
             Self::RadiiOrder => "repulsive_radius",
             Self::SlowerThanTarget | Self::SlowerThanObstacle => "speed",
             Self::Direction => "direction",
@@ -64,6 +78,12 @@ impl GvfError {
             Self::Direction => "must be +1 or -1",
             Self::Unsupported(_) => "needs a feature this build of gvf-core was made without",
             Self::AboveRightAngle(_) => "must not exceed pi/2 rad",
+            Self::AmplitudeOrder => "must be smaller than radius (R > r >= 0)",
+            Self::NotRegular(_) => {
+                "must give a finite, regular curve (no stall where f'(w) = 0, no repeated point)"
+            }
+            Self::NotBelowOne(_) => "must be smaller than 1",
+            Self::Capacity(_) => "has a number of entries outside the supported range",
         }
     }
 }

@@ -56,6 +56,8 @@ pub mod law;
 pub mod level_set;
 pub mod math;
 pub mod obstacle;
+#[cfg(feature = "parametric")]
+pub mod parametric;
 pub mod path;
 mod trig;
 pub mod vehicle;

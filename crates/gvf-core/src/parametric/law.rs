@@ -1,0 +1,150 @@
+//! The singularity-free parametric field of Yao et al. (T-RO 2021) in `(x, y, w)` and the
+//! course-rate law from its exact Jacobian (docs/parametric.md).
+
+use crate::frame::FrameState;
+use crate::law::Relative;
+use crate::math::{Real, Vec2, cross, sin_between};
+use crate::parametric::Curve;
+
+/// What the parametric law gives at one state. Vectors are in target-frame coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParametricTerms<T> {
+    /// `f(w)`, the curve point of the virtual coordinate, m.
+    pub point: Vec2<T>,
+    /// `φ = p − f(w)`: `(φ_1, φ_2)` of the paper, m.
+    pub error: Vec2<T>,
+    /// `p = R(ψ_T)ᵀ (η − η_T)`, m.
+    pub p: Vec2<T>,
+    /// `m_pr`, the velocity relative to the frame, m/s.
+    pub m_pr: Vec2<T>,
+    /// `χ_xy = s f′ − K φ`, the field's horizontal part (m per unit of `w`).
+    pub chi_xy: Vec2<T>,
+    /// `χ_w = s + (K φ) · f′`, the field's `w` part.
+    pub chi_w: T,
+    /// `ẇ = ‖m_pr‖ χ_w / max(‖χ_xy‖, δ ‖f′‖)`, units of `w` per s.
+    pub w_dot: T,
+    /// The angular rate of `χ_xy` along the motion, `(χ_xy × χ̇_xy) / max(‖χ_xy‖, δ ‖f′‖)²`,
+    /// rad/s.
+    pub psi_dot_d: T,
+    /// `sin(θ_pr − ψ_d) = χ̂_xy × m̂_pr`.
+    pub sin_error: T,
+    /// The commanded turn rate, rad/s.
+    pub rate: T,
+    /// `‖χ_xy‖ < δ ‖f′(w)‖`: near a point where the horizontal field vanishes; `ẇ` and the rate
+    /// are the bounded ones of the floored denominator (see [`parametric_law`]).
+    pub singular: bool,
+    /// The denominator of (19) fell below `ε u²` (as for the level-set law).
+    pub infeasible: bool,
+}
+
+/// The gains of the parametric field, `K = diag(k_x, k_y)`, and `δ`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: crate::Real + serde::Serialize",
+        deserialize = "T: crate::Real + serde::Deserialize<'de>"
+    ))
+)]
+pub struct ParametricGains<T> {
+    /// `k_x > 0`: convergence gain of `φ_1 = x − f_1(w)`, units of `w` per m (the paper's `k_1`).
+    pub k_x: T,
+    /// `k_y > 0`: convergence gain of `φ_2 = y − f_2(w)`, units of `w` per m (`k_2`).
+    pub k_y: T,
+    /// `k_p2 > 0`: heading convergence, 1/s (the level-set law's `k_p2`; Paparazzi's `k_ψ`).
+    pub k_p2: T,
+    /// `δ ∈ (0, 1)`: where `‖χ_xy‖ < δ ‖f′‖` the law is flagged singular and its denominators
+    /// are floored at `δ ‖f′‖` (dimensionless; on the path `‖χ_xy‖ = ‖f′‖`).
+    pub delta: T,
+}
+
+impl<T: Real> ParametricGains<T> {
+    /// The gains `k_x, k_y` (units of `w` per m, `> 0`), `k_p2` (1/s, `> 0`) and the singular
+    /// threshold `δ` (`0 < δ < 1`).
+    pub fn new(k_x: T, k_y: T, k_p2: T, delta: T) -> Result<Self, crate::GvfError> {
+        use crate::error::positive;
+        let delta = positive(delta, "delta")?;
+        if delta >= T::one() {
+            return Err(crate::GvfError::NotBelowOne("delta"));
+        }
+        Ok(Self {
+            k_x: positive(k_x, "k_x")?,
+            k_y: positive(k_y, "k_y")?,
+            k_p2: positive(k_p2, "k_p2")?,
+            delta,
+        })
+    }
+}
+
+/// The parametric law for curve `f` travelled in direction `s = ±1` with virtual coordinate `w`:
+///
+/// ```text
+/// φ     = p − f(w)                                                  (φ_i = x_i − f_i(w))
+/// χ     = s ∧(∇φ_1, ∇φ_2) − Σ k_i φ_i ∇φ_i
+///       = [s f′ − K φ,  s + (K φ) · f′]                             ∇φ_i = [e_i, −f_i′]
+/// ẇ     = ‖m_pr‖ χ_w / h,   h = max(‖χ_xy‖, δ ‖f′‖)
+/// χ̇_xy  = −K m_pr + (s f″ + K f′) ẇ                                (the exact Jacobian)
+/// ψ̇_d   = (χ_xy × χ̇_xy) / h²
+/// r     = [‖m_pr‖² (ψ̇_d − k_p2 (χ̂_xy × m̂_pr)) − m_pr × d] / (u m_pr · Rᵀ m)       (19)
+/// ```
+///
+/// with `p`, `m_pr`, `d` and the denominator of the level-set law (the path given in the
+/// target's frame, which moves and turns). `χ` never vanishes (its wedge part is orthogonal to
+/// `∇φ_1, ∇φ_2` and has `w`-component `s`), but `χ_xy` does, at `φ = s K⁻¹ f′`: there `ẇ` and
+/// `ψ̇_d` of the unfloored law are unbounded. With the floor `h ≥ δ ‖f′‖`,
+/// `|ẇ| ≤ ‖m_pr‖ |χ_w| / (δ ‖f′‖)` and `|ψ̇_d| ≤ ‖χ̇_xy‖ / (δ ‖f′‖)`, continuous across the
+/// threshold; `singular` is raised. Where `m_pr = 0` or `χ_xy = 0` exactly the heading error
+/// term is 0.
+// The law's inputs, one each.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn parametric_law<T: Real, C: Curve<T> + ?Sized>(
+    curve: &C,
+    s: T,
+    gains: &ParametricGains<T>,
+    frame: &FrameState<T>,
+    eta: &Vec2<T>,
+    heading: &Vec2<T>,
+    w: T,
+    speed: T,
+    wind: &Vec2<T>,
+    eps: T,
+) -> ParametricTerms<T> {
+    let rel = Relative::new(frame, eta, heading, speed, wind, eps);
+    let (p, m_pr) = (rel.p, rel.m_pr);
+    let c = curve.eval(w);
+    let k = Vec2::new(gains.k_x, gains.k_y);
+    let error = p - c.point;
+    let k_phi = k.component_mul(&error);
+    let chi_xy = c.tangent * s - k_phi;
+    let chi_w = s + k_phi.dot(&c.tangent);
+    let norm = chi_xy.norm();
+    let floor = gains.delta * c.tangent.norm();
+    let singular = norm < floor;
+    let h = if singular { floor } else { norm };
+    let speed_rel = m_pr.norm();
+    let (w_dot, psi_dot_d) = if h > T::zero() {
+        let w_dot = speed_rel * chi_w / h;
+        let chi_dot = -k.component_mul(&m_pr) + (c.second * s + k.component_mul(&c.tangent)) * w_dot;
+        (w_dot, cross(&chi_xy, &chi_dot) / (h * h))
+    } else {
+        // `f′ = 0` and `χ_xy = 0`: a curve that is not regular; nothing to steer by.
+        (T::zero(), T::zero())
+    };
+    let sin_error = sin_between(&chi_xy, &m_pr, eps).unwrap_or(T::zero());
+    ParametricTerms {
+        point: c.point,
+        error,
+        p,
+        m_pr,
+        chi_xy,
+        chi_w,
+        w_dot,
+        psi_dot_d,
+        sin_error,
+        rate: rel.steer(psi_dot_d, sin_error, gains.k_p2, frame.turn_rate),
+        singular,
+        infeasible: rel.infeasible,
+    }
+}

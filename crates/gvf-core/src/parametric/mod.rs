@@ -1,0 +1,58 @@
+//! Parametric paths `p = f(w)` and the singularity-free guiding vector field of Yao et al.,
+//! "Singularity-free guiding vector field for robot navigation", IEEE T-RO 2021: the field in
+//! the extended space `(x, y, w)`, whose `w`-component never vanishes, so that the path may
+//! cross itself and convergence is global (docs/parametric.md). Behind the cargo feature
+//! `parametric`.
+//!
+//! ```
+//! use gvf_core::parametric::{Curve, ParametricGains, ParametricGuidance, ParametricState, Trefoil};
+//! use gvf_core::{TargetMotion, Unicycle, Vec2};
+//! let trefoil = Trefoil::new(160.0, 80.0, 0.005, 0.0075)?;
+//! let gains = ParametricGains::new(0.008, 0.008, 1.0, 0.1)?;
+//! let guidance = ParametricGuidance::new(trefoil, TargetMotion::fixed(), gains, 12.0, Vec2::zeros())?;
+//! let vehicle = Unicycle::new(12.0, Vec2::zeros())?;
+//! let start = Vec2::new(400.0, -300.0);
+//! let w0 = guidance.nearest_w(&start, 0.0, guidance.curve().period().unwrap(), 4096);
+//! let mut state = ParametricState::new(start, 2.0, w0)?;
+//! for k in 0..16_000 {
+//!     (state, _) = guidance.step(&vehicle, k as f64 * 0.05, 0.05, &state);
+//! }
+//! let last = guidance.evaluate(800.0, &state);
+//! assert!(last.terms.error.norm() < 0.05 && !last.terms.singular);
+//! # Ok::<(), gvf_core::GvfError>(())
+//! ```
+
+mod curve;
+mod ellipse;
+mod guidance;
+mod law;
+mod lissajous;
+pub mod paparazzi;
+mod spline;
+mod trefoil;
+
+pub use curve::{Curve, CurveEval, Paced, min_speed};
+pub use ellipse::ParametricEllipse;
+pub use guidance::{
+    ParametricEval, ParametricGuidance, ParametricLaw, ParametricState, nearest_w,
+};
+pub use law::{ParametricGains, ParametricTerms, parametric_law};
+pub use lissajous::Lissajous;
+pub use spline::CubicSpline;
+pub use trefoil::Trefoil;
+
+use crate::math::{Real, lit};
+
+/// The common period `2π q / ω_a` of two frequencies with `ω_b / ω_a = p / q` (`p, q ≤ 16`, to
+/// a relative `10⁻⁹`), or `None` when the ratio is not such a fraction.
+fn rational_period<T: Real>(w_a: T, w_b: T) -> Option<T> {
+    let ratio = (w_b / w_a).abs();
+    for q in 1..=16u32 {
+        let qt: T = lit(f64::from(q));
+        let p = (ratio * qt).round();
+        if p > T::zero() && (ratio * qt - p).abs() <= lit::<T>(1e-9) * ratio * qt {
+            return Some(T::two_pi() * qt / w_a.abs());
+        }
+    }
+    None
+}

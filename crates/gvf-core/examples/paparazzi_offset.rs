@@ -54,12 +54,16 @@ fn main() -> Result<(), GvfError> {
     let pp = Paparazzi::new(0.1, 0.01, 1.0)?;
     let gains = ParametricGains::new(0.001, 0.001, 1.0, 0.01)?;
     let paced = Paced::new(trefoil, pp.beta * pp.s)?;
-    println!("| speed (m/s) | Paparazzi's law: offset (m) | exact law: offset (m) | singular steps |");
+    println!(
+        "| speed (m/s) | Paparazzi's law: offset (m) | exact law: offset (m) | singular steps |"
+    );
     println!("|---:|---:|---:|---:|");
     for speed in [8.0, 12.0, 16.0, 20.0] {
-        let exact = ParametricGuidance::new(paced, TargetMotion::fixed(), gains, speed, Vec2::zeros())?;
-        let theirs = ParametricGuidance::new(trefoil, TargetMotion::fixed(), gains, speed, Vec2::zeros())?
-            .with_law(ParametricLaw::Paparazzi(pp))?;
+        let exact =
+            ParametricGuidance::new(paced, TargetMotion::fixed(), gains, speed, Vec2::zeros())?;
+        let theirs =
+            ParametricGuidance::new(trefoil, TargetMotion::fixed(), gains, speed, Vec2::zeros())?
+                .with_law(ParametricLaw::Paparazzi(pp))?;
         // About two laps of the 2.9 km trefoil.
         let seconds = 6000.0 / speed;
         let (a, sa) = offset(&theirs, &paced, speed, 0.0, seconds)?;

@@ -26,16 +26,29 @@ fn curves() -> Vec<(&'static str, Box<dyn Curve<f64>>)> {
         Vec2::new(-50.0, 150.0),
     ];
     vec![
-        ("trefoil", Box::new(Trefoil::new(160.0, 80.0, 1.0, 1.5).unwrap())),
+        (
+            "trefoil",
+            Box::new(Trefoil::new(160.0, 80.0, 1.0, 1.5).unwrap()),
+        ),
         (
             "lissajous",
             Box::new(
-                Lissajous::new(Vec2::new(150.0, 80.0), Vec2::new(1.0, 2.0), Vec2::new(0.0, -1.5707963))
-                    .unwrap(),
+                Lissajous::new(
+                    Vec2::new(150.0, 80.0),
+                    Vec2::new(1.0, 2.0),
+                    Vec2::new(0.0, -std::f64::consts::FRAC_PI_2),
+                )
+                .unwrap(),
             ),
         ),
-        ("ellipse", Box::new(ParametricEllipse::new(120.0, 60.0).unwrap())),
-        ("spline", Box::new(CubicSpline::<f64, 8>::new(&pts).unwrap())),
+        (
+            "ellipse",
+            Box::new(ParametricEllipse::new(120.0, 60.0).unwrap()),
+        ),
+        (
+            "spline",
+            Box::new(CubicSpline::<f64, 8>::new(&pts).unwrap()),
+        ),
         (
             "paced",
             Box::new(Paced::new(Trefoil::new(160.0, 80.0, 0.02, 0.03).unwrap(), -0.01).unwrap()),
@@ -78,8 +91,14 @@ fn spline_interpolates_and_is_c2() {
         let k = i as f64;
         assert!((s.eval(k).point - p).norm() < 1e-9);
         let (lo, hi) = (s.eval(k - 1e-9), s.eval(k + 1e-9));
-        assert!((lo.tangent - hi.tangent).norm() < 1e-5, "f' jumps at knot {i}");
-        assert!((lo.second - hi.second).norm() < 1e-5, "f'' jumps at knot {i}");
+        assert!(
+            (lo.tangent - hi.tangent).norm() < 1e-5,
+            "f' jumps at knot {i}"
+        );
+        assert!(
+            (lo.second - hi.second).norm() < 1e-5,
+            "f'' jumps at knot {i}"
+        );
         assert!((s.eval(k + 4.0).point - p).norm() < 1e-9);
     }
 }
@@ -87,21 +106,46 @@ fn spline_interpolates_and_is_c2() {
 /// Bad parameters name the parameter.
 #[test]
 fn bad_curves_name_the_key() {
-    assert_eq!(Trefoil::new(80.0, 80.0, 1.0, 1.5), Err(GvfError::AmplitudeOrder));
-    assert_eq!(Trefoil::new(160.0, 80.0, 0.0, 1.5), Err(GvfError::NotPositive("w1")));
-    assert_eq!(Trefoil::new(160.0, f64::NAN, 1.0, 1.5), Err(GvfError::NonFinite("amplitude")));
+    assert_eq!(
+        Trefoil::new(80.0, 80.0, 1.0, 1.5),
+        Err(GvfError::AmplitudeOrder)
+    );
+    assert_eq!(
+        Trefoil::new(160.0, 80.0, 0.0, 1.5),
+        Err(GvfError::NotPositive("w1"))
+    );
+    assert_eq!(
+        Trefoil::new(160.0, f64::NAN, 1.0, 1.5),
+        Err(GvfError::NonFinite("amplitude"))
+    );
     let two = [Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0)];
-    assert_eq!(CubicSpline::<f64, 8>::new(&two), Err(GvfError::Capacity("waypoints")));
-    let repeated = [Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(1.0, 0.0)];
-    assert_eq!(CubicSpline::<f64, 8>::new(&repeated), Err(GvfError::NotRegular("waypoints")));
+    assert_eq!(
+        CubicSpline::<f64, 8>::new(&two),
+        Err(GvfError::Capacity("waypoints"))
+    );
+    let repeated = [
+        Vec2::new(0.0, 0.0),
+        Vec2::new(1.0, 0.0),
+        Vec2::new(1.0, 0.0),
+    ];
+    assert_eq!(
+        CubicSpline::<f64, 8>::new(&repeated),
+        Err(GvfError::NotRegular("waypoints"))
+    );
     assert_eq!(
         ParametricGains::new(0.01, 0.01, 1.0, 1.0),
         Err(GvfError::NotBelowOne("delta"))
     );
     // Paparazzi's default Lissajous shape (equal phases, frequencies of equal parity) stalls.
-    let stall = Lissajous::new(Vec2::new(100.0, 100.0), Vec2::new(1.0, 3.0), Vec2::zeros()).unwrap();
+    let stall =
+        Lissajous::new(Vec2::new(100.0, 100.0), Vec2::new(1.0, 3.0), Vec2::zeros()).unwrap();
     assert!(min_speed(&stall, 0.0, std::f64::consts::TAU, 4096).unwrap() < 1e-9);
-    let eight = Lissajous::new(Vec2::new(100.0, 50.0), Vec2::new(1.0, 2.0), Vec2::new(0.0, -1.5707963)).unwrap();
+    let eight = Lissajous::new(
+        Vec2::new(100.0, 50.0),
+        Vec2::new(1.0, 2.0),
+        Vec2::new(0.0, -std::f64::consts::FRAC_PI_2),
+    )
+    .unwrap();
     assert!(min_speed(&eight, 0.0, std::f64::consts::TAU, 4096).unwrap() > 10.0);
 }
 
@@ -127,7 +171,18 @@ fn the_field_never_vanishes() {
                 let frame = TargetMotion::<f64>::fixed().state_at(0.0);
                 let m = Vec2::new(1.0, 0.0);
                 let w = rng.range(-30.0, 30.0);
-                let t = parametric_law(&*c, s, &gains, &frame, &eta, &m, w, 12.0, &Vec2::zeros(), 1e-8);
+                let t = parametric_law(
+                    &*c,
+                    s,
+                    &gains,
+                    &frame,
+                    &eta,
+                    &m,
+                    w,
+                    12.0,
+                    &Vec2::zeros(),
+                    1e-8,
+                );
                 let norm = (t.chi_xy.norm_squared() + t.chi_w * t.chi_w).sqrt();
                 assert!(norm >= 1.0 - 1e-12, "{name}: |chi| = {norm}");
                 assert!(t.rate.is_finite() && t.w_dot.is_finite(), "{name}");
@@ -152,7 +207,18 @@ fn course_rate_is_the_exact_jacobian() {
             let w = rng.range(-10.0, 10.0);
             let (u, wind) = (12.0, Vec2::new(1.0, -2.0));
             let law = |tt: f64, eta: &Vec2<f64>, w: f64| {
-                parametric_law(&*c, 1.0, &gains, &target.state_at(tt), eta, &Vec2::new(psi.cos(), psi.sin()), w, u, &wind, 1e-8)
+                parametric_law(
+                    &*c,
+                    1.0,
+                    &gains,
+                    &target.state_at(tt),
+                    eta,
+                    &Vec2::new(psi.cos(), psi.sin()),
+                    w,
+                    u,
+                    &wind,
+                    1e-8,
+                )
             };
             let a = law(t0, &eta, w);
             if a.singular {
@@ -166,7 +232,11 @@ fn course_rate_is_the_exact_jacobian() {
             let mut d = angle(&b.chi_xy) - angle(&bm.chi_xy);
             d = (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
             let fd = d / (2.0 * h);
-            assert!((fd - a.psi_dot_d).abs() < 1e-5 * (1.0 + a.psi_dot_d.abs()), "{name}: {fd} vs {}", a.psi_dot_d);
+            assert!(
+                (fd - a.psi_dot_d).abs() < 1e-5 * (1.0 + a.psi_dot_d.abs()),
+                "{name}: {fd} vs {}",
+                a.psi_dot_d
+            );
             checked += 1;
         }
     }
@@ -184,7 +254,18 @@ fn singular_points_are_flagged_and_bounded() {
         let eta = e.point + Vec2::new(e.tangent.x / gains.k_x, e.tangent.y / gains.k_y);
         for psi in [0.0_f64, 1.0, 2.5, -2.0] {
             let m = Vec2::new(psi.cos(), psi.sin());
-            let t = parametric_law(&c, 1.0, &gains, &frame, &eta, &m, w, 12.0, &Vec2::zeros(), 1e-8);
+            let t = parametric_law(
+                &c,
+                1.0,
+                &gains,
+                &frame,
+                &eta,
+                &m,
+                w,
+                12.0,
+                &Vec2::zeros(),
+                1e-8,
+            );
             assert!(t.singular);
             assert!(t.chi_xy.norm() < 1e-9 * e.tangent.norm());
             let bound = 12.0 * t.chi_w.abs() / (gains.delta * e.tangent.norm());
@@ -230,10 +311,13 @@ fn converges_from_anywhere_with_no_singular_step() {
     let moving = TargetMotion::new(Vec2::zeros(), Vec2::new(3.0, 1.0), 0.3, 0.002).unwrap();
     // The crossing points of the trefoil: where two parameters give one point.
     let mut crossings = Vec::new();
-    let n = 2000;
+    let n = 2000_u32;
     for i in 0..n {
         for j in (i + 50)..n {
-            let (wi, wj) = (period * i as f64 / n as f64, period * j as f64 / n as f64);
+            let (wi, wj) = (
+                period * f64::from(i) / f64::from(n),
+                period * f64::from(j) / f64::from(n),
+            );
             if (curve.eval(wi).point - curve.eval(wj).point).norm() < 2.0 && (j - i) < n - 50 {
                 crossings.push(curve.eval(wi).point);
             }
@@ -243,7 +327,11 @@ fn converges_from_anywhere_with_no_singular_step() {
     let mut rng = Rng(2024);
     for target in [TargetMotion::fixed(), moving] {
         let g = ParametricGuidance::new(curve, target, gains, g_speed(), Vec2::zeros()).unwrap();
-        let mut starts: Vec<Vec2<f64>> = crossings.iter().step_by(crossings.len().div_ceil(3)).copied().collect();
+        let mut starts: Vec<Vec2<f64>> = crossings
+            .iter()
+            .step_by(crossings.len().div_ceil(3))
+            .copied()
+            .collect();
         for _ in 0..6 {
             let r = rng.range(0.0, 1500.0);
             let a = rng.range(-3.2, 3.2);
@@ -264,7 +352,15 @@ fn converges_from_anywhere_with_no_singular_step() {
 /// as scalar formulas (cross products instead of its matrix products, no projection: it drops
 /// out of `Xᵀ G′ (I − X̂X̂ᵀ)` in the plane).
 fn transcription(
-    l: f64, beta_s: f64, kx: f64, ky: f64, kpsi: f64, f: &CurveEval<f64>, p: Vec2<f64>, v: Vec2<f64>, speed: f64,
+    l: f64,
+    beta_s: f64,
+    kx: f64,
+    ky: f64,
+    kpsi: f64,
+    f: &CurveEval<f64>,
+    p: Vec2<f64>,
+    v: Vec2<f64>,
+    speed: f64,
 ) -> (f64, f64) {
     let b = beta_s;
     let (e1, e2) = (l * (p.x - f.point.x), l * (p.y - f.point.y));
@@ -292,7 +388,11 @@ fn paparazzi_matches_its_code() {
     for _ in 0..5000 {
         let s = if rng.next() < 0.5 { 1.0 } else { -1.0 };
         let pp = Paparazzi::new(rng.range(0.05, 1.0), rng.range(0.005, 0.05), s).unwrap();
-        let (kx, ky, kpsi) = (rng.range(1e-4, 1e-2), rng.range(1e-4, 1e-2), rng.range(0.2, 2.0));
+        let (kx, ky, kpsi) = (
+            rng.range(1e-4, 1e-2),
+            rng.range(1e-4, 1e-2),
+            rng.range(0.2, 2.0),
+        );
         let w = rng.range(-5000.0, 5000.0);
         let f = trefoil.eval(pp.beta * s * w);
         let p = Vec2::new(rng.range(-500.0, 500.0), rng.range(-500.0, 500.0));
@@ -302,7 +402,11 @@ fn paparazzi_matches_its_code() {
         let out = paparazzi_2d(&pp, kx, ky, kpsi, &f, &p, &v, speed);
         let (rate, w_dot) = transcription(pp.l, pp.beta * s, kx, ky, kpsi, &f, p, v, speed);
         let rel = |a: f64, b: f64| (a - b).abs() / a.abs().max(b.abs()).max(1e-300);
-        assert!(rel(out.heading_rate, rate) < 1e-9, "{} vs {rate}", out.heading_rate);
+        assert!(
+            rel(out.heading_rate, rate) < 1e-9,
+            "{} vs {rate}",
+            out.heading_rate
+        );
         assert!(rel(out.w_dot, w_dot) < 1e-9);
     }
 }
@@ -324,19 +428,24 @@ fn paparazzi_mapping_gives_the_same_field() {
         let eta = Vec2::new(rng.range(-300.0, 300.0), rng.range(-300.0, 300.0));
         let psi = rng.range(-3.2, 3.2);
         let w = rng.range(-3000.0, 3000.0);
-        let g = ParametricGuidance::new(paced, TargetMotion::fixed(), gains, 12.0, Vec2::zeros()).unwrap();
+        let g = ParametricGuidance::new(paced, TargetMotion::fixed(), gains, 12.0, Vec2::zeros())
+            .unwrap();
         let state = ParametricState::new(eta, psi, w).unwrap();
         let exact = g.evaluate(0.0, &state);
-        let pz = ParametricGuidance::new(trefoil, TargetMotion::fixed(), gains, 12.0, Vec2::zeros())
-            .unwrap()
-            .with_law(ParametricLaw::Paparazzi(pp))
-            .unwrap()
-            .evaluate(0.0, &state);
+        let pz =
+            ParametricGuidance::new(trefoil, TargetMotion::fixed(), gains, 12.0, Vec2::zeros())
+                .unwrap()
+                .with_law(ParametricLaw::Paparazzi(pp))
+                .unwrap()
+                .evaluate(0.0, &state);
         if exact.terms.singular {
             continue;
         }
         assert!((exact.w_dot - pz.w_dot).abs() <= 1e-9 * exact.w_dot.abs().max(1e-3));
         differ += usize::from((exact.rate - pz.rate).abs() > 1e-6);
     }
-    assert!(differ > 100, "the rates should differ (the Jacobian), {differ}");
+    assert!(
+        differ > 100,
+        "the rates should differ (the Jacobian), {differ}"
+    );
 }

@@ -97,7 +97,7 @@ pub fn min_speed<T: Real, C: Curve<T> + ?Sized>(
             .iter()
             .chain(e.tangent.iter())
             .chain(e.second.iter())
-            .all(|v| v.is_finite());
+            .all(nalgebra::ComplexField::is_finite);
         if !finite {
             return None;
         }

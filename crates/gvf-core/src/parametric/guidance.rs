@@ -245,8 +245,7 @@ impl<T: Real, C: Curve<T>> ParametricGuidance<T, C> {
         let sixth = dt / lit(6.0);
         let next = ParametricState {
             vehicle: VehicleState {
-                position: state.vehicle.position
-                    + (k1.0 + k2.0 * two + k3.0 * two + k4.0) * sixth,
+                position: state.vehicle.position + (k1.0 + k2.0 * two + k3.0 * two + k4.0) * sixth,
                 heading: wrap_angle(
                     state.vehicle.heading + (k1.1 + k2.1 * two + k3.1 * two + k4.1) * sixth,
                 ),
@@ -275,7 +274,10 @@ pub fn nearest_w<T: Real, C: Curve<T> + ?Sized>(
 ) -> T {
     let n = samples.max(1);
     let step = (to - from) / lit(f64::from(n));
-    let mut best = (from, T::max_value().unwrap_or(T::one() / T::default_epsilon()));
+    let mut best = (
+        from,
+        T::max_value().unwrap_or(T::one() / T::default_epsilon()),
+    );
     for i in 0..=n {
         let w = from + step * lit(f64::from(i));
         let d = (curve.eval(w).point - p).norm_squared();

@@ -126,7 +126,8 @@ pub fn parametric_law<T: Real, C: Curve<T> + ?Sized>(
     let speed_rel = m_pr.norm();
     let (w_dot, psi_dot_d) = if h > T::zero() {
         let w_dot = speed_rel * chi_w / h;
-        let chi_dot = -k.component_mul(&m_pr) + (c.second * s + k.component_mul(&c.tangent)) * w_dot;
+        let chi_dot =
+            -k.component_mul(&m_pr) + (c.second * s + k.component_mul(&c.tangent)) * w_dot;
         (w_dot, cross(&chi_xy, &chi_dot) / (h * h))
     } else {
         // `f′ = 0` and `χ_xy = 0`: a curve that is not regular; nothing to steer by.

@@ -33,9 +33,7 @@ mod trefoil;
 
 pub use curve::{Curve, CurveEval, Paced, min_speed};
 pub use ellipse::ParametricEllipse;
-pub use guidance::{
-    ParametricEval, ParametricGuidance, ParametricLaw, ParametricState, nearest_w,
-};
+pub use guidance::{ParametricEval, ParametricGuidance, ParametricLaw, ParametricState, nearest_w};
 pub use law::{ParametricGains, ParametricTerms, parametric_law};
 pub use lissajous::Lissajous;
 pub use spline::CubicSpline;

@@ -66,8 +66,13 @@ impl<T: Real, const N: usize> CubicSpline<T, N> {
             points,
             second,
         };
-        if super::min_speed(&spline, T::zero(), lit(f64::from(u32::try_from(n).unwrap_or(0))), 64 * 32)
-            .is_none_or(|v| v <= T::zero())
+        if super::min_speed(
+            &spline,
+            T::zero(),
+            lit(f64::from(u32::try_from(n).unwrap_or(0))),
+            64 * 32,
+        )
+        .is_none_or(|v| v <= T::zero())
         {
             return Err(GvfError::NotRegular("waypoints"));
         }
@@ -104,8 +109,13 @@ impl<T: Real, const N: usize> Curve<T> for CubicSpline<T, N> {
         let (one, three, sixth) = (T::one(), lit::<T>(3.0), lit::<T>(1.0 / 6.0));
         let s = one - t;
         CurveEval {
-            point: p0 * s + p1 * t + m0 * ((s * s * s - s) * sixth) + m1 * ((t * t * t - t) * sixth),
-            tangent: p1 - p0 + m0 * ((one - three * s * s) * sixth) + m1 * ((three * t * t - one) * sixth),
+            point: p0 * s
+                + p1 * t
+                + m0 * ((s * s * s - s) * sixth)
+                + m1 * ((t * t * t - t) * sixth),
+            tangent: p1 - p0
+                + m0 * ((one - three * s * s) * sixth)
+                + m1 * ((three * t * t - one) * sixth),
             second: m0 * s + m1 * t,
         }
     }

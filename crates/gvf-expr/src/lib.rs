@@ -55,6 +55,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod curve;
 mod error;
 mod parse;
 mod tape;
@@ -63,6 +64,7 @@ use std::collections::BTreeMap;
 
 use gvf_core::{LevelSet, LevelSetEval, Mat2, Vec2};
 
+pub use curve::ExprCurve;
 pub use error::ExprError;
 
 /// An implicit path `φ(x, y) = 0` given by a formula, with exact `φ`, `∇φ`, `∇²φ`
@@ -139,21 +141,7 @@ impl ExprPath {
         source: &str,
         parameters: BTreeMap<String, f64>,
     ) -> Result<Self, ExprError> {
-        for (name, v) in &parameters {
-            let reason = if !parse::is_identifier(name) {
-                "not a valid name (letters, digits and `_`, not starting with a digit)"
-            } else if parse::RESERVED.contains(&name.as_str()) {
-                "reserved (x, y, pi, e and the function names)"
-            } else if !v.is_finite() {
-                "must be a finite number"
-            } else {
-                continue;
-            };
-            return Err(ExprError::InvalidParameter {
-                name: name.clone(),
-                reason,
-            });
-        }
+        check_parameters(&parameters, &[])?;
         let tree = parse::parse(source, &parameters)?;
         let tape = tape::Tape::compile(&tree).ok_or_else(|| ExprError::Syntax {
             column: 1,
@@ -300,4 +288,29 @@ mod tests {
             }
         }
     }
+}
+
+/// Checks the parameters: valid identifiers, not reserved (nor one of `extra`), finite.
+pub(crate) fn check_parameters(
+    parameters: &BTreeMap<String, f64>,
+    extra: &[&str],
+) -> Result<(), ExprError> {
+    for (name, v) in parameters {
+        let reason = if !parse::is_identifier(name) {
+            "not a valid name (letters, digits and `_`, not starting with a digit)"
+        } else if parse::RESERVED.contains(&name.as_str()) {
+            "reserved (x, y, pi, e and the function names)"
+        } else if extra.contains(&name.as_str()) {
+            "reserved (the curve's variable)"
+        } else if !v.is_finite() {
+            "must be a finite number"
+        } else {
+            continue;
+        };
+        return Err(ExprError::InvalidParameter {
+            name: name.clone(),
+            reason,
+        });
+    }
+    Ok(())
 }

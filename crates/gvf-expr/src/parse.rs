@@ -278,6 +278,9 @@ struct Parser<'a> {
     pos: usize,
     depth: usize,
     params: &'a BTreeMap<String, f64>,
+    /// A curve's coordinate `x(w)` or `y(w)`: the one variable is `w` (held in the `x` slot of
+    /// the hyper-dual numbers), and `x`, `y` are not names.
+    curve: bool,
 }
 
 fn describe(t: &Tok) -> String {
@@ -389,8 +392,9 @@ impl Parser<'_> {
                     return Ok(Node::Const(v));
                 }
                 match name.as_str() {
-                    "x" => Ok(Node::X),
-                    "y" => Ok(Node::Y),
+                    "w" if self.curve => Ok(Node::X),
+                    "x" if !self.curve => Ok(Node::X),
+                    "y" if !self.curve => Ok(Node::Y),
                     "pi" => Ok(Node::Const(std::f64::consts::PI)),
                     "e" => Ok(Node::Const(std::f64::consts::E)),
                     _ if function(&name).is_some() => {
@@ -436,11 +440,21 @@ impl Parser<'_> {
 
 /// Parses `src` with `params` substituted.
 pub(crate) fn parse(src: &str, params: &BTreeMap<String, f64>) -> Result<Node, ExprError> {
+    parse_in(src, params, false)
+}
+
+/// Parses one coordinate of a curve, a formula in `w`, with `params` substituted.
+pub(crate) fn parse_curve(src: &str, params: &BTreeMap<String, f64>) -> Result<Node, ExprError> {
+    parse_in(src, params, true)
+}
+
+fn parse_in(src: &str, params: &BTreeMap<String, f64>, curve: bool) -> Result<Node, ExprError> {
     let mut p = Parser {
         toks: lex(src)?,
         pos: 0,
         depth: 0,
         params,
+        curve,
     };
     let node = p.expr()?;
     if *p.peek() != Tok::End {

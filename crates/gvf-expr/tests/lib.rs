@@ -516,3 +516,58 @@ mod fuzz {
         }
     }
 }
+
+/// Formula curves `[x(w), y(w)]`: exact against the built-in curves, their names checked.
+mod curves {
+    use gvf_core::Vec2;
+    use gvf_core::parametric::{Curve, Lissajous, Trefoil};
+    use gvf_expr::{ExprCurve, ExprError};
+
+    #[test]
+    fn formula_curves_match_the_builtins() {
+        let formula = ExprCurve::new(
+            "(R + r*cos(b*w))*cos(a*w)",
+            "(R + r*cos(b*w))*sin(a*w)",
+            &[("R", 160.0), ("r", 80.0), ("a", 0.005), ("b", 0.0075)],
+        )
+        .unwrap();
+        let trefoil = Trefoil::new(160.0, 80.0, 0.005, 0.0075).unwrap();
+        let eight = ExprCurve::new("150*cos(w)", "80*sin(2*w)", &[] as &[(&str, f64)]).unwrap();
+        let lissajous = Lissajous::new(
+            Vec2::new(150.0, 80.0),
+            Vec2::new(1.0, 2.0),
+            Vec2::new(0.0, -std::f64::consts::FRAC_PI_2),
+        )
+        .unwrap();
+        for i in 0..500 {
+            let w = -900.0 + 3.7 * f64::from(i);
+            for (f, g) in [
+                (formula.eval(w), trefoil.eval(w)),
+                (eight.eval(w), lissajous.eval(w)),
+            ] {
+                assert!((f.point - g.point).norm() < 1e-9 * (1.0 + g.point.norm()));
+                assert!((f.tangent - g.tangent).norm() < 1e-9 * (1.0 + g.tangent.norm()));
+                assert!((f.second - g.second).norm() < 1e-9 * (1.0 + g.second.norm()));
+            }
+        }
+    }
+
+    #[test]
+    fn curve_names_are_checked() {
+        let none: &[(&str, f64)] = &[];
+        assert!(matches!(
+            ExprCurve::new("x", "w", none),
+            Err(ExprError::UnknownName { ref name, .. }) if name == "x"
+        ));
+        assert!(matches!(
+            ExprCurve::new("w", "w", &[("w", 1.0)]),
+            Err(ExprError::InvalidParameter { ref name, .. }) if name == "w"
+        ));
+        let log = ExprCurve::new("ln(w)", "w", none).unwrap();
+        assert!(log.check_finite_at(1.0).is_ok());
+        assert!(matches!(
+            log.check_finite_at(-1.0),
+            Err(ExprError::NonFinite { .. })
+        ));
+    }
+}

@@ -229,6 +229,31 @@ impl LevelSet<f64> for ExprPath {
     }
 }
 
+/// Checks the parameters: valid identifiers, not reserved (nor one of `extra`), finite.
+pub(crate) fn check_parameters(
+    parameters: &BTreeMap<String, f64>,
+    extra: &[&str],
+) -> Result<(), ExprError> {
+    for (name, v) in parameters {
+        let reason = if !parse::is_identifier(name) {
+            "not a valid name (letters, digits and `_`, not starting with a digit)"
+        } else if parse::RESERVED.contains(&name.as_str()) {
+            "reserved (x, y, pi, e and the function names)"
+        } else if extra.contains(&name.as_str()) {
+            "reserved (the curve's variable)"
+        } else if !v.is_finite() {
+            "must be a finite number"
+        } else {
+            continue;
+        };
+        return Err(ExprError::InvalidParameter {
+            name: name.clone(),
+            reason,
+        });
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -288,29 +313,4 @@ mod tests {
             }
         }
     }
-}
-
-/// Checks the parameters: valid identifiers, not reserved (nor one of `extra`), finite.
-pub(crate) fn check_parameters(
-    parameters: &BTreeMap<String, f64>,
-    extra: &[&str],
-) -> Result<(), ExprError> {
-    for (name, v) in parameters {
-        let reason = if !parse::is_identifier(name) {
-            "not a valid name (letters, digits and `_`, not starting with a digit)"
-        } else if parse::RESERVED.contains(&name.as_str()) {
-            "reserved (x, y, pi, e and the function names)"
-        } else if extra.contains(&name.as_str()) {
-            "reserved (the curve's variable)"
-        } else if !v.is_finite() {
-            "must be a finite number"
-        } else {
-            continue;
-        };
-        return Err(ExprError::InvalidParameter {
-            name: name.clone(),
-            reason,
-        });
-    }
-    Ok(())
 }

@@ -164,15 +164,20 @@ impl<T: Real, C: Curve<T>> ParametricGuidance<T, C> {
     /// Evaluates the law at time `t` (s) and state `state`.
     #[inline]
     pub fn evaluate(&self, t: T, state: &ParametricState<T>) -> ParametricEval<T> {
+        self.evaluate_with(t, state, &heading_vector(state.vehicle.heading))
+    }
+
+    /// [`evaluate`](Self::evaluate) given the heading vector `m = m(ψ)`.
+    #[inline]
+    fn evaluate_with(&self, t: T, state: &ParametricState<T>, m: &Vec2<T>) -> ParametricEval<T> {
         let frame = self.target.state_at(t);
-        let m = heading_vector(state.vehicle.heading);
         let mut terms = parametric_law(
             &self.curve,
             self.direction,
             &self.gains,
             &frame,
             &state.vehicle.position,
-            &m,
+            m,
             state.w,
             self.speed,
             &self.wind,
@@ -222,9 +227,12 @@ impl<T: Real, C: Curve<T>> ParametricGuidance<T, C> {
         state: &ParametricState<T>,
     ) -> (ParametricState<T>, ParametricEval<T>) {
         let half = dt * lit(0.5);
-        let derivative = |s: &ParametricState<T>, ev: &ParametricEval<T>| {
-            let (v, r) = vehicle.derivative(&s.vehicle, ev.rate);
-            (v, r, ev.w_dot)
+        // The model (3), `η̇ = u m + w`, with the `m` the law was evaluated with (one `sincos` per
+        // stage, not two).
+        let stage = |tau: T, s: &ParametricState<T>| {
+            let m = heading_vector(s.vehicle.heading);
+            let ev = self.evaluate_with(tau, s, &m);
+            ((m * vehicle.speed + vehicle.wind, ev.rate, ev.w_dot), ev)
         };
         let shift = |s: &ParametricState<T>, k: &(Vec2<T>, T, T), h: T| ParametricState {
             vehicle: VehicleState {
@@ -233,14 +241,13 @@ impl<T: Real, C: Curve<T>> ParametricGuidance<T, C> {
             },
             w: s.w + k.2 * h,
         };
-        let start = self.evaluate(t, state);
-        let k1 = derivative(state, &start);
+        let (k1, start) = stage(t, state);
         let s2 = shift(state, &k1, half);
-        let k2 = derivative(&s2, &self.evaluate(t + half, &s2));
+        let (k2, _) = stage(t + half, &s2);
         let s3 = shift(state, &k2, half);
-        let k3 = derivative(&s3, &self.evaluate(t + half, &s3));
+        let (k3, _) = stage(t + half, &s3);
         let s4 = shift(state, &k3, dt);
-        let k4 = derivative(&s4, &self.evaluate(t + dt, &s4));
+        let (k4, _) = stage(t + dt, &s4);
         let two = lit::<T>(2.0);
         let sixth = dt / lit(6.0);
         let next = ParametricState {

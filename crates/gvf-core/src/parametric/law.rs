@@ -3,7 +3,7 @@
 
 use crate::frame::FrameState;
 use crate::law::Relative;
-use crate::math::{Real, Vec2, cross, sin_between};
+use crate::math::{Real, Vec2, cross};
 use crate::parametric::Curve;
 
 /// What the parametric law gives at one state. Vectors are in target-frame coordinates.
@@ -119,10 +119,15 @@ pub fn parametric_law<T: Real, C: Curve<T> + ?Sized>(
     let k_phi = k.component_mul(&error);
     let chi_xy = c.tangent * s - k_phi;
     let chi_w = s + k_phi.dot(&c.tangent);
+    // Two square roots per evaluation: ‖χ_xy‖ and ‖m_pr‖ serve ẇ, the floor and the error.
     let norm = chi_xy.norm();
-    let floor = gains.delta * c.tangent.norm();
-    let singular = norm < floor;
-    let h = if singular { floor } else { norm };
+    let tangent2 = c.tangent.norm_squared();
+    let singular = norm * norm < gains.delta * gains.delta * tangent2;
+    let h = if singular {
+        gains.delta * tangent2.sqrt()
+    } else {
+        norm
+    };
     let speed_rel = m_pr.norm();
     let (w_dot, psi_dot_d) = if h > T::zero() {
         let w_dot = speed_rel * chi_w / h;
@@ -133,7 +138,12 @@ pub fn parametric_law<T: Real, C: Curve<T> + ?Sized>(
         // `f′ = 0` and `χ_xy = 0`: a curve that is not regular; nothing to steer by.
         (T::zero(), T::zero())
     };
-    let sin_error = sin_between(&chi_xy, &m_pr, eps).unwrap_or(T::zero());
+    // `sin_between(χ_xy, m_pr, ε)` with the norms at hand.
+    let sin_error = if norm < eps || speed_rel < eps {
+        T::zero()
+    } else {
+        cross(&chi_xy, &m_pr) / (norm * speed_rel)
+    };
     ParametricTerms {
         point: c.point,
         error,

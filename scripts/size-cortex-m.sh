@@ -9,7 +9,9 @@
 #   * "C ABI": all four path kinds and the hybrid mode (`libm,paths,hybrid`);
 #   * "evaluate only": that library from the root gvf_f32_evaluate alone;
 #   * "core law": crates/gvf-nostd-check (the core law with one path kind, two obstacles,
-#     built and evaluated in one function, no ABI layer), from its root gvf_rate.
+#     built and evaluated in one function, no ABI layer), from its root gvf_rate;
+#   * "parametric law": the same crate with its feature `parametric` (gvf-core's), the
+#     parametric law on a trefoil in a moving frame, from its root gvf_parametric_rate.
 # .text/.rodata come from llvm-size. The stack is the deepest call chain from the roots
 # (scripts/stack-depth.py: frames from -Z emit-stack-sizes, so it needs a nightly toolchain,
 # call graph from the disassembly; the law has no recursion); "n/a" without nightly.
@@ -77,5 +79,7 @@ for opt in s 3; do
   measure "evaluate only" "$lib" "$dir/evaluate.elf" gvf_f32_evaluate
   build "$opt" "$toolchain" crates/gvf-nostd-check/Cargo.toml "$dir/core" ""
   measure "core law" "$dir/core/$target/release/libgvf_nostd_check.a" "$dir/core.elf" gvf_rate
+  build "$opt" "$toolchain" crates/gvf-nostd-check/Cargo.toml "$dir/parametric" "--features parametric"
+  measure "parametric law" "$dir/parametric/$target/release/libgvf_nostd_check.a" "$dir/parametric.elf" gvf_parametric_rate
 done
 echo "(bytes)"

@@ -52,3 +52,50 @@ fn rate(t: f32, x: f32, y: f32, psi: f32) -> Result<f32, gvf_core::GvfError> {
     let mut out = [ObstacleEval::default(); 2];
     Ok(guidance.evaluate(t, &state, &latches, &mut out).rate)
 }
+
+/// The command of the parametric law: turn rate (rad/s) and `ẇ` (units of `w` per s).
+#[cfg(feature = "parametric")]
+#[repr(C)]
+pub struct ParametricCommand {
+    /// Turn rate, rad/s (`NaN` if an input is not finite).
+    pub rate: f32,
+    /// `ẇ`, units of `w` per s.
+    pub w_dot: f32,
+}
+
+/// The parametric law on a trefoil (`R = 160`, `r = 80` m, `ω₁ = 0.005`, `ω₂ = 0.0075`) in a
+/// target frame moving at `(3, 1)` m/s, `k_x = k_y = 0.008`, `k_p2 = 1`, `δ = 0.1`, u = 12 m/s,
+/// at time `t` (s) for a vehicle at `(x, y)` (m), heading `psi` (rad), virtual coordinate `w`.
+#[cfg(feature = "parametric")]
+#[unsafe(no_mangle)]
+pub extern "C" fn gvf_parametric_rate(t: f32, x: f32, y: f32, psi: f32, w: f32) -> ParametricCommand {
+    parametric(t, x, y, psi, w).unwrap_or(ParametricCommand {
+        rate: f32::NAN,
+        w_dot: f32::NAN,
+    })
+}
+
+#[cfg(feature = "parametric")]
+fn parametric(
+    t: f32,
+    x: f32,
+    y: f32,
+    psi: f32,
+    w: f32,
+) -> Result<ParametricCommand, gvf_core::GvfError> {
+    use gvf_core::parametric::{ParametricGains, ParametricGuidance, ParametricState, Trefoil};
+    let target = TargetMotion::new(Vec2::zeros(), Vec2::new(3.0, 1.0), 0.0, 0.0)?;
+    let guidance = ParametricGuidance::new(
+        Trefoil::new(160.0, 80.0, 0.005, 0.0075)?,
+        target,
+        ParametricGains::new(0.008, 0.008, 1.0, 0.1)?,
+        12.0,
+        Vec2::zeros(),
+    )?
+    .with_max_turn_rate(1.0)?;
+    let ev = guidance.evaluate(t, &ParametricState::new(Vec2::new(x, y), psi, w)?);
+    Ok(ParametricCommand {
+        rate: ev.rate,
+        w_dot: ev.w_dot,
+    })
+}

@@ -449,3 +449,28 @@ fn paparazzi_mapping_gives_the_same_field() {
         "the rates should differ (the Jacobian), {differ}"
     );
 }
+
+/// The law in `f32`, as firmware flies it: from 400 m outside the trefoil, the same convergence
+/// to the path (to f32's resolution of positions and `w`), no singular step.
+#[test]
+fn converges_in_f32() {
+    let trefoil = Trefoil::<f32>::new(160.0, 80.0, 0.005, 0.0075).unwrap();
+    let gains = ParametricGains::<f32>::new(0.008, 0.008, 1.0, 0.1).unwrap();
+    let target = TargetMotion::<f32>::new(Vec2::zeros(), Vec2::new(3.0, 1.0), 0.3, 0.0).unwrap();
+    let g = ParametricGuidance::new(trefoil, target, gains, 12.0, Vec2::zeros()).unwrap();
+    let vehicle = Unicycle::<f32>::new(12.0, Vec2::zeros()).unwrap();
+    let start = Vec2::new(-400.0_f32, 250.0);
+    let period = trefoil.period().unwrap();
+    let w0 = nearest_w(&trefoil, &target.state_at(0.0).to_frame(&start), 0.0, period, 4096);
+    let mut state = ParametricState::new(start, 0.5, w0).unwrap();
+    let dt = 0.05_f32;
+    let mut singular = 0;
+    for k in 0..16_000_u16 {
+        let (next, ev) = g.step(&vehicle, f32::from(k) * dt, dt, &state);
+        singular += usize::from(ev.terms.singular);
+        state = next;
+    }
+    let last = g.evaluate(800.0, &state);
+    assert_eq!(singular, 0);
+    assert!(last.terms.error.norm() < 0.05, "{}", last.terms.error.norm());
+}

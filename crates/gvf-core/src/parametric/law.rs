@@ -2,7 +2,7 @@
 //! course-rate law from its exact Jacobian (docs/parametric.md).
 
 use crate::frame::FrameState;
-use crate::law::Relative;
+use crate::parametric::relative::Relative;
 use crate::math::{Real, Vec2, cross};
 use crate::parametric::Curve;
 

@@ -28,6 +28,7 @@ mod guidance;
 mod law;
 mod lissajous;
 pub mod paparazzi;
+mod relative;
 mod spline;
 mod trefoil;
 

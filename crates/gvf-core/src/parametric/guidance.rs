@@ -263,9 +263,9 @@ impl<T: Real, C: Curve<T>> ParametricGuidance<T, C> {
     }
 
     /// The `w` of the curve point nearest to `p` (m, target frame) among `samples + 1` evenly
-    /// spaced values in `[from, to]`: a start for the virtual coordinate that begins with `φ`
-    /// orthogonal to nothing worse than the sampling step (docs/parametric.md, "Where to start
-    /// w").
+    /// spaced values in `[from, to]`: a start for the virtual coordinate with `φ` orthogonal to
+    /// `f′` up to the sampling step, away from the points where the horizontal field vanishes
+    /// (docs/parametric.md, "Where the horizontal field vanishes").
     pub fn nearest_w(&self, p: &Vec2<T>, from: T, to: T, samples: u32) -> T {
         nearest_w(&self.curve, p, from, to, samples)
     }

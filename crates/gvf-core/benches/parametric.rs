@@ -33,7 +33,7 @@ fn run_parametric<C: Curve<f64>>(g: &ParametricGuidance<f64, C>, v: &Unicycle<f6
 
 fn run_level_set(g: &Guidance<f64, Ellipse<f64>, [Obstacle<f64>; 0]>, v: &Unicycle<f64>) -> f64 {
     let mut state = VehicleState::new(Vec2::new(300.0, -100.0), 1.0).unwrap();
-    let (mut latches, mut out) = ([ObstacleState::Free; 0], [ObstacleEval::default(); 0]);
+    let (mut latches, mut out): ([ObstacleState; 0], [ObstacleEval<f64>; 0]) = ([], []);
     for k in 0..STEPS {
         #[allow(clippy::cast_precision_loss)]
         let t = k as f64 * DT;

@@ -70,11 +70,16 @@ fn main() -> Result<(), GvfError> {
     let gains = ParametricGains::new(0.008, 0.008, 1.0, 0.1)?;
     let frames = [
         ("static", TargetMotion::fixed()),
-        ("moving, turning", TargetMotion::new(Vec2::zeros(), Vec2::new(3.0, 1.0), 0.3, 0.002)?),
+        (
+            "moving, turning",
+            TargetMotion::new(Vec2::zeros(), Vec2::new(3.0, 1.0), 0.3, 0.002)?,
+        ),
     ];
     let (speed, dt, steps) = (12.0, 0.05, 16_000_u32);
     let vehicle = Unicycle::new(speed, Vec2::zeros())?;
-    println!("| curve | frame | runs | from a crossing | converged | singular steps | worst final distance (m) |");
+    println!(
+        "| curve | frame | runs | from a crossing | converged | singular steps | worst final distance (m) |"
+    );
     println!("|---|---|---:|---:|---:|---:|---:|");
     let mut rng = Rng(2024);
     for (name, curve) in curves {
@@ -97,7 +102,11 @@ fn main() -> Result<(), GvfError> {
                     singular += u64::from(ev.terms.singular);
                     state = next;
                 }
-                let err = guidance.evaluate(f64::from(steps) * dt, &state).terms.error.norm();
+                let err = guidance
+                    .evaluate(f64::from(steps) * dt, &state)
+                    .terms
+                    .error
+                    .norm();
                 converged += usize::from(err < 0.05);
                 worst = worst.max(err);
             }

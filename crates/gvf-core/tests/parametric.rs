@@ -461,7 +461,13 @@ fn converges_in_f32() {
     let vehicle = Unicycle::<f32>::new(12.0, Vec2::zeros()).unwrap();
     let start = Vec2::new(-400.0_f32, 250.0);
     let period = trefoil.period().unwrap();
-    let w0 = nearest_w(&trefoil, &target.state_at(0.0).to_frame(&start), 0.0, period, 4096);
+    let w0 = nearest_w(
+        &trefoil,
+        &target.state_at(0.0).to_frame(&start),
+        0.0,
+        period,
+        4096,
+    );
     let mut state = ParametricState::new(start, 0.5, w0).unwrap();
     let dt = 0.05_f32;
     let mut singular = 0;
@@ -472,5 +478,9 @@ fn converges_in_f32() {
     }
     let last = g.evaluate(800.0, &state);
     assert_eq!(singular, 0);
-    assert!(last.terms.error.norm() < 0.05, "{}", last.terms.error.norm());
+    assert!(
+        last.terms.error.norm() < 0.05,
+        "{}",
+        last.terms.error.norm()
+    );
 }

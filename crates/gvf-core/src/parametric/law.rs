@@ -2,9 +2,9 @@
 //! course-rate law from its exact Jacobian (docs/parametric.md).
 
 use crate::frame::FrameState;
-use crate::parametric::relative::Relative;
 use crate::math::{Real, Vec2, cross};
 use crate::parametric::Curve;
+use crate::parametric::relative::Relative;
 
 /// What the parametric law gives at one state. Vectors are in target-frame coordinates.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -13,6 +13,13 @@ use crate::parametric::{Curve, CurveEval};
 /// [`min_speed`](crate::parametric::min_speed) over a period.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: crate::Real + serde::Serialize",
+        deserialize = "T: crate::Real + serde::Deserialize<'de>"
+    ))
+)]
 pub struct Lissajous<T> {
     amplitude: Vec2<T>,
     frequency: Vec2<T>,

@@ -9,8 +9,7 @@ from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[3]
-CASE2 = REPO / "scenarios" / "paper-case2-moving-circle.toml"
+from repo_paths import CASE2, REPO
 
 
 def cli_binary() -> Path | None:

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import gvf
+from repo_paths import CASE2
 
 NAN = float("nan")
 INF = float("inf")
@@ -161,11 +162,10 @@ def test_int_and_numpy_scalars_accepted():
 
 
 def test_write_mcap_type_error(tmp_path):
-    import conftest
 
-    if not conftest.CASE2.is_file():
+    if not CASE2.is_file():
         pytest.skip("no case-2 scenario")
-    text = conftest.CASE2.read_text().replace("duration = 450.0", "duration = 1.0")
+    text = CASE2.read_text().replace("duration = 450.0", "duration = 1.0")
     r = gvf.Scenario.from_toml(text).run()
     with pytest.raises(TypeError, match="path"):
         r.write_mcap(3)

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import gvf
+from repo_paths import CASE2
 
 
 PER_OBSTACLE = {"phi_o", "region", "obstacle_s_p", "m_od_x", "m_od_y"}
@@ -163,11 +164,10 @@ def test_target_state_and_accessors():
 
 
 def test_scenario_guidance_equals_own():
-    import conftest
 
-    if not conftest.CASE2.is_file():
+    if not CASE2.is_file():
         pytest.skip("no case-2 scenario")
-    sg = gvf.Scenario.from_toml(conftest.CASE2).guidance("uav1")
+    sg = gvf.Scenario.from_toml(CASE2).guidance("uav1")
     g = case2_guidance()
     x, y, psi = random_states(2000, seed=3)
     a = sg.course_rates(3.0, x, y, psi)

@@ -4,13 +4,12 @@ as written from the repository root, here a temporary directory that links `scen
 import re
 
 import pytest
-
-import conftest
+from repo_paths import REPO
 
 
 def python_blocks(path, start, stop):
     """The ```python blocks of a file of the repository between `start` and `stop`."""
-    section = (conftest.REPO / path).read_text().split(start, 1)[1].split(stop, 1)[0]
+    section = (REPO / path).read_text().split(start, 1)[1].split(stop, 1)[0]
     return re.findall(r"```python\n(.*?)```", section, re.S)
 
 
@@ -18,7 +17,7 @@ def python_blocks(path, start, stop):
 def in_tmp(tmp_path, monkeypatch):
     pytest.importorskip("pandas")
     pytest.importorskip("matplotlib")
-    (tmp_path / "scenarios").symlink_to(conftest.REPO / "scenarios")
+    (tmp_path / "scenarios").symlink_to(REPO / "scenarios")
     monkeypatch.chdir(tmp_path)
     return tmp_path
 

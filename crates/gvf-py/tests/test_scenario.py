@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import gvf
+from repo_paths import REPO
 
 SIGNALS_1D = [
     "t", "x", "y", "psi", "rate", "rate_unlimited", "r_pd", "r_od", "dominant", "w_p", "phi", "distance",
@@ -178,9 +179,8 @@ def test_to_pandas(case2_result):
 
 
 def test_several_vehicles_long_format_and_xarray():
-    import conftest
 
-    s = gvf.Scenario.from_toml(conftest.REPO / "scenarios" / "avoidance-auto.toml")
+    s = gvf.Scenario.from_toml(REPO / "scenarios" / "avoidance-auto.toml")
     d = s.to_dict()
     d["simulation"]["duration"] = 20.0
     extra = dict(d["vehicles"][0], name="second", position=[d["vehicles"][0]["position"][0] + 1.0, d["vehicles"][0]["position"][1]])
@@ -235,10 +235,9 @@ def test_signal_columns_are_the_sample_rows_and_the_stub_names_them(case2_result
     fields, the same values; and the stub documents every one of them."""
     import re
 
-    import conftest
 
     sig = case2_result["uav1"].signals
-    stub = (conftest.REPO / "crates" / "gvf-py" / "python" / "gvf" / "_gvf.pyi").read_text()
+    stub = (REPO / "crates" / "gvf-py" / "python" / "gvf" / "_gvf.pyi").read_text()
     doc = stub.split("def signals(self)", 1)[1].split('"""')[1]
     named = set(re.findall(r"``([a-z_]+)(?:\[O\])?``", doc))
     bases = {k.split("[")[0] for k in sig}

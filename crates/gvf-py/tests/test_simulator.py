@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 import gvf
+from repo_paths import REPO
 
 
 def scenario(name, **simulation):
-    import conftest
 
-    s = gvf.Scenario.from_toml(conftest.REPO / "scenarios" / name)
+    s = gvf.Scenario.from_toml(REPO / "scenarios" / name)
     if not simulation:
         return s
     d = s.to_dict()
@@ -121,10 +121,9 @@ def test_set_state_reset_and_errors():
 
 
 def test_hybrid_state_is_exposed_and_stepping_matches_run():
-    import conftest
 
     # The case-1 start that circles under "auto"; "hybrid" switches to circulate and back.
-    d = gvf.Scenario.from_toml(conftest.REPO / "scenarios" / "paper-case1-static-sinusoid.toml").to_dict()
+    d = gvf.Scenario.from_toml(REPO / "scenarios" / "paper-case1-static-sinusoid.toml").to_dict()
     d["vehicles"][0].update(position=[75.0, -7.5], heading=math.pi)
     for o in d["obstacles"]:
         o["circulation"] = "hybrid"

@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 import gvf
+from repo_paths import REPO
 
-from conftest import REPO
 
 CASE1 = REPO / "scenarios" / "paper-case1-static-sinusoid.toml"
 

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import gvf
+from repo_paths import REPO
 
 VALUES = [
     gvf.Gains(),
@@ -82,9 +83,8 @@ def test_scenario_values(case2_path):
 
 
 def test_guidance_from_every_shipped_scenario_has_its_path():
-    import conftest
 
-    for f in sorted((conftest.REPO / "scenarios").glob("*.toml")):
+    for f in sorted((REPO / "scenarios").glob("*.toml")):
         s = gvf.Scenario.from_toml(f)
         g = s.guidance()
         assert isinstance(g.path, gvf.Path), f

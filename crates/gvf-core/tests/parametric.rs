@@ -484,3 +484,48 @@ fn converges_in_f32() {
         last.terms.error.norm()
     );
 }
+
+/// No NaN anywhere, in `f32` and `f64`: every curve, both directions, any frame, position,
+/// heading and `w`, singular points included, gives finite `ẇ` and rate.
+macro_rules! finite_everywhere {
+    ($name:ident, $T:ty) => {
+        mod $name {
+            use super::*;
+            use gvf_core::math::lit;
+            use proptest::prelude::*;
+            type T = $T;
+
+            proptest! {
+                #![proptest_config(gvf_testkit::proptest_config(2000))]
+
+                #[test]
+                fn law_is_finite_everywhere(
+                    x in -3000.0..3000.0f64, y in -3000.0..3000.0f64, psi in -4.0..4.0f64,
+                    w in -2000.0..2000.0f64, t in 0.0..300.0f64, which in 0..4u8,
+                    vx in -5.0..5.0f64, turn in -0.05..0.05f64, backwards in any::<bool>(),
+                ) {
+                    let v = |a: f64, b: f64| Vec2::<T>::new(lit(a), lit(b));
+                    let target = TargetMotion::<T>::new(v(10.0, -20.0), v(vx, 1.0), lit(0.4), lit(turn)).unwrap();
+                    let gains = ParametricGains::<T>::new(lit(0.008), lit(0.012), lit(1.0), lit(0.1)).unwrap();
+                    let pts = [v(0.0, 0.0), v(300.0, 0.0), v(300.0, 100.0), v(0.0, 100.0)];
+                    let eval = |c: &dyn Curve<T>| {
+                        let s: T = if backwards { lit(-1.0) } else { lit(1.0) };
+                        let frame = target.state_at(lit(t));
+                        let (sin, cos) = (psi.sin(), psi.cos());
+                        parametric_law(c, s, &gains, &frame, &v(x, y), &v(cos, sin), lit(w), lit(12.0), &v(1.0, 2.0), lit(1e-4))
+                    };
+                    let terms = match which {
+                        0 => eval(&Trefoil::<T>::new(lit(160.0), lit(80.0), lit(0.005), lit(0.0075)).unwrap()),
+                        1 => eval(&Lissajous::<T>::new(v(200.0, 100.0), v(0.004, 0.008), v(0.0, -1.5)).unwrap()),
+                        2 => eval(&Paced::new(ParametricEllipse::<T>::new(lit(120.0), lit(60.0)).unwrap(), lit(0.01)).unwrap()),
+                        _ => eval(&Paced::new(CubicSpline::<T, 4>::new(&pts).unwrap(), lit(0.005)).unwrap()),
+                    };
+                    prop_assert!(terms.rate.is_finite() && terms.w_dot.is_finite());
+                    prop_assert!(terms.psi_dot_d.is_finite() && terms.sin_error.abs() <= lit::<T>(1.0) + lit::<T>(1e-5));
+                }
+            }
+        }
+    };
+}
+finite_everywhere!(finite_f64, f64);
+finite_everywhere!(finite_f32, f32);

@@ -585,7 +585,9 @@ class Simulator:
     ``add=`` adds a term to the law's command (at every stage of a continuous loop, to the held
     one of a sampled loop). ``live=port`` also serves
     the run as it goes over the Foxglove WebSocket protocol on 127.0.0.1 (the log's channels,
-    each sample as it is recorded; port 0: any free port, see ``live_port``)."""
+    each sample as it is recorded; port 0: any free port, see ``live_port``). A scenario whose
+    vehicles see each other (a ``separation``) is refused (``ValueError``): its vehicles step
+    together, and ``Scenario.run()`` runs it."""
 
     def __new__(
         cls,

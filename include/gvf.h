@@ -45,6 +45,25 @@
 #define GVF_FLAG_FILTERED 8
 
 /**
+ * Bit of `GvfEvaluation::flags`: the law was evaluated beyond the magnitudes its precision
+ * honours: the position in the target frame beyond `GVF_MAX_LENGTH_F32` / `GVF_MAX_LENGTH_F64`
+ * m, or an intermediate overflowed (then the rate is 0, the course held). No rate is ever NaN.
+ */
+#define GVF_FLAG_OUT_OF_RANGE 16
+
+/**
+ * The largest length (m) a `float` law evaluates: every length of the configuration (path,
+ * offset, target position, obstacle centre and radius) within it, or init returns
+ * `GVF_STATUS_OUT_OF_RANGE`; a position beyond it is flagged `GVF_FLAG_OUT_OF_RANGE`.
+ */
+#define GVF_MAX_LENGTH_F32 1e6
+
+/**
+ * The largest length (m) a `double` law evaluates (as `GVF_MAX_LENGTH_F32`).
+ */
+#define GVF_MAX_LENGTH_F64 1e51
+
+/**
  * The most obstacles one law holds (its storage is fixed: no heap).
  */
 #define GVF_MAX_OBSTACLES 8
@@ -111,6 +130,16 @@ typedef enum GvfStatus {
      * A parameter the core rejected for a reason this ABI version does not know.
      */
     GVF_STATUS_OTHER = 13,
+    /**
+     * The law storage carries the tag of a successful `gvf_*_init` but its checksum does not
+     * match its contents: a partial copy, or a word changed after init.
+     */
+    GVF_STATUS_BAD_STORAGE = 14,
+    /**
+     * A length (path parameter, position, radius) beyond the magnitude the precision can
+     * evaluate finitely: `GVF_MAX_LENGTH_F32` / `GVF_MAX_LENGTH_F64` m.
+     */
+    GVF_STATUS_OUT_OF_RANGE = 15,
 } GvfStatus;
 
 /**

@@ -31,6 +31,9 @@ pub enum GvfError {
     Unsupported(&'static str),
     /// The angle must not exceed `π/2` (Nelson's approach angle `χ_∞`).
     AboveRightAngle(&'static str),
+    /// The length exceeds the largest the scalar type evaluates finitely,
+    /// [`Real::MAX_LENGTH`](crate::Real::MAX_LENGTH) (`10⁶` m in `f32`, `10⁵¹` m in `f64`).
+    OutOfRange(&'static str),
 }
 
 impl GvfError {
@@ -41,7 +44,8 @@ impl GvfError {
             | Self::NotPositive(p)
             | Self::Negative(p)
             | Self::Unsupported(p)
-            | Self::AboveRightAngle(p) => p,
+            | Self::AboveRightAngle(p)
+            | Self::OutOfRange(p) => p,
             Self::RadiiOrder => "repulsive_radius",
             Self::SlowerThanTarget | Self::SlowerThanObstacle => "speed",
             Self::Direction => "direction",
@@ -64,6 +68,9 @@ impl GvfError {
             Self::Direction => "must be +1 or -1",
             Self::Unsupported(_) => "needs a feature this build of gvf-core was made without",
             Self::AboveRightAngle(_) => "must not exceed pi/2 rad",
+            Self::OutOfRange(_) => {
+                "must not exceed the largest length this precision evaluates (1e6 m in f32, 1e51 m in f64)"
+            }
         }
     }
 }
@@ -101,6 +108,25 @@ pub(crate) fn non_negative<T: crate::Real>(x: T, name: &'static str) -> Result<T
     } else {
         Err(GvfError::Negative(name))
     }
+}
+
+/// Checks that `x` is finite and `|x| ≤ T::MAX_LENGTH` (a length the law evaluates finitely).
+pub(crate) fn length<T: crate::Real>(x: T, name: &'static str) -> Result<T, GvfError> {
+    if finite(x, name)?.abs() <= T::MAX_LENGTH {
+        Ok(x)
+    } else {
+        Err(GvfError::OutOfRange(name))
+    }
+}
+
+/// Checks that both components of `v` are [`length`]s.
+pub(crate) fn length_vec<T: crate::Real>(
+    v: crate::Vec2<T>,
+    name: &'static str,
+) -> Result<crate::Vec2<T>, GvfError> {
+    length(v.x, name)?;
+    length(v.y, name)?;
+    Ok(v)
 }
 
 /// Checks that both components of `v` are finite.

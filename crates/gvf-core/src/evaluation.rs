@@ -21,6 +21,12 @@ pub struct Flags {
     /// A `hybrid` obstacle's barrier filter changed the commanded rate
     /// ([`hybrid::barrier_bound`](crate::hybrid::barrier_bound)).
     pub filtered: bool,
+    /// The law was evaluated beyond the magnitudes its scalar type honours (guidance-math.md,
+    /// "Magnitude limits"): the position in the target frame beyond
+    /// [`Real::MAX_LENGTH`](crate::Real::MAX_LENGTH), or an intermediate that overflowed. A
+    /// rate whose intermediates overflowed is 0 (the course held, as at a degenerate point); the
+    /// rates (`rate`, `rate_unlimited`, `r_pd`) are never NaN.
+    pub out_of_range: bool,
     /// A `hybrid` obstacle switched mode (or sign) at the step boundary before this evaluation
     /// (set by [`Unicycle::step`](crate::Unicycle::step) from
     /// [`Guidance::update_latches`](crate::Guidance::update_latches)).

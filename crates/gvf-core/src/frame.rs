@@ -2,7 +2,7 @@
 //! `ω_T`, advanced in closed form.
 
 use crate::GvfError;
-use crate::error::{finite, finite_vec};
+use crate::error::{finite, finite_vec, length_vec};
 use crate::math::{Real, Rot2, Vec2, lit, perp};
 
 /// The state of the target frame at one instant (guidance-math.md, "Moving path").
@@ -74,7 +74,7 @@ impl<T: Real> TargetMotion<T> {
         turn_rate: T,
     ) -> Result<Self, GvfError> {
         Ok(Self {
-            position: finite_vec(position, "target.position")?,
+            position: length_vec(position, "target.position")?,
             velocity: finite_vec(velocity, "target.velocity")?,
             heading: finite(heading, "target.heading")?,
             turn_rate: finite(turn_rate, "target.turn_rate")?,

@@ -44,6 +44,19 @@ pub fn outpaced_by<T: Real>(speed: T, wind: &Vec2<T>, velocity: &Vec2<T>) -> Opt
     (relative >= speed).then_some(relative)
 }
 
+/// `r` when finite; otherwise 0 (the course held) with `out_of_range` raised: an obstacle term
+/// that overflowed never reaches the turn-rate limit (a NaN passes `|r| > r_max`) or the
+/// caller.
+#[inline]
+fn finite_rate<T: Real>(r: T, flags: &mut Flags) -> T {
+    if r.is_finite() {
+        r
+    } else {
+        flags.out_of_range = true;
+        T::zero()
+    }
+}
+
 /// Whether obstacle `o` flies the hybrid mode: `circulation = hybrid` in a build with the
 /// feature `hybrid` (on with `std`). Without it this is `false` for every obstacle
 /// ([`Guidance::new`] refuses a `hybrid` one), so that the mode's switching and barrier
@@ -293,6 +306,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         let mut flags = Flags {
             singular: pt.singular,
             infeasible: pt.infeasible,
+            out_of_range: pt.out_of_range,
             ..Flags::default()
         };
         let b = self.blend_obstacles(t, &eta, &m, latches, out, || m_pd, &mut flags);
@@ -301,12 +315,17 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         } else {
             pt.r_pd
         };
+        let r_d = finite_rate(r_d, &mut flags);
         let rate = self.limit_and_filter(t, &eta, &m, latches, r_d, b.any_hybrid, &mut flags);
         let dominant = b.dominant;
         Evaluation {
             rate,
             rate_unlimited: r_d,
-            r_pd: pt.r_pd,
+            r_pd: if pt.r_pd.is_finite() {
+                pt.r_pd
+            } else {
+                T::zero()
+            },
             r_od: dominant.map_or(T::zero(), |(_, _, r)| r),
             dominant: dominant.map(|(i, _, _)| i),
             w_p: b.w_p,
@@ -338,7 +357,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         let field = || self.path_field(t, &eta);
         let b = self.blend_obstacles(t, &eta, &m, latches, &mut [], field, &mut flags);
         // W_p = 0 and Σ S_o ≥ 1: r_d = Σ S_o r_od / Σ S_o.
-        let r_d = b.sum_so_r / b.sum_so;
+        let r_d = finite_rate(b.sum_so_r / b.sum_so, &mut flags);
         self.limit_and_filter(t, &eta, &m, latches, r_d, b.any_hybrid, &mut flags)
     }
 
@@ -465,7 +484,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
             _ => r_d,
         };
         if any_hybrid {
-            self.barrier_filter(t, eta, m, latches, rate, flags)
+            let rate = self.barrier_filter(t, eta, m, latches, rate, flags);
+            finite_rate(rate, flags)
         } else {
             rate
         }

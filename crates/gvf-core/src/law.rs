@@ -26,6 +26,8 @@ pub struct PathTerms<T> {
     pub r_pd: T,
     /// `‖n‖`, `‖m_pd‖` or `‖m_pr‖` below `ε`: `r_pd` held at 0.
     pub singular: bool,
+    /// `p` beyond `T::MAX_LENGTH`, or `m_pd`, `ṁ_pd` or `m_pr` overflowed (then `r_pd` is 0).
+    pub out_of_range: bool,
     /// The denominator `u m_pr · R(ψ_T)ᵀ m` fell below `ε u²`: (19) cannot steer there, and
     /// `r_pd` is the bounded turn toward the heading that restores it instead (see
     /// [`path_law`]).
@@ -92,7 +94,15 @@ pub fn path_law<T: Real, L: LevelSet<T> + ?Sized>(
         }
     };
 
-    let psi_dot = if n.norm_squared() < eps * eps {
+    // Beyond the magnitudes the type honours (guidance-math.md, "Magnitude limits"). One sum
+    // of squares: finite only when each of them is, so an overflowed field is never turned
+    // into a rate (`cross / ‖m_pd‖²` of two infinities is NaN, of a finite over an infinite a
+    // silent 0).
+    let overflowed = !(m_pd.norm_squared() + m_pd_dot.norm_squared() + m_pr.norm_squared())
+        .is_finite();
+    let out_of_range =
+        overflowed || !(p.x.abs() <= T::MAX_LENGTH && p.y.abs() <= T::MAX_LENGTH);
+    let psi_dot = if overflowed || n.norm_squared() < eps * eps {
         None
     } else {
         angle_rate(&m_pd, &m_pd_dot, eps)
@@ -113,6 +123,7 @@ pub fn path_law<T: Real, L: LevelSet<T> + ?Sized>(
             },
             singular: false,
             infeasible,
+            out_of_range,
         },
         (psi_dot, sin_error) => PathTerms {
             phi: e,
@@ -122,13 +133,14 @@ pub fn path_law<T: Real, L: LevelSet<T> + ?Sized>(
             m_pd,
             psi_dot_pd: psi_dot.unwrap_or(T::zero()),
             sin_error: sin_error.unwrap_or(T::zero()),
-            r_pd: if infeasible {
+            r_pd: if infeasible && !overflowed {
                 toward_drift()
             } else {
                 T::zero()
             },
-            singular: true,
+            singular: !overflowed,
             infeasible,
+            out_of_range,
         },
     }
 }

@@ -63,7 +63,7 @@ pub struct Placed<L, T> {
 impl<L, T: Real> Placed<L, T> {
     /// Places `shape` with its origin at `offset` and its axes rotated by `rotation` (rad).
     pub fn new(shape: L, offset: Vec2<T>, rotation: T) -> Result<Self, crate::GvfError> {
-        crate::error::finite_vec(offset, "offset")?;
+        crate::error::length_vec(offset, "offset")?;
         crate::error::finite(rotation, "rotation")?;
         Ok(Self {
             shape,

@@ -13,14 +13,24 @@ pub trait Real: RealField + Copy {
     /// library's `sinf`/`cosf` reduce the argument in `f64`, software arithmetic on an FPU
     /// without doubles such as the Cortex-M4F's).
     fn sincos(self) -> (Self, Self);
+
+    /// The largest length (m) the law evaluates in this type: every path length, offset,
+    /// target position and obstacle centre or radius, and every position in the target frame,
+    /// within `±MAX_LENGTH`. From guidance-math.md, "Magnitude limits": the largest intermediate
+    /// of a quadratic path, `‖m_pd‖² ≈ 4 k_p1² L⁶` and `m_pd × ṁ_pd ≈ 12 k_p1² L⁵ (|v| + |ω_T| L)`,
+    /// stays below `MAX / 32` for `k_p1 ≤ 1`, speeds to 10³ m/s and `|ω_T| ≤ 1` rad/s:
+    /// `L = 10⁶` m for `f32` (resolving 0.12 m there), `10⁵¹` m for `f64`.
+    const MAX_LENGTH: Self;
 }
 impl Real for f64 {
+    const MAX_LENGTH: Self = 1e51;
     #[inline]
     fn sincos(self) -> (Self, Self) {
         nalgebra::ComplexField::sin_cos(self)
     }
 }
 impl Real for f32 {
+    const MAX_LENGTH: Self = 1e6;
     #[inline]
     fn sincos(self) -> (Self, Self) {
         crate::trig::sin_cos_f32(self)

@@ -2,7 +2,7 @@
 //! (7)–(8), (20)–(25) of the paper as corrected in guidance-math.md, "Obstacles".
 
 use crate::GvfError;
-use crate::error::{finite_vec, non_negative, positive};
+use crate::error::{finite_vec, length, length_vec, non_negative, positive};
 use crate::hybrid::{Hybrid, Mode};
 use crate::math::{Real, Vec2, angle_rate, lit, perp, sin_between};
 
@@ -138,8 +138,8 @@ impl<T: Real> Obstacle<T> {
     /// A static obstacle at `center` (m) with reactive radius `R1` and repulsive radius `R2`
     /// (m, `R1 > R2 > 0`), circulating counter-clockwise, using the guidance's `k_o1, k_o2`.
     pub fn new(center: Vec2<T>, reactive_radius: T, repulsive_radius: T) -> Result<Self, GvfError> {
-        finite_vec(center, "center")?;
-        let r1 = positive(reactive_radius, "reactive_radius")?;
+        length_vec(center, "center")?;
+        let r1 = length(positive(reactive_radius, "reactive_radius")?, "reactive_radius")?;
         let r2 = positive(repulsive_radius, "repulsive_radius")?;
         if r2 >= r1 {
             return Err(GvfError::RadiiOrder);

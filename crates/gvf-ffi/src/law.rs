@@ -12,7 +12,8 @@ use gvf_core::{
 
 use crate::status::{Fault, GvfStatus};
 use crate::types::{
-    GVF_FLAG_FILTERED, GVF_FLAG_INFEASIBLE, GVF_FLAG_SATURATED, GVF_FLAG_SINGULAR,
+    GVF_FLAG_FILTERED, GVF_FLAG_INFEASIBLE, GVF_FLAG_OUT_OF_RANGE, GVF_FLAG_SATURATED,
+    GVF_FLAG_SINGULAR,
     GVF_MAX_OBSTACLES, GvfEvaluation, GvfLatch, GvfMode, GvfObstacleEval, GvfObstacleState,
     GvfRegion, GvfState,
 };
@@ -61,16 +62,37 @@ impl<T> AsRef<[Obstacle<T>]> for Obstacles<T> {
 /// The path of a law: a built-in kind, placed in the target frame.
 pub(crate) type LawPath<T> = Placed<Shape<T>, T>;
 
-/// What the opaque storage holds. `repr(C)` so that `tag` is at offset 0 whatever the rest.
+/// What the opaque storage holds: a header of two words, then the law. `repr(C)` so that the
+/// header is at offset 0 whatever the rest.
 ///
 /// `built` is what the core's constructors returned, written by them in place (a `Result`, not
-/// the law taken out of it, so that no law-sized temporary is on the stack); the tag is set
-/// only when it is `Ok`.
+/// the law taken out of it, so that no law-sized temporary is on the stack); the tag and the
+/// checksum are set only when it is `Ok`.
+///
+/// The checksum is what catches storage that `init` did not fill whole: a partial copy, a
+/// changed word. It is `SEED + Σ w` (wrapping) over the law's words `w` but the checksum itself
+/// and the gap: any one changed word changes the sum (adding a word is a bijection), and the sum
+/// is a vectorised add, a few percent of an evaluation (`benches/instructions.sh`). The gap is
+/// the words of the unused obstacle slots, which nothing reads (`Obstacles::as_ref` stops at the
+/// count), so that a law with two obstacles does not sum six unused ones. The checksum covers
+/// every byte the law reads, so each enum discriminant, count and flag of the core's types is
+/// checked before any is read; the caller's obstacle states, the only state `update` changes,
+/// are outside the storage and checked value by value (`known`).
 #[repr(C)]
 pub(crate) struct Law<T> {
+    /// `T::TAG` once `init` succeeded, 0 from its start on.
     tag: u32,
+    /// The unused obstacle slots, in words from the start of the storage: `gap[0]..gap[1]`.
+    gap: [u16; 2],
+    /// `SEED + Σ w` over the words but this one and the gap.
+    sum: u64,
     built: Built<T>,
 }
+
+/// The words of `Law`'s header (tag and gap; checksum), before the law.
+const HEADER_WORDS: usize = 2;
+/// The checksum's start, so that zeroed storage (and a zeroed copy of a header) never matches.
+const SEED: u64 = 0x9e37_79b9_7f4a_7c15;
 
 /// The core law the storage holds.
 pub(crate) type LawGuidance<T> = Guidance<T, LawPath<T>, Obstacles<T>>;
@@ -78,7 +100,10 @@ pub(crate) type LawGuidance<T> = Guidance<T, LawPath<T>, Obstacles<T>>;
 /// What building the law gave.
 type Built<T> = Result<LawGuidance<T>, gvf_core::GvfError>;
 
-// The storage must hold the law, on every target this is built for.
+// The storage must hold the law, on every target this is built for, in whole words (the
+// checksum's unit) whose indices fit the gap's `u16`.
+const _: () = assert!(size_of::<Law<f32>>() % 8 == 0 && size_of::<Law<f64>>() % 8 == 0);
+const _: () = assert!(GVF_LAW_F64_WORDS <= u16::MAX as usize);
 const _: () = assert!(size_of::<Law<f32>>() <= size_of::<GvfLawF32>());
 const _: () = assert!(align_of::<Law<f32>>() <= align_of::<GvfLawF32>());
 const _: () = assert!(size_of::<Law<f64>>() <= size_of::<GvfLawF64>());
@@ -145,7 +170,16 @@ unsafe fn law<'a, T: Scalar>(storage: *const u64) -> Result<&'a LawGuidance<T>, 
         return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "law"));
     }
     // SAFETY: forwarded contract.
-    unsafe { initialised(storage) }.ok_or(Fault::new(GvfStatus::GvfStatusNotInitialised, "law"))
+    if let Some(g) = unsafe { initialised(storage) } {
+        return Ok(g);
+    }
+    // SAFETY: non-null and aligned; the tag is the `u32` at offset 0, as in `initialised`.
+    let status = if unsafe { storage.cast::<u32>().read() } == T::TAG {
+        GvfStatus::GvfStatusBadStorage
+    } else {
+        GvfStatus::GvfStatusNotInitialised
+    };
+    Err(Fault::new(status, "law"))
 }
 
 /// `law` without the report: the law, or `None` for any refusal.
@@ -163,9 +197,94 @@ unsafe fn initialised<'a, T: Scalar>(storage: *const u64) -> Option<&'a LawGuida
     if unsafe { law.cast::<u32>().read() } != T::TAG {
         return None;
     }
-    // SAFETY: the tag is only written by `init`, after a whole valid `Law<T>` whose `built` is
-    // `Ok`; the caller does not write the storage (it is opaque), so this is that law.
+    // SAFETY: forwarded contract: the storage is a `Law<T>`'s size of words.
+    if !unsafe { intact::<T>(storage) } {
+        return None;
+    }
+    // SAFETY: the tag and checksum are only written by `init`, after a whole valid `Law<T>`
+    // whose `built` is `Ok`; the checksum says that every byte the law reads is what `init`
+    // wrote (or a copy of it), so this is that law.
     unsafe { &(*law).built }.as_ref().ok()
+}
+
+/// Whether the checksum of the tagged storage matches its words, and its gap lies within
+/// them: what tells a law from a partial copy or a changed word. Reads the storage as words
+/// only (every bit pattern is a `u64`), never as the law's types.
+///
+/// # Safety
+/// `storage` is non-null, aligned and valid for reading `size_of::<Law<T>>()` bytes, which
+/// hold a law's bytes if `init` wrote them (then the padding between the law's fields is the
+/// zeros `init` wrote before building it in place, or a copy of those bytes).
+#[inline(always)]
+unsafe fn intact<T: Scalar>(storage: *const u64) -> bool {
+    // SAFETY: forwarded contract.
+    let words = unsafe { core::slice::from_raw_parts(storage, size_of::<Law<T>>() / 8) };
+    // SAFETY: as above; the gap is two `u16` after the tag, any bit pattern a value.
+    let gap = unsafe { (&raw const (*storage.cast::<Law<T>>()).gap).read() };
+    let (lo, hi) = (usize::from(gap[0]), usize::from(gap[1]));
+    // `get`, not indexing: a corrupt gap is refused, never a panic (nor an out-of-bounds read).
+    let (Some(&[head, stored]), Some(before), Some(after)) = (
+        words.get(..HEADER_WORDS),
+        words.get(HEADER_WORDS..lo),
+        words.get(hi..).filter(|_| lo <= hi),
+    ) else {
+        return false;
+    };
+    checksum(head, before, after) == stored
+}
+
+/// `SEED + head + Σ before + Σ after`, wrapping: the storage's checksum, written by `init` and
+/// compared by `intact`.
+#[inline(always)]
+fn checksum(head: u64, before: &[u64], after: &[u64]) -> u64 {
+    let sum = |w: &[u64]| w.iter().fold(0u64, |s, &x| s.wrapping_add(x));
+    SEED.wrapping_add(head)
+        .wrapping_add(sum(before))
+        .wrapping_add(sum(after))
+}
+
+/// Seals storage that holds a whole law: the gap of its unused obstacle slots, then the
+/// checksum over the rest, then the tag (the header word the checksum includes).
+///
+/// # Safety
+/// `storage` is non-null, aligned, valid for writing a `Law<T>` and holds one whose `built` is
+/// `Ok` (with `tag` 0), every byte of it written (`init` zeroes the storage first).
+pub(crate) unsafe fn seal<T: Scalar>(storage: *mut u64) {
+    let law = storage.cast::<Law<T>>();
+    let n = size_of::<Law<T>>() / 8;
+    // SAFETY: by contract a whole law, built `Ok`.
+    let gap = match unsafe { &(*law).built } {
+        Ok(g) => {
+            // The unused slots `len..GVF_MAX_OBSTACLES` of the list `as_ref` slices: from the
+            // first whole word after the used ones to the last whole word before the list's
+            // end (an empty gap when none is unused).
+            let start = storage as usize;
+            let used = g.obstacles().as_ptr_range().end as usize - start;
+            let unused = GVF_MAX_OBSTACLES - g.obstacles().len();
+            let end = used + unused * size_of::<Obstacle<T>>();
+            let lo = used.div_ceil(8).clamp(HEADER_WORDS, n);
+            (lo, (end / 8).clamp(lo, n))
+        }
+        Err(_) => (n, n),
+    };
+    // Within `n <= GVF_LAW_F64_WORDS` words, asserted to fit a `u16`.
+    let word = |i: usize| u16::try_from(i).unwrap_or(u16::MAX);
+    let gap = [word(gap.0), word(gap.1)];
+    // SAFETY: the header's fields, valid for writes by contract.
+    unsafe {
+        (&raw mut (*law).gap).write(gap);
+        (&raw mut (*law).tag).write(T::TAG);
+    }
+    // SAFETY: by contract `n` words of storage, every byte written.
+    let words = unsafe { core::slice::from_raw_parts(storage.cast_const(), n) };
+    let (lo, hi) = (usize::from(gap[0]), usize::from(gap[1]));
+    let sum = checksum(
+        words.first().copied().unwrap_or(0),
+        words.get(HEADER_WORDS..lo).unwrap_or(&[]),
+        words.get(hi..).unwrap_or(&[]),
+    );
+    // SAFETY: as above; nothing borrows the words any more.
+    unsafe { (&raw mut (*law).sum).write(sum) };
 }
 
 /// Whether `p` is non-null and aligned.
@@ -484,7 +603,8 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
     let flags = bit(ev.flags.singular, GVF_FLAG_SINGULAR)
         | bit(ev.flags.infeasible, GVF_FLAG_INFEASIBLE)
         | bit(ev.flags.saturated, GVF_FLAG_SATURATED)
-        | bit(ev.flags.filtered, GVF_FLAG_FILTERED);
+        | bit(ev.flags.filtered, GVF_FLAG_FILTERED)
+        | bit(ev.flags.out_of_range, GVF_FLAG_OUT_OF_RANGE);
     let value = GvfEvaluation {
         rate: ev.rate,
         rate_unlimited: ev.rate_unlimited,

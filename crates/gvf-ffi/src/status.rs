@@ -38,6 +38,12 @@ pub enum GvfStatus {
     GvfStatusTooShort = 12,
     /// A parameter the core rejected for a reason this ABI version does not know.
     GvfStatusOther = 13,
+    /// The law storage carries the tag of a successful `gvf_*_init` but its checksum does not
+    /// match its contents: a partial copy, or a word changed after init.
+    GvfStatusBadStorage = 14,
+    /// A length (path parameter, position, radius) beyond the magnitude the precision can
+    /// evaluate finitely: `GVF_MAX_LENGTH_F32` / `GVF_MAX_LENGTH_F64` m.
+    GvfStatusOutOfRange = 15,
 }
 
 /// Length of `GvfError::parameter`, the terminating NUL included.
@@ -108,6 +114,7 @@ impl Fault {
             CoreError::Direction => GvfStatus::GvfStatusDirection,
             // A value of a feature this build was made without: unknown to it.
             CoreError::Unsupported(_) => GvfStatus::GvfStatusUnknownValue,
+            CoreError::OutOfRange(_) => GvfStatus::GvfStatusOutOfRange,
             _ => GvfStatus::GvfStatusOther,
         };
         Self::new(status, name)
@@ -225,6 +232,8 @@ pub extern "C" fn gvf_status_message(status: i32) -> *const c_char {
         11 => c"more obstacles than GVF_MAX_OBSTACLES",
         12 => c"fewer entries than the law has obstacles",
         13 => c"rejected by the core",
+        14 => c"the law storage does not match its checksum (a partial copy or a changed word)",
+        15 => c"beyond the largest magnitude this precision evaluates (GVF_MAX_LENGTH_F32/F64)",
         _ => c"unknown status",
     };
     text.as_ptr()

@@ -99,6 +99,24 @@ pub const GVF_FLAG_SATURATED: u32 = 4;
 /// Bit of `GvfEvaluation::flags`: a `hybrid` obstacle's barrier filter changed the rate.
 pub const GVF_FLAG_FILTERED: u32 = 8;
 
+/// Bit of `GvfEvaluation::flags`: the law was evaluated beyond the magnitudes its precision
+/// honours: the position in the target frame beyond `GVF_MAX_LENGTH_F32` / `GVF_MAX_LENGTH_F64`
+/// m, or an intermediate overflowed (then the rate is 0, the course held). No rate is ever NaN.
+pub const GVF_FLAG_OUT_OF_RANGE: u32 = 16;
+
+/// The largest length (m) a `float` law evaluates: every length of the configuration (path,
+/// offset, target position, obstacle centre and radius) within it, or init returns
+/// `GVF_STATUS_OUT_OF_RANGE`; a position beyond it is flagged `GVF_FLAG_OUT_OF_RANGE`.
+pub const GVF_MAX_LENGTH_F32: f32 = 1e6;
+/// The largest length (m) a `double` law evaluates (as `GVF_MAX_LENGTH_F32`).
+pub const GVF_MAX_LENGTH_F64: f64 = 1e51;
+
+// The ABI's limits are the core's.
+const _: () = assert!(
+    GVF_MAX_LENGTH_F32 == <f32 as gvf_core::Real>::MAX_LENGTH
+        && GVF_MAX_LENGTH_F64 == <f64 as gvf_core::Real>::MAX_LENGTH
+);
+
 /// The most obstacles one law holds (its storage is fixed: no heap).
 pub const GVF_MAX_OBSTACLES: usize = 8;
 

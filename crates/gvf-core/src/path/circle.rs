@@ -1,4 +1,4 @@
-use crate::error::positive;
+use crate::error::{length, positive};
 use crate::math::{Mat2, Real, Vec2};
 use crate::{GvfError, LevelSet, LevelSetEval};
 
@@ -15,7 +15,7 @@ impl<T: Real> Circle<T> {
     /// A circle of radius `radius` (m, `> 0`) centred at the origin.
     pub fn new(radius: T) -> Result<Self, GvfError> {
         Ok(Self {
-            radius: positive(radius, "radius")?,
+            radius: length(positive(radius, "radius")?, "radius")?,
         })
     }
     /// The radius, m.

@@ -1,4 +1,4 @@
-use crate::error::positive;
+use crate::error::{length, positive};
 use crate::math::{Mat2, Real, Vec2};
 use crate::{GvfError, LevelSet, LevelSetEval};
 
@@ -17,8 +17,8 @@ impl<T: Real> Ellipse<T> {
     /// An ellipse with semi-axes `a` along `x` and `b` along `y` (m, both `> 0`).
     pub fn new(a: T, b: T) -> Result<Self, GvfError> {
         Ok(Self {
-            a: positive(a, "semi_major")?,
-            b: positive(b, "semi_minor")?,
+            a: length(positive(a, "semi_major")?, "semi_major")?,
+            b: length(positive(b, "semi_minor")?, "semi_minor")?,
         })
     }
     /// The semi-axes `(a, b)`, m.

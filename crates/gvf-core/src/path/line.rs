@@ -1,4 +1,4 @@
-use crate::error::{finite, finite_vec};
+use crate::error::{finite, length_vec};
 use crate::math::{Mat2, Real, Vec2};
 use crate::{GvfError, LevelSet, LevelSetEval};
 
@@ -23,7 +23,7 @@ pub struct Line<T> {
 impl<T: Real> Line<T> {
     /// The line through `point` (m) with direction angle `angle` (rad, from `+x`).
     pub fn new(point: Vec2<T>, angle: T) -> Result<Self, GvfError> {
-        finite_vec(point, "point")?;
+        length_vec(point, "point")?;
         finite(angle, "angle")?;
         let (s, c) = angle.sincos();
         Ok(Self {

@@ -1,4 +1,4 @@
-use crate::error::{finite, non_negative};
+use crate::error::{finite, length, non_negative};
 use crate::math::{Mat2, Real, Vec2};
 use crate::{GvfError, LevelSet, LevelSetEval};
 
@@ -17,7 +17,7 @@ impl<T: Real> Sinusoid<T> {
     /// Amplitude `A` (m, `≥ 0`), wavenumber `k` (rad/m, `≥ 0`) and phase `ϕ` (rad).
     pub fn new(amplitude: T, wavenumber: T, phase: T) -> Result<Self, GvfError> {
         Ok(Self {
-            amplitude: non_negative(amplitude, "amplitude")?,
+            amplitude: length(non_negative(amplitude, "amplitude")?, "amplitude")?,
             wavenumber: non_negative(wavenumber, "wavenumber")?,
             phase: finite(phase, "phase")?,
         })

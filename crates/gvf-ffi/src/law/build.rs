@@ -1,7 +1,7 @@
 //! Validating the caller's configuration into the law: `gvf_*_init` and the default
 //! configuration.
 
-use core::mem::MaybeUninit;
+use core::mem::{MaybeUninit, size_of};
 
 #[cfg(feature = "circle")]
 use gvf_core::Circle;
@@ -15,7 +15,7 @@ use gvf_core::{
     Blend, Circulation, Gains, Guidance, Obstacle, Placed, Real, Shape, TargetMotion, Vec2,
 };
 
-use super::{Built, Law, LawGuidance, LawPath, Obstacles, Scalar, slice, v2};
+use super::{Built, Law, LawGuidance, LawPath, Obstacles, Scalar, seal, slice, v2};
 use crate::status::{Fault, GvfStatus};
 use crate::types::{
     GVF_MAX_OBSTACLES, GvfBlend, GvfConfig, GvfGains, GvfObstacle, GvfPath, GvfPathKind, GvfTarget,
@@ -232,9 +232,10 @@ pub(crate) unsafe fn init<T: Scalar>(
     }
     let law = storage.cast::<Law<T>>();
     // SAFETY: `storage` is non-null, aligned for `u64` (hence for `Law<T>`, asserted above)
-    // and by contract valid for writing a `Law<T>`, whose `repr(C)` field `tag` this is.
-    // Marked first, so that a failed init leaves storage that later calls refuse.
-    unsafe { (&raw mut (*law).tag).write(0) };
+    // and by contract valid for writing a `Law<T>`, a whole number of words. Zeroed first: a
+    // failed init leaves storage that later calls refuse (tag 0), and the bytes the law's
+    // fields leave between them are zeros the checksum covers.
+    unsafe { core::ptr::write_bytes(storage, 0, size_of::<Law<T>>() / 8) };
     // SAFETY: null is refused by `as_ref`; otherwise the caller promises one readable,
     // initialised config (every bit pattern of its fields is a valid value).
     let config = unsafe { config.as_ref() }
@@ -249,8 +250,9 @@ pub(crate) unsafe fn init<T: Scalar>(
     let parts = parts(config)?;
     assemble(built, config, &parts, obstacles)?;
     options(built, config, parts.direction)?;
-    // SAFETY: as for the first write; `assemble` succeeded: the storage holds a whole law.
-    unsafe { (&raw mut (*law).tag).write(T::TAG) };
+    // SAFETY: as for the first write; `assemble` and `options` succeeded: the storage holds a
+    // whole law, built `Ok`, every byte written (zeroed first).
+    unsafe { seal::<T>(storage) };
     Ok(())
 }
 

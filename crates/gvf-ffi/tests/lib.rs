@@ -16,4 +16,6 @@ mod agreement;
 mod common;
 mod errors;
 mod header;
+mod magnitudes;
 mod paparazzi;
+mod storage;

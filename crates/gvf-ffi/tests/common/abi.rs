@@ -56,6 +56,8 @@ pub trait Abi: Real {
     fn config_default() -> GvfConfig<Self>;
     /// Zeroed law storage (what a C static is before init).
     fn zeroed() -> Self::Law;
+    /// The words of law storage, to copy or change them as a C caller may.
+    fn words(law: &mut Self::Law) -> &mut [u64];
 
     /// `gvf_*_init` on fresh storage: the law, or the report (whose status is the returned one).
     fn init(
@@ -116,6 +118,27 @@ pub trait Abi: Real {
         }
     }
 
+    /// `gvf_*_update_states`: its status.
+    fn update_states_status(
+        law: &Self::Law,
+        t: Self,
+        s: &GvfState<Self>,
+        states: &mut [GvfObstacleState],
+    ) -> GvfStatus {
+        // SAFETY: pointers from live references; `states.len()` entries.
+        unsafe {
+            Self::UPDATE_STATES(
+                law,
+                t,
+                s,
+                states.as_mut_ptr(),
+                states.len(),
+                core::ptr::null_mut(),
+                core::ptr::null_mut(),
+            )
+        }
+    }
+
     /// `gvf_*_update_states`, asserting success: whether a `hybrid` obstacle switched.
     fn update_states(
         law: &Self::Law,
@@ -157,6 +180,9 @@ macro_rules! abi {
                 $law {
                     opaque: [0; gvf_ffi::$words],
                 }
+            }
+            fn words(law: &mut Self::Law) -> &mut [u64] {
+                &mut law.opaque
             }
         }
     };

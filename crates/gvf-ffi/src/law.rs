@@ -45,7 +45,9 @@ pub struct GvfLawF64 {
 const TAG_F32: u32 = 0x6776_6633;
 const TAG_F64: u32 = 0x6776_6636;
 
-/// The fixed-capacity obstacle list the law keeps.
+/// The fixed-capacity obstacle list the law keeps: the `len` obstacles in the last slots of
+/// `items`, so that the unused slots, which the checksum skips, are where the law begins (the
+/// core's `Guidance` puts its list first), and the words it sums are one run.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Obstacles<T> {
     items: [Obstacle<T>; GVF_MAX_OBSTACLES],
@@ -54,8 +56,12 @@ pub(crate) struct Obstacles<T> {
 
 impl<T> AsRef<[Obstacle<T>]> for Obstacles<T> {
     fn as_ref(&self) -> &[Obstacle<T>] {
-        // `get`, not indexing: no panic path (and no formatting code) in firmware.
-        self.items.get(..self.len).unwrap_or(&[])
+        // `get`, not indexing: no panic path (and no formatting code) in firmware; a count
+        // above the capacity is no list.
+        GVF_MAX_OBSTACLES
+            .checked_sub(self.len)
+            .and_then(|first| self.items.get(first..))
+            .unwrap_or(&[])
     }
 }
 
@@ -255,15 +261,14 @@ pub(crate) unsafe fn seal<T: Scalar>(storage: *mut u64) {
     // SAFETY: by contract a whole law, built `Ok`.
     let gap = match unsafe { &(*law).built } {
         Ok(g) => {
-            // The unused slots `len..GVF_MAX_OBSTACLES` of the list `as_ref` slices: from the
-            // first whole word after the used ones to the last whole word before the list's
-            // end (an empty gap when none is unused).
-            let start = storage as usize;
-            let used = g.obstacles().as_ptr_range().end as usize - start;
+            // The unused slots `0..GVF_MAX_OBSTACLES - len` of the list, before the used ones
+            // `as_ref` slices: from the first whole word of the list to the last whole word
+            // before the first used slot (an empty gap when none is unused).
+            let used = g.obstacles().as_ptr() as usize - storage as usize;
             let unused = GVF_MAX_OBSTACLES - g.obstacles().len();
-            let end = used + unused * size_of::<Obstacle<T>>();
-            let lo = used.div_ceil(8).clamp(HEADER_WORDS, n);
-            (lo, (end / 8).clamp(lo, n))
+            let start = used - unused * size_of::<Obstacle<T>>();
+            let lo = start.div_ceil(8).clamp(HEADER_WORDS, n);
+            (lo, (used / 8).clamp(lo, n))
         }
         Err(_) => (n, n),
     };

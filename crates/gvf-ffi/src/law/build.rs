@@ -144,7 +144,9 @@ fn assemble<T: Scalar>(
             GVF_MAX_OBSTACLES],
         len: obstacles.len(),
     };
-    for (i, (slot, o)) in list.items.iter_mut().zip(obstacles).enumerate() {
+    // In the last slots (see `Obstacles`).
+    let first = GVF_MAX_OBSTACLES - obstacles.len();
+    for (i, (slot, o)) in list.items.iter_mut().skip(first).zip(obstacles).enumerate() {
         *slot = obstacle(o, i)?;
     }
     let Parts {

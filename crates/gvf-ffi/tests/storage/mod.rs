@@ -116,24 +116,42 @@ fn every_changed_word_is_refused_or_harmless_f32() {
     every_word::<f32>();
 }
 
-/// A changed word in the header, the law or a used obstacle is refused, as `BAD_STORAGE`.
+/// The words the checksum skips, `gap[0]..gap[1]` (the unused obstacle slots), from the
+/// header: the two `u16` after the `u32` tag.
+fn gap(word0: u64) -> (usize, usize) {
+    let b = word0.to_ne_bytes();
+    (
+        usize::from(u16::from_ne_bytes([b[4], b[5]])),
+        usize::from(u16::from_ne_bytes([b[6], b[7]])),
+    )
+}
+
+/// A changed word of the checksum, the law or a used obstacle is refused as `BAD_STORAGE`,
+/// whichever bit changes; `opaque[84] = 8` is the example that crashed with only a tag.
 #[test]
 fn a_changed_word_of_the_law_is_bad_storage() {
-    let mut valid = law::<f64>();
-    // Word 1 is the checksum; word 84 lies in the law (the example that crashed with only a
-    // tag to check).
-    for i in [1, 2, 5, 84.min(f64::words(&mut valid).len() - 1)] {
-        let mut changed = valid;
-        f64::words(&mut changed)[i] ^= 8;
-        let expected = outcome::<f64>(&valid).unwrap();
-        match outcome::<f64>(&changed) {
-            Err(status) => assert_eq!(status, GvfStatus::GvfStatusBadStorage, "word {i}"),
-            Ok(text) => assert_eq!(text, expected, "word {i}"),
+    for n_obstacles in [0, 1, 2] {
+        let o = case2_obstacles::<f64>([AUTO, CCW]);
+        let mut valid = f64::init(&case2_config::<f64>(), &o[..n_obstacles]).unwrap();
+        let (lo, hi) = gap(f64::words(&mut valid)[0]);
+        assert!(lo <= hi && hi < 100, "{lo} {hi}");
+        assert!(hi - lo + 1 >= 10 * (8 - n_obstacles), "the gap is the unused slots");
+        let last = f64::words(&mut valid).iter().rposition(|&w| w != 0).unwrap();
+        for i in (1..2).chain(hi..=last) {
+            for bit in [0, 3, 31, 52, 63] {
+                let mut changed = valid;
+                f64::words(&mut changed)[i] ^= 1 << bit;
+                assert_eq!(
+                    outcome::<f64>(&changed),
+                    Err(GvfStatus::GvfStatusBadStorage),
+                    "{n_obstacles} obstacles, word {i}, bit {bit}"
+                );
+            }
         }
+        let mut changed = valid;
+        f64::words(&mut changed)[84] = 8;
+        refused_or_same::<f64>(&changed, &outcome::<f64>(&valid).unwrap(), "opaque[84] = 8");
     }
-    let mut changed = valid;
-    f64::words(&mut changed)[2] ^= 8;
-    assert_eq!(outcome::<f64>(&changed), Err(GvfStatus::GvfStatusBadStorage));
 }
 
 /// A byte copy of a law is that law (nothing in it points anywhere).

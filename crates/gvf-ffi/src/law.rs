@@ -76,11 +76,11 @@ pub(crate) type LawPath<T> = Placed<Shape<T>, T>;
 /// checksum are set only when it is `Ok`.
 ///
 /// The checksum is what catches storage that `init` did not fill whole: a partial copy, a
-/// changed word. It is `SEED + Σ w` (wrapping) over the law's words `w` but the checksum itself
-/// and the gap: any one changed word changes the sum (adding a word is a bijection), and the sum
-/// is a vectorised add, a few percent of an evaluation (`benches/instructions.sh`). The gap is
-/// the words of the unused obstacle slots, which nothing reads (`Obstacles::as_ref` stops at the
-/// count), so that a law with two obstacles does not sum six unused ones. The checksum covers
+/// changed word. It is `SEED + Σ w` (wrapping) over the header's first word and the law's
+/// words from `skip` on: any one changed word changes the sum (adding a word is a bijection),
+/// and the sum is a vectorised add, about one instruction per word (`benches/instructions.sh`).
+/// The words skipped are the unused obstacle slots, which nothing reads (`Obstacles::as_ref`
+/// slices the used ones), so that a law with two obstacles does not sum six unused ones. The checksum covers
 /// every byte the law reads, so each enum discriminant, count and flag of the core's types is
 /// checked before any is read; the caller's obstacle states, the only state `update` changes,
 /// are outside the storage and checked value by value (`known`).
@@ -88,14 +88,17 @@ pub(crate) type LawPath<T> = Placed<Shape<T>, T>;
 pub(crate) struct Law<T> {
     /// `T::TAG` once `init` succeeded, 0 from its start on.
     tag: u32,
-    /// The unused obstacle slots, in words from the start of the storage: `gap[0]..gap[1]`.
-    gap: [u16; 2],
-    /// `SEED + Σ w` over the words but this one and the gap.
+    /// The first word the checksum sums after the header: the words before it are unused
+    /// obstacle slots.
+    skip: u16,
+    /// Zero.
+    reserved: u16,
+    /// `SEED + Σ w` over word 0 and the words from `skip` on.
     sum: u64,
     built: Built<T>,
 }
 
-/// The words of `Law`'s header (tag and gap; checksum), before the law.
+/// The words of `Law`'s header (tag and `skip`; checksum), before the law.
 const HEADER_WORDS: usize = 2;
 /// The checksum's start, so that zeroed storage (and a zeroed copy of a header) never matches.
 const SEED: u64 = 0x9e37_79b9_7f4a_7c15;
@@ -107,7 +110,7 @@ pub(crate) type LawGuidance<T> = Guidance<T, LawPath<T>, Obstacles<T>>;
 type Built<T> = Result<LawGuidance<T>, gvf_core::GvfError>;
 
 // The storage must hold the law, on every target this is built for, in whole words (the
-// checksum's unit) whose indices fit the gap's `u16`.
+// checksum's unit) whose indices fit the `skip`'s `u16`.
 const _: () = assert!(size_of::<Law<f32>>() % 8 == 0 && size_of::<Law<f64>>() % 8 == 0);
 const _: () = assert!(GVF_LAW_F64_WORDS <= u16::MAX as usize);
 const _: () = assert!(size_of::<Law<f32>>() <= size_of::<GvfLawF32>());
@@ -213,9 +216,9 @@ unsafe fn initialised<'a, T: Scalar>(storage: *const u64) -> Option<&'a LawGuida
     unsafe { &(*law).built }.as_ref().ok()
 }
 
-/// Whether the checksum of the tagged storage matches its words, and its gap lies within
-/// them: what tells a law from a partial copy or a changed word. Reads the storage as words
-/// only (every bit pattern is a `u64`), never as the law's types.
+/// Whether the checksum of the tagged storage matches its words, and its first summed word
+/// lies within them: what tells a law from a partial copy or a changed word. Reads the storage
+/// as words only (every bit pattern is a `u64`), never as the law's types.
 ///
 /// # Safety
 /// `storage` is non-null, aligned and valid for reading `size_of::<Law<T>>()` bytes, which
@@ -225,32 +228,41 @@ unsafe fn initialised<'a, T: Scalar>(storage: *const u64) -> Option<&'a LawGuida
 unsafe fn intact<T: Scalar>(storage: *const u64) -> bool {
     // SAFETY: forwarded contract.
     let words = unsafe { core::slice::from_raw_parts(storage, size_of::<Law<T>>() / 8) };
-    // SAFETY: as above; the gap is two `u16` after the tag, any bit pattern a value.
-    let gap = unsafe { (&raw const (*storage.cast::<Law<T>>()).gap).read() };
-    let (lo, hi) = (usize::from(gap[0]), usize::from(gap[1]));
-    // `get`, not indexing: a corrupt gap is refused, never a panic (nor an out-of-bounds read).
-    let (Some(&[head, stored]), Some(before), Some(after)) = (
+    // SAFETY: as above; `skip` is a `u16` after the tag, any bit pattern a value.
+    let skip = unsafe { (&raw const (*storage.cast::<Law<T>>()).skip).read() };
+    // `get`, not indexing: a corrupt `skip` is refused, never a panic (nor an out-of-bounds
+    // read); below the header it would sum the checksum itself.
+    let (Some(&[head, stored]), Some(summed)) = (
         words.get(..HEADER_WORDS),
-        words.get(HEADER_WORDS..lo),
-        words.get(hi..).filter(|_| lo <= hi),
+        words
+            .get(usize::from(skip)..)
+            .filter(|_| usize::from(skip) >= HEADER_WORDS),
     ) else {
         return false;
     };
-    checksum(head, before, after) == stored
+    checksum(head, summed) == stored
 }
 
-/// `SEED + head + Σ before + Σ after`, wrapping: the storage's checksum, written by `init` and
-/// compared by `intact`.
+/// `SEED + head + Σ summed`, wrapping: the storage's checksum, written by `init` and compared
+/// by `intact`. Eight lanes, which the compiler keeps in vector registers: the cost is about
+/// one instruction per word.
 #[inline(always)]
-fn checksum(head: u64, before: &[u64], after: &[u64]) -> u64 {
-    let sum = |w: &[u64]| w.iter().fold(0u64, |s, &x| s.wrapping_add(x));
-    SEED.wrapping_add(head)
-        .wrapping_add(sum(before))
-        .wrapping_add(sum(after))
+fn checksum(head: u64, summed: &[u64]) -> u64 {
+    let mut lanes = [0u64; 8];
+    let mut chunks = summed.chunks_exact(8);
+    for chunk in &mut chunks {
+        for (lane, &w) in lanes.iter_mut().zip(chunk) {
+            *lane = lane.wrapping_add(w);
+        }
+    }
+    let add = |s: u64, w: &u64| s.wrapping_add(*w);
+    let rest = chunks.remainder().iter().fold(SEED.wrapping_add(head), add);
+    lanes.iter().fold(rest, add)
 }
 
-/// Seals storage that holds a whole law: the gap of its unused obstacle slots, then the
-/// checksum over the rest, then the tag (the header word the checksum includes).
+/// Seals storage that holds a whole law: the first word to sum (past the unused obstacle
+/// slots when they follow the header, as the layout of this build puts them), the checksum,
+/// then the tag (the header word the checksum includes).
 ///
 /// # Safety
 /// `storage` is non-null, aligned, valid for writing a `Law<T>` and holds one whose `built` is
@@ -259,34 +271,34 @@ pub(crate) unsafe fn seal<T: Scalar>(storage: *mut u64) {
     let law = storage.cast::<Law<T>>();
     let n = size_of::<Law<T>>() / 8;
     // SAFETY: by contract a whole law, built `Ok`.
-    let gap = match unsafe { &(*law).built } {
+    let skip = match unsafe { &(*law).built } {
         Ok(g) => {
             // The unused slots `0..GVF_MAX_OBSTACLES - len` of the list, before the used ones
-            // `as_ref` slices: from the first whole word of the list to the last whole word
-            // before the first used slot (an empty gap when none is unused).
+            // `as_ref` slices: skipped when they start right after the header (every word
+            // before the first used slot is then unused), else nothing is.
             let used = g.obstacles().as_ptr() as usize - storage as usize;
             let unused = GVF_MAX_OBSTACLES - g.obstacles().len();
             let start = used - unused * size_of::<Obstacle<T>>();
-            let lo = start.div_ceil(8).clamp(HEADER_WORDS, n);
-            (lo, (used / 8).clamp(lo, n))
+            if start.div_ceil(8) <= HEADER_WORDS {
+                (used / 8).clamp(HEADER_WORDS, n)
+            } else {
+                HEADER_WORDS
+            }
         }
-        Err(_) => (n, n),
+        Err(_) => n,
     };
     // Within `n <= GVF_LAW_F64_WORDS` words, asserted to fit a `u16`.
-    let word = |i: usize| u16::try_from(i).unwrap_or(u16::MAX);
-    let gap = [word(gap.0), word(gap.1)];
+    let skip = u16::try_from(skip).unwrap_or(u16::MAX);
     // SAFETY: the header's fields, valid for writes by contract.
     unsafe {
-        (&raw mut (*law).gap).write(gap);
+        (&raw mut (*law).skip).write(skip);
         (&raw mut (*law).tag).write(T::TAG);
     }
     // SAFETY: by contract `n` words of storage, every byte written.
     let words = unsafe { core::slice::from_raw_parts(storage.cast_const(), n) };
-    let (lo, hi) = (usize::from(gap[0]), usize::from(gap[1]));
     let sum = checksum(
         words.first().copied().unwrap_or(0),
-        words.get(HEADER_WORDS..lo).unwrap_or(&[]),
-        words.get(hi..).unwrap_or(&[]),
+        words.get(usize::from(skip)..).unwrap_or(&[]),
     );
     // SAFETY: as above; nothing borrows the words any more.
     unsafe { (&raw mut (*law).sum).write(sum) };

@@ -116,14 +116,11 @@ fn every_changed_word_is_refused_or_harmless_f32() {
     every_word::<f32>();
 }
 
-/// The words the checksum skips, `gap[0]..gap[1]` (the unused obstacle slots), from the
-/// header: the two `u16` after the `u32` tag.
+/// The words the checksum skips, `2..skip` (the unused obstacle slots), from the header: the
+/// `u16` after the `u32` tag.
 fn gap(word0: u64) -> (usize, usize) {
     let b = word0.to_ne_bytes();
-    (
-        usize::from(u16::from_ne_bytes([b[4], b[5]])),
-        usize::from(u16::from_ne_bytes([b[6], b[7]])),
-    )
+    (2, usize::from(u16::from_ne_bytes([b[4], b[5]])))
 }
 
 /// A changed word of the checksum, the law or a used obstacle is refused as `BAD_STORAGE`,

@@ -98,10 +98,9 @@ pub fn path_law<T: Real, L: LevelSet<T> + ?Sized>(
     // of squares: finite only when each of them is, so an overflowed field is never turned
     // into a rate (`cross / ‖m_pd‖²` of two infinities is NaN, of a finite over an infinite a
     // silent 0).
-    let overflowed = !(m_pd.norm_squared() + m_pd_dot.norm_squared() + m_pr.norm_squared())
-        .is_finite();
-    let out_of_range =
-        overflowed || !(p.x.abs() <= T::MAX_LENGTH && p.y.abs() <= T::MAX_LENGTH);
+    let overflowed =
+        !(m_pd.norm_squared() + m_pd_dot.norm_squared() + m_pr.norm_squared()).is_finite();
+    let out_of_range = overflowed || !(p.x.abs() <= T::MAX_LENGTH && p.y.abs() <= T::MAX_LENGTH);
     let psi_dot = if overflowed || n.norm_squared() < eps * eps {
         None
     } else {

@@ -139,7 +139,10 @@ impl<T: Real> Obstacle<T> {
     /// (m, `R1 > R2 > 0`), circulating counter-clockwise, using the guidance's `k_o1, k_o2`.
     pub fn new(center: Vec2<T>, reactive_radius: T, repulsive_radius: T) -> Result<Self, GvfError> {
         length_vec(center, "center")?;
-        let r1 = length(positive(reactive_radius, "reactive_radius")?, "reactive_radius")?;
+        let r1 = length(
+            positive(reactive_radius, "reactive_radius")?,
+            "reactive_radius",
+        )?;
         let r2 = positive(repulsive_radius, "repulsive_radius")?;
         if r2 >= r1 {
             return Err(GvfError::RadiiOrder);

@@ -13,9 +13,8 @@ use gvf_core::{
 use crate::status::{Fault, GvfStatus};
 use crate::types::{
     GVF_FLAG_FILTERED, GVF_FLAG_INFEASIBLE, GVF_FLAG_OUT_OF_RANGE, GVF_FLAG_SATURATED,
-    GVF_FLAG_SINGULAR,
-    GVF_MAX_OBSTACLES, GvfEvaluation, GvfLatch, GvfMode, GvfObstacleEval, GvfObstacleState,
-    GvfRegion, GvfState,
+    GVF_FLAG_SINGULAR, GVF_MAX_OBSTACLES, GvfEvaluation, GvfLatch, GvfMode, GvfObstacleEval,
+    GvfObstacleState, GvfRegion, GvfState,
 };
 
 /// Size of [`GvfLawF32`] in 8-byte words.
@@ -111,7 +110,8 @@ type Built<T> = Result<LawGuidance<T>, gvf_core::GvfError>;
 
 // The storage must hold the law, on every target this is built for, in whole words (the
 // checksum's unit) whose indices fit the `skip`'s `u16`.
-const _: () = assert!(size_of::<Law<f32>>() % 8 == 0 && size_of::<Law<f64>>() % 8 == 0);
+const _: () =
+    assert!(size_of::<Law<f32>>().is_multiple_of(8) && size_of::<Law<f64>>().is_multiple_of(8));
 const _: () = assert!(GVF_LAW_F64_WORDS <= u16::MAX as usize);
 const _: () = assert!(size_of::<Law<f32>>() <= size_of::<GvfLawF32>());
 const _: () = assert!(align_of::<Law<f32>>() <= align_of::<GvfLawF32>());

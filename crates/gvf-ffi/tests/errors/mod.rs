@@ -5,8 +5,9 @@
 use core::ptr;
 
 use gvf_ffi::{
-    GVF_MAX_OBSTACLES, GvfCirculation, GvfObstacleState, GvfPathKind, GvfState, GvfStatus,
-    gvf_f32_evaluate, gvf_f64_evaluate, gvf_f64_init, gvf_f64_update_states, gvf_status_message,
+    GVF_MAX_OBSTACLES, GvfCirculation, GvfLawF64, GvfObstacleState, GvfPathKind, GvfState,
+    GvfStatus, gvf_f32_evaluate, gvf_f64_evaluate, gvf_f64_init, gvf_f64_update_states,
+    gvf_status_message,
 };
 
 use crate::common::{Abi, case2_config, case2_obstacles, no_error, parameter, part};
@@ -296,7 +297,7 @@ fn turn_rate_limit_and_epsilon_zero_is_none_negative_is_negative() {
 }
 
 #[test]
-fn null_pointers_and_lengths_are_checked() {
+fn init_checks_its_pointers_and_count() {
     let c = case2_config::<f64>();
     let o = case2_obstacles::<f64>([CCW, AUTO]);
     let mut law = f64::zeroed();
@@ -327,13 +328,22 @@ fn null_pointers_and_lengths_are_checked() {
         (status, parameter(&e).as_str()),
         (GvfStatus::GvfStatusTooManyObstacles, "n_obstacles")
     );
+}
 
-    let law = f64::init(&c, &o).unwrap();
+/// Case 2's law with two `ccw`/`auto` obstacles, a state, and two free obstacle states.
+fn law_state_states() -> (GvfLawF64, GvfState<f64>, [GvfObstacleState; 2]) {
+    let law = f64::init(&case2_config::<f64>(), &case2_obstacles::<f64>([CCW, AUTO])).unwrap();
     let s = GvfState {
         position: [20.0, 60.0],
         heading: -1.5,
     };
-    let states = [GvfObstacleState::default(); 2];
+    (law, s, [GvfObstacleState::default(); 2])
+}
+
+#[test]
+fn evaluate_checks_its_pointers_and_lengths() {
+    let (law, s, states) = law_state_states();
+    let mut e = no_error();
     // Fewer states than obstacles.
     let err = f64::evaluate(&law, 0.0, &s, &states[..1], &mut []).unwrap_err();
     assert_eq!(
@@ -342,6 +352,8 @@ fn null_pointers_and_lengths_are_checked() {
     );
     let mut parts = [part::<f64>(); 2];
     let mut out = core::mem::MaybeUninit::uninit();
+    // SAFETY (all calls below): every non-null pointer is a live reference; null ones are what
+    // is tested.
     let calls = [
         (
             unsafe {
@@ -423,24 +435,17 @@ fn null_pointers_and_lengths_are_checked() {
             },
             "out",
         ),
-        (
-            unsafe {
-                gvf_f64_update_states(
-                    &law,
-                    0.0,
-                    &s,
-                    ptr::null_mut(),
-                    2,
-                    ptr::null_mut(),
-                    &raw mut e,
-                )
-            },
-            "states",
-        ),
     ];
     for (status, name) in calls {
         assert_eq!(status, GvfStatus::GvfStatusBadPointer, "{name}");
     }
+}
+
+#[test]
+fn update_states_checks_its_pointers() {
+    let (law, s, _) = law_state_states();
+    let mut e = no_error();
+    // SAFETY: every non-null pointer is a live reference; the null one is what is tested.
     let status = unsafe {
         gvf_f64_update_states(
             &law,

@@ -77,7 +77,10 @@ fn a_far_state_is_flagged_with_a_finite_rate() {
     for limit in [0.0, 0.5] {
         let law = circle::<f64>(6.0, limit).unwrap();
         let (rate, unlimited, flagged) = at::<f64>(&law, 1e100, 0.0, 1.0);
-        assert!(flagged && rate.is_finite() && unlimited.is_finite(), "{limit}");
+        assert!(
+            flagged && rate.is_finite() && unlimited.is_finite(),
+            "{limit}"
+        );
         let (rate, _, flagged) = at::<f64>(&law, 20.0, 1.0, 1.0);
         assert!(!flagged && rate.is_finite());
     }

@@ -3,6 +3,8 @@
 //! the law it came from: never a crash, never another number. Every case runs in this process,
 //! so an out-of-bounds read or an invalid enum read would fail the test binary.
 
+use std::fmt::Write;
+
 use gvf_ffi::{GvfObstacleState, GvfState, GvfStatus};
 use proptest::prelude::*;
 
@@ -29,7 +31,7 @@ fn outcome<T: Abi + From<f32>>(law: &T::Law) -> Result<String, GvfStatus> {
         }
         let mut parts = [part::<T>(); 2];
         let ev = T::evaluate(law, T::from(t), &s, &states, &mut parts).map_err(|e| e.status)?;
-        text += &format!("{ev:?} {parts:?} {states:?}\n");
+        writeln!(text, "{ev:?} {parts:?} {states:?}").unwrap();
     }
     Ok(text)
 }
@@ -97,8 +99,19 @@ fn every_word<T: Abi + From<f32>>() {
     let n = T::words(&mut valid).len();
     for i in 0..n {
         let w = T::words(&mut valid)[i];
-        let random = (rng.next() * 2f64.powi(53)) as u64 ^ ((rng.next() * 2f64.powi(53)) as u64) << 11;
-        for value in [0, 1, 8, 0xFFFF_FFFF, u64::MAX, !w, w ^ 1, w ^ (1 << 63), random] {
+        let random =
+            (rng.next() * 2f64.powi(53)) as u64 ^ ((rng.next() * 2f64.powi(53)) as u64) << 11;
+        for value in [
+            0,
+            1,
+            8,
+            0xFFFF_FFFF,
+            u64::MAX,
+            !w,
+            w ^ 1,
+            w ^ (1 << 63),
+            random,
+        ] {
             let mut changed = valid;
             T::words(&mut changed)[i] = value;
             refused_or_same::<T>(&changed, &expected, &format!("word {i} = {value:#x}"));
@@ -132,8 +145,14 @@ fn a_changed_word_of_the_law_is_bad_storage() {
         let mut valid = f64::init(&case2_config::<f64>(), &o[..n_obstacles]).unwrap();
         let (lo, hi) = gap(f64::words(&mut valid)[0]);
         assert!(lo <= hi && hi < 100, "{lo} {hi}");
-        assert!(hi - lo + 1 >= 10 * (8 - n_obstacles), "the gap is the unused slots");
-        let last = f64::words(&mut valid).iter().rposition(|&w| w != 0).unwrap();
+        assert!(
+            hi - lo + 1 >= 10 * (8 - n_obstacles),
+            "the gap is the unused slots"
+        );
+        let last = f64::words(&mut valid)
+            .iter()
+            .rposition(|&w| w != 0)
+            .unwrap();
         for i in (1..2).chain(hi..=last) {
             for bit in [0, 3, 31, 52, 63] {
                 let mut changed = valid;

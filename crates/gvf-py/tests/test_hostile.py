@@ -137,3 +137,30 @@ def test_thread_counts_past_the_limit_are_refused(threads):
     s = gvf.Sweep.from_toml(case1())
     with pytest.raises(ValueError, match="^threads: must be between 1 and 1024"):
         s.run(threads=threads, progress=False)
+
+
+@pytest.mark.parametrize("radius", [1e52, 1e150, 1e300])
+def test_a_radius_past_the_magnitude_limit_is_a_value_error_naming_it(radius):
+    with pytest.raises(ValueError, match="radius: must not exceed the largest length"):
+        gvf.Guidance(gvf.Circle(radius)).course_rate(0.0, 1.0, 2.0, 0.0)
+
+
+@pytest.mark.parametrize(
+    "edit, key",
+    [
+        (lambda d: d["path"].update(radius=1e150), "path.radius"),
+        (lambda d: d["obstacles"][0].update(center=[1e60, 0.0]), "obstacles[0].center"),
+    ],
+)
+def test_a_scenario_past_the_magnitude_limit_names_the_key(edit, key):
+    d = gvf.Scenario.from_toml(CASE2).to_dict()
+    edit(d)
+    with pytest.raises(gvf.ScenarioError, match=key.replace("[", r"\[").replace("]", r"\]")):
+        gvf.Scenario.from_dict(d)
+
+
+@pytest.mark.parametrize("x", [1e52, 1e100, 1e200, 1e300])
+def test_a_state_past_the_magnitude_limit_never_gives_a_nan_rate(x):
+    for limit in [None, 0.5]:
+        ev = gvf.Guidance(gvf.Circle(60.0), max_turn_rate=limit).course_rate(0.0, x, 0.0, 1.0)
+        assert np.isfinite(ev.rate) and np.isfinite(ev.r_pd), ev

@@ -6,3 +6,4 @@ mod finite;
 mod hybrid;
 mod infeasible;
 mod lag;
+mod magnitudes;

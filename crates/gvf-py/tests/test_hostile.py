@@ -161,6 +161,13 @@ def test_a_scenario_past_the_magnitude_limit_names_the_key(edit, key):
 
 @pytest.mark.parametrize("x", [1e52, 1e100, 1e200, 1e300])
 def test_a_state_past_the_magnitude_limit_never_gives_a_nan_rate(x):
+    """A finite rate (0 where the law overflowed), or, where even the path's value overflows,
+    the ValueError that says so: never NaN."""
     for limit in [None, 0.5]:
-        ev = gvf.Guidance(gvf.Circle(60.0), max_turn_rate=limit).course_rate(0.0, x, 0.0, 1.0)
-        assert np.isfinite(ev.rate) and np.isfinite(ev.r_pd), ev
+        g = gvf.Guidance(gvf.Circle(60.0), max_turn_rate=limit)
+        try:
+            ev = g.course_rate(0.0, x, 0.0, 1.0)
+        except ValueError as e:
+            assert x > 1e150 and "not finite" in str(e), str(e)
+        else:
+            assert np.isfinite(ev.rate) and np.isfinite(ev.r_pd), ev

@@ -224,7 +224,9 @@ unsafe fn initialised<'a, T: Scalar>(storage: *const u64) -> Option<&'a LawGuida
 /// `storage` is non-null, aligned and valid for reading `size_of::<Law<T>>()` bytes, which
 /// hold a law's bytes if `init` wrote them (then the padding between the law's fields is the
 /// zeros `init` wrote before building it in place, or a copy of those bytes).
-#[inline(always)]
+// Out of line: one copy per precision for every entry point, not one inlined into each (the
+// loop is most of its flash, and a call is a few instructions of ~100).
+#[inline(never)]
 unsafe fn intact<T: Scalar>(storage: *const u64) -> bool {
     // SAFETY: forwarded contract.
     let words = unsafe { core::slice::from_raw_parts(storage, size_of::<Law<T>>() / 8) };
@@ -244,12 +246,12 @@ unsafe fn intact<T: Scalar>(storage: *const u64) -> bool {
 }
 
 /// `SEED + head + Σ summed`, wrapping: the storage's checksum, written by `init` and compared
-/// by `intact`. Eight lanes, which the compiler keeps in vector registers: the cost is about
-/// one instruction per word.
+/// by `intact`. Four lanes, which the compiler keeps in two vector registers on x86-64 and in
+/// eight on a Cortex-M: about one instruction per word.
 #[inline(always)]
 fn checksum(head: u64, summed: &[u64]) -> u64 {
-    let mut lanes = [0u64; 8];
-    let mut chunks = summed.chunks_exact(8);
+    let mut lanes = [0u64; 4];
+    let mut chunks = summed.chunks_exact(4);
     for chunk in &mut chunks {
         for (lane, &w) in lanes.iter_mut().zip(chunk) {
             *lane = lane.wrapping_add(w);

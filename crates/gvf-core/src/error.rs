@@ -34,6 +34,16 @@ pub enum GvfError {
     /// The length exceeds the largest the scalar type evaluates finitely,
     /// [`Real::MAX_LENGTH`](crate::Real::MAX_LENGTH) (`10⁶` m in `f32`, `10⁵¹` m in `f64`).
     OutOfRange(&'static str),
+    /// A trefoil's lobe amplitude `r` must be below its mean radius `R`, so that the curve
+    /// never passes through its centre and stays regular (docs/parametric.md).
+    AmplitudeOrder,
+    /// The parametric curve is not regular (`f′ = 0` somewhere: two consecutive waypoints of a
+    /// spline coincide, or a curve stalls), or not finite; the law divides by `‖f′‖`.
+    NotRegular(&'static str),
+    /// The parameter must be below 1 (the parametric law's singular threshold `δ`).
+    NotBelowOne(&'static str),
+    /// More entries than the fixed capacity of the type, or fewer than it needs.
+    Capacity(&'static str),
 }
 
 impl GvfError {
@@ -45,7 +55,11 @@ impl GvfError {
             | Self::Negative(p)
             | Self::Unsupported(p)
             | Self::AboveRightAngle(p)
-            | Self::OutOfRange(p) => p,
+            | Self::OutOfRange(p)
+            | Self::NotRegular(p)
+            | Self::Capacity(p)
+            | Self::NotBelowOne(p) => p,
+            Self::AmplitudeOrder => "amplitude",
             Self::RadiiOrder => "repulsive_radius",
             Self::SlowerThanTarget | Self::SlowerThanObstacle => "speed",
             Self::Direction => "direction",
@@ -71,6 +85,12 @@ impl GvfError {
             Self::OutOfRange(_) => {
                 "must not exceed the largest length this precision evaluates (1e6 m in f32, 1e51 m in f64)"
             }
+            Self::AmplitudeOrder => "must be smaller than radius (R > r >= 0)",
+            Self::NotRegular(_) => {
+                "must give a finite, regular curve (no stall where f'(w) = 0, no repeated point)"
+            }
+            Self::NotBelowOne(_) => "must be smaller than 1",
+            Self::Capacity(_) => "has a number of entries outside the supported range",
         }
     }
 }

@@ -153,15 +153,17 @@ macro_rules! error_tests {
                 ) {
                     let (ta, tb, tc, td) = (x(a), x(b), x(c), x(d));
                     let fin = |v: T| v.is_finite();
-                    prop_assert_eq!(Circle::<T>::new(ta).is_ok(), fin(ta) && ta > 0.0);
-                    prop_assert_eq!(Ellipse::<T>::new(ta, tb).is_ok(), fin(ta) && fin(tb) && ta > 0.0 && tb > 0.0);
-                    prop_assert_eq!(Sinusoid::<T>::new(ta, tb, tc).is_ok(), fin(ta) && fin(tb) && fin(tc) && ta >= 0.0 && tb >= 0.0);
-                    prop_assert_eq!(Line::<T>::new(Vec2::new(ta, tb), tc).is_ok(), fin(ta) && fin(tb) && fin(tc));
+                    // A length: finite and within the type's magnitude limit.
+                    let len = |v: T| v.abs() <= <T as gvf_core::Real>::MAX_LENGTH;
+                    prop_assert_eq!(Circle::<T>::new(ta).is_ok(), len(ta) && ta > 0.0);
+                    prop_assert_eq!(Ellipse::<T>::new(ta, tb).is_ok(), len(ta) && len(tb) && ta > 0.0 && tb > 0.0);
+                    prop_assert_eq!(Sinusoid::<T>::new(ta, tb, tc).is_ok(), len(ta) && fin(tb) && fin(tc) && ta >= 0.0 && tb >= 0.0);
+                    prop_assert_eq!(Line::<T>::new(Vec2::new(ta, tb), tc).is_ok(), len(ta) && len(tb) && fin(tc));
                     let r = Obstacle::<T>::new(Vec2::new(ta, tb), tc, td);
-                    prop_assert_eq!(r.is_ok(), fin(ta) && fin(tb) && fin(tc) && fin(td) && tc > td && td > 0.0);
+                    prop_assert_eq!(r.is_ok(), len(ta) && len(tb) && len(tc) && fin(td) && tc > td && td > 0.0);
                     prop_assert_eq!(Gains::<T>::new(ta, tb, tc, td).is_ok(), [ta, tb, tc, td].iter().all(|v| fin(*v)) && ta >= 0.0 && tb > 0.0 && tc >= 0.0 && td > 0.0);
                     prop_assert_eq!(Blend::<T>::new(ta, tb).is_ok(), fin(ta) && fin(tb) && ta > 0.0 && tb > 0.0);
-                    prop_assert_eq!(TargetMotion::<T>::new(Vec2::new(ta, tb), Vec2::new(tc, td), x(e), x(e)).is_ok(), [ta, tb, tc, td, x(e)].iter().all(|v| fin(*v)));
+                    prop_assert_eq!(TargetMotion::<T>::new(Vec2::new(ta, tb), Vec2::new(tc, td), x(e), x(e)).is_ok(), len(ta) && len(tb) && [tc, td, x(e)].iter().all(|v| fin(*v)));
                     let _ = law::<T>(a, (b, c), (d, e), (e, b));
                     let _ = law::<T>(a.abs(), (b, c), (d, e), (e, b)).map(|g| g.with_max_turn_rate(x(e)));
                 }

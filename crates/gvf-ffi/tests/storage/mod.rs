@@ -137,7 +137,7 @@ fn gap(word0: u64) -> (usize, usize) {
 }
 
 /// A changed word of the checksum, the law or a used obstacle is refused as `BAD_STORAGE`,
-/// whichever bit changes; `opaque[84] = 8` is the example that crashed with only a tag.
+/// whichever bit changes; and `opaque[84] = 8`, a word inside the law, is refused or harmless.
 #[test]
 fn a_changed_word_of_the_law_is_bad_storage() {
     for n_obstacles in [0, 1, 2] {

@@ -59,10 +59,10 @@ impl<T: Real> Blend<T> {
         }
         let z = self.l_p / (phi_o - c) - self.l_o / (-phi_o);
         if z > T::zero() {
-            let e = (-z).exp();
+            let e = (-z).exponential();
             e / (T::one() + e)
         } else {
-            T::one() / (T::one() + z.exp())
+            T::one() / (T::one() + z.exponential())
         }
     }
 
@@ -70,7 +70,7 @@ impl<T: Real> Blend<T> {
     #[inline]
     pub fn f_p(&self, phi_o: T, c: T) -> T {
         if phi_o > c {
-            (-self.l_p / (phi_o - c)).exp()
+            (-self.l_p / (phi_o - c)).exponential()
         } else {
             T::zero()
         }
@@ -80,7 +80,7 @@ impl<T: Real> Blend<T> {
     #[inline]
     pub fn f_o(&self, phi_o: T) -> T {
         if phi_o < T::zero() {
-            (-self.l_o / (-phi_o)).exp()
+            (-self.l_o / (-phi_o)).exponential()
         } else {
             T::zero()
         }

@@ -45,6 +45,7 @@ pub mod baseline;
 pub mod blend;
 mod error;
 pub mod evaluation;
+mod float64;
 #[cfg(feature = "foxglove")]
 mod foxglove;
 pub mod frame;

@@ -8,22 +8,35 @@ use nalgebra::RealField;
 
 /// The scalar the core is generic over: `f32` on a flight controller, `f64` in simulation.
 pub trait Real: RealField + Copy {
-    /// `(sin x, cos x)`, what the law calls (not `RealField::sin_cos`). `f64`: the float
-    /// library's. `f32`: `f32` and integer arithmetic only, for every finite `x` (the float
-    /// library's `sinf`/`cosf` reduce the argument in `f64`, software arithmetic on an FPU
-    /// without doubles such as the Cortex-M4F's).
+    /// `(sin x, cos x)`, what the law calls (not `RealField::sin_cos`). `f64`: gvf's own
+    /// (`IEEE 754` operations only, within 1 ulp, the same bits on every platform: module
+    /// `float64`, `docs/guidance-math.md`, "Deterministic doubles"). `f32`: `f32` and integer
+    /// arithmetic only, for every finite `x` (the float library's `sinf`/`cosf` reduce the
+    /// argument in `f64`, software arithmetic on an FPU without doubles such as the
+    /// Cortex-M4F's).
     fn sincos(self) -> (Self, Self);
+    /// `e^x`, what the law calls (not `ComplexField::exp`). `f64`: gvf's own, as
+    /// [`sincos`](Self::sincos). `f32`: the float library's `expf`.
+    fn exponential(self) -> Self;
 }
 impl Real for f64 {
     #[inline]
     fn sincos(self) -> (Self, Self) {
-        nalgebra::ComplexField::sin_cos(self)
+        crate::float64::sin_cos(self)
+    }
+    #[inline]
+    fn exponential(self) -> Self {
+        crate::float64::exp(self)
     }
 }
 impl Real for f32 {
     #[inline]
     fn sincos(self) -> (Self, Self) {
         crate::trig::sin_cos_f32(self)
+    }
+    #[inline]
+    fn exponential(self) -> Self {
+        nalgebra::ComplexField::exp(self)
     }
 }
 

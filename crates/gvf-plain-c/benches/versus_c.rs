@@ -7,7 +7,8 @@
 //! - `rust_f64`, `rust_f32`: gvf-core's `Guidance::rate`, one call per state (not inlined).
 //!
 //! `cargo bench -p gvf-plain-c --bench versus_c` (environment: `STATES`, default 1000000;
-//! `ROUNDS`, default 6).
+//! `ROUNDS`, default 6; `ONLY`, one name: that pass alone, for counting its instructions with
+//! valgrind, `scripts/bench-c.sh`).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -110,6 +111,10 @@ fn main() {
             }),
         ),
     ];
+    if let Ok(only) = std::env::var("ONLY") {
+        passes.retain(|(name, _)| *name == only);
+        assert!(!passes.is_empty(), "ONLY: no pass {only}");
+    }
     let mut times = vec![Vec::new(); passes.len()];
     println!("{n} states, {rounds} rounds, ns per evaluation:");
     for round in 0..rounds {
@@ -132,9 +137,9 @@ fn main() {
     let medians: Vec<f64> = times.iter_mut().map(|t| median(t)).collect();
     for (i, (name, _)) in passes.iter_mut().enumerate() {
         println!(
-            "{name:>10}: median {:6.1} ns, {:.2} x plain C",
+            "{name:>10}: median {:6.1} ns, {:.2} x the first",
             medians[i],
-            medians[i] / medians[0]
+            medians[i] / medians[0],
         );
     }
 }

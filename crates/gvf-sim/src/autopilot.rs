@@ -158,7 +158,7 @@ pub struct Noise {
 pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
     let u1: f64 = 1.0 - rng.random::<f64>(); // in (0, 1]: ln is finite
     let u2: f64 = rng.random::<f64>();
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    (-2.0 * u1.ln()).sqrt() * gvf_core::Real::sincos(std::f64::consts::TAU * u2).1
 }
 
 /// The random generator of one vehicle's `kind` of randomness (0: sensor noise, 1: turbulence)
@@ -201,7 +201,7 @@ impl Dryden {
     /// Turbulence of intensity `sigma` (m/s) and scale length `length` (m) flown through at
     /// `speed` (m/s), sampled every `dt` (s), drawn from `rng`; starts from a stationary draw.
     pub fn new(sigma: f64, length: f64, speed: f64, dt: f64, mut rng: ChaCha8Rng) -> Self {
-        let a = (-speed * dt / length).exp();
+        let a = gvf_core::Real::exponential(-speed * dt / length);
         let drive = (1.0 - a * a).sqrt();
         // Stationary covariance of x1' = a x1 + b n, x2' = a x2 + (1 − a) x1 with b = √(1 − a²)
         // (so var x1 = 1).
@@ -238,7 +238,7 @@ impl Dryden {
     /// The gust now in the fixed frame for the heading `psi`, m/s.
     pub fn gust(&self, psi: f64) -> Vec2<f64> {
         let (along, across) = self.body();
-        let (s, c) = psi.sin_cos();
+        let (s, c) = gvf_core::Real::sincos(psi);
         Vec2::new(along * c - across * s, along * s + across * c)
     }
 

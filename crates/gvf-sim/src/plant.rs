@@ -144,7 +144,7 @@ impl Plant {
     ) -> PlantState {
         let f = |s: &PlantState, rate: f64| {
             let (psi_dot, x_dot) = self.turn(speed, s.internal, rate);
-            let v = Vec2::new(s.pose.heading.cos(), s.pose.heading.sin()) * speed + wind;
+            let v = gvf_core::math::heading_vector(s.pose.heading) * speed + wind;
             (v, psi_dot, x_dot)
         };
         let shift = |s: &PlantState, k: &(Vec2<f64>, f64, f64), h: f64| PlantState {

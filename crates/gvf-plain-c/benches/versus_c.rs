@@ -10,6 +10,7 @@
 //! `ROUNDS`, default 6; `ONLY`, one name: that pass alone, for counting its instructions with
 //! valgrind, `scripts/bench-c.sh`).
 
+use std::fmt::Write as _;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -18,6 +19,9 @@ use gvf_core::{
     Blend, Circle, Gains, Guidance, Obstacle, ObstacleState, Real, TargetMotion, Vec2, VehicleState,
 };
 use gvf_plain_c::{OBSTACLES, gvf_law, gvf_rate, plain_rate, states};
+
+/// One pass over every state: the sum of the rates.
+type Pass<'a> = Box<dyn Fn() -> f64 + 'a>;
 
 type CoreLaw<T> = Guidance<T, Circle<T>, [Obstacle<T>; 2]>;
 
@@ -77,7 +81,7 @@ fn main() {
             (t as f32, VehicleState::new(p, psi as f32).unwrap())
         })
         .collect();
-    let mut passes: Vec<(&str, Box<dyn Fn() -> f64>)> = vec![
+    let mut passes: Vec<(&str, Pass)> = vec![
         (
             "plain_c",
             Box::new(|| {
@@ -130,7 +134,7 @@ fn main() {
             black_box((passes[i].1)());
             let ns = start.elapsed().as_secs_f64() * 1e9 / n as f64;
             times[i].push(ns);
-            line += &format!(" {} {ns:.1}", passes[i].0);
+            let _ = write!(line, " {} {ns:.1}", passes[i].0);
         }
         println!("{line}");
     }

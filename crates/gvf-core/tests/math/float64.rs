@@ -9,6 +9,8 @@
 //! A recorded hash of the bits of every result over a fixed set of inputs checks that a
 //! platform gives the very bits of x86-64.
 
+use std::fmt::Write as _;
+
 use gvf_core::Real;
 
 /// Inputs per family in the normal suite.
@@ -236,7 +238,7 @@ fn check(n: usize) -> String {
             worst.0,
             worst.1
         );
-        report += &format!("sin/cos {name}: {:.3} ulp at {:e}\n", worst.0, worst.1);
+        let _ = writeln!(report, "sin/cos {name}: {:.3} ulp at {:e}", worst.0, worst.1);
     }
     for (name, xs) in exp_inputs(n) {
         let mut worst = (0.0f64, 0.0);
@@ -253,7 +255,7 @@ fn check(n: usize) -> String {
             worst.0,
             worst.1
         );
-        report += &format!("exp {name}: {:.3} ulp at {:e}\n", worst.0, worst.1);
+        let _ = writeln!(report, "exp {name}: {:.3} ulp at {:e}", worst.0, worst.1);
     }
     report
 }

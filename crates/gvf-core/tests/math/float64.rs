@@ -238,7 +238,11 @@ fn check(n: usize) -> String {
             worst.0,
             worst.1
         );
-        let _ = writeln!(report, "sin/cos {name}: {:.3} ulp at {:e}", worst.0, worst.1);
+        let _ = writeln!(
+            report,
+            "sin/cos {name}: {:.3} ulp at {:e}",
+            worst.0, worst.1
+        );
     }
     for (name, xs) in exp_inputs(n) {
         let mut worst = (0.0f64, 0.0);
@@ -266,7 +270,7 @@ fn within_the_bound_of_a_double_double_reference() {
 }
 
 #[test]
-#[ignore = "the long mode: 10^7 inputs per family, about a minute in release"]
+#[ignore = "the long mode: 10^7 inputs per family, 5 to 30 minutes in release"]
 fn within_the_bound_of_a_double_double_reference_long() {
     println!("{}", check(LONG));
 }

@@ -6,4 +6,5 @@ mod finite;
 mod hybrid;
 mod infeasible;
 mod lag;
+mod magnitudes;
 mod neighbours;

@@ -1,7 +1,60 @@
-//! Checks of the file as written: magnitudes of every number, names.
+//! Checks of the file as written: the run's size, magnitudes of every number, names.
 
-use super::{MAX_NAME_CHARS, ScenarioFile, TARGET, WORLD};
-use crate::error::{ScenarioError, dotted, ensure, finite};
+use super::{
+    MAX_DURATION, MAX_LOG_BYTES, MAX_NAME_CHARS, MAX_OBSTACLES, MAX_WORK, ScenarioFile, TARGET,
+    WORLD,
+};
+use crate::error::{ScenarioError, dotted, ensure, finite, positive};
+
+/// Checks `[simulation]`'s step, duration and log rate, and that the run's work and log fit
+/// [`MAX_WORK`] and [`MAX_LOG_BYTES`].
+pub(super) fn check_budget(file: &ScenarioFile) -> Result<(), ScenarioError> {
+    let sim = &file.simulation;
+    positive("simulation.duration", sim.duration)?;
+    ensure(
+        sim.duration <= MAX_DURATION,
+        "simulation.duration",
+        format!("{:e} s; at most {MAX_DURATION:e} s", sim.duration),
+    )?;
+    positive("simulation.dt", sim.dt)?;
+    ensure(
+        sim.dt <= sim.duration,
+        "simulation.dt",
+        "must not exceed simulation.duration",
+    )?;
+    positive("simulation.log_rate", sim.log_rate)?;
+    ensure(
+        sim.log_rate * sim.dt <= 1.0 + 1e-9,
+        "simulation.log_rate",
+        "must not exceed 1 / simulation.dt",
+    )?;
+    let n_obstacles = file.obstacles.len();
+    ensure(
+        n_obstacles <= MAX_OBSTACLES,
+        "obstacles",
+        format!("{n_obstacles} obstacles; at most {MAX_OBSTACLES}"),
+    )?;
+    let vehicles = file.vehicles.len().max(1) as f64;
+    let work = vehicles * (sim.duration / sim.dt).round() * (1.0 + n_obstacles as f64);
+    ensure(
+        work <= MAX_WORK,
+        "simulation.duration",
+        format!(
+            "{work:.3e} steps of work (vehicles × duration/dt × (1 + obstacles)); at most {MAX_WORK:.0e} per run (raise dt, lower duration)"
+        ),
+    )?;
+    let samples = vehicles * (sim.duration * sim.log_rate).max(1.0);
+    let bytes = samples * (500.0 + 90.0 * n_obstacles as f64);
+    ensure(
+        bytes <= MAX_LOG_BYTES,
+        "simulation.log_rate",
+        format!(
+            "{samples:.3e} logged samples (all vehicles) would take about {:.1} GB; at most {:.1} GB (lower log_rate or duration)",
+            bytes / 1e9,
+            MAX_LOG_BYTES / 1e9
+        ),
+    )
+}
 
 /// Checks every number under `key` of the file as a TOML value (its dotted key, tables in
 /// arrays indexed): the magnitude check that the core's own validation (finite, positive,

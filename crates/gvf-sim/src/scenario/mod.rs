@@ -4,14 +4,12 @@
 
 use std::path::Path;
 
-use gvf_core::guidance::outpaced_by;
 use gvf_core::{
     Blend, Gains, Guidance, Lag, LevelSet, Obstacle, TargetMotion, Unicycle, Vec2, VehicleState,
 };
 
-use crate::autopilot::{Autopilot, Dryden, Noise, Sampling, generator};
+use crate::autopilot::{Autopilot, Dryden, Sampling, generator};
 use crate::error::{ScenarioError, deserialize_named, ensure, one_line, positive};
-use crate::lag::lag_of;
 use crate::law::LawName;
 use crate::path::{PathKind, SimPath};
 use crate::plant::{Plant, PlantState};
@@ -34,8 +32,6 @@ pub const TARGET: &str = "target";
 /// Longest name (scenario, vehicle, obstacle), in characters: names are frame ids and topics,
 /// repeated in every message of the log.
 pub const MAX_NAME_CHARS: usize = 128;
-/// Most overlap warnings listed; the rest are counted in one more.
-const MAX_OVERLAP_WARNINGS: usize = 20;
 /// Longest simulated time, s: log times are nanoseconds in a `u64` (up to 1.8·10¹⁰ s).
 pub const MAX_DURATION: f64 = 1e9;
 
@@ -53,9 +49,9 @@ pub use spec::{
     VehicleSpec, ViewSpec, WindSpec,
 };
 
-use check::{check_names, check_numbers, short};
-use model::{check_laws, plant_of, sampling_of, turbulence_of};
-use warnings::{closest_distance, hybrid_warnings, lag_warnings};
+use check::{check_budget, check_names, check_numbers};
+use model::{World, check_laws, obstacles_of, turbulence_of, vehicle_of};
+use warnings::{hybrid_warnings, lag_warnings, overlap_warnings};
 
 /// A vehicle of a validated scenario.
 #[derive(Clone, Debug, PartialEq)]
@@ -149,51 +145,7 @@ impl Scenario {
     /// Validates a parsed file whose text is `source`.
     pub fn from_file_spec(file: ScenarioFile, source: String) -> Result<Self, ScenarioError> {
         let names = check_names(&file)?;
-        let sim = &file.simulation;
-        positive("simulation.duration", sim.duration)?;
-        ensure(
-            sim.duration <= MAX_DURATION,
-            "simulation.duration",
-            format!("{:e} s; at most {MAX_DURATION:e} s", sim.duration),
-        )?;
-        positive("simulation.dt", sim.dt)?;
-        ensure(
-            sim.dt <= sim.duration,
-            "simulation.dt",
-            "must not exceed simulation.duration",
-        )?;
-        positive("simulation.log_rate", sim.log_rate)?;
-        ensure(
-            sim.log_rate * sim.dt <= 1.0 + 1e-9,
-            "simulation.log_rate",
-            "must not exceed 1 / simulation.dt",
-        )?;
-        let n_obstacles = file.obstacles.len();
-        ensure(
-            n_obstacles <= MAX_OBSTACLES,
-            "obstacles",
-            format!("{n_obstacles} obstacles; at most {MAX_OBSTACLES}"),
-        )?;
-        let vehicles = file.vehicles.len().max(1) as f64;
-        let work = vehicles * (sim.duration / sim.dt).round() * (1.0 + n_obstacles as f64);
-        ensure(
-            work <= MAX_WORK,
-            "simulation.duration",
-            format!(
-                "{work:.3e} steps of work (vehicles × duration/dt × (1 + obstacles)); at most {MAX_WORK:.0e} per run (raise dt, lower duration)"
-            ),
-        )?;
-        let samples = vehicles * (sim.duration * sim.log_rate).max(1.0);
-        let bytes = samples * (500.0 + 90.0 * n_obstacles as f64);
-        ensure(
-            bytes <= MAX_LOG_BYTES,
-            "simulation.log_rate",
-            format!(
-                "{samples:.3e} logged samples (all vehicles) would take about {:.1} GB; at most {:.1} GB (lower log_rate or duration)",
-                bytes / 1e9,
-                MAX_LOG_BYTES / 1e9
-            ),
-        )?;
+        check_budget(&file)?;
         // Every number of the file is finite and not too large from here on.
         let value =
             toml::Value::try_from(&file).map_err(|e| ScenarioError::new("", e.to_string()))?;
@@ -208,21 +160,7 @@ impl Scenario {
         // Checked here, read from the file (the same types) after.
         Gains::new(g.k_p1, g.k_p2, g.k_o1, g.k_o2).map_err(|e| ScenarioError::core("gains", e))?;
         Blend::new(file.blend.l_p, file.blend.l_o).map_err(|e| ScenarioError::core("blend", e))?;
-        let mut obstacles = Vec::with_capacity(file.obstacles.len());
-        for (i, o) in file.obstacles.iter().enumerate() {
-            let pre = format!("obstacles[{i}]");
-            let mut ob = Obstacle::new(o.center.into(), o.reactive_radius, o.repulsive_radius)
-                .map_err(|e| ScenarioError::core(&pre, e))?
-                .with_velocity(o.velocity.into())
-                .map_err(|e| ScenarioError::core(&pre, e))?
-                .with_circulation(o.circulation);
-            if o.k_o1.is_some() || o.k_o2.is_some() {
-                ob = ob
-                    .with_gains(o.k_o1.unwrap_or(g.k_o1), o.k_o2.unwrap_or(g.k_o2))
-                    .map_err(|e| ScenarioError::core(&pre, e))?;
-            }
-            obstacles.push(ob);
-        }
+        let obstacles = obstacles_of(&file)?;
         ensure(
             !file.vehicles.is_empty(),
             "vehicles",
@@ -230,74 +168,18 @@ impl Scenario {
         )?;
         let laws = check_laws(&file)?;
         let turbulence = turbulence_of(&file.wind)?;
+        let world = World {
+            path: &path,
+            target: &target,
+            obstacles: &obstacles,
+            wind,
+        };
         let mut loop_warnings = Vec::new();
         let mut vehicles = Vec::with_capacity(file.vehicles.len());
-        for (i, v) in file.vehicles.iter().enumerate() {
-            let pre = format!("vehicles[{i}]");
-            let start = VehicleState {
-                position: v.position.into(),
-                heading: v.heading,
-            };
-            let u = positive(&format!("{pre}.speed"), v.speed)?;
-            if let Some(r) = v.max_turn_rate {
-                positive(&format!("{pre}.max_turn_rate"), r)?;
-            }
-            let law = laws[i];
-            // The baselines fly in any wind (above the airspeed no law stays on the path).
-            let frames: Vec<_> = if law == LawName::Gvf {
-                std::iter::once(("the target".to_string(), target.velocity, "v_T"))
-                    .chain(
-                        obstacles
-                            .iter()
-                            .enumerate()
-                            .map(|(j, o)| (format!("obstacles[{j}]"), o.velocity(), "v_i")),
-                    )
-                    .collect()
-            } else {
-                Vec::new()
-            };
-            let plant = plant_of(v, &pre)?;
-            let (mut sampling, sampling_warning) = sampling_of(v, &pre, sim.dt, sim.duration)?;
-            loop_warnings.extend(sampling_warning);
-            // gvf's law compensates the lag; the baselines fly as their sources define them.
-            let lag_compensation = law == LawName::Gvf && v.lag_compensation.unwrap_or(true);
-            if lag_compensation && sampling.is_none() && !lag_of(&plant, None, sim.dt).is_none() {
-                // The compensated law needs the measured turn rate, which the runner has at
-                // step boundaries: it ticks every step.
-                sampling = Some(Sampling {
-                    every: 1,
-                    delay: 0,
-                    noise: Noise::default(),
-                });
-            }
-            let lag = lag_of(&plant, sampling.as_ref(), sim.dt);
-            // The path law (19) needs u > |w - v_T|, the avoidance law (24) u > |w - v_i|.
-            for (what, velocity, v) in frames {
-                if let Some(rel) = outpaced_by(u, &wind, &velocity) {
-                    return Err(ScenarioError::new(
-                        format!("{pre}.speed"),
-                        format!(
-                            "{} m/s is not faster than {what} relative to the air (|w - {v}| = {} m/s); the guidance needs u > |w - {v}|",
-                            short(u),
-                            short(rel)
-                        ),
-                    ));
-                }
-            }
-            let p = target.state_at(0.0).to_frame(&start.position);
-            crate::path::check_finite_at(&path, &p)
-                .map_err(|m| ScenarioError::new("path.phi", format!("{m} (at {pre}.position)")))?;
-            vehicles.push(Vehicle {
-                name: v.name.clone(),
-                start,
-                speed: u,
-                max_turn_rate: v.max_turn_rate.or(plant.implied_max_turn_rate(u)),
-                law,
-                plant,
-                sampling,
-                lag,
-                lag_compensation,
-            });
+        for (i, (v, law)) in file.vehicles.iter().zip(laws).enumerate() {
+            let (vehicle, warning) = vehicle_of(v, &format!("vehicles[{i}]"), law, &file, &world)?;
+            vehicles.push(vehicle);
+            loop_warnings.extend(warning);
         }
         if let Some(b) = file.view.bounds {
             ensure(
@@ -310,30 +192,7 @@ impl Scenario {
             "metrics.convergence_tolerance",
             file.metrics.convergence_tolerance,
         )?;
-
-        let mut warnings = Vec::new();
-        let mut overlaps = 0usize;
-        for i in 0..obstacles.len() {
-            for j in i + 1..obstacles.len() {
-                let (a, b) = (&obstacles[i], &obstacles[j]);
-                let d = closest_distance(a, b, sim.duration);
-                if d < a.reactive_radius() + b.reactive_radius() {
-                    overlaps += 1;
-                    if overlaps <= MAX_OVERLAP_WARNINGS {
-                        warnings.push(format!(
-                            "obstacles {} and {} have overlapping reactive areas (centres {d:.2} m apart at closest); the overlap rule of guidance-math.md applies",
-                            names[i], names[j]
-                        ));
-                    }
-                }
-            }
-        }
-        if overlaps > MAX_OVERLAP_WARNINGS {
-            warnings.push(format!(
-                "and {} more pairs of obstacles with overlapping reactive areas ({overlaps} in all)",
-                overlaps - MAX_OVERLAP_WARNINGS
-            ));
-        }
+        let mut warnings = overlap_warnings(&obstacles, &names, file.simulation.duration);
         warnings.extend(hybrid_warnings(&vehicles, &obstacles, wind, &names));
         warnings.extend(lag_warnings(&vehicles, &obstacles, &file.gains));
         warnings.extend(loop_warnings);

@@ -1,12 +1,126 @@
-//! A vehicle's law, model and loop as the file gives them, checked key by key.
+//! The file's obstacles and vehicles as core objects: a vehicle's law, model and loop as the
+//! file gives them, checked key by key.
+
+use gvf_core::guidance::outpaced_by;
+use gvf_core::{Obstacle, TargetMotion, Vec2, VehicleState};
 
 use super::check::short;
-use super::{ModelSpec, ScenarioFile, TURBULENCE_LENGTH, Turbulence, VehicleSpec, WindSpec};
+use super::{
+    ModelSpec, ScenarioFile, TURBULENCE_LENGTH, Turbulence, Vehicle, VehicleSpec, WindSpec,
+};
 use crate::autopilot::{Noise, Sampling};
 use crate::error::{ScenarioError, ensure, positive};
+use crate::lag::lag_of;
 use crate::law::LawName;
-use crate::path::PathKind;
+use crate::path::{PathKind, SimPath};
 use crate::plant::Plant;
+
+/// The file's obstacles, each checked by the core.
+pub(super) fn obstacles_of(file: &ScenarioFile) -> Result<Vec<Obstacle<f64>>, ScenarioError> {
+    let g = &file.gains;
+    let mut obstacles = Vec::with_capacity(file.obstacles.len());
+    for (i, o) in file.obstacles.iter().enumerate() {
+        let pre = format!("obstacles[{i}]");
+        let mut ob = Obstacle::new(o.center.into(), o.reactive_radius, o.repulsive_radius)
+            .map_err(|e| ScenarioError::core(&pre, e))?
+            .with_velocity(o.velocity.into())
+            .map_err(|e| ScenarioError::core(&pre, e))?
+            .with_circulation(o.circulation);
+        if o.k_o1.is_some() || o.k_o2.is_some() {
+            ob = ob
+                .with_gains(o.k_o1.unwrap_or(g.k_o1), o.k_o2.unwrap_or(g.k_o2))
+                .map_err(|e| ScenarioError::core(&pre, e))?;
+        }
+        obstacles.push(ob);
+    }
+    Ok(obstacles)
+}
+
+/// What a vehicle flies in, validated before it: the path, the target, the obstacles, the wind.
+pub(super) struct World<'a> {
+    pub(super) path: &'a SimPath,
+    pub(super) target: &'a TargetMotion<f64>,
+    pub(super) obstacles: &'a [Obstacle<f64>],
+    /// The wind `w`, m/s.
+    pub(super) wind: Vec2<f64>,
+}
+
+/// The vehicle of `[[vehicles]]` entry `v` (key prefix `pre`) flying `law` in `world`, and the
+/// warning of its loop's rate, if any: its speed outpaces every frame the law needs it to, and
+/// the path is finite at its start.
+pub(super) fn vehicle_of(
+    v: &VehicleSpec,
+    pre: &str,
+    law: LawName,
+    file: &ScenarioFile,
+    world: &World<'_>,
+) -> Result<(Vehicle, Option<String>), ScenarioError> {
+    let sim = &file.simulation;
+    let start = VehicleState {
+        position: v.position.into(),
+        heading: v.heading,
+    };
+    let u = positive(&format!("{pre}.speed"), v.speed)?;
+    if let Some(r) = v.max_turn_rate {
+        positive(&format!("{pre}.max_turn_rate"), r)?;
+    }
+    let plant = plant_of(v, pre)?;
+    let (mut sampling, warning) = sampling_of(v, pre, sim.dt, sim.duration)?;
+    // gvf's law compensates the lag; the baselines fly as their sources define them.
+    let lag_compensation = law == LawName::Gvf && v.lag_compensation.unwrap_or(true);
+    if lag_compensation && sampling.is_none() && !lag_of(&plant, None, sim.dt).is_none() {
+        // The compensated law needs the measured turn rate, which the runner has at
+        // step boundaries: it ticks every step.
+        sampling = Some(Sampling {
+            every: 1,
+            delay: 0,
+            noise: Noise::default(),
+        });
+    }
+    let lag = lag_of(&plant, sampling.as_ref(), sim.dt);
+    // The baselines fly in any wind (above the airspeed no law stays on the path).
+    if law == LawName::Gvf {
+        check_outpaces(u, pre, world)?;
+    }
+    let p = world.target.state_at(0.0).to_frame(&start.position);
+    crate::path::check_finite_at(world.path, &p)
+        .map_err(|m| ScenarioError::new("path.phi", format!("{m} (at {pre}.position)")))?;
+    let vehicle = Vehicle {
+        name: v.name.clone(),
+        start,
+        speed: u,
+        max_turn_rate: v.max_turn_rate.or(plant.implied_max_turn_rate(u)),
+        law,
+        plant,
+        sampling,
+        lag,
+        lag_compensation,
+    };
+    Ok((vehicle, warning))
+}
+
+/// Checks that the airspeed `u` (m/s) of the vehicle `pre` outpaces the target and every
+/// obstacle relative to the air: the path law (19) needs `u > |w - v_T|`, the avoidance law
+/// (24) `u > |w - v_i|`.
+fn check_outpaces(u: f64, pre: &str, world: &World<'_>) -> Result<(), ScenarioError> {
+    let frames = std::iter::once(("the target".to_string(), world.target.velocity, "v_T")).chain(
+        (world.obstacles.iter().enumerate())
+            .map(|(j, o)| (format!("obstacles[{j}]"), o.velocity(), "v_i")),
+    );
+    for (what, velocity, v) in frames {
+        if let Some(rel) = outpaced_by(u, &world.wind, &velocity) {
+            return Err(ScenarioError::new(
+                format!("{pre}.speed"),
+                format!(
+                    "{} m/s is not faster than {what} relative to the air (|w - {v}| = {} m/s); the guidance needs u > |w - {v}|",
+                    short(u),
+                    short(rel)
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
 
 /// Each vehicle's law, checked: every law table given is one a vehicle flies, and a baseline
 /// flies a line or a circle.

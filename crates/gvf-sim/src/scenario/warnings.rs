@@ -5,6 +5,42 @@ use gvf_core::{Circulation, Gains, Obstacle, Vec2};
 use super::Vehicle;
 use crate::law::LawName;
 
+/// Most overlap warnings listed; the rest are counted in one more.
+const MAX_OVERLAP_WARNINGS: usize = 20;
+
+/// A warning for each pair of obstacles (named `names`) whose reactive areas overlap at their
+/// closest within `duration` (s), at most [`MAX_OVERLAP_WARNINGS`] and a count of the rest.
+pub(super) fn overlap_warnings(
+    obstacles: &[Obstacle<f64>],
+    names: &[String],
+    duration: f64,
+) -> Vec<String> {
+    let mut warnings = Vec::new();
+    let mut overlaps = 0usize;
+    for i in 0..obstacles.len() {
+        for j in i + 1..obstacles.len() {
+            let (a, b) = (&obstacles[i], &obstacles[j]);
+            let d = closest_distance(a, b, duration);
+            if d < a.reactive_radius() + b.reactive_radius() {
+                overlaps += 1;
+                if overlaps <= MAX_OVERLAP_WARNINGS {
+                    warnings.push(format!(
+                        "obstacles {} and {} have overlapping reactive areas (centres {d:.2} m apart at closest); the overlap rule of guidance-math.md applies",
+                        names[i], names[j]
+                    ));
+                }
+            }
+        }
+    }
+    if overlaps > MAX_OVERLAP_WARNINGS {
+        warnings.push(format!(
+            "and {} more pairs of obstacles with overlapping reactive areas ({overlaps} in all)",
+            overlaps - MAX_OVERLAP_WARNINGS
+        ));
+    }
+    warnings
+}
+
 /// The assumptions of the `hybrid` mode's no-entry guarantee (`docs/hybrid-avoidance.md`) that
 /// a scenario breaks, one warning each: the turn condition of a head-on approach from the
 /// reactive circle, `√(R1² + ρ²) − ρ − R2 ≥ π ‖d‖ / r_max` and `(u − ‖d‖) R1 ≥ (2 + π) ρ ‖d‖`

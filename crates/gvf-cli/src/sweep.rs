@@ -9,9 +9,10 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
 use gvf_sim::figure::SweepFigure;
-use gvf_sim::sweep::{Cell, Outcome, Summary};
+use gvf_sim::sweep::{Cell, Outcome, Summary, SummaryAcc};
 use gvf_sim::{Sweep, log};
 use indicatif::{ProgressBar, ProgressStyle};
+use tempfile::NamedTempFile;
 
 use crate::output::{self, OutputError};
 use crate::plot::Format;
@@ -222,16 +223,104 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
             pool.current_num_threads()
         ));
     }
-    let mut figure = plot
+    let figure = plot
         .map(|_| SweepFigure::new(&sweep))
         .transpose()
         .map_err(invalid)?;
-    let header: Vec<String> = sweep.columns().into_iter().map(|c| c.name).collect();
     // The table goes to a temporary beside it as the runs come (a reader never sees a torn
     // table), renamed onto it with the other outputs at the end.
+    let staged = output::stage(&outputs[0]).map_err(OutputError::report)?;
+    let ran = run_rows(a, &sweep, &pool, checked, cancel, staged, figure)?;
+    // Drawn before anything is written.
+    let drawn = match (&ran.figure, plot) {
+        (Some(f), Some((path, format))) => Some(
+            crate::plot::render(f, format)
+                .map_err(|e| fail(path, format_args!("cannot draw: {e}")))?,
+        ),
+        _ => None,
+    };
+    let summary = sweep.summary(&ran.acc);
+    let json = a.summary.as_ref().map(|_| {
+        let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
+        format!("{json}\n").into_bytes()
+    });
+    // The summary and the plot, in the order of the outputs given after the table.
+    let files: Vec<_> = outputs[1..]
+        .iter()
+        .copied()
+        .zip([json.as_deref(), drawn.as_deref()].into_iter().flatten())
+        .collect();
+    let names = log_names(n);
+    let log_paths: Vec<PathBuf> = match (&a.log_failures, ran.complete) {
+        (Some(dir), true) => ran.failures.iter().map(|&i| dir.join(names(i))).collect(),
+        _ => Vec::new(),
+    };
+    // The logs are staged beside the other outputs and committed with them: all or nothing.
+    let mut staged = vec![(outputs[0], ran.table)];
+    let logged = match (&a.log_failures, ran.complete) {
+        (Some(dir), true) => stage_logs(&sweep, &ran.failures, dir, &log_paths, cancel)?,
+        _ => Some(Vec::new()),
+    };
+    let interrupted_in_logs = logged.is_none();
+    staged.extend(logged.into_iter().flatten());
+    output::commit(staged, &files).map_err(OutputError::report)?;
+    if !ran.complete || interrupted_in_logs {
+        let (done, out) = (ran.acc.completed(), a.out.display());
+        let logs = if interrupted_in_logs {
+            " (no logs written)"
+        } else {
+            ""
+        };
+        say(format_args!(
+            "interrupted: {done} of {n} runs completed and written to {out}{logs}"
+        ));
+        return Ok(stop.status());
+    }
+    if !a.quiet {
+        let threads = pool.current_num_threads();
+        let mut lines = vec![done_line(&sweep, &summary, ran.elapsed, threads)];
+        lines.push(format!("table: {}", a.out.display()));
+        lines.extend(output::listed(&outputs[1..]));
+        if let Some(d) = &a.log_failures {
+            let logged = ran.failures.len();
+            lines.push(format!("logs: {logged} run(s) in {}", d.display()));
+        }
+        crate::print_out(&(lines.join("\n") + "\n"))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// What the runs of a sweep leave.
+struct Ran {
+    /// The summary's tally of the rows.
+    acc: SummaryAcc,
+    /// The figure, the rows added, when `--plot` is given.
+    figure: Option<SweepFigure>,
+    /// The first failing runs (at most `--max-logs`), by index.
+    failures: Vec<u64>,
+    /// The table, written and synced, not yet renamed onto `--out`.
+    table: NamedTempFile,
+    /// Whether every run completed (none cancelled, every run checked).
+    complete: bool,
+    /// How long the runs took, s.
+    elapsed: f64,
+}
+
+/// Runs every run of `sweep` on `pool` (none unless `checked`), a progress bar ticking, and
+/// writes each row to the CSV table `staged` in index order as it comes.
+fn run_rows(
+    a: &Args,
+    sweep: &Sweep,
+    pool: &rayon::ThreadPool,
+    checked: bool,
+    cancel: &AtomicBool,
+    staged: NamedTempFile,
+    mut figure: Option<SweepFigure>,
+) -> Result<Ran, ExitCode> {
+    let n = sweep.len();
+    let header: Vec<String> = sweep.columns().into_iter().map(|c| c.name).collect();
     let cannot_write = |e| fail(&a.out, format_args!("cannot write: {e}"));
-    let mut table =
-        csv::Writer::from_writer(output::stage(&outputs[0]).map_err(OutputError::report)?);
+    let mut table = csv::Writer::from_writer(staged);
     table
         .write_record(&header)
         .map_err(|e| cannot_write(e.into()))?;
@@ -267,73 +356,26 @@ pub(crate) fn run(a: &Args) -> Result<ExitCode, ExitCode> {
     if let Some(e) = write_error {
         return Err(cannot_write(e.into()));
     }
-    // Drawn before anything is written.
-    let drawn = match (&figure, plot) {
-        (Some(f), Some((path, format))) => Some(
-            crate::plot::render(f, format)
-                .map_err(|e| fail(path, format_args!("cannot draw: {e}")))?,
-        ),
-        _ => None,
-    };
     let table = table
         .into_inner()
         .map_err(|e| cannot_write(e.into_error()))?;
     table.as_file().sync_all().map_err(cannot_write)?;
-    let summary = sweep.summary(&acc);
-    let json = a.summary.as_ref().map(|_| {
-        let json = serde_json::to_string_pretty(&summary).expect("summary serialises");
-        format!("{json}\n").into_bytes()
-    });
-    // The summary and the plot, in the order of the outputs given after the table.
-    let files: Vec<_> = outputs[1..]
-        .iter()
-        .copied()
-        .zip([json.as_deref(), drawn.as_deref()].into_iter().flatten())
-        .collect();
-    let names = log_names(n);
-    let log_paths: Vec<PathBuf> = match (&a.log_failures, complete) {
-        (Some(dir), true) => failures.iter().map(|&i| dir.join(names(i))).collect(),
-        _ => Vec::new(),
-    };
-    // The logs are staged beside the other outputs and committed with them: all or nothing.
-    let mut staged = vec![(outputs[0], table)];
-    let logged = match (&a.log_failures, complete) {
-        (Some(dir), true) => stage_logs(&sweep, &failures, dir, &log_paths, cancel)?,
-        _ => Some(Vec::new()),
-    };
-    let interrupted_in_logs = logged.is_none();
-    staged.extend(logged.into_iter().flatten());
-    output::commit(staged, &files).map_err(OutputError::report)?;
-    if !complete || interrupted_in_logs {
-        let (done, out) = (acc.completed(), a.out.display());
-        let logs = if interrupted_in_logs {
-            " (no logs written)"
-        } else {
-            ""
-        };
-        say(format_args!(
-            "interrupted: {done} of {n} runs completed and written to {out}{logs}"
-        ));
-        return Ok(stop.status());
-    }
-    if !a.quiet {
-        let (name, threads) = (sweep.name(), pool.current_num_threads());
-        let rate = n as f64 / elapsed.max(1e-9);
-        let outcomes = one_line(&summary);
-        let mut lines = vec![
-            format!(
-                "{name}: {n} runs in {elapsed:.2} s ({rate:.0} runs/s, {threads} threads): {outcomes}"
-            ),
-            format!("table: {}", a.out.display()),
-        ];
-        lines.extend(output::listed(&outputs[1..]));
-        if let Some(d) = &a.log_failures {
-            let logged = failures.len();
-            lines.push(format!("logs: {logged} run(s) in {}", d.display()));
-        }
-        crate::print_out(&(lines.join("\n") + "\n"))?;
-    }
-    Ok(ExitCode::SUCCESS)
+    Ok(Ran {
+        acc,
+        figure,
+        failures,
+        table,
+        complete,
+        elapsed,
+    })
+}
+
+/// The line said when a sweep of `summary` ends: its runs, time, rate, threads and outcomes.
+fn done_line(sweep: &Sweep, summary: &Summary, elapsed: f64, threads: usize) -> String {
+    let (name, n) = (sweep.name(), sweep.len());
+    let rate = n as f64 / elapsed.max(1e-9);
+    let outcomes = one_line(summary);
+    format!("{name}: {n} runs in {elapsed:.2} s ({rate:.0} runs/s, {threads} threads): {outcomes}")
 }
 
 /// The name of run `i`'s log in a sweep of `n` runs (`run-07.mcap`: as wide as the last index).

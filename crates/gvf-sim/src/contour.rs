@@ -76,94 +76,232 @@ pub fn zero_level_set<L: LevelSet<f64> + ?Sized>(
     cells: usize,
     refine: bool,
 ) -> Result<Vec<Polyline>, ContourError> {
-    let ([x0, x1], [y0, y1]) = (x, y);
-    if !(x0.is_finite() && x1.is_finite() && y0.is_finite() && y1.is_finite())
-        || x0 >= x1
-        || y0 >= y1
-    {
-        return Err(ContourError::Bounds);
-    }
-    if cells == 0 || cells > MAX_CELLS {
-        return Err(ContourError::Cells(cells));
-    }
-    let (w, h) = (x1 - x0, y1 - y0);
-    let (nx, ny) = if w >= h {
-        (cells, ((cells as f64 * h / w).round() as usize).max(1))
-    } else {
-        (((cells as f64 * w / h).round() as usize).max(1), cells)
-    };
-    let (hx, hy) = (w / nx as f64, h / ny as f64);
-    // Nodes: the last row and column are placed exactly on the bounds.
-    let node = |i: usize, j: usize| {
-        let px = if i == nx { x1 } else { x0 + i as f64 * hx };
-        let py = if j == ny { y1 } else { y0 + j as f64 * hy };
-        Vec2::new(px, py)
-    };
-    let mut val = vec![0.0; (nx + 1) * (ny + 1)];
-    for j in 0..=ny {
-        for i in 0..=nx {
-            val[j * (nx + 1) + i] = phi.value(&node(i, j));
-        }
-    }
-    let v = |i: usize, j: usize| val[j * (nx + 1) + i];
-    let inside = |f: f64| f < 0.0;
-
-    // Segments between edge crossings, and for each crossed edge the segments touching it.
-    let mut segments: Vec<[Edge; 2]> = Vec::new();
-    let mut touching: HashMap<Edge, Vec<usize>> = HashMap::new();
-    for j in 0..ny {
-        for i in 0..nx {
-            let c = [v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)];
-            if c.iter().any(|f| !f.is_finite()) {
-                continue;
+    let grid = Grid::sample(phi, x, y, cells)?;
+    let cuts = Cuts::of(phi, &grid);
+    let points = crossings(phi, &grid, &cuts, refine);
+    Ok(cuts
+        .chains()
+        .into_iter()
+        .map(|(edges, closed)| {
+            let mut pts: Vec<[f64; 2]> = edges.iter().map(|e| points[e]).collect();
+            pts.dedup();
+            if closed && pts.first() != pts.last() {
+                pts.push(pts[0]);
             }
-            let s = c.map(inside);
-            // Edges in order: bottom (c0–c1), right (c1–c2), top (c3–c2), left (c0–c3).
-            let e = [
-                Edge::H(i, j),
-                Edge::V(i + 1, j),
-                Edge::H(i, j + 1),
-                Edge::V(i, j),
-            ];
-            let crossed = [s[0] != s[1], s[1] != s[2], s[2] != s[3], s[3] != s[0]];
-            let k: Vec<usize> = (0..4).filter(|&k| crossed[k]).collect();
-            let pairs: Vec<[usize; 2]> = match k.len() {
-                2 => vec![[k[0], k[1]]],
-                4 => {
-                    // Saddle: c0, c2 on one side, c1, c3 on the other. If the centre is on
-                    // c0's side, c0 and c2 are connected through it and the crossings cut off
-                    // c1 (edges 0, 1) and c3 (edges 2, 3); otherwise c0 (3, 0) and c2 (1, 2).
-                    let centre = phi.value(&Vec2::new(
-                        x0 + (i as f64 + 0.5) * hx,
-                        y0 + (j as f64 + 0.5) * hy,
-                    ));
-                    if inside(centre) == s[0] {
-                        vec![[0, 1], [2, 3]]
-                    } else {
-                        vec![[3, 0], [1, 2]]
-                    }
-                }
-                _ => vec![],
-            };
-            for [a, b] in pairs {
-                let id = segments.len();
-                segments.push([e[a], e[b]]);
-                touching.entry(e[a]).or_default().push(id);
-                touching.entry(e[b]).or_default().push(id);
+            orient(phi, &mut pts);
+            Polyline {
+                points: pts,
+                closed,
             }
-        }
-    }
+        })
+        .filter(|p| p.points.len() >= 2)
+        .collect())
+}
 
-    // The crossing point of each edge.
-    let mut points: HashMap<Edge, [f64; 2]> = HashMap::with_capacity(touching.len());
-    let max_step = hx.hypot(hy);
-    for &edge in touching.keys() {
-        let ((i, j), (k, l), on_boundary) = match edge {
-            Edge::H(i, j) => ((i, j), (i + 1, j), j == 0 || j == ny),
-            Edge::V(i, j) => ((i, j), (i, j + 1), i == 0 || i == nx),
+/// The values of `φ` at the nodes of a regular grid over the box.
+struct Grid {
+    x: [f64; 2],
+    y: [f64; 2],
+    /// Cells along x and y.
+    nx: usize,
+    ny: usize,
+    /// Cell width and height, m.
+    hx: f64,
+    hy: f64,
+    /// `φ` at node `(i, j)`, at `j (nx + 1) + i`.
+    values: Vec<f64>,
+}
+
+impl Grid {
+    /// Samples `phi` on `cells` cells along the longer side of the box `x × y` (m), after
+    /// checking the arguments.
+    fn sample<L: LevelSet<f64> + ?Sized>(
+        phi: &L,
+        x: [f64; 2],
+        y: [f64; 2],
+        cells: usize,
+    ) -> Result<Self, ContourError> {
+        let ([x0, x1], [y0, y1]) = (x, y);
+        if !(x0.is_finite() && x1.is_finite() && y0.is_finite() && y1.is_finite())
+            || x0 >= x1
+            || y0 >= y1
+        {
+            return Err(ContourError::Bounds);
+        }
+        if cells == 0 || cells > MAX_CELLS {
+            return Err(ContourError::Cells(cells));
+        }
+        let (w, h) = (x1 - x0, y1 - y0);
+        let (nx, ny) = if w >= h {
+            (cells, ((cells as f64 * h / w).round() as usize).max(1))
+        } else {
+            (((cells as f64 * w / h).round() as usize).max(1), cells)
         };
-        let (a, b) = (node(i, j), node(k, l));
-        let t = v(i, j) / (v(i, j) - v(k, l));
+        let mut grid = Self {
+            x,
+            y,
+            nx,
+            ny,
+            hx: w / nx as f64,
+            hy: h / ny as f64,
+            values: vec![0.0; (nx + 1) * (ny + 1)],
+        };
+        for j in 0..=ny {
+            for i in 0..=nx {
+                grid.values[j * (nx + 1) + i] = phi.value(&grid.node(i, j));
+            }
+        }
+        Ok(grid)
+    }
+
+    /// Node `(i, j)`: the last row and column are placed exactly on the bounds.
+    fn node(&self, i: usize, j: usize) -> Vec2<f64> {
+        let px = if i == self.nx {
+            self.x[1]
+        } else {
+            self.x[0] + i as f64 * self.hx
+        };
+        let py = if j == self.ny {
+            self.y[1]
+        } else {
+            self.y[0] + j as f64 * self.hy
+        };
+        Vec2::new(px, py)
+    }
+
+    /// `φ` at node `(i, j)`.
+    fn value(&self, i: usize, j: usize) -> f64 {
+        self.values[j * (self.nx + 1) + i]
+    }
+}
+
+/// Which side of the curve a value of `φ` is on.
+fn inside(f: f64) -> bool {
+    f < 0.0
+}
+
+/// The segments of the curve between edge crossings, and for each crossed edge the segments
+/// touching it.
+struct Cuts {
+    segments: Vec<[Edge; 2]>,
+    touching: HashMap<Edge, Vec<usize>>,
+}
+
+impl Cuts {
+    /// Marching squares over every cell of `grid` whose corners are finite.
+    fn of<L: LevelSet<f64> + ?Sized>(phi: &L, grid: &Grid) -> Self {
+        let mut cuts = Self {
+            segments: Vec::new(),
+            touching: HashMap::new(),
+        };
+        for j in 0..grid.ny {
+            for i in 0..grid.nx {
+                let v = |i, j| grid.value(i, j);
+                let c = [v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)];
+                if c.iter().any(|f| !f.is_finite()) {
+                    continue;
+                }
+                let s = c.map(inside);
+                // Edges in order: bottom (c0–c1), right (c1–c2), top (c3–c2), left (c0–c3).
+                let e = [
+                    Edge::H(i, j),
+                    Edge::V(i + 1, j),
+                    Edge::H(i, j + 1),
+                    Edge::V(i, j),
+                ];
+                let crossed = [s[0] != s[1], s[1] != s[2], s[2] != s[3], s[3] != s[0]];
+                let k: Vec<usize> = (0..4).filter(|&k| crossed[k]).collect();
+                let pairs: Vec<[usize; 2]> = match k.len() {
+                    2 => vec![[k[0], k[1]]],
+                    4 => {
+                        // Saddle: c0, c2 on one side, c1, c3 on the other. If the centre is on
+                        // c0's side, c0 and c2 are connected through it and the crossings cut
+                        // off c1 (edges 0, 1) and c3 (edges 2, 3); otherwise c0 (3, 0) and c2
+                        // (1, 2).
+                        let centre = phi.value(&Vec2::new(
+                            grid.x[0] + (i as f64 + 0.5) * grid.hx,
+                            grid.y[0] + (j as f64 + 0.5) * grid.hy,
+                        ));
+                        if inside(centre) == s[0] {
+                            vec![[0, 1], [2, 3]]
+                        } else {
+                            vec![[3, 0], [1, 2]]
+                        }
+                    }
+                    _ => vec![],
+                };
+                for [a, b] in pairs {
+                    let id = cuts.segments.len();
+                    cuts.segments.push([e[a], e[b]]);
+                    cuts.touching.entry(e[a]).or_default().push(id);
+                    cuts.touching.entry(e[b]).or_default().push(id);
+                }
+            }
+        }
+        cuts
+    }
+
+    /// The segments chained into curves, each as the edges it crosses and whether it closes:
+    /// first from the open ends (edges touched once), then the loops.
+    fn chains(&self) -> Vec<(Vec<Edge>, bool)> {
+        let mut used = vec![false; self.segments.len()];
+        let mut out = Vec::new();
+        let mut ends: Vec<Edge> = (self.touching.iter())
+            .filter(|(_, s)| s.len() == 1)
+            .map(|(e, _)| *e)
+            .collect();
+        ends.sort_by_key(|e| match *e {
+            Edge::H(i, j) => (0, j, i),
+            Edge::V(i, j) => (1, j, i),
+        });
+        // A chain from an open end ends at another, so only a loop comes back to its start.
+        let loops = (0..self.segments.len()).map(|s| (s, self.segments[s][0]));
+        for (s, start) in (ends.into_iter().map(|e| (self.touching[&e][0], e))).chain(loops) {
+            if !used[s] {
+                let edges = self.trace(s, start, &mut used);
+                let closed = edges.last() == Some(&start);
+                out.push((edges, closed));
+            }
+        }
+        out
+    }
+
+    /// The edges of the chain from segment `seg` leaving edge `at`, through the segments not
+    /// yet `used` (which it marks).
+    fn trace(&self, mut seg: usize, mut at: Edge, used: &mut [bool]) -> Vec<Edge> {
+        let mut edges = vec![at];
+        loop {
+            used[seg] = true;
+            let [a, b] = self.segments[seg];
+            at = if a == at { b } else { a };
+            edges.push(at);
+            match self.touching[&at].iter().find(|&&s| !used[s]) {
+                Some(&s) => seg = s,
+                None => break,
+            }
+        }
+        edges
+    }
+}
+
+/// The crossing point of each crossed edge of `cuts`, by linear interpolation and, with
+/// `refine`, one Newton step (see [`zero_level_set`]).
+fn crossings<L: LevelSet<f64> + ?Sized>(
+    phi: &L,
+    grid: &Grid,
+    cuts: &Cuts,
+    refine: bool,
+) -> HashMap<Edge, [f64; 2]> {
+    let ([x0, x1], [y0, y1]) = (grid.x, grid.y);
+    let mut points = HashMap::with_capacity(cuts.touching.len());
+    let max_step = grid.hx.hypot(grid.hy);
+    for &edge in cuts.touching.keys() {
+        let ((i, j), (k, l), on_boundary) = match edge {
+            Edge::H(i, j) => ((i, j), (i + 1, j), j == 0 || j == grid.ny),
+            Edge::V(i, j) => ((i, j), (i, j + 1), i == 0 || i == grid.nx),
+        };
+        let (a, b) = (grid.node(i, j), grid.node(k, l));
+        let t = grid.value(i, j) / (grid.value(i, j) - grid.value(k, l));
         let mut p = a + (b - a) * t;
         if refine {
             let e = phi.eval(&p);
@@ -183,60 +321,7 @@ pub fn zero_level_set<L: LevelSet<f64> + ?Sized>(
         }
         points.insert(edge, [p.x, p.y]);
     }
-
-    // Chain the segments: first from the open ends (edges touched once), then the loops.
-    let mut used = vec![false; segments.len()];
-    let mut out = Vec::new();
-    let trace = |start_seg: usize, start_edge: Edge, used: &mut Vec<bool>| {
-        let mut edges = vec![start_edge];
-        let (mut seg, mut at) = (start_seg, start_edge);
-        loop {
-            used[seg] = true;
-            let [a, b] = segments[seg];
-            at = if a == at { b } else { a };
-            edges.push(at);
-            match touching[&at].iter().find(|&&s| !used[s]) {
-                Some(&s) => seg = s,
-                None => break,
-            }
-        }
-        edges
-    };
-    let mut ends: Vec<Edge> = touching
-        .iter()
-        .filter(|(_, s)| s.len() == 1)
-        .map(|(e, _)| *e)
-        .collect();
-    ends.sort_by_key(|e| match *e {
-        Edge::H(i, j) => (0, j, i),
-        Edge::V(i, j) => (1, j, i),
-    });
-    // A chain from an open end ends at another, so only a loop comes back to its start.
-    let loops = (0..segments.len()).map(|s| (s, segments[s][0]));
-    for (s, start) in ends.into_iter().map(|e| (touching[&e][0], e)).chain(loops) {
-        if !used[s] {
-            let edges = trace(s, start, &mut used);
-            let closed = edges.last() == Some(&start);
-            out.push((edges, closed));
-        }
-    }
-
-    Ok(out
-        .into_iter()
-        .map(|(edges, closed)| {
-            let mut pts: Vec<[f64; 2]> = edges.iter().map(|e| points[e]).collect();
-            pts.dedup();
-            if closed && pts.first() != pts.last() {
-                pts.push(pts[0]);
-            }
-            orient(phi, &mut pts);
-            Polyline {
-                points: pts,
-                closed,
-            }
-        })
-        .filter(|p| p.points.len() >= 2)
-        .collect())
+    points
 }
 
 /// Reverses `pts` unless it runs along `E ∇φ` (with `φ < 0` on its left), by the sum over

@@ -7,6 +7,7 @@ use gvf_core::{ObstacleEval, ObstacleState};
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::metrics::Metrics;
 use crate::record::{Recorder, VehicleReport, VehicleRun};
 use crate::scenario::Scenario;
 
@@ -171,109 +172,131 @@ impl Report {
     /// The report as people read it (the CLI prints this).
     pub fn to_text(&self) -> String {
         use std::fmt::Write as _;
-        let pf = |b: bool| if b { "PASS" } else { "FAIL" };
         let mut s = String::new();
         let _ = writeln!(s, "scenario {}", self.scenario);
         for w in &self.warnings {
             let _ = writeln!(s, "warning: {w}");
         }
         for v in &self.vehicles {
-            let m = &v.metrics;
             let _ = writeln!(s, "vehicle {}", v.name);
-            if let Some(why) = &v.stopped {
-                let _ = writeln!(s, "  stopped: {why}");
-            }
-            let _ = writeln!(
-                s,
-                "  O1 path (bounded, converged, ends outside reactive areas): {}",
-                pf(v.objectives.o1)
-            );
-            let _ = writeln!(
-                s,
-                "  O2 avoidance (no repulsive entry, every reactive area left): {}",
-                pf(v.objectives.o2)
-            );
-            let _ = writeln!(
-                s,
-                "  final |phi| {:.3e} (distance {:.3e} m), converged at {}, max |phi| after {}",
-                m.final_abs_phi,
-                m.final_distance_m,
-                fmt_opt(m.convergence_time_s, " s"),
-                m.max_abs_phi_after_convergence
-                    .map_or_else(|| "-".to_string(), |x| format!("{x:.3e}"))
-            );
-            let c = &v.comparison;
-            if c.shown {
-                let opt = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |x| format!("{x:.3}"));
-                let _ = writeln!(
-                    s,
-                    "  law {}{}, cross-track after convergence: RMS {} m, max {} m",
-                    c.law.as_str(),
-                    if c.avoids_obstacles || m.obstacles.is_empty() {
-                        ""
-                    } else {
-                        " (no avoidance: flies through obstacles, their entries counted)"
-                    },
-                    opt(c.cross_track_rms_m),
-                    opt(c.cross_track_max_m)
-                );
-            }
-            for o in &m.obstacles {
-                let _ = writeln!(
-                    s,
-                    "  obstacle {}: min clearance {:.2} m, reactive entries {} exits {}, repulsive entries {}, {:.1} s inside, ends {}",
-                    o.name,
-                    o.min_clearance_m,
-                    o.reactive_entries,
-                    o.reactive_exits,
-                    o.repulsive_entries,
-                    o.time_in_reactive_s,
-                    o.final_region.as_str()
-                );
-            }
-            if !m.ended_in_reactive.is_empty() {
-                let _ = writeln!(
-                    s,
-                    "  still inside the reactive area of {} at the end (circling deadlock)",
-                    m.ended_in_reactive.join(", ")
-                );
-            }
-            if !m.switch_times_s.is_empty() {
-                let _ = writeln!(
-                    s,
-                    "  hybrid mode switches {} (first at {:.2} s)",
-                    m.switch_times_s.len(),
-                    m.switch_times_s[0]
-                );
-            }
-            if let Some(p) = &v.plant {
-                let bank = p
-                    .max_abs_bank
-                    .map_or_else(String::new, |b| format!("max |bank| {b:.3} rad, "));
-                let limit = if p.max_abs_bank.is_some() {
-                    "bank"
-                } else {
-                    "rudder"
-                };
-                let _ = writeln!(
-                    s,
-                    "  {}: {bank}max |yaw rate| {:.3} rad/s, at the {limit} limit {:.1}%, max gust {:.2} m/s",
-                    p.model,
-                    p.max_abs_yaw_rate,
-                    100.0 * p.limited_fraction,
-                    p.max_gust
-                );
-            }
-            let _ = writeln!(
-                s,
-                "  max |r| {:.3} rad/s, effort {:.3} rad^2/s, saturated {:.1}%, singular steps {}, infeasible steps {}",
-                m.max_abs_turn_rate,
-                m.control_effort,
-                100.0 * m.saturated_fraction,
-                m.singular_steps,
-                m.infeasible_steps
-            );
+            write_path_lines(&mut s, v);
+            write_obstacle_lines(&mut s, &v.metrics);
+            write_effort_lines(&mut s, v);
         }
         s
     }
+}
+
+/// The report's lines of how vehicle `v` met the path: its objectives, `|φ|`, and the law's
+/// cross-track error when the report compares laws.
+fn write_path_lines(s: &mut String, v: &VehicleReport) {
+    use std::fmt::Write as _;
+    let pf = |b: bool| if b { "PASS" } else { "FAIL" };
+    let m = &v.metrics;
+    if let Some(why) = &v.stopped {
+        let _ = writeln!(s, "  stopped: {why}");
+    }
+    let _ = writeln!(
+        s,
+        "  O1 path (bounded, converged, ends outside reactive areas): {}",
+        pf(v.objectives.o1)
+    );
+    let _ = writeln!(
+        s,
+        "  O2 avoidance (no repulsive entry, every reactive area left): {}",
+        pf(v.objectives.o2)
+    );
+    let _ = writeln!(
+        s,
+        "  final |phi| {:.3e} (distance {:.3e} m), converged at {}, max |phi| after {}",
+        m.final_abs_phi,
+        m.final_distance_m,
+        fmt_opt(m.convergence_time_s, " s"),
+        m.max_abs_phi_after_convergence
+            .map_or_else(|| "-".to_string(), |x| format!("{x:.3e}"))
+    );
+    let c = &v.comparison;
+    if c.shown {
+        let opt = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |x| format!("{x:.3}"));
+        let _ = writeln!(
+            s,
+            "  law {}{}, cross-track after convergence: RMS {} m, max {} m",
+            c.law.as_str(),
+            if c.avoids_obstacles || m.obstacles.is_empty() {
+                ""
+            } else {
+                " (no avoidance: flies through obstacles, their entries counted)"
+            },
+            opt(c.cross_track_rms_m),
+            opt(c.cross_track_max_m)
+        );
+    }
+}
+
+/// The report's lines of a vehicle's obstacles (metrics `m`): each one's clearance and
+/// entries, a deadlock at the end, the `hybrid` mode's switches.
+fn write_obstacle_lines(s: &mut String, m: &Metrics) {
+    use std::fmt::Write as _;
+    for o in &m.obstacles {
+        let _ = writeln!(
+            s,
+            "  obstacle {}: min clearance {:.2} m, reactive entries {} exits {}, repulsive entries {}, {:.1} s inside, ends {}",
+            o.name,
+            o.min_clearance_m,
+            o.reactive_entries,
+            o.reactive_exits,
+            o.repulsive_entries,
+            o.time_in_reactive_s,
+            o.final_region.as_str()
+        );
+    }
+    if !m.ended_in_reactive.is_empty() {
+        let _ = writeln!(
+            s,
+            "  still inside the reactive area of {} at the end (circling deadlock)",
+            m.ended_in_reactive.join(", ")
+        );
+    }
+    if !m.switch_times_s.is_empty() {
+        let _ = writeln!(
+            s,
+            "  hybrid mode switches {} (first at {:.2} s)",
+            m.switch_times_s.len(),
+            m.switch_times_s[0]
+        );
+    }
+}
+
+/// The report's lines of what vehicle `v`'s model and law did: bank or rudder, turn rate,
+/// effort, saturation.
+fn write_effort_lines(s: &mut String, v: &VehicleReport) {
+    use std::fmt::Write as _;
+    let m = &v.metrics;
+    if let Some(p) = &v.plant {
+        let bank = p
+            .max_abs_bank
+            .map_or_else(String::new, |b| format!("max |bank| {b:.3} rad, "));
+        let limit = if p.max_abs_bank.is_some() {
+            "bank"
+        } else {
+            "rudder"
+        };
+        let _ = writeln!(
+            s,
+            "  {}: {bank}max |yaw rate| {:.3} rad/s, at the {limit} limit {:.1}%, max gust {:.2} m/s",
+            p.model,
+            p.max_abs_yaw_rate,
+            100.0 * p.limited_fraction,
+            p.max_gust
+        );
+    }
+    let _ = writeln!(
+        s,
+        "  max |r| {:.3} rad/s, effort {:.3} rad^2/s, saturated {:.1}%, singular steps {}, infeasible steps {}",
+        m.max_abs_turn_rate,
+        m.control_effort,
+        100.0 * m.saturated_fraction,
+        m.singular_steps,
+        m.infeasible_steps
+    );
 }

@@ -13,6 +13,7 @@ pub use geom::{
 pub use sweep::{METRICS, ParameterRun, Start, SweepFigure, SweepView, number};
 
 use crate::contour::Polyline;
+use crate::record::{VehicleReport, VehicleRun};
 use crate::{RunResult, Scenario};
 use gvf_core::Region;
 
@@ -186,6 +187,60 @@ fn extend_by(b: &mut Bounds, obstacles: &[ObstacleCircles], path: &[Polyline]) {
     }
 }
 
+/// The scenario's description and timing.
+fn subtitle(scenario: &Scenario) -> String {
+    let description = scenario.description().trim();
+    let timing = format!("{:.0} s, dt = {} s", scenario.duration(), scenario.dt());
+    if description.is_empty() {
+        timing
+    } else {
+        format!("{description}  ({timing})")
+    }
+}
+
+impl VehicleTrack {
+    /// The track of run `v` and its `report`.
+    fn new(v: &VehicleRun, report: &VehicleReport) -> Self {
+        let s = &v.samples;
+        let t: Vec<f64> = s.iter().map(|p| p.t).collect();
+        let xy: Vec<Point> = s.iter().map(|p| (p.x, p.y)).collect();
+        let span = |region: Region| {
+            spans(&t, |k| s[k].region() >= region)
+                .into_iter()
+                .map(move |(t0, t1)| Span { t0, t1, region })
+        };
+        let inside = span(Region::Reactive)
+            .chain(span(Region::Repulsive))
+            .collect();
+        let switches = (report.metrics.switch_times_s.iter())
+            .filter_map(|&ts| sample_at(&t, &xy, ts))
+            .filter(|&p| finite_pt(p))
+            .collect();
+        let fixed_wing = (report.plant.as_ref()).is_some_and(|p| p.max_abs_bank.is_some());
+        let series = |f: fn(&crate::sample::PlantSample) -> f64| -> Vec<Point> {
+            if fixed_wing {
+                v.plant.iter().map(|p| (p.t, f(p))).collect()
+            } else {
+                Vec::new()
+            }
+        };
+        Self {
+            bank: series(|p| p.bank),
+            bank_command: series(|p| p.bank_command),
+            name: v.name.clone(),
+            phi: s.iter().map(|p| p.phi).collect(),
+            distance: s.iter().map(|p| p.distance).collect(),
+            convergence_time: report.metrics.convergence_time_s,
+            inside,
+            switches,
+            o1: report.objectives.o1,
+            o2: report.objectives.o2,
+            xy,
+            t,
+        }
+    }
+}
+
 impl Figure {
     /// The figure of `result`, a run of `scenario`.
     pub fn new(scenario: &Scenario, result: &RunResult) -> Self {
@@ -235,55 +290,9 @@ impl Figure {
         };
 
         // The runs and their reports, in the same order.
-        let vehicles: Vec<VehicleTrack> = result
-            .vehicles
-            .iter()
+        let vehicles: Vec<VehicleTrack> = (result.vehicles.iter())
             .zip(&result.report.vehicles)
-            .map(|(v, report)| {
-                let s = &v.samples;
-                let t: Vec<f64> = s.iter().map(|p| p.t).collect();
-                let xy: Vec<Point> = s.iter().map(|p| (p.x, p.y)).collect();
-                let span = |region: Region| {
-                    spans(&t, |k| s[k].region() >= region)
-                        .into_iter()
-                        .map(move |(t0, t1)| Span { t0, t1, region })
-                };
-                let inside = span(Region::Reactive)
-                    .chain(span(Region::Repulsive))
-                    .collect();
-                let switches = report
-                    .metrics
-                    .switch_times_s
-                    .iter()
-                    .filter_map(|&ts| sample_at(&t, &xy, ts))
-                    .filter(|&p| finite_pt(p))
-                    .collect();
-                let fixed_wing = report
-                    .plant
-                    .as_ref()
-                    .is_some_and(|p| p.max_abs_bank.is_some());
-                let series = |f: fn(&crate::sample::PlantSample) -> f64| -> Vec<Point> {
-                    if fixed_wing {
-                        v.plant.iter().map(|p| (p.t, f(p))).collect()
-                    } else {
-                        Vec::new()
-                    }
-                };
-                VehicleTrack {
-                    bank: series(|p| p.bank),
-                    bank_command: series(|p| p.bank_command),
-                    name: v.name.clone(),
-                    phi: s.iter().map(|p| p.phi).collect(),
-                    distance: s.iter().map(|p| p.distance).collect(),
-                    convergence_time: report.metrics.convergence_time_s,
-                    inside,
-                    switches,
-                    o1: report.objectives.o1,
-                    o2: report.objectives.o2,
-                    xy,
-                    t,
-                }
-            })
+            .map(|(v, report)| VehicleTrack::new(v, report))
             .collect();
 
         let obstacles = obstacle_circles(scenario, &instants);
@@ -301,17 +310,9 @@ impl Figure {
             bounds.extend([(vb[0], vb[2]), (vb[1], vb[3])]);
         }
 
-        let description = scenario.description().trim();
-        let timing = format!("{:.0} s, dt = {} s", scenario.duration(), scenario.dt());
-        let subtitle = if description.is_empty() {
-            timing
-        } else {
-            format!("{description}  ({timing})")
-        };
-
         Self {
             title: scenario.name().to_string(),
-            subtitle,
+            subtitle: subtitle(scenario),
             instants,
             target_moves,
             paths,

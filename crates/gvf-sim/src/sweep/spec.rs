@@ -328,6 +328,92 @@ fn one_type(key: &str, mut v: Vec<Level>) -> Result<Vec<Level>, ScenarioError> {
     Ok(v)
 }
 
+impl StartSpec {
+    /// The axes of the start: x, y, heading of the swept vehicle (key prefix `vehicle`), each
+    /// one given; in a random sweep every one is drawn.
+    fn axes(&self, vehicle: &str, mode: Mode) -> Result<Vec<Axis>, ScenarioError> {
+        let random = mode == Mode::Random;
+        let start = |key: String, values: Values| {
+            let path = KeyPath::parse(&key).expect("a well-formed start key");
+            Axis {
+                name: key,
+                keys: vec![path],
+                values,
+                drawn: random,
+            }
+        };
+        let mut axes = Vec::new();
+        for (axis, v, at) in [("x", &self.x, 0), ("y", &self.y, 1)] {
+            if let Some(v) = v {
+                // Grid `[lo, hi, n]`, random `[lo, hi]`.
+                let key = format!("sweep.start.{axis}");
+                let values = match mode {
+                    Mode::Grid => range(&key, v)?,
+                    Mode::Random => uniform(&key, v, mode)?,
+                };
+                axes.push(start(format!("{vehicle}.position[{at}]"), values));
+            }
+        }
+        if let Some(values) = self.headings(random)? {
+            axes.push(start(format!("{vehicle}.heading"), values));
+        }
+        Ok(axes)
+    }
+
+    /// The start headings, rad: a list, or `"uniform"` on `[-π, π)` in a random sweep.
+    fn headings(&self, random: bool) -> Result<Option<Values>, ScenarioError> {
+        let key = "sweep.start.heading";
+        Ok(match &self.heading {
+            None => None,
+            Some(HeadingSpec::List(h)) => {
+                finite_all(key, h)?;
+                ensure(!h.is_empty(), key, "must not be empty")?;
+                Some(Values::List(h.iter().map(|&x| Level::Float(x)).collect()))
+            }
+            Some(HeadingSpec::Word(w)) if w == "uniform" => {
+                ensure(random, key, "\"uniform\" needs mode = \"random\"")?;
+                Some(Values::Uniform {
+                    lo: -std::f64::consts::PI,
+                    hi: std::f64::consts::PI,
+                })
+            }
+            Some(HeadingSpec::Word(w)) => {
+                return Err(ScenarioError::new(
+                    key,
+                    format!("{w:?}: give a list of headings (rad) or \"uniform\""),
+                ));
+            }
+        })
+    }
+}
+
+impl VarySpec {
+    /// The entry's values (key prefix `pre`): a list of one type, a grid range or, in a random
+    /// sweep, a uniform draw.
+    fn values(&self, pre: &str, mode: Mode) -> Result<Values, ScenarioError> {
+        Ok(match (&self.values, &self.range, &self.uniform) {
+            (Some(list), None, None) => {
+                let key = format!("{pre}.values");
+                ensure(!list.is_empty(), &key, "must not be empty")?;
+                Values::List(one_type(
+                    &key,
+                    list.iter()
+                        .map(|x| level(&key, x))
+                        .collect::<Result<_, _>>()?,
+                )?)
+            }
+            (None, Some(r), None) => range(&format!("{pre}.range"), r)?,
+            (None, None, Some(u)) => uniform(&format!("{pre}.uniform"), u, mode)?,
+            _ => {
+                return Err(ScenarioError::new(
+                    pre,
+                    "give exactly one of values = [...], range = [lo, hi, n], uniform = [lo, hi]",
+                ));
+            }
+        })
+    }
+}
+
 impl SweepSpec {
     /// The axes, in order: start x, y, heading, then `vary` as written. `vehicle` is the key
     /// prefix of the swept vehicle (`vehicles[0]`); `doc` is the scenario (for the wildcards).
@@ -336,8 +422,6 @@ impl SweepSpec {
         vehicle: &str,
         doc: &DocumentMut,
     ) -> Result<Vec<Axis>, ScenarioError> {
-        let mode = self.mode;
-        let random = mode == Mode::Random;
         let mut axes: Vec<Axis> = Vec::new();
         let mut push = |axis: Axis| -> Result<(), ScenarioError> {
             for (j, k) in axis.keys.iter().enumerate() {
@@ -348,76 +432,15 @@ impl SweepSpec {
             axes.push(axis);
             Ok(())
         };
-        let start = |key: String, values: Values| {
-            let path = KeyPath::parse(&key).expect("a well-formed start key");
-            Axis {
-                name: key,
-                keys: vec![path],
-                values,
-                drawn: random,
-            }
-        };
         if let Some(s) = &self.start {
-            for (axis, v, at) in [("x", &s.x, 0), ("y", &s.y, 1)] {
-                if let Some(v) = v {
-                    // Grid `[lo, hi, n]`, random `[lo, hi]`.
-                    let key = format!("sweep.start.{axis}");
-                    let values = match mode {
-                        Mode::Grid => range(&key, v)?,
-                        Mode::Random => uniform(&key, v, mode)?,
-                    };
-                    push(start(format!("{vehicle}.position[{at}]"), values))?;
-                }
-            }
-            let key = "sweep.start.heading";
-            let values = match &s.heading {
-                None => None,
-                Some(HeadingSpec::List(h)) => {
-                    finite_all(key, h)?;
-                    ensure(!h.is_empty(), key, "must not be empty")?;
-                    Some(Values::List(h.iter().map(|&x| Level::Float(x)).collect()))
-                }
-                Some(HeadingSpec::Word(w)) if w == "uniform" => {
-                    ensure(random, key, "\"uniform\" needs mode = \"random\"")?;
-                    Some(Values::Uniform {
-                        lo: -std::f64::consts::PI,
-                        hi: std::f64::consts::PI,
-                    })
-                }
-                Some(HeadingSpec::Word(w)) => {
-                    return Err(ScenarioError::new(
-                        key,
-                        format!("{w:?}: give a list of headings (rad) or \"uniform\""),
-                    ));
-                }
-            };
-            if let Some(values) = values {
-                push(start(format!("{vehicle}.heading"), values))?;
+            for axis in s.axes(vehicle, self.mode)? {
+                push(axis)?;
             }
         }
         for (i, v) in self.vary.iter().enumerate() {
             let pre = format!("sweep.vary[{i}]");
             let (name, keys) = v.keys(&pre, doc)?;
-            let values = match (&v.values, &v.range, &v.uniform) {
-                (Some(list), None, None) => {
-                    let key = format!("{pre}.values");
-                    ensure(!list.is_empty(), &key, "must not be empty")?;
-                    Values::List(one_type(
-                        &key,
-                        list.iter()
-                            .map(|x| level(&key, x))
-                            .collect::<Result<_, _>>()?,
-                    )?)
-                }
-                (None, Some(r), None) => range(&format!("{pre}.range"), r)?,
-                (None, None, Some(u)) => uniform(&format!("{pre}.uniform"), u, mode)?,
-                _ => {
-                    return Err(ScenarioError::new(
-                        pre,
-                        "give exactly one of values = [...], range = [lo, hi, n], uniform = [lo, hi]",
-                    ));
-                }
-            };
+            let values = v.values(&pre, self.mode)?;
             let drawn = matches!(values, Values::Uniform { .. });
             push(Axis {
                 name,

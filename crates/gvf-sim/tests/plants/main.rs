@@ -284,11 +284,21 @@ speed = 15.0
     Scenario::from_toml(&text).unwrap_err().to_string()
 }
 
+/// Each case (the vehicle's extra keys, the wind's, the key named) is refused with one line
+/// that starts with its key.
+fn assert_refused(cases: &[(String, &str, &str)]) {
+    for (vehicle, wind, key) in cases {
+        let e = error(vehicle, wind);
+        assert!(e.starts_with(key), "{vehicle} {wind}: {e}");
+        assert!(!e.contains('\n'), "{e}");
+    }
+}
+
 #[test]
-fn bad_input_is_refused_with_its_key() {
+fn bad_model_keys_are_refused_with_their_key() {
     let fw = "model = \"fixed-wing\"\n";
     let boat = "model = \"boat\"\n";
-    let cases = [
+    assert_refused(&[
         (
             format!("{fw}bank_time_constant = 0.0"),
             "",
@@ -340,6 +350,14 @@ fn bad_input_is_refused_with_its_key() {
             "",
             "vehicles[0].rudder_gain",
         ),
+    ]);
+    let both = error(&format!("{fw}max_turn_rate = 0.5"), "");
+    assert!(both.contains("max_bank"), "names both keys: {both}");
+}
+
+#[test]
+fn bad_loop_keys_are_refused_with_their_key() {
+    assert_refused(&[
         ("max_bank = 0.5".into(), "", "vehicles[0].max_bank"),
         ("model = \"glider\"".into(), "", "vehicles[0].model"),
         (
@@ -369,6 +387,12 @@ fn bad_input_is_refused_with_its_key() {
             "",
             "vehicles[0].noise",
         ),
+    ]);
+}
+
+#[test]
+fn bad_wind_keys_are_refused_with_their_key() {
+    assert_refused(&[
         (String::new(), "turbulence = \"severe\"", "wind.turbulence"),
         (
             String::new(),
@@ -385,14 +409,7 @@ fn bad_input_is_refused_with_its_key() {
             "turbulence_length = 100.0",
             "wind.turbulence_length",
         ),
-    ];
-    for (vehicle, wind, key) in cases {
-        let e = error(&vehicle, wind);
-        assert!(e.starts_with(key), "{vehicle} {wind}: {e}");
-        assert!(!e.contains('\n'), "{e}");
-    }
-    let both = error(&format!("{fw}max_turn_rate = 0.5"), "");
-    assert!(both.contains("max_bank"), "names both keys: {both}");
+    ]);
 }
 
 #[test]

@@ -1,6 +1,7 @@
-"""End-to-end tests of `gvf-cli sweep`: the same bytes whatever the thread count, bad sweep specs
-rejected with the key before anything is written, Ctrl-C leaves whole rows and an incomplete
-summary, and the logs of failed runs are valid MCAP."""
+"""End-to-end tests of `gvf-cli sweep` that need a process to signal, a clock or the log checker:
+the same bytes whatever the thread count, Ctrl-C leaves whole rows and an incomplete summary, the
+logs of failed runs are valid MCAP. The commands' success paths and bad input are tested in
+`crates/gvf-cli/tests/cli.rs`."""
 
 from __future__ import annotations
 
@@ -68,31 +69,6 @@ def test_same_bytes_whatever_the_thread_count(tmp_path: Path):
             assert r["O1"] == "true" and r["repulsive_entries"] == "0"
 
 
-BAD = [
-    ('[[sweep.vary]]\nkey = "gains.k_o3"\nvalues = [0.1]', "gains.k_o3"),
-    ('[[sweep.vary]]\nkey = "obstacles[5].reactive_radius"\nvalues = [1.0]', "obstacles[5].reactive_radius"),
-    ('[[sweep.vary]]\nkey = "gains.k_o1"\nrange = [0.5, 0.1, 4]', "sweep.vary[0].range"),
-    ('[[sweep.vary]]\nkey = "gains.k_o1"\nrange = [0.1, 0.5, 0]', "sweep.vary[0].range"),
-    ('[[sweep.vary]]\nkey = "gains.k_o1"\nvalues = ["high"]', "gains.k_o1"),
-    ('mode = "random"\nsamples = 0\n[sweep.start]\nx = [0.0, 1.0]', "sweep.samples"),
-    # Some runs make the vehicle (1 m/s) slower than the target.
-    ('[[sweep.vary]]\nkey = "target.velocity[0]"\nvalues = [0.0, 0.5, 1.5]', "vehicles[0].speed"),
-]
-
-
-@pytest.mark.parametrize("spec,key", BAD, ids=[k for _, k in BAD])
-def test_bad_sweep_specs_exit_2_naming_the_key(tmp_path: Path, spec: str, key: str):
-    extra = "[target]\nvelocity = [0.0, 0.0]\n" if "target" in spec else ""
-    f = case1(tmp_path, f"\n{extra}[sweep]\n{spec}\n")
-    out = tmp_path / "out.csv"
-    p = cli("sweep", str(f), "--out", str(out), "--summary", str(tmp_path / "s.json"))
-    assert p.returncode == 2, p.stderr
-    lines = p.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: "), p.stderr
-    assert f"{key}:" in lines[0], lines[0]
-    assert sorted(x.name for x in tmp_path.iterdir()) == ["s.toml"]
-
-
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGHUP], ids=lambda s: s.name)
 def test_a_signal_writes_whole_rows_and_an_incomplete_summary(tmp_path: Path, sig: signal.Signals):
     # 20,000 full-length case-1 runs: far more than can finish before the signal.
@@ -153,17 +129,6 @@ def test_shipped_sweep_files_are_valid(path: Path, tmp_path: Path):
     assert p.stdout.startswith("ok: sweep of ") and "every run valid" in p.stdout, p.stdout
 
 
-@pytest.mark.parametrize("spec,key", BAD, ids=[k for _, k in BAD])
-def test_check_of_a_bad_sweep_exits_2_naming_the_key(tmp_path: Path, spec: str, key: str):
-    extra = "[target]\nvelocity = [0.0, 0.0]\n" if "target" in spec else ""
-    f = case1(tmp_path, f"\n{extra}[sweep]\n{spec}\n")
-    p = cli("check", str(f))
-    assert p.returncode == 2, p.stderr
-    lines = p.stderr.strip().splitlines()
-    assert len(lines) == 1 and f"{key}:" in lines[0], p.stderr
-    assert p.stdout == ""
-
-
 def test_table_has_avoidable_and_stopped_columns(tmp_path: Path):
     f = case1(tmp_path, SMALL)
     table, summary = tmp_path / "t.csv", tmp_path / "s.json"
@@ -219,23 +184,6 @@ def test_plot_of_a_parameter_sweep_is_a_png(tmp_path: Path):
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR"
     width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
     assert width == 1400 and height > 1000, (width, height)
-
-
-@pytest.mark.parametrize("name", ["map.gif", "map"])
-def test_plot_with_a_bad_extension_is_exit_2_before_running(tmp_path: Path, name: str):
-    f = case1(tmp_path, STARTS)
-    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), "--plot", str(tmp_path / name))
-    assert p.returncode == 2
-    lines = p.stderr.strip().splitlines()
-    assert len(lines) == 1 and "--plot" in lines[0], p.stderr
-    assert sorted(x.name for x in tmp_path.iterdir()) == ["s.toml"]
-
-
-def test_no_plot_when_the_sweep_is_invalid(tmp_path: Path):
-    f = case1(tmp_path, STARTS.replace("[-30.0, 10.0, 3]", "[10.0, -30.0, 3]"))
-    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), "--plot", str(tmp_path / "m.svg"))
-    assert p.returncode == 2
-    assert sorted(x.name for x in tmp_path.iterdir()) == ["s.toml"]
 
 
 def test_outputs_get_the_permissions_of_a_new_file(tmp_path: Path):
@@ -303,15 +251,6 @@ def test_logs_are_committed_with_the_table(tmp_path: Path):
     assert p.returncode == 0, p.stderr
     assert {x.name: x.read_bytes() for x in logs.iterdir()} == first
     assert not [x for x in tmp_path.rglob(".gvf*")]
-
-
-@pytest.mark.parametrize("threads", ["0", "1025", "3000", "65535", "70000", "-1", "x"])
-def test_thread_counts_beyond_the_limit_are_refused(tmp_path: Path, threads: str):
-    f = case1(tmp_path, SMALL)
-    p = cli("sweep", str(f), "--out", str(tmp_path / "t.csv"), f"--threads={threads}")
-    assert p.returncode == 2, p.stderr
-    assert "--threads" in p.stderr
-    assert sorted(x.name for x in tmp_path.iterdir()) == ["s.toml"]
 
 
 def test_more_threads_than_runs_start_one_per_run(tmp_path: Path):

@@ -14,49 +14,23 @@ use std::hint::black_box;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use gvf_core::math::lit;
 use gvf_core::{
-    Blend, Circle, Circulation, Gains, Guidance, Mode, Obstacle, ObstacleEval, ObstacleState,
-    Placed, Real, Shape, Sinusoid, TargetMotion, Unicycle, Vec2, VehicleState,
+    Circle, Circulation, Guidance, Mode, Obstacle, ObstacleEval, ObstacleState, Placed, Real,
+    Shape, Unicycle, Vec2, VehicleState,
 };
 
 const STATES: usize = 1024;
 
-use gvf_testkit::Rng;
+use gvf_testkit::{Rng, paper};
 
 fn v2<T: Real>(x: f64, y: f64) -> Vec2<T> {
     Vec2::new(lit(x), lit(y))
-}
-
-fn target<T: Real>() -> TargetMotion<T> {
-    TargetMotion::new(v2(0.0, 0.0), v2(0.3, 0.0), T::zero(), T::zero()).unwrap()
-}
-
-fn obstacles<T: Real>() -> [Obstacle<T>; 2] {
-    [
-        Obstacle::new(v2(30.0, 20.0), lit(8.0), lit(3.0)).unwrap(),
-        Obstacle::new(v2(40.0, 50.0), lit(6.0), lit(2.0)).unwrap(),
-    ]
-}
-
-/// Case 2: circle r = 6 around a target moving at 0.3 m/s, two static obstacles,
-/// k_p1 0.1, k_p2 1, k_o1 0.1, k_o2 1, l_p 100, l_o 1, u = 1.
-fn case_2<T: Real, L: gvf_core::LevelSet<T>>(path: L) -> Guidance<T, L, [Obstacle<T>; 2]> {
-    Guidance::new(
-        path,
-        target(),
-        obstacles(),
-        Gains::new(lit(0.1), lit(1.0), lit(0.1), lit(1.0)).unwrap(),
-        Blend::new(lit(100.0), lit(1.0)).unwrap(),
-        T::one(),
-        Vec2::zeros(),
-    )
-    .unwrap()
 }
 
 /// 1024 `(t, state)` pairs: every fourth inside one obstacle's reactive annulus, the rest
 /// anywhere over the scenario's area.
 fn states<T: Real>() -> Vec<(T, VehicleState<T>)> {
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-    let obs = obstacles::<f64>();
+    let obs = paper::case2::<f64>().obstacles;
     (0..STATES)
         .map(|i| {
             let t = rng.range(0.0, 450.0);
@@ -101,7 +75,7 @@ fn bench_evaluate(c: &mut Criterion) {
     let mut group = c.benchmark_group("evaluate_case2");
     group.throughput(Throughput::Elements(STATES as u64));
 
-    let g64 = case_2::<f64, _>(Circle::new(6.0).unwrap());
+    let g64 = paper::case2::<f64>().guidance();
     let s64 = states::<f64>();
     let reactive = s64
         .iter()
@@ -110,32 +84,16 @@ fn bench_evaluate(c: &mut Criterion) {
     eprintln!("{reactive} of {STATES} states inside a reactive area");
     group.bench_function("f64", |b| b.iter(|| evaluate_all(&g64, &s64)));
 
-    let g32 = case_2::<f32, _>(Circle::new(6.0).unwrap());
+    let g32 = paper::case2::<f32>().guidance();
     let s32 = states::<f32>();
     group.bench_function("f32", |b| b.iter(|| evaluate_all(&g32, &s32)));
 
     let placed = Placed::new(Shape::Circle(Circle::new(6.0).unwrap()), Vec2::zeros(), 0.0).unwrap();
-    let g_shape = case_2::<f64, _>(placed);
+    let g_shape = paper::case2::<f64>().on(placed).guidance();
     group.bench_function("f64_placed_shape", |b| {
         b.iter(|| evaluate_all(&g_shape, &s64));
     });
     group.finish();
-}
-
-/// Case 2 with every obstacle `circulation`.
-fn case_2_with(circulation: Circulation) -> Guidance<f64, Circle<f64>, [Obstacle<f64>; 2]> {
-    let g = case_2::<f64, _>(Circle::new(6.0).unwrap());
-    let obstacles = g.obstacles().to_vec();
-    Guidance::new(
-        Circle::new(6.0).unwrap(),
-        target(),
-        [0, 1].map(|i| obstacles[i].with_circulation(circulation)),
-        *g.gains(),
-        *g.blend(),
-        1.0,
-        Vec2::zeros(),
-    )
-    .unwrap()
 }
 
 /// The `hybrid` mode against the paper's `ccw` on the same states. `hybrid`: each state with the
@@ -150,9 +108,9 @@ fn bench_circulation(c: &mut Criterion) {
     let mut group = c.benchmark_group("evaluate_case2_circulation");
     group.throughput(Throughput::Elements(STATES as u64));
     let s64 = states::<f64>();
-    let ccw = case_2_with(Circulation::Ccw);
+    let ccw = paper::case2().circulation(Circulation::Ccw).guidance();
     group.bench_function("ccw", |b| b.iter(|| evaluate_all(&ccw, &s64)));
-    let hybrid = case_2_with(Circulation::Hybrid);
+    let hybrid = paper::case2().circulation(Circulation::Hybrid).guidance();
     let held: Vec<[ObstacleState; 2]> = s64
         .iter()
         .map(|(t, s)| {
@@ -251,7 +209,7 @@ fn bench_circulation(c: &mut Criterion) {
 }
 
 fn bench_step(c: &mut Criterion) {
-    let g = case_2::<f64, _>(Circle::new(6.0).unwrap());
+    let g = paper::case2::<f64>().guidance();
     let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
     let state = VehicleState::new(Vec2::new(25.0, 22.0), -1.5).unwrap();
     let (mut latches, mut out) = ([ObstacleState::Free; 2], [ObstacleEval::default(); 2]);
@@ -270,7 +228,7 @@ fn bench_step(c: &mut Criterion) {
 }
 
 fn bench_run(c: &mut Criterion) {
-    let g = case_2::<f64, _>(Circle::new(6.0).unwrap());
+    let g = paper::case2::<f64>().guidance();
     let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
     let mut group = c.benchmark_group("run_case2");
     group.sample_size(10);
@@ -297,21 +255,7 @@ fn bench_case1_run(c: &mut Criterion) {
     let mut group = c.benchmark_group("run_case1_deadlock_start");
     group.sample_size(10);
     for (name, circulation) in [("ccw", Circulation::Ccw), ("hybrid", Circulation::Hybrid)] {
-        let obstacles = [
-            Obstacle::new(v2(35.0, 5.0), 10.0, 3.0).unwrap(),
-            Obstacle::new(v2(65.0, -18.0), 12.0, 5.0).unwrap(),
-        ]
-        .map(|o| o.with_circulation(circulation));
-        let g = Guidance::new(
-            Sinusoid::new(20.0, 2.0 * PI / 25.0, 0.0).unwrap(),
-            TargetMotion::new(Vec2::zeros(), Vec2::zeros(), 0.0, 0.0).unwrap(),
-            obstacles,
-            Gains::new(1.0, 1.0, 0.001, 0.5).unwrap(),
-            Blend::new(100.0, 1.0).unwrap(),
-            1.0,
-            Vec2::zeros(),
-        )
-        .unwrap();
+        let g = paper::case1().circulation(circulation).guidance();
         group.bench_function(name, |b| {
             b.iter(|| {
                 let mut state = VehicleState::new(Vec2::new(75.0, -7.5), PI).unwrap();

@@ -5,9 +5,14 @@
 //! - [`Rng`]: one seeded generator, a fixed sequence whatever the platform;
 //! - [`proptest_config`]: one proptest configuration. Each property test keeps its own case
 //!   count; the environment variable `PROPTEST_CASES` (proptest's own) sets every count at
-//!   once, for a longer search (`PROPTEST_CASES=1000000 cargo test --release ...`).
+//!   once, for a longer search (`PROPTEST_CASES=1000000 cargo test --release ...`);
+//! - [`paper`] (feature `paper`): the paper's two cases as core objects, the numbers of the
+//!   shipped scenarios `scenarios/paper-case{1,2}-*.toml`.
 
 use proptest::test_runner::Config;
+
+#[cfg(any(feature = "paper", test))]
+pub mod paper;
 
 /// xorshift64*: a fixed, dependency-free sequence from a nonzero seed.
 pub struct Rng(pub u64);

@@ -251,21 +251,7 @@ fn unknown_wind_leaves_an_error() {
 /// stays out of both repulsive circles and encloses the target (`|φ| < 1e-8`).
 #[test]
 fn case_2_from_the_north() {
-    let target = TargetMotion::new(Vec2::zeros(), Vec2::new(0.3, 0.0), 0.0, 0.0).unwrap();
-    let obstacles = [
-        Obstacle::new(Vec2::new(30.0, 20.0), 8.0, 3.0).unwrap(),
-        Obstacle::new(Vec2::new(40.0, 50.0), 6.0, 2.0).unwrap(),
-    ];
-    let g = Guidance::new(
-        Circle::new(6.0).unwrap(),
-        target,
-        obstacles,
-        gains(0.1),
-        blend(),
-        1.0,
-        Vec2::zeros(),
-    )
-    .unwrap();
+    let g = gvf_testkit::paper::case2().guidance();
     let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
     let mut state =
         VehicleState::new(Vec2::new(40.0, 70.0), -core::f64::consts::FRAC_PI_2).unwrap();

@@ -6,7 +6,7 @@ use gvf_core::hybrid::{barrier_bound, barrier_reach, octant, octant_step, turnin
 use gvf_core::math::heading_vector;
 use gvf_core::{
     Blend, Circulation, Gains, Guidance, Line, Mode, Obstacle, ObstacleEval, ObstacleState,
-    Sinusoid, TargetMotion, Unicycle, Vec2, VehicleState,
+    TargetMotion, Unicycle, Vec2, VehicleState,
 };
 use std::f64::consts::{FRAC_PI_4, FRAC_PI_8, PI, TAU};
 
@@ -122,21 +122,9 @@ fn head_on_approaches_never_enter_under_the_turn_rate_condition() {
 /// times, each switch flagged exactly when a latch changes mode or sign, and rejoins the path.
 #[test]
 fn hybrid_flags_every_switch_and_rejoins_case_1() {
-    let obstacles = [
-        Obstacle::new(Vec2::new(35.0, 5.0), 10.0, 3.0).unwrap(),
-        Obstacle::new(Vec2::new(65.0, -18.0), 12.0, 5.0).unwrap(),
-    ]
-    .map(|o| o.with_circulation(Circulation::Hybrid));
-    let g = Guidance::new(
-        Sinusoid::new(20.0, TAU / 25.0, 0.0).unwrap(),
-        TargetMotion::new(Vec2::zeros(), Vec2::zeros(), 0.0, 0.0).unwrap(),
-        obstacles,
-        Gains::new(1.0, 1.0, 0.001, 0.5).unwrap(),
-        Blend::new(100.0, 1.0).unwrap(),
-        1.0,
-        Vec2::zeros(),
-    )
-    .unwrap();
+    let g = gvf_testkit::paper::case1()
+        .circulation(Circulation::Hybrid)
+        .guidance();
     let vehicle = Unicycle::new(1.0, Vec2::zeros()).unwrap();
     let (mut latches, mut out) = ([ObstacleState::Free; 2], [ObstacleEval::default(); 2]);
     let mut s = VehicleState::new(Vec2::new(75.0, -7.5), PI).unwrap();

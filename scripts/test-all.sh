@@ -74,7 +74,7 @@ python3 -m venv .venv
 .venv/bin/python -m pip install --quiet --force-reinstall ./crates/gvf-py
 # The log checker decodes with Foxglove's published protobuf descriptors, pinned to the version
 # that matches the SDK's (foxglove 0.30.3); `websockets` is the live-view test's client.
-.venv/bin/python -m pip install --quiet pytest numpy pandas xarray matplotlib mypy \
+.venv/bin/python -m pip install --quiet pytest tomli-w==1.2.0 numpy pandas xarray matplotlib mypy \
   mcap==1.6.0 mcap-protobuf-support==0.6.0 foxglove-schemas-protobuf==0.4.0 websockets==17.4 dask distributed pytest-xdist
 
 step "pytest: Python module and end-to-end tests"

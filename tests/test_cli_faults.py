@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from gvf_cli import CASE1, CLI, cli
+from gvf_cli import CASE1, CLI, cli, edited, shortened
 
 
 
@@ -125,7 +125,7 @@ def test_signal_while_writing_leaves_no_temporary(sig: int, tmp_path: Path):
     # ends the process before the commit (the old file stays) or, when it lands during the
     # commit, after it (the new file is whole); never a temporary left, never a partial file.
     s = tmp_path / "long.toml"
-    s.write_text(CASE1.read_text().replace("duration = 250.0", "duration = 2000.0"))
+    s.write_text(shortened(CASE1, 2000.0))
     assert "duration = 2000.0" in s.read_text()
     keep = tmp_path / "keep.mcap"
     signalled = 0
@@ -166,7 +166,7 @@ def test_full_stdout_and_stderr_keep_the_exit_status(scenario: Path):
         assert p.returncode == 1, p.stderr
         assert "panicked" not in p.stderr
         bad = scenario.parent / "bad.toml"
-        bad.write_text(CASE1.read_text().replace("dt = 0.02", "dt = -1.0"))
+        bad.write_text(edited(CASE1, lambda d: d["simulation"].update(dt=-1.0)))
         assert "dt = -1.0" in bad.read_text()
         p = subprocess.run([CLI, "check", str(bad)], stdout=subprocess.PIPE, stderr=full)
         assert p.returncode == 2
@@ -192,7 +192,7 @@ def test_long_vehicle_name_does_not_hang_the_plot(tmp_path: Path):
     # The legend shortened the name one character at a time: 28 s for 20k characters. Names
     # are now at most 128 characters, which the legend must still shorten to fit.
     s = tmp_path / "long.toml"
-    s.write_text(CASE1.read_text().replace('name = "uav1"', f'name = "{"v" * 128}"'))
+    s.write_text(edited(CASE1, lambda d: d["vehicles"][0].update(name="v" * 128)))
     for ext in ["svg", "png"]:
         p = cli("run", str(s), "-o", str(tmp_path / "l.mcap"), "--plot", str(tmp_path / f"l.{ext}"), "-q")
         assert p.returncode == 0, p.stderr
@@ -201,7 +201,7 @@ def test_long_vehicle_name_does_not_hang_the_plot(tmp_path: Path):
 
 def test_huge_vehicle_name_is_refused_before_anything_runs(tmp_path: Path):
     s = tmp_path / "huge.toml"
-    s.write_text(CASE1.read_text().replace('name = "uav1"', f'name = "{"v" * 200_000}"'))
+    s.write_text(edited(CASE1, lambda d: d["vehicles"][0].update(name="v" * 200_000)))
     p = cli("run", str(s), "-o", str(tmp_path / "h.mcap"), "--plot", str(tmp_path / "h.svg"))
     assert p.returncode == 2, p.stderr
     assert "vehicles[0].name" in p.stderr and "longer than 128" in p.stderr
@@ -212,9 +212,8 @@ def test_huge_vehicle_name_is_refused_before_anything_runs(tmp_path: Path):
 def test_non_finite_state_is_reported_and_strict_fails(tmp_path: Path):
     # phi turns NaN once the vehicle is 20 m from x = 95: it used to exit 0 with nulls in the log.
     s = tmp_path / "nan.toml"
-    s.write_text(CASE1.read_text().replace(
-        'kind = "sinusoid"\namplitude = 20.0\nwavelength = 25.0',
-        'kind = "expr"\nphi = "y - 5 + 0*sqrt(1 - ((x - 95)/20)^2)"'))
+    s.write_text(edited(
+        CASE1, lambda d: d.update(path={"kind": "expr", "phi": "y - 5 + 0*sqrt(1 - ((x - 95)/20)^2)"})))
     assert "sqrt" in s.read_text()
     p = cli("run", str(s), "-o", str(tmp_path / "n.mcap"), "--report", str(tmp_path / "r.json"), "--strict")
     assert p.returncode == 3, p.stdout + p.stderr

@@ -21,7 +21,7 @@ from mcap.records import Schema  # noqa: E402
 from mcap_protobuf.decoder import DecoderFactory  # noqa: E402
 
 from check_mcap import _published_class  # noqa: E402
-from gvf_cli import CASE2, CLI  # noqa: E402
+from gvf_cli import CASE2, CLI, shortened  # noqa: E402
 
 TOPICS = {"/tf", "/scene", "/trails", "/vehicle/uav1/state"}
 #: Wall-clock bound of the whole exchange, s.
@@ -70,7 +70,7 @@ async def watch(port: int) -> tuple[dict, list[int]]:
 
 def test_live_view_serves_every_channel_and_logs_the_same_bytes(tmp_path: Path):
     scenario = tmp_path / "short.toml"
-    scenario.write_text(CASE2.read_text().replace("duration = 450.0", "duration = 30.0"))
+    scenario.write_text(shortened(CASE2, 30.0))
     live_log, plain_log = tmp_path / "live.mcap", tmp_path / "plain.mcap"
 
     async def main():
@@ -114,7 +114,7 @@ def test_python_stepper_serves_its_samples_as_it_steps():
     """`gvf.Simulator(..., live=0)`: the same channels, each sample sent as it is stepped."""
     import gvf
 
-    sim = gvf.Simulator(gvf.Scenario.from_toml(CASE2.read_text().replace("duration = 450.0", "duration = 20.0")), live=0)
+    sim = gvf.Simulator(gvf.Scenario.from_toml(shortened(CASE2, 20.0)), live=0)
     port = sim.live_port
     assert isinstance(port, int) and port > 0
 

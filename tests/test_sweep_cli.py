@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from check_mcap import check_mcap
-from gvf_cli import CASE1, CLI, ROOT, cli
+from gvf_cli import CASE1, CLI, ROOT, cli, shortened
 
 SWEEPS = sorted((ROOT / "scenarios" / "sweeps").glob("*.toml"))
 
@@ -36,7 +36,7 @@ values = ["ccw", "auto"]
 
 
 def case1(tmp: Path, sweep: str, name: str = "s.toml") -> Path:
-    text = CASE1.read_text().replace("duration = 250.0", "duration = 60.0")
+    text = shortened(CASE1, 60.0)
     p = tmp / name
     p.write_text(text + sweep)
     return p
@@ -306,7 +306,7 @@ def test_check_reports_each_distinct_warning_with_its_runs(tmp_path: Path):
 
 def test_base_is_relative_to_the_sweep_file(tmp_path: Path):
     (tmp_path / "sweeps").mkdir()
-    (tmp_path / "case1.toml").write_text(CASE1.read_text().replace("duration = 250.0", "duration = 30.0"))
+    (tmp_path / "case1.toml").write_text(shortened(CASE1, 30.0))
     f = tmp_path / "sweeps" / "s.toml"
     f.write_text('# a sweep\nbase = "../case1.toml"\n' + SMALL)
     p = cli("check", str(f))

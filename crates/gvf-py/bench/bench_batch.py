@@ -3,9 +3,9 @@ implementation of the same law and a pure-Python loop (not a test; run it by han
 
     python crates/gvf-py/bench/bench_batch.py [--n 1000000]
 
-Case 2: circle of 6 m in a target frame moving east at 0.3 m/s, obstacles [30, 20, 8, 3] and
-[40, 50, 6, 2] (ccw), gains k_p1 = 0.1, k_p2 = 1, k_o1 = 0.1, k_o2 = 1, l_p = 100, l_o = 1,
-u = 1 m/s, no wind. States are uniform in a box around both obstacles, so about a quarter fall
+Case 2 as ``scenarios/paper-case2-moving-circle.toml`` defines it: circle of 6 m in a target
+frame moving east at 0.3 m/s, obstacles [30, 20, 8, 3] and [40, 50, 6, 2] (ccw), gains
+k_p1 = 0.1, k_p2 = 1, k_o1 = 0.1, k_o2 = 1, l_p = 100, l_o = 1, u = 1 m/s, no wind. States are uniform in a box around both obstacles, so about a quarter fall
 inside a reactive area (where the blending and the avoidance laws run).
 """
 
@@ -15,16 +15,21 @@ import argparse
 import math
 import os
 import time
+import tomllib
+from pathlib import Path
 
 import numpy as np
 
 import gvf
 
-U, VT = 1.0, (0.3, 0.0)
-R = 6.0
-K_P1, K_P2, K_O1, K_O2 = 0.1, 1.0, 0.1, 1.0
-L_P, L_O = 100.0, 1.0
-OBSTACLES = [(30.0, 20.0, 8.0, 3.0), (40.0, 50.0, 6.0, 2.0)]
+CASE2 = tomllib.loads(
+    (Path(__file__).resolve().parents[3] / "scenarios" / "paper-case2-moving-circle.toml").read_text()
+)
+U, VT = CASE2["vehicles"][0]["speed"], tuple(CASE2["target"]["velocity"])
+R = CASE2["path"]["radius"]
+K_P1, K_P2, K_O1, K_O2 = (CASE2["gains"][k] for k in ("k_p1", "k_p2", "k_o1", "k_o2"))
+L_P, L_O = CASE2["blend"]["l_p"], CASE2["blend"]["l_o"]
+OBSTACLES = [(*o["center"], o["reactive_radius"], o["repulsive_radius"]) for o in CASE2["obstacles"]]
 BOX = (21.0, 47.0, 11.0, 57.0)
 
 

@@ -296,6 +296,8 @@ fn turn_rate_limit_and_epsilon_zero_is_none_negative_is_negative() {
 }
 
 #[test]
+// One check per entry point of the ABI, in the header's order: read as one table.
+#[allow(clippy::too_many_lines)]
 fn null_pointers_and_lengths_are_checked() {
     let c = case2_config::<f64>();
     let o = case2_obstacles::<f64>([CCW, AUTO]);

@@ -6,12 +6,13 @@ use gvf_sim::{Scenario, Sweep, run};
 
 mod compose;
 
-/// Paper case 1, shortened (60 s) so that a sweep of a few dozen runs takes a moment.
+/// Paper case 1 cut to 60 s at a step of 0.05 s (parsed and edited), so that a sweep of a few
+/// dozen runs takes a moment, then `sweep`.
 fn case1(sweep: &str) -> String {
-    let base = std::fs::read_to_string(super::scenario_path("paper-case1-static-sinusoid"))
-        .unwrap()
-        .replace("duration = 250.0", "duration = 60.0")
-        .replace("dt = 0.02", "dt = 0.05");
+    let mut base: toml_edit::DocumentMut =
+        super::text("paper-case1-static-sinusoid").parse().unwrap();
+    base["simulation"]["duration"] = toml_edit::value(60.0);
+    base["simulation"]["dt"] = toml_edit::value(0.05);
     format!("{base}\n{sweep}")
 }
 

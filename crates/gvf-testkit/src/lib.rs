@@ -6,7 +6,7 @@
 //! - [`proptest_config`]: one proptest configuration. Each property test keeps its own case
 //!   count; the environment variable `PROPTEST_CASES` (proptest's own) sets every count at
 //!   once, for a longer search (`PROPTEST_CASES=1000000 cargo test --release ...`);
-//! - [`paper`] (feature `paper`): the paper's two cases as core objects, the numbers of the
+//! - `paper` (feature `paper`): the paper's two cases as core objects, the numbers of the
 //!   shipped scenarios `scenarios/paper-case{1,2}-*.toml`.
 
 use proptest::test_runner::Config;

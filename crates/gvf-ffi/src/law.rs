@@ -12,9 +12,9 @@ use gvf_core::{
 
 use crate::status::{Fault, GvfStatus};
 use crate::types::{
-    GVF_FLAG_FILTERED, GVF_FLAG_INFEASIBLE, GVF_FLAG_SATURATED, GVF_FLAG_SINGULAR,
-    GVF_MAX_OBSTACLES, GvfEvaluation, GvfLatch, GvfMode, GvfObstacleEval, GvfObstacleState,
-    GvfRegion, GvfState,
+    GVF_FLAG_FILTERED, GVF_FLAG_INFEASIBLE, GVF_FLAG_OUT_OF_RANGE, GVF_FLAG_SATURATED,
+    GVF_FLAG_SINGULAR, GVF_MAX_OBSTACLES, GvfEvaluation, GvfLatch, GvfMode, GvfObstacleEval,
+    GvfObstacleState, GvfRegion, GvfState,
 };
 
 /// Size of [`GvfLawF32`] in 8-byte words.
@@ -44,7 +44,9 @@ pub struct GvfLawF64 {
 const TAG_F32: u32 = 0x6776_6633;
 const TAG_F64: u32 = 0x6776_6636;
 
-/// The fixed-capacity obstacle list the law keeps.
+/// The fixed-capacity obstacle list the law keeps: the `len` obstacles in the last slots of
+/// `items`, so that the unused slots, which the checksum skips, are where the law begins (the
+/// core's `Guidance` puts its list first), and the words it sums are one run.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Obstacles<T> {
     items: [Obstacle<T>; GVF_MAX_OBSTACLES],
@@ -53,24 +55,52 @@ pub(crate) struct Obstacles<T> {
 
 impl<T> AsRef<[Obstacle<T>]> for Obstacles<T> {
     fn as_ref(&self) -> &[Obstacle<T>] {
-        // `get`, not indexing: no panic path (and no formatting code) in firmware.
-        self.items.get(..self.len).unwrap_or(&[])
+        // `get`, not indexing: no panic path (and no formatting code) in firmware; a count
+        // above the capacity is no list.
+        GVF_MAX_OBSTACLES
+            .checked_sub(self.len)
+            .and_then(|first| self.items.get(first..))
+            .unwrap_or(&[])
     }
 }
 
 /// The path of a law: a built-in kind, placed in the target frame.
 pub(crate) type LawPath<T> = Placed<Shape<T>, T>;
 
-/// What the opaque storage holds. `repr(C)` so that `tag` is at offset 0 whatever the rest.
+/// What the opaque storage holds: a header of two words, then the law. `repr(C)` so that the
+/// header is at offset 0 whatever the rest.
 ///
 /// `built` is what the core's constructors returned, written by them in place (a `Result`, not
-/// the law taken out of it, so that no law-sized temporary is on the stack); the tag is set
-/// only when it is `Ok`.
+/// the law taken out of it, so that no law-sized temporary is on the stack); the tag and the
+/// checksum are set only when it is `Ok`.
+///
+/// The checksum is what catches storage that `init` did not fill whole: a partial copy, a
+/// changed word. It is `SEED + Σ w` (wrapping) over the header's first word and the law's
+/// words from `skip` on: any one changed word changes the sum (adding a word is a bijection),
+/// and the sum is a vectorised add, about one instruction per word (`benches/instructions.sh`).
+/// The words skipped are the unused obstacle slots, which nothing reads (`Obstacles::as_ref`
+/// slices the used ones), so that a law with two obstacles does not sum six unused ones. The checksum covers
+/// every byte the law reads, so each enum discriminant, count and flag of the core's types is
+/// checked before any is read; the caller's obstacle states, the only state `update` changes,
+/// are outside the storage and checked value by value (`known`).
 #[repr(C)]
 pub(crate) struct Law<T> {
+    /// `T::TAG` once `init` succeeded, 0 from its start on.
     tag: u32,
+    /// The first word the checksum sums after the header: the words before it are unused
+    /// obstacle slots.
+    skip: u16,
+    /// Zero.
+    reserved: u16,
+    /// `SEED + Σ w` over word 0 and the words from `skip` on.
+    sum: u64,
     built: Built<T>,
 }
+
+/// The words of `Law`'s header (tag and `skip`; checksum), before the law.
+const HEADER_WORDS: usize = 2;
+/// The checksum's start, so that zeroed storage (and a zeroed copy of a header) never matches.
+const SEED: u64 = 0x9e37_79b9_7f4a_7c15;
 
 /// The core law the storage holds.
 pub(crate) type LawGuidance<T> = Guidance<T, LawPath<T>, Obstacles<T>>;
@@ -78,7 +108,11 @@ pub(crate) type LawGuidance<T> = Guidance<T, LawPath<T>, Obstacles<T>>;
 /// What building the law gave.
 type Built<T> = Result<LawGuidance<T>, gvf_core::GvfError>;
 
-// The storage must hold the law, on every target this is built for.
+// The storage must hold the law, on every target this is built for, in whole words (the
+// checksum's unit) whose indices fit the `skip`'s `u16`.
+const _: () =
+    assert!(size_of::<Law<f32>>().is_multiple_of(8) && size_of::<Law<f64>>().is_multiple_of(8));
+const _: () = assert!(GVF_LAW_F64_WORDS <= u16::MAX as usize);
 const _: () = assert!(size_of::<Law<f32>>() <= size_of::<GvfLawF32>());
 const _: () = assert!(align_of::<Law<f32>>() <= align_of::<GvfLawF32>());
 const _: () = assert!(size_of::<Law<f64>>() <= size_of::<GvfLawF64>());
@@ -145,7 +179,16 @@ unsafe fn law<'a, T: Scalar>(storage: *const u64) -> Result<&'a LawGuidance<T>, 
         return Err(Fault::new(GvfStatus::GvfStatusBadPointer, "law"));
     }
     // SAFETY: forwarded contract.
-    unsafe { initialised(storage) }.ok_or(Fault::new(GvfStatus::GvfStatusNotInitialised, "law"))
+    if let Some(g) = unsafe { initialised(storage) } {
+        return Ok(g);
+    }
+    // SAFETY: non-null and aligned; the tag is the `u32` at offset 0, as in `initialised`.
+    let status = if unsafe { storage.cast::<u32>().read() } == T::TAG {
+        GvfStatus::GvfStatusBadStorage
+    } else {
+        GvfStatus::GvfStatusNotInitialised
+    };
+    Err(Fault::new(status, "law"))
 }
 
 /// `law` without the report: the law, or `None` for any refusal.
@@ -163,9 +206,104 @@ unsafe fn initialised<'a, T: Scalar>(storage: *const u64) -> Option<&'a LawGuida
     if unsafe { law.cast::<u32>().read() } != T::TAG {
         return None;
     }
-    // SAFETY: the tag is only written by `init`, after a whole valid `Law<T>` whose `built` is
-    // `Ok`; the caller does not write the storage (it is opaque), so this is that law.
+    // SAFETY: forwarded contract: the storage is a `Law<T>`'s size of words.
+    if !unsafe { intact::<T>(storage) } {
+        return None;
+    }
+    // SAFETY: the tag and checksum are only written by `init`, after a whole valid `Law<T>`
+    // whose `built` is `Ok`; the checksum says that every byte the law reads is what `init`
+    // wrote (or a copy of it), so this is that law.
     unsafe { &(*law).built }.as_ref().ok()
+}
+
+/// Whether the checksum of the tagged storage matches its words, and its first summed word
+/// lies within them: what tells a law from a partial copy or a changed word. Reads the storage
+/// as words only (every bit pattern is a `u64`), never as the law's types.
+///
+/// # Safety
+/// `storage` is non-null, aligned and valid for reading `size_of::<Law<T>>()` bytes, which
+/// hold a law's bytes if `init` wrote them (then the padding between the law's fields is the
+/// zeros `init` wrote before building it in place, or a copy of those bytes).
+// Out of line: one copy per precision for every entry point, not one inlined into each (the
+// loop is most of its flash, and a call is a few instructions of ~100).
+#[inline(never)]
+unsafe fn intact<T: Scalar>(storage: *const u64) -> bool {
+    // SAFETY: forwarded contract.
+    let words = unsafe { core::slice::from_raw_parts(storage, size_of::<Law<T>>() / 8) };
+    // SAFETY: as above; `skip` is a `u16` after the tag, any bit pattern a value.
+    let skip = unsafe { (&raw const (*storage.cast::<Law<T>>()).skip).read() };
+    // `get`, not indexing: a corrupt `skip` is refused, never a panic (nor an out-of-bounds
+    // read); below the header it would sum the checksum itself.
+    let (Some(&[head, stored]), Some(summed)) = (
+        words.get(..HEADER_WORDS),
+        words
+            .get(usize::from(skip)..)
+            .filter(|_| usize::from(skip) >= HEADER_WORDS),
+    ) else {
+        return false;
+    };
+    checksum(head, summed) == stored
+}
+
+/// `SEED + head + Σ summed`, wrapping: the storage's checksum, written by `init` and compared
+/// by `intact`. Four lanes, which the compiler keeps in two vector registers on x86-64 and in
+/// eight on a Cortex-M: about one instruction per word.
+#[inline(always)]
+fn checksum(head: u64, summed: &[u64]) -> u64 {
+    let mut lanes = [0u64; 4];
+    let mut chunks = summed.chunks_exact(4);
+    for chunk in &mut chunks {
+        for (lane, &w) in lanes.iter_mut().zip(chunk) {
+            *lane = lane.wrapping_add(w);
+        }
+    }
+    let add = |s: u64, w: &u64| s.wrapping_add(*w);
+    let rest = chunks.remainder().iter().fold(SEED.wrapping_add(head), add);
+    lanes.iter().fold(rest, add)
+}
+
+/// Seals storage that holds a whole law: the first word to sum (past the unused obstacle
+/// slots when they follow the header, as the layout of this build puts them), the checksum,
+/// then the tag (the header word the checksum includes).
+///
+/// # Safety
+/// `storage` is non-null, aligned, valid for writing a `Law<T>` and holds one whose `built` is
+/// `Ok` (with `tag` 0), every byte of it written (`init` zeroes the storage first).
+pub(crate) unsafe fn seal<T: Scalar>(storage: *mut u64) {
+    let law = storage.cast::<Law<T>>();
+    let n = size_of::<Law<T>>() / 8;
+    // SAFETY: by contract a whole law, built `Ok`.
+    let skip = match unsafe { &(*law).built } {
+        Ok(g) => {
+            // The unused slots `0..GVF_MAX_OBSTACLES - len` of the list, before the used ones
+            // `as_ref` slices: skipped when they start right after the header (every word
+            // before the first used slot is then unused), else nothing is.
+            let used = g.obstacles().as_ptr() as usize - storage as usize;
+            let unused = GVF_MAX_OBSTACLES - g.obstacles().len();
+            let start = used - unused * size_of::<Obstacle<T>>();
+            if start.div_ceil(8) <= HEADER_WORDS {
+                (used / 8).clamp(HEADER_WORDS, n)
+            } else {
+                HEADER_WORDS
+            }
+        }
+        Err(_) => n,
+    };
+    // Within `n <= GVF_LAW_F64_WORDS` words, asserted to fit a `u16`.
+    let skip = u16::try_from(skip).unwrap_or(u16::MAX);
+    // SAFETY: the header's fields, valid for writes by contract.
+    unsafe {
+        (&raw mut (*law).skip).write(skip);
+        (&raw mut (*law).tag).write(T::TAG);
+    }
+    // SAFETY: by contract `n` words of storage, every byte written.
+    let words = unsafe { core::slice::from_raw_parts(storage.cast_const(), n) };
+    let sum = checksum(
+        words.first().copied().unwrap_or(0),
+        words.get(usize::from(skip)..).unwrap_or(&[]),
+    );
+    // SAFETY: as above; nothing borrows the words any more.
+    unsafe { (&raw mut (*law).sum).write(sum) };
 }
 
 /// Whether `p` is non-null and aligned.
@@ -484,7 +622,8 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
     let flags = bit(ev.flags.singular, GVF_FLAG_SINGULAR)
         | bit(ev.flags.infeasible, GVF_FLAG_INFEASIBLE)
         | bit(ev.flags.saturated, GVF_FLAG_SATURATED)
-        | bit(ev.flags.filtered, GVF_FLAG_FILTERED);
+        | bit(ev.flags.filtered, GVF_FLAG_FILTERED)
+        | bit(ev.flags.out_of_range, GVF_FLAG_OUT_OF_RANGE);
     let value = GvfEvaluation {
         rate: ev.rate,
         rate_unlimited: ev.rate_unlimited,

@@ -16,7 +16,7 @@ use crate::autopilot::Autopilot;
 use crate::law::VehicleLaw;
 use crate::record::Recorder;
 use crate::run::{CANCEL_EVERY, RunOptions, RunResult};
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, Vehicle};
 
 /// One pair of vehicles over a team run.
 #[derive(Clone, Debug, Serialize, PartialEq)]
@@ -97,37 +97,8 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
     let vehicles = scenario.vehicles();
     let n = vehicles.len();
     let n_obs = scenario.obstacles().len();
-    let mut members: Vec<Member<'_>> = (0..n)
-        .map(|i| {
-            let v = &vehicles[i];
-            let law = scenario.law(i);
-            let slots = n_obs + if v.separation.is_some() { n - 1 } else { 0 };
-            Member {
-                seeing: law.clone(),
-                law,
-                pilot: scenario.autopilot(i),
-                latches: vec![ObstacleState::Free; slots],
-                out: vec![ObstacleEval::default(); slots],
-                rec: Recorder::new(scenario, i, options.signals),
-                every: v.sampling.map_or(1, |s| s.every),
-            }
-        })
-        .collect();
-    let mut pairs: Vec<Pair> = (0..n)
-        .flat_map(|a| (a + 1..n).map(move |b| (a, b)))
-        .map(|(a, b)| Pair {
-            a,
-            b,
-            radius: [&vehicles[a], &vehicles[b]]
-                .iter()
-                .filter_map(|v| v.separation.map(|s| s.repulsive_radius))
-                .reduce(f64::max),
-            min: f64::INFINITY,
-            at: 0.0,
-            inside: false,
-            entries: 0,
-        })
-        .collect();
+    let mut members = members(scenario, options.signals);
+    let mut pairs = pairs(vehicles);
     // Every vehicle sees the others in name order: its law's sums over its obstacles then do not
     // depend on the order of the scenario's vehicles, nor does its run.
     let mut by_name: Vec<usize> = (0..n).collect();
@@ -202,6 +173,56 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
         })
         .collect();
     let mut result = RunResult::new(scenario, runs);
+    result.report.team = Some(team_report(pairs, vehicles));
+    Some(result)
+}
+
+/// One member per vehicle of `scenario`, with an obstacle slot per other vehicle if it keeps a
+/// separation.
+fn members(scenario: &Scenario, signals: bool) -> Vec<Member<'_>> {
+    let vehicles = scenario.vehicles();
+    let n = vehicles.len();
+    let n_obs = scenario.obstacles().len();
+    (0..n)
+        .map(|i| {
+            let v = &vehicles[i];
+            let law = scenario.law(i);
+            let slots = n_obs + if v.separation.is_some() { n - 1 } else { 0 };
+            Member {
+                seeing: law.clone(),
+                law,
+                pilot: scenario.autopilot(i),
+                latches: vec![ObstacleState::Free; slots],
+                out: vec![ObstacleEval::default(); slots],
+                rec: Recorder::new(scenario, i, signals),
+                every: v.sampling.map_or(1, |s| s.every),
+            }
+        })
+        .collect()
+}
+
+/// Every pair of the team's vehicles, with the repulsive radius the larger of theirs.
+fn pairs(vehicles: &[Vehicle]) -> Vec<Pair> {
+    let n = vehicles.len();
+    (0..n)
+        .flat_map(|a| (a + 1..n).map(move |b| (a, b)))
+        .map(|(a, b)| Pair {
+            a,
+            b,
+            radius: [&vehicles[a], &vehicles[b]]
+                .iter()
+                .filter_map(|v| v.separation.map(|s| s.repulsive_radius))
+                .reduce(f64::max),
+            min: f64::INFINITY,
+            at: 0.0,
+            inside: false,
+            entries: 0,
+        })
+        .collect()
+}
+
+/// The report's team part from the pairs seen through the run.
+fn team_report(pairs: Vec<Pair>, vehicles: &[Vehicle]) -> TeamReport {
     let pairs: Vec<PairReport> = pairs
         .into_iter()
         .map(|p| PairReport {
@@ -212,13 +233,12 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
             repulsive_entries: p.entries,
         })
         .collect();
-    result.report.team = Some(TeamReport {
+    TeamReport {
         min_distance_m: pairs
             .iter()
             .map(|p| p.min_distance_m)
             .fold(f64::INFINITY, f64::min),
         separations_lost: pairs.iter().map(|p| p.repulsive_entries).sum(),
         pairs,
-    });
-    Some(result)
+    }
 }

@@ -48,7 +48,7 @@ pub(super) fn check_budget(file: &ScenarioFile) -> Result<(), ScenarioError> {
             "{work:.3e} steps of work (vehicles × duration/dt × (1 + obstacles)); at most {MAX_WORK:.0e} per run (raise dt, lower duration)"
         ),
     )?;
-    let samples = vehicles * (sim.duration * sim.log_rate).max(1.0);
+    let samples = n.max(1) as f64 * (sim.duration * sim.log_rate).max(1.0);
     let bytes = samples * (500.0 + 90.0 * n_obstacles as f64);
     ensure(
         bytes <= MAX_LOG_BYTES,

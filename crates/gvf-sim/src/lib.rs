@@ -6,6 +6,7 @@
 
 pub mod autopilot;
 pub mod contour;
+pub mod disturbance;
 pub mod draw;
 pub mod error;
 mod exact;

@@ -8,7 +8,8 @@ use gvf_core::{
     Blend, Gains, Guidance, Lag, LevelSet, Obstacle, TargetMotion, Unicycle, Vec2, VehicleState,
 };
 
-use crate::autopilot::{Autopilot, Dryden, Sampling, generator};
+use crate::autopilot::{Autopilot, Sampling};
+use crate::disturbance::{Dryden, generator};
 use crate::error::{ScenarioError, deserialize_named, ensure, one_line, positive};
 use crate::law::LawName;
 use crate::path::{PathKind, SimPath};

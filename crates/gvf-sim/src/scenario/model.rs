@@ -9,7 +9,8 @@ use super::separation::Separation;
 use super::{
     ModelSpec, ScenarioFile, TURBULENCE_LENGTH, Turbulence, Vehicle, VehicleSpec, WindSpec,
 };
-use crate::autopilot::{Noise, Sampling};
+use crate::autopilot::Sampling;
+use crate::disturbance::Noise;
 use crate::error::{ScenarioError, ensure, positive};
 use crate::lag::lag_of;
 use crate::law::LawName;

@@ -4,7 +4,8 @@
 use std::path::Path;
 
 use gvf_core::{ObstacleEval, ObstacleState, Vec2, VehicleState};
-use gvf_sim::autopilot::{Dryden, TurnRateLaw, generator};
+use gvf_sim::autopilot::TurnRateLaw;
+use gvf_sim::disturbance::{Dryden, generator};
 use gvf_sim::plant::{GRAVITY, Plant, PlantState};
 use gvf_sim::{Scenario, run};
 
@@ -209,7 +210,7 @@ fn the_position_noise_the_law_sees_has_its_standard_deviation() {
     let mut rng = generator(0, 0, 0, 0);
     let n = 200_000;
     let draws: Vec<f64> = (0..n)
-        .map(|_| gvf_sim::autopilot::gaussian(&mut rng))
+        .map(|_| gvf_sim::disturbance::gaussian(&mut rng))
         .collect();
     let mean = draws.iter().sum::<f64>() / f64::from(n);
     let var = draws.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / f64::from(n);

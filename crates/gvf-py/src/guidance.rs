@@ -153,8 +153,14 @@ pub(crate) fn gvf_law_only(s: &Scenario, i: usize, what: &str) -> PyResult<()> {
 impl PyGuidance {
     pub(crate) fn from_scenario(py: Python<'_>, s: &Arc<Scenario>, i: usize) -> PyResult<Self> {
         gvf_law_only(s, i, "gvf.Guidance")?;
+        let Some(level_set) = s.path() else {
+            return Err(crate::errors::value_error(
+                "path.kind",
+                "gvf.Guidance flies level sets; a parametric path runs with Scenario.run()",
+            ));
+        };
         let g = s.guidance(i);
-        let (path, obstacles) = (s.path().clone(), g.obstacles().to_vec());
+        let (path, obstacles) = (level_set.clone(), g.obstacles().to_vec());
         let law = Guidance::new(
             path,
             *g.target(),
@@ -167,7 +173,7 @@ impl PyGuidance {
         let direction = if g.direction() < 0.0 { -1 } else { 1 };
         Ok(Self {
             law: with_limits(law, direction, g.max_turn_rate())?,
-            path: crate::paths::from_sim(py, s.path())?,
+            path: crate::paths::from_sim(py, level_set)?,
         })
     }
 }

@@ -91,6 +91,12 @@ impl PySimulator {
         let whole = s.get().arc();
         let i = vehicle.map_or(Ok(0), |v| vehicle_index(&whole, v))?;
         crate::guidance::gvf_law_only(&whole, i, "gvf.Simulator")?;
+        if whole.parametric().is_some() {
+            return Err(value_error(
+                "path.kind",
+                "gvf.Simulator steps the level-set law; a parametric path runs with Scenario.run()",
+            ));
+        }
         if whole.is_team() {
             return Err(value_error(
                 "scenario",

@@ -7,12 +7,22 @@ use crate::scenario::Scenario;
 /// Grid cells along the longer side of the drawing box.
 const CELLS: usize = 400;
 
-/// The path's zero level set over [`Scenario::view_bounds`], in target-frame coordinates (m).
+/// Points of a parametric curve drawn over its `w_range`.
+const CURVE_POINTS: u32 = 2048;
+
+/// The path in target-frame coordinates (m): the zero level set over
+/// [`Scenario::view_bounds`], or a parametric curve `f(w)` over its `w_range`.
 pub fn path_polylines(scenario: &Scenario) -> Vec<Polyline> {
+    let Some(path) = scenario.path() else {
+        return (scenario.parametric())
+            .map(|p| crate::parametric::curve_polyline(p, CURVE_POINTS))
+            .into_iter()
+            .collect();
+    };
     let [x0, x1, y0, y1] = scenario.view_bounds();
     // The bounds are validated (finite, ordered) and CELLS is within the limit, so this only
     // fails on a degenerate box, which then draws nothing.
-    zero_level_set(scenario.path(), [x0, x1], [y0, y1], CELLS, true).unwrap_or_default()
+    zero_level_set(path, [x0, x1], [y0, y1], CELLS, true).unwrap_or_default()
 }
 
 /// The path's polylines moved into the world frame at time `t` (s).

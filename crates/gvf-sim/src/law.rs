@@ -232,7 +232,9 @@ impl Baseline<'_> {
         let (r, bearing) = self.command(&track, &s);
         let (rate, saturated) = self.limited(r);
         let frame = self.scenario.target().state_at(t);
-        let ls = self.scenario.path().eval(&frame.to_frame(&st.position));
+        let ls = (self.scenario.path())
+            .expect("a baseline flies a line or a circle")
+            .eval(&frame.to_frame(&st.position));
         for (o, e) in self.scenario.obstacles().iter().zip(out.iter_mut()) {
             let phi_o = o.phi(t, &st.position);
             *e = ObstacleEval {

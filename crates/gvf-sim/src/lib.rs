@@ -17,6 +17,7 @@ pub mod law;
 pub mod live;
 pub mod log;
 pub mod metrics;
+pub mod parametric;
 pub mod path;
 pub mod plant;
 pub mod record;

@@ -25,6 +25,10 @@ pub enum PathKind {
     Sinusoid,
     /// A formula: keys `phi`, `params`.
     Expr,
+    /// A parametric curve `p = f(w)` flown with the singularity-free field
+    /// ([`crate::parametric`]): keys `curve` (or `x`, `y`, `params`), its parameters, `k`,
+    /// `delta`, `beta`, `l`, `law`, `w_range`.
+    Parametric,
 }
 
 impl PathKind {
@@ -36,6 +40,7 @@ impl PathKind {
             Self::Ellipse => "ellipse",
             Self::Sinusoid => "sinusoid",
             Self::Expr => "expr",
+            Self::Parametric => "parametric",
         }
     }
 }
@@ -89,6 +94,73 @@ pub struct PathSpec {
     /// Formula parameters.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub params: Option<BTreeMap<String, f64>>,
+    /// Parametric: the built-in curve (`kind = "parametric"`, without `x`, `y`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub curve: Option<crate::parametric::CurveName>,
+    /// Parametric trefoil: `[R, r]`, mean radius and lobe amplitude, m.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::exact::optional"
+    )]
+    pub radii: Option<[f64; 2]>,
+    /// Parametric trefoil `[ω₁, ω₂]` or Lissajous `[ω_x, ω_y]`, rad per unit of `w`.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::exact::optional"
+    )]
+    pub frequencies: Option<[f64; 2]>,
+    /// Parametric Lissajous `[a_x, a_y]`, m.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::exact::optional"
+    )]
+    pub amplitudes: Option<[f64; 2]>,
+    /// Parametric Lissajous `[δ_x, δ_y]`, rad.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::exact::optional"
+    )]
+    pub phases: Option<[f64; 2]>,
+    /// Parametric spline: the waypoints of the closed curve, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub waypoints: Option<Vec<[f64; 2]>>,
+    /// Parametric formula `x(w)`, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub x: Option<String>,
+    /// Parametric formula `y(w)`, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub y: Option<String>,
+    /// Parametric: `[w_from, w_to]`, the range of `w` drawn and searched for a vehicle's
+    /// start (default one period of a closed curve).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::exact::optional"
+    )]
+    pub w_range: Option<[f64; 2]>,
+    /// Parametric: `[k_x, k_y]`, the field's gains, units of `w` per m.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::exact::optional"
+    )]
+    pub k: Option<[f64; 2]>,
+    /// Parametric: `δ ∈ (0, 1)`, the singular threshold of `‖χ_xy‖ / ‖f′‖`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub delta: Option<f64>,
+    /// Parametric: `β > 0`, the pace of `w` (the curve flown is `f(β w)`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beta: Option<f64>,
+    /// Parametric, `law = "paparazzi"`: Paparazzi's `L > 0`, 1/m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub l: Option<f64>,
+    /// Parametric: the course-rate law, `"exact"` (default) or `"paparazzi"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub law: Option<crate::parametric::ParametricLawName>,
     /// Offset of the shape's origin in the target frame, m.
     #[serde(default, deserialize_with = "crate::exact::array")]
     pub offset: [f64; 2],
@@ -166,6 +238,12 @@ impl SimPath {
                 })?;
                 return Ok(Self::Formula(place(p, expr)?));
             }
+            PathKind::Parametric => {
+                return Err(ScenarioError::new(
+                    "path.kind",
+                    "a parametric curve is not a level set (see gvf_sim::parametric)",
+                ));
+            }
         };
         Ok(Self::Builtin(place(p, shape)?))
     }
@@ -224,27 +302,41 @@ impl LevelSet<f64> for SimPath {
 }
 
 /// Checks that `[path]` has only the keys of its kind.
-fn check_path_keys(p: &PathSpec) -> Result<(), ScenarioError> {
-    use PathKind::{Circle, Ellipse, Expr, Line, Sinusoid};
-    // Each kind's own keys, whether given.
-    let keys = [
-        (Circle, "radius", p.radius.is_some()),
-        (Ellipse, "semi_axes", p.semi_axes.is_some()),
-        (Sinusoid, "amplitude", p.amplitude.is_some()),
-        (Sinusoid, "wavelength", p.wavelength.is_some()),
-        (Sinusoid, "wavenumber", p.wavenumber.is_some()),
-        (Sinusoid, "phase", p.phase.is_some()),
-        (Line, "point", p.point.is_some()),
-        (Line, "angle", p.angle.is_some()),
-        (Expr, "phi", p.phi.is_some()),
-        (Expr, "params", p.params.is_some()),
+pub(crate) fn check_path_keys(p: &PathSpec) -> Result<(), ScenarioError> {
+    use PathKind::{Circle, Ellipse, Expr, Line, Parametric, Sinusoid};
+    // The kinds each key belongs to, and whether it is given.
+    let keys: [(&[PathKind], &str, bool); 24] = [
+        (&[Circle], "radius", p.radius.is_some()),
+        (&[Ellipse, Parametric], "semi_axes", p.semi_axes.is_some()),
+        (&[Sinusoid], "amplitude", p.amplitude.is_some()),
+        (&[Sinusoid], "wavelength", p.wavelength.is_some()),
+        (&[Sinusoid], "wavenumber", p.wavenumber.is_some()),
+        (&[Sinusoid], "phase", p.phase.is_some()),
+        (&[Line], "point", p.point.is_some()),
+        (&[Line], "angle", p.angle.is_some()),
+        (&[Expr], "phi", p.phi.is_some()),
+        (&[Expr, Parametric], "params", p.params.is_some()),
+        (&[Parametric], "curve", p.curve.is_some()),
+        (&[Parametric], "radii", p.radii.is_some()),
+        (&[Parametric], "frequencies", p.frequencies.is_some()),
+        (&[Parametric], "amplitudes", p.amplitudes.is_some()),
+        (&[Parametric], "phases", p.phases.is_some()),
+        (&[Parametric], "waypoints", p.waypoints.is_some()),
+        (&[Parametric], "x", p.x.is_some()),
+        (&[Parametric], "y", p.y.is_some()),
+        (&[Parametric], "w_range", p.w_range.is_some()),
+        (&[Parametric], "k", p.k.is_some()),
+        (&[Parametric], "delta", p.delta.is_some()),
+        (&[Parametric], "beta", p.beta.is_some()),
+        (&[Parametric], "l", p.l.is_some()),
+        (&[Parametric], "law", p.law.is_some()),
     ];
-    let own: Vec<&str> = (keys.iter().filter(|k| k.0 == p.kind))
+    let own: Vec<&str> = (keys.iter().filter(|k| k.0.contains(&p.kind)))
         .map(|k| k.1)
         .collect();
-    keys.iter().try_for_each(|&(kind, k, given)| {
+    keys.iter().try_for_each(|&(kinds, k, given)| {
         ensure(
-            !given || kind == p.kind,
+            !given || kinds.contains(&p.kind),
             format!("path.{k}"),
             format!(
                 "not a key of kind = \"{}\" (its keys: {})",
@@ -256,7 +348,7 @@ fn check_path_keys(p: &PathSpec) -> Result<(), ScenarioError> {
 }
 
 /// Places a shape with `[path] offset, rotation`.
-fn place<L>(p: &PathSpec, shape: L) -> Result<Placed<L, f64>, ScenarioError> {
+pub(crate) fn place<L>(p: &PathSpec, shape: L) -> Result<Placed<L, f64>, ScenarioError> {
     ensure(
         p.direction == 1 || p.direction == -1,
         "path.direction",

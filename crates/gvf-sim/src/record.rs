@@ -7,6 +7,7 @@ use gvf_core::{Evaluation, ObstacleEval, VehicleState};
 use serde::Serialize;
 
 use crate::metrics::{Comparison, Metrics, MetricsAcc, Objectives};
+use crate::parametric::{ParametricReport, ParametricSample};
 use crate::sample::{PlantSample, Sample};
 use crate::scenario::Scenario;
 
@@ -30,6 +31,9 @@ pub struct VehicleReport {
     /// The vehicle model's part (none for the unicycle).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub plant: Option<PlantReport>,
+    /// The virtual coordinate's part (a parametric path only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub parametric: Option<ParametricReport>,
 }
 
 /// A fixed-wing's or a boat's part of the report, over the steps recorded.
@@ -58,6 +62,8 @@ pub struct VehicleRun {
     pub samples: Vec<Sample>,
     /// The vehicle model's state at the same sample times (empty for the unicycle).
     pub plant: Vec<PlantSample>,
+    /// The virtual coordinate at the same sample times (empty unless the path is parametric).
+    pub parametric: Vec<ParametricSample>,
 }
 
 /// One vehicle's recording, fed one step at a time (time `t = steps · dt`).
@@ -244,6 +250,16 @@ impl Recorder {
         false
     }
 
+    /// Stops the recording because of `why` (a quantity of the vehicle's state the recording
+    /// does not see was not finite, and when): as for one it sees, the later samples repeat
+    /// the last finite one and O1 fails.
+    pub fn stop(&mut self, why: String) {
+        if self.stopped.is_none() {
+            self.stopped = Some(why);
+            self.held = self.samples.last().cloned();
+        }
+    }
+
     /// Records a step of a stopped vehicle: at a log time, the last finite sample again.
     pub fn hold(&mut self) {
         if self.logs_now()
@@ -301,6 +317,7 @@ impl Recorder {
                 name: name.clone(),
                 samples: self.samples,
                 plant: self.plant_samples,
+                parametric: Vec::new(),
             },
             VehicleReport {
                 name,
@@ -309,6 +326,7 @@ impl Recorder {
                 stopped: self.stopped,
                 comparison,
                 plant,
+                parametric: None,
             },
         )
     }

@@ -90,6 +90,9 @@ pub fn run(scenario: &Scenario) -> RunResult {
 
 /// [`run`] with options; `None` when cancelled.
 pub fn run_with(scenario: &Scenario, options: RunOptions<'_>) -> Option<RunResult> {
+    if let Some(path) = scenario.parametric() {
+        return crate::parametric::run_parametric(scenario, path, options);
+    }
     if scenario.is_team() {
         return run_team(scenario, options);
     }

@@ -12,6 +12,7 @@ use crate::autopilot::{Autopilot, Sampling};
 use crate::disturbance::{Dryden, generator};
 use crate::error::{ScenarioError, deserialize_named, ensure, one_line, positive};
 use crate::law::LawName;
+use crate::parametric::ParametricPath;
 use crate::path::{PathKind, SimPath};
 use crate::plant::{Plant, PlantState};
 use gvf_core::baseline::Track;
@@ -93,7 +94,12 @@ pub struct Scenario {
     file: ScenarioFile,
     /// The text it came from (TOML; for a dict, its TOML rendering).
     pub source: String,
-    path: SimPath,
+    /// The level set (`None` for a parametric path).
+    path: Option<SimPath>,
+    /// The parametric path (`[path] kind = "parametric"`).
+    parametric: Option<ParametricPath>,
+    /// Each vehicle's `w` at `t = 0` (a parametric path only).
+    w0: Vec<f64>,
     target: TargetMotion<f64>,
     obstacles: Vec<Obstacle<f64>>,
     obstacle_names: Vec<String>,
@@ -157,7 +163,13 @@ impl Scenario {
         let value =
             toml::Value::try_from(&file).map_err(|e| ScenarioError::new("", e.to_string()))?;
         check_numbers("", &value)?;
-        let path = SimPath::from_spec(&file.path)?;
+        let (path, parametric) = if file.path.kind == PathKind::Parametric {
+            crate::parametric::check_supported(&file)?;
+            let p = ParametricPath::from_spec(&file.path, file.gains.k_p2)?;
+            (None, Some(p))
+        } else {
+            (Some(SimPath::from_spec(&file.path)?), None)
+        };
         let t = &file.target;
         let target =
             TargetMotion::new(t.position.into(), t.velocity.into(), t.heading, t.turn_rate)
@@ -176,7 +188,7 @@ impl Scenario {
         let laws = check_laws(&file)?;
         let turbulence = turbulence_of(&file.wind)?;
         let world = World {
-            path: &path,
+            path: path.as_ref(),
             target: &target,
             obstacles: &obstacles,
             wind,
@@ -188,6 +200,18 @@ impl Scenario {
             vehicles.push(vehicle);
             loop_warnings.extend(warning);
         }
+        let w0 = match &parametric {
+            Some(p) => parametric_starts(p, &file, &target, &vehicles)?,
+            None => {
+                if let Some(i) = file.vehicles.iter().position(|v| v.w0.is_some()) {
+                    return Err(ScenarioError::new(
+                        format!("vehicles[{i}].w0"),
+                        "only for [path] kind = \"parametric\"",
+                    ));
+                }
+                Vec::new()
+            }
+        };
         if let Some(b) = file.view.bounds {
             ensure(
                 b[0] < b[1] && b[2] < b[3],
@@ -210,6 +234,8 @@ impl Scenario {
             first_vehicle: 0,
             source,
             path,
+            parametric,
+            w0,
             target,
             obstacles,
             obstacle_names: names,
@@ -272,9 +298,17 @@ impl Scenario {
     pub fn warnings(&self) -> &[String] {
         &self.warnings
     }
-    /// The path.
-    pub fn path(&self) -> &SimPath {
-        &self.path
+    /// The level set of the path (`None` for a parametric path: [`parametric`](Self::parametric)).
+    pub fn path(&self) -> Option<&SimPath> {
+        self.path.as_ref()
+    }
+    /// The parametric path (`[path] kind = "parametric"`), if it is one.
+    pub fn parametric(&self) -> Option<&ParametricPath> {
+        self.parametric.as_ref()
+    }
+    /// Vehicle `i`'s virtual coordinate `w` at `t = 0` (0 for a level set, which has none).
+    pub fn w0(&self, i: usize) -> f64 {
+        self.w0.get(i).copied().unwrap_or(0.0)
     }
     /// The target motion.
     pub fn target(&self) -> &TargetMotion<f64> {
@@ -313,6 +347,9 @@ impl Scenario {
     }
 
     /// The guidance law for vehicle `i` (validated at load, so this cannot fail).
+    ///
+    /// # Panics
+    /// For a parametric path ([`path`](Self::path) is `None`), which this law does not fly.
     pub fn guidance(&self, i: usize) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
         self.guidance_assuming(i, self.assumed_wind())
     }
@@ -364,15 +401,22 @@ impl Scenario {
 
     /// The guidance law for vehicle `i` assuming the wind `w` (m/s); the configured one when
     /// the law cannot take `w` (slower than the target relative to it).
+    ///
+    /// # Panics
+    /// For a parametric path ([`path`](Self::path) is `None`), which this law does not fly.
     pub fn guidance_assuming(
         &self,
         i: usize,
         w: Vec2<f64>,
     ) -> Guidance<f64, &SimPath, &[Obstacle<f64>]> {
         let v = &self.vehicles[i];
+        let path = self
+            .path
+            .as_ref()
+            .expect("the level-set guidance of a level-set scenario");
         let build = |w| {
             Guidance::new(
-                &self.path,
+                path,
                 self.target,
                 self.obstacles.as_slice(),
                 self.file.gains,
@@ -407,7 +451,7 @@ impl Scenario {
     pub fn track_at(&self, t: f64) -> Option<Track<f64>> {
         let f = self.target.state_at(t);
         let rot = f.rotation();
-        Some(match self.path.track(self.file.path.direction)? {
+        Some(match self.path.as_ref()?.track(self.file.path.direction)? {
             Track::Line { point, tangent } => Track::Line {
                 point: f.to_world(&point),
                 tangent: rot.apply(&tangent),
@@ -426,12 +470,18 @@ impl Scenario {
 
     /// The cross-track error at `eta` (m, `I`) at time `t`: exact and signed on a line (left of
     /// the direction of travel positive) and a circle (outside positive), else the first-order
-    /// `φ / ‖∇φ‖` (signed as `φ`).
+    /// `φ / ‖∇φ‖` (signed as `φ`); NaN for a parametric path, whose distance is to the curve
+    /// point of the vehicle's `w` ([`crate::parametric::ParametricSample::distance`]), not a
+    /// function of `eta` alone (a parametric scenario has no `[guidance]` comparison, which
+    /// is what reads this).
     pub fn cross_track(&self, t: f64, eta: &Vec2<f64>) -> f64 {
         if let Some(track) = self.track_at(t) {
             return track.cross_track(eta);
         }
-        let e = self.path.eval(&self.target.state_at(t).to_frame(eta));
+        let Some(path) = &self.path else {
+            return f64::NAN;
+        };
+        let e = path.eval(&self.target.state_at(t).to_frame(eta));
         e.value / e.gradient.norm()
     }
 
@@ -468,4 +518,25 @@ impl Scenario {
             * 1.2;
         [-half, half, -half, half]
     }
+}
+
+/// Each vehicle's `w` at `t = 0` on the parametric path `path` (given, or the nearest curve
+/// point's), its `w` dynamics checked against the step.
+fn parametric_starts(
+    path: &ParametricPath,
+    file: &ScenarioFile,
+    target: &TargetMotion<f64>,
+    vehicles: &[Vehicle],
+) -> Result<Vec<f64>, ScenarioError> {
+    let f0 = target.state_at(0.0);
+    (file.vehicles.iter().zip(vehicles).enumerate())
+        .map(|(i, (spec, v))| {
+            let pre = format!("vehicles[{i}]");
+            path.check_stiffness(&pre, v.speed, file.simulation.dt)?;
+            Ok(match spec.w0 {
+                Some(w) => crate::error::finite(&format!("{pre}.w0"), w)?,
+                None => path.nearest_w(&f0.to_frame(&v.start.position)),
+            })
+        })
+        .collect()
 }

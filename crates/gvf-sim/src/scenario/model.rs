@@ -40,7 +40,8 @@ pub(super) fn obstacles_of(file: &ScenarioFile) -> Result<Vec<Obstacle<f64>>, Sc
 
 /// What a vehicle flies in, validated before it: the path, the target, the obstacles, the wind.
 pub(super) struct World<'a> {
-    pub(super) path: &'a SimPath,
+    /// The level set (`None` for a parametric path).
+    pub(super) path: Option<&'a SimPath>,
     pub(super) target: &'a TargetMotion<f64>,
     pub(super) obstacles: &'a [Obstacle<f64>],
     /// The wind `w`, m/s.
@@ -85,8 +86,10 @@ pub(super) fn vehicle_of(
         check_outpaces(u, pre, world)?;
     }
     let p = world.target.state_at(0.0).to_frame(&start.position);
-    crate::path::check_finite_at(world.path, &p)
-        .map_err(|m| ScenarioError::new("path.phi", format!("{m} (at {pre}.position)")))?;
+    if let Some(path) = world.path {
+        crate::path::check_finite_at(path, &p)
+            .map_err(|m| ScenarioError::new("path.phi", format!("{m} (at {pre}.position)")))?;
+    }
     let vehicle = Vehicle {
         name: v.name.clone(),
         start,

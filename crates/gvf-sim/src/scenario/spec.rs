@@ -297,6 +297,10 @@ pub struct VehicleSpec {
     /// none, the vehicle does not see them).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub separation: Option<super::SeparationSpec>,
+    /// The virtual coordinate `w` at `t = 0` (a parametric path only; default the `w` of the
+    /// curve point nearest to `position`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub w0: Option<f64>,
 }
 
 /// `vehicles[i].model`.

@@ -11,6 +11,7 @@
 //! | `/trails` | `foxglove.SceneUpdate` | each vehicle's trail so far, in `world` |
 //! | `/vehicle/NAME/state` | `sample.Sample` | the [`Sample`] row (its protobuf schema derived from it), every sample |
 //! | `/vehicle/NAME/plant` | `sample.PlantSample` | a fixed-wing's or a boat's model state (bank, bank command, yaw rate, rudder, gust), every sample; no such channel for a unicycle |
+//! | `/vehicle/NAME/parametric` | `run.ParametricSample` | the virtual coordinate `w`, `ẇ`, the curve point `f(w)`, `‖φ‖`, `χ_w` ([`ParametricSample`]), every sample; a parametric path only |
 //!
 //! **Scenes that survive seeking.** The 3D panel keeps a scene entity "until it is replaced or
 //! deleted" when its `lifetime` is zero, and an entity "replaces any prior entity on the same
@@ -35,6 +36,7 @@ use foxglove::messages::{
 };
 use foxglove::{Channel, Context, FoxgloveError, McapCompression, McapWriteOptions};
 
+use crate::parametric::ParametricSample;
 use crate::plant::Plant;
 use crate::run::RunResult;
 use crate::sample::{PlantSample, Sample};
@@ -143,6 +145,7 @@ pub struct Channels {
     trails: Channel<SceneUpdate>,
     states: Vec<Channel<Sample>>,
     plants: Vec<Option<Channel<PlantSample>>>,
+    parametrics: Vec<Channel<ParametricSample>>,
 }
 
 impl Channels {
@@ -170,6 +173,25 @@ impl Channels {
                     })
                 })
                 .collect(),
+            parametrics: match scenario.parametric() {
+                Some(_) => (scenario.vehicles().iter())
+                    .map(|v| {
+                        ctx.channel_builder(format!("/vehicle/{}/parametric", v.name))
+                            .build()
+                    })
+                    .collect(),
+                None => Vec::new(),
+            },
+        }
+    }
+
+    /// Logs the `k`-th virtual coordinate of every vehicle of a parametric path (`rows[i]`,
+    /// vehicle `i`'s so far) at log time `ns`.
+    pub fn log_parametric(&self, rows: &[&[ParametricSample]], k: usize, ns: u64) {
+        for (p, ch) in rows.iter().zip(&self.parametrics) {
+            if let Some(row) = p.get(k) {
+                ch.log_with_meta(row, foxglove::PartialMetadata::with_log_time(ns));
+            }
         }
     }
 
@@ -358,12 +380,15 @@ pub fn record(
     mcap.write_metadata("report", BTreeMap::from([("json".to_string(), report)]))?;
     let vehicles: Vec<&[Sample]> = result.vehicles.iter().map(|v| &v.samples[..]).collect();
     let plants: Vec<&[PlantSample]> = result.vehicles.iter().map(|v| &v.plant[..]).collect();
+    let rows: Vec<&[ParametricSample]> =
+        result.vehicles.iter().map(|v| &v.parametric[..]).collect();
     let mut state = LogState::new(scenario);
     let n = vehicles.first().map_or(0, |s| s.len());
     for k in 0..n {
         pace(nanos(vehicles[0][k].t));
         channels.log_sample(scenario, &vehicles, k, k + 1 == n, &mut state);
         channels.log_plant(&plants, k, nanos(vehicles[0][k].t));
+        channels.log_parametric(&rows, k, nanos(vehicles[0][k].t));
     }
     Ok(mcap.close()?.into_inner())
 }

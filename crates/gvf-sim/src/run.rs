@@ -248,6 +248,13 @@ fn write_path_lines(s: &mut String, v: &VehicleReport) {
         m.max_abs_phi_after_convergence
             .map_or_else(|| "-".to_string(), |x| format!("{x:.3e}"))
     );
+    if let Some(p) = &v.parametric {
+        let _ = writeln!(
+            s,
+            "  parametric law {}: w {:.4} -> {:.4}, final distance to f(w) {:.3e} m, max |w_dot| {:.4}, singular steps {}",
+            p.law, p.w0, p.final_w, p.final_distance_m, p.max_abs_w_dot, p.singular_steps
+        );
+    }
     let c = &v.comparison;
     if c.shown {
         let opt = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |x| format!("{x:.3}"));

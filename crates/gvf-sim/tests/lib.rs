@@ -12,6 +12,7 @@ mod hostile;
 
 mod hybrid;
 mod metrics;
+mod parametric;
 mod sweep;
 mod team;
 

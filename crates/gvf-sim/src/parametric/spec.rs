@@ -204,31 +204,20 @@ fn shape_of(p: &PathSpec) -> Result<CurveShape, ScenarioError> {
     })
 }
 
-/// What sampling the curve over its range found.
-struct Sampled {
-    min_speed: f64,
-    max_speed: f64,
-    /// The largest `(1 + ‖f′‖²) / ‖f′‖` (the tangential rate of `φ` per `u k`), 1/m.
-    max_tangential: f64,
-}
-
 /// Samples `curve` over `range`: `f`, `f′`, `f″` finite and `f′ ≠ 0` (relative to its largest
 /// value) at every sample, or an error naming the key.
-fn sample(p: &PathSpec, curve: &SimCurve, range: [f64; 2]) -> Result<Sampled, ScenarioError> {
+fn sample(p: &PathSpec, curve: &SimCurve, range: [f64; 2]) -> Result<(), ScenarioError> {
     let n = CURVE_SAMPLES;
-    let mut s = Sampled {
-        min_speed: f64::INFINITY,
-        max_speed: 0.0,
-        max_tangential: 0.0,
-    };
+    let (mut min_speed, mut max_speed) = (f64::INFINITY, 0.0_f64);
     let mut slowest = range[0];
     for i in 0..=n {
         let w = range[0] + (range[1] - range[0]) * f64::from(i) / f64::from(n);
-        let e = curve.eval(w);
+        // The shape's own coordinates name the formula (a rotation mixes them).
+        let raw = curve.shape().eval(curve.pace() * w);
         for (what, v) in [
-            ("value", e.point),
-            ("first derivative", e.tangent),
-            ("second derivative", e.second),
+            ("value", raw.point),
+            ("first derivative", raw.tangent),
+            ("second derivative", raw.second),
         ] {
             for (axis, c) in [(false, v.x), (true, v.y)] {
                 ensure(
@@ -238,17 +227,14 @@ fn sample(p: &PathSpec, curve: &SimCurve, range: [f64; 2]) -> Result<Sampled, Sc
                 )?;
             }
         }
-        let v = e.tangent.norm();
-        if v < s.min_speed {
-            (s.min_speed, slowest) = (v, w);
+        let v = curve.eval(w).tangent.norm();
+        if v < min_speed {
+            (min_speed, slowest) = (v, w);
         }
-        s.max_speed = s.max_speed.max(v);
-        if v > 0.0 {
-            s.max_tangential = s.max_tangential.max((1.0 + v * v) / v);
-        }
+        max_speed = max_speed.max(v);
     }
     ensure(
-        s.min_speed > 1e-6 * s.max_speed,
+        min_speed > 1e-6 * max_speed,
         if p.curve == Some(CurveName::Lissajous) {
             "path.phases"
         } else {
@@ -257,8 +243,7 @@ fn sample(p: &PathSpec, curve: &SimCurve, range: [f64; 2]) -> Result<Sampled, Sc
         format!(
             "the curve is not regular: f'(w) vanishes near w = {slowest} (the field needs f' != 0)"
         ),
-    )?;
-    Ok(s)
+    )
 }
 
 impl ParametricPath {

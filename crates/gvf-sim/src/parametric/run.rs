@@ -221,6 +221,9 @@ fn run_vehicle(
     let (mut run, mut vehicle_report) = rec.finish(scenario, &state.vehicle, &e, &[]);
     run.parametric = rows;
     vehicle_report.parametric = Some(report);
+    // No cross-track function of the position alone (`Scenario::cross_track`).
+    vehicle_report.comparison.cross_track_rms_m = None;
+    vehicle_report.comparison.cross_track_max_m = None;
     Some((run, vehicle_report))
 }
 

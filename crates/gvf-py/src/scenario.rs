@@ -331,7 +331,8 @@ impl PyVehicleResult {
     /// Every logged signal as a 1-D NumPy array, one entry per sample: the fields of the log's
     /// sample row (`t`, `x`, `y`, `psi`, `rate`, ..., `m_pd_x`, `m_pd_y`, the flags) and per
     /// obstacle `phi_o[O1]`, `region[O1]` (`"safe"`, `"reactive"`, `"repulsive"`), `s_p[O1]`,
-    /// `r_od[O1]`, `sign[O1]`, `center_x[O1]`, `center_y[O1]`.
+    /// `r_od[O1]`, `sign[O1]`, `center_x[O1]`, `center_y[O1]`; for a parametric path also
+    /// `w`, `w_dot`, `point_x`, `point_y` (the curve point `g(w)`) and `chi_w`.
     #[getter]
     fn signals(&self, py: Python<'_>) -> Py<PyDict> {
         self.signals.clone_ref(py)
@@ -358,6 +359,28 @@ impl PyVehicleResult {
             self.name, self.samples
         )
     }
+}
+
+/// A parametric run's columns beside the sample row's (one entry per sample): `w`, `w_dot`,
+/// the curve point `point_x`, `point_y` (`g(w)` in the world frame, m) and `chi_w`.
+fn parametric_signals(
+    py: Python<'_>,
+    signals: &Bound<'_, PyDict>,
+    rows: &[gvf_sim::parametric::ParametricSample],
+) -> PyResult<()> {
+    type Get = fn(&gvf_sim::parametric::ParametricSample) -> f64;
+    let columns: [(&str, Get); 5] = [
+        ("w", |r| r.w),
+        ("w_dot", |r| r.w_dot),
+        ("point_x", |r| r.point.x),
+        ("point_y", |r| r.point.y),
+        ("chi_w", |r| r.chi_w),
+    ];
+    for (name, get) in columns {
+        let values: Vec<f64> = rows.iter().map(get).collect();
+        signals.set_item(name, PyArray1::from_vec(py, values))?;
+    }
+    Ok(())
 }
 
 /// The result of `Scenario.run()`.
@@ -392,11 +415,15 @@ impl PyRunResult {
         let names = scenario.obstacle_names();
         let mut vehicles = Vec::with_capacity(result.vehicles.len());
         for (v, rep) in result.vehicles.iter().zip(&result.report.vehicles) {
+            let signals = crate::signals::signals(py, &v.samples, names)?;
+            if scenario.parametric().is_some() {
+                parametric_signals(py, &signals, &v.parametric)?;
+            }
             vehicles.push(Py::new(
                 py,
                 PyVehicleResult {
                     name: v.name.clone(),
-                    signals: crate::signals::signals(py, &v.samples, names)?.unbind(),
+                    signals: signals.unbind(),
                     samples: v.samples.len(),
                     report_json: to_json(rep)?,
                 },

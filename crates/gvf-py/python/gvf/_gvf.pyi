@@ -505,8 +505,10 @@ class VehicleResult:
         ``Scenario.obstacle_names``): ``phi_o[O]``, ``region[O]`` (str: ``"safe"``,
         ``"reactive"``, ``"repulsive"``), ``s_p[O]`` (``S_p,i``), ``r_od[O]``, ``sign[O]``, ``center_x[O]``,
         ``center_y[O]``, ``clearance_m[O]`` (m to the repulsive circle), ``mode[O]`` (str:
-        ``"blend"``, ``"circulate"``). All 1-D, so
-        ``pandas.DataFrame(signals)`` works."""
+        ``"blend"``, ``"circulate"``); for a parametric path (``[path] kind = "parametric"``)
+        also ``w`` (the virtual coordinate), ``w_dot``, ``point_x``, ``point_y`` (the curve
+        point ``g(w)``, m) and ``chi_w``, with ``phi`` and ``distance`` the distance to
+        ``g(w)``. All 1-D, so ``pandas.DataFrame(signals)`` works."""
     def to_pandas(self) -> Any:
         """The signals as a ``pandas.DataFrame``, one row per sample (needs pandas)."""
     @property

@@ -3,9 +3,7 @@
 
 use gvf_core::Vec2;
 use gvf_core::math::Rot2;
-use gvf_core::parametric::{
-    CubicSpline, Curve, CurveEval, Lissajous, ParametricEllipse, Trefoil,
-};
+use gvf_core::parametric::{CubicSpline, Curve, CurveEval, Lissajous, ParametricEllipse, Trefoil};
 use gvf_expr::ExprCurve;
 
 /// Most waypoints of a `curve = "spline"`.

@@ -36,9 +36,16 @@ pub struct ParametricSample {
 
 impl ParametricSample {
     fn finite(&self) -> bool {
-        [self.w, self.w_dot, self.point.x, self.point.y, self.distance, self.chi_w]
-            .iter()
-            .all(|x| x.is_finite())
+        [
+            self.w,
+            self.w_dot,
+            self.point.x,
+            self.point.y,
+            self.distance,
+            self.chi_w,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
     }
 }
 
@@ -88,7 +95,12 @@ struct Laws {
 
 impl Laws {
     /// The evaluation at `(t, state)` as the recorder reads it, from the flown law's `ev`.
-    fn evaluation(&self, t: f64, state: &ParametricState<f64>, ev: &ParametricEval<f64>) -> Evaluation<f64> {
+    fn evaluation(
+        &self,
+        t: f64,
+        state: &ParametricState<f64>,
+        ev: &ParametricEval<f64>,
+    ) -> Evaluation<f64> {
         let frame: FrameState<f64> = self.flown.target().state_at(t);
         let field = self.field.as_ref().map(|f| f.evaluate(t, state).terms);
         let terms = field.as_ref().unwrap_or(&ev.terms);
@@ -120,7 +132,12 @@ impl Laws {
     }
 
     /// The `w` row at `(t, state)`.
-    fn sample(&self, t: f64, state: &ParametricState<f64>, ev: &ParametricEval<f64>) -> ParametricSample {
+    fn sample(
+        &self,
+        t: f64,
+        state: &ParametricState<f64>,
+        ev: &ParametricEval<f64>,
+    ) -> ParametricSample {
         let frame = self.flown.target().state_at(t);
         let chi_w = match &self.field {
             Some(f) => f.evaluate(t, state).terms.chi_w,
@@ -148,8 +165,10 @@ fn run_vehicle(
     let flown = path
         .guidance(target, v.speed, wind, v.max_turn_rate)
         .expect("validated at load");
-    let field = (path.law() == ParametricLawName::Paparazzi)
-        .then(|| path.field(target, v.speed, wind).expect("validated at load"));
+    let field = (path.law() == ParametricLawName::Paparazzi).then(|| {
+        path.field(target, v.speed, wind)
+            .expect("validated at load")
+    });
     let laws = Laws { flown, field };
     let unicycle = scenario.unicycle(i);
     let w0 = scenario.w0(i);
@@ -207,7 +226,7 @@ fn run_vehicle(
     }
     let t_end = rec.time();
     let ev = laws.flown.evaluate(t_end, &state);
-    if options.signals && scenario.steps() % every == 0 {
+    if options.signals && scenario.steps().is_multiple_of(every) {
         let row = laws.sample(t_end, &state, &ev);
         rows.push(if rec.stopped().is_none() && row.finite() {
             row
@@ -237,7 +256,10 @@ pub(crate) fn curve_polyline(path: &ParametricPath, points: u32) -> crate::conto
     crate::contour::Polyline {
         points: (0..=last)
             .map(|i| {
-                let p = path.curve().eval(a + (b - a) * f64::from(i) / f64::from(n)).point;
+                let p = path
+                    .curve()
+                    .eval(a + (b - a) * f64::from(i) / f64::from(n))
+                    .point;
                 [p.x, p.y]
             })
             .collect(),

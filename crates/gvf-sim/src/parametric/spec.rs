@@ -99,36 +99,42 @@ fn core(key: &str) -> impl Fn(GvfError) -> ScenarioError + '_ {
     move |e| ScenarioError::new(key, e.problem())
 }
 
+/// The formula curve `x(w)`, `y(w)` of `[path]`.
+fn formula_of(p: &PathSpec) -> Result<CurveShape, ScenarioError> {
+    let need = |k: &str| ScenarioError::new(format!("path.{k}"), "required for a formula curve");
+    ensure(
+        p.x.is_some() || p.y.is_some(),
+        "path.curve",
+        "required for kind = \"parametric\" (or the formulas x and y)",
+    )?;
+    let x = p.x.as_deref().ok_or_else(|| need("x"))?;
+    let y = p.y.as_deref().ok_or_else(|| need("y"))?;
+    let params = p.params.clone().unwrap_or_default();
+    ExprCurve::with_parameters(x, y, params.clone())
+        .map_err(|e| match e {
+            gvf_expr::ExprError::InvalidParameter { name, reason } => {
+                ScenarioError::new(format!("path.params.{name}"), reason)
+            }
+            other => {
+                // Which formula: the one that does not parse alone.
+                let key = if ExprCurve::with_parameters(x, "0", params.clone()).is_err() {
+                    "path.x"
+                } else {
+                    "path.y"
+                };
+                ScenarioError::new(key, other.to_string())
+            }
+        })
+        .map(CurveShape::Formula)
+}
+
 /// The built-in curve or the formula of `[path]`.
 fn shape_of(p: &PathSpec) -> Result<CurveShape, ScenarioError> {
     let need = |k: &str, what: &str| {
         ScenarioError::new(format!("path.{k}"), format!("required for {what}"))
     };
     let Some(name) = p.curve else {
-        ensure(
-            p.x.is_some() || p.y.is_some(),
-            "path.curve",
-            "required for kind = \"parametric\" (or the formulas x and y)",
-        )?;
-        let x = p.x.as_deref().ok_or_else(|| need("x", "a formula curve"))?;
-        let y = p.y.as_deref().ok_or_else(|| need("y", "a formula curve"))?;
-        let params = p.params.clone().unwrap_or_default();
-        return ExprCurve::with_parameters(x, y, params.clone())
-            .map_err(|e| match e {
-                gvf_expr::ExprError::InvalidParameter { name, reason } => {
-                    ScenarioError::new(format!("path.params.{name}"), reason)
-                }
-                other => {
-                    // Which formula: the one that does not parse alone.
-                    let key = if ExprCurve::with_parameters(x, "0", params.clone()).is_err() {
-                        "path.x"
-                    } else {
-                        "path.y"
-                    };
-                    ScenarioError::new(key, other.to_string())
-                }
-            })
-            .map(CurveShape::Formula);
+        return formula_of(p);
     };
     let what = format!("curve = \"{}\"", name.as_str());
     let own: &[&str] = match name {
@@ -185,7 +191,10 @@ fn shape_of(p: &PathSpec) -> Result<CurveShape, ScenarioError> {
             CurveShape::Ellipse(ParametricEllipse::new(a, b).map_err(core("path.semi_axes"))?)
         }
         CurveName::Spline => {
-            let pts = p.waypoints.as_ref().ok_or_else(|| need("waypoints", &what))?;
+            let pts = p
+                .waypoints
+                .as_ref()
+                .ok_or_else(|| need("waypoints", &what))?;
             ensure(
                 (3..=MAX_WAYPOINTS).contains(&pts.len()),
                 "path.waypoints",
@@ -260,9 +269,8 @@ impl ParametricPath {
         let law = p.law.unwrap_or_default();
         let beta = positive("path.beta", p.beta.unwrap_or(1.0))?;
         let s = f64::from(p.direction);
-        let k = p
-            .k
-            .ok_or_else(|| ScenarioError::new("path.k", "required for kind = \"parametric\""))?;
+        let k =
+            p.k.ok_or_else(|| ScenarioError::new("path.k", "required for kind = \"parametric\""))?;
         positive("path.k", k[0].min(k[1]))?;
         let delta = p.delta.unwrap_or(0.1);
         ensure(
@@ -270,8 +278,8 @@ impl ParametricPath {
             "path.delta",
             "must be between 0 and 1 (exclusive)",
         )?;
-        let gains =
-            ParametricGains::new(k[0], k[1], k_p2, delta).map_err(|e| ScenarioError::core("gains", e))?;
+        let gains = ParametricGains::new(k[0], k[1], k_p2, delta)
+            .map_err(|e| ScenarioError::core("gains", e))?;
         let (pace, paparazzi, direction) = match law {
             ParametricLawName::Exact => {
                 ensure(
@@ -289,11 +297,7 @@ impl ParametricPath {
             }
         };
         let curve = SimCurve::new(shape, pace, p.offset.into(), p.rotation);
-        ensure(
-            p.rotation.is_finite(),
-            "path.rotation",
-            "must be finite",
-        )?;
+        ensure(p.rotation.is_finite(), "path.rotation", "must be finite")?;
         let range = match (p.w_range, curve.period()) {
             (Some([a, b]), _) => {
                 ensure(a < b, "path.w_range", "must be [from, to] with from < to")?;

@@ -200,18 +200,7 @@ impl Scenario {
             vehicles.push(vehicle);
             loop_warnings.extend(warning);
         }
-        let w0 = match &parametric {
-            Some(p) => parametric_starts(p, &file, &target, &vehicles)?,
-            None => {
-                if let Some(i) = file.vehicles.iter().position(|v| v.w0.is_some()) {
-                    return Err(ScenarioError::new(
-                        format!("vehicles[{i}].w0"),
-                        "only for [path] kind = \"parametric\"",
-                    ));
-                }
-                Vec::new()
-            }
-        };
+        let w0 = parametric_starts(parametric.as_ref(), &file, &target, &vehicles)?;
         if let Some(b) = file.view.bounds {
             ensure(
                 b[0] < b[1] && b[2] < b[3],
@@ -521,13 +510,23 @@ impl Scenario {
 }
 
 /// Each vehicle's `w` at `t = 0` on the parametric path `path` (given, or the nearest curve
-/// point's), its `w` dynamics checked against the step.
+/// point's), its `w` dynamics checked against the step; none for a level set (where `w0` is an
+/// error).
 fn parametric_starts(
-    path: &ParametricPath,
+    path: Option<&ParametricPath>,
     file: &ScenarioFile,
     target: &TargetMotion<f64>,
     vehicles: &[Vehicle],
 ) -> Result<Vec<f64>, ScenarioError> {
+    let Some(path) = path else {
+        if let Some(i) = file.vehicles.iter().position(|v| v.w0.is_some()) {
+            return Err(ScenarioError::new(
+                format!("vehicles[{i}].w0"),
+                "only for [path] kind = \"parametric\"",
+            ));
+        }
+        return Ok(Vec::new());
+    };
     let f0 = target.state_at(0.0);
     (file.vehicles.iter().zip(vehicles).enumerate())
         .map(|(i, (spec, v))| {

@@ -23,58 +23,140 @@ fn starts(e: &str, key: &str) {
 
 const CURVE: &str = "curve = \"trefoil\"\nradii = [160.0, 80.0]\nfrequencies = [0.005, 0.0075]";
 
+/// `(from, to, key)`: the trefoil with `from` replaced by `to` is refused naming `key`.
+const BAD: &[(&str, &str, &str)] = &[
+    (CURVE, "", "path.curve"),
+    (
+        "radii = [160.0, 80.0]",
+        "radii = [80.0, 160.0]",
+        "path.radii",
+    ),
+    (
+        "radii = [160.0, 80.0]",
+        "radii = [160.0, 80.0, 1.0]",
+        "path.radii",
+    ),
+    (
+        "frequencies = [0.005, 0.0075]",
+        "frequencies = [0.0, 0.0075]",
+        "path.frequencies",
+    ),
+    (
+        "frequencies = [0.005, 0.0075]",
+        "frequencies = [0.005, 0.00707106781]",
+        "path.w_range",
+    ),
+    ("k = [0.008, 0.008]", "", "path.k"),
+    ("k = [0.008, 0.008]", "k = [0.0, 0.008]", "path.k"),
+    ("k = [0.008, 0.008]", "k = [2.0, 2.0]", "path.k"),
+    (
+        "k = [0.008, 0.008]",
+        "k = [0.008, 0.008]\ndelta = 1.5",
+        "path.delta",
+    ),
+    (
+        "k = [0.008, 0.008]",
+        "k = [0.008, 0.008]\nbeta = -1.0",
+        "path.beta",
+    ),
+    (
+        "k = [0.008, 0.008]",
+        "k = [0.008, 0.008]\nl = 0.1",
+        "path.l",
+    ),
+    (
+        "k = [0.008, 0.008]",
+        "k = [0.008, 0.008]\nradius = 3.0",
+        "path.radius",
+    ),
+    (
+        "k = [0.008, 0.008]",
+        "k = [0.008, 0.008]\nw_range = [1.0, 0.0]",
+        "path.w_range",
+    ),
+    (
+        "k = [0.008, 0.008]",
+        "k = [0.008, 0.008]\nlaw = \"other\"",
+        "path.law",
+    ),
+    (
+        "k = [0.008, 0.008]",
+        "k = [0.008, 0.008]\nsemi_axes = [1.0, 2.0]",
+        "path.semi_axes",
+    ),
+    (
+        CURVE,
+        "curve = \"ellipse\"\nradii = [1.0, 2.0]",
+        "path.radii",
+    ),
+    (
+        CURVE,
+        "curve = \"spline\"\nwaypoints = [[0.0, 0.0], [1.0, 0.0]]",
+        "path.waypoints",
+    ),
+    (
+        CURVE,
+        "curve = \"spline\"\nwaypoints = [[0.0, 0.0], [1.0, 0.0], [1.0, 0.0]]",
+        "path.waypoints",
+    ),
+    (
+        CURVE,
+        "curve = \"lissajous\"\namplitudes = [1.0, 1.0]\nfrequencies = [1.0, 1.0]\nphases = [0.0, 0.0]",
+        "path.phases",
+    ),
+    (CURVE, "x = \"cos(w)\"", "path.y"),
+    (
+        CURVE,
+        "x = \"cos(w\"\ny = \"sin(w)\"\nw_range = [0.0, 6.0]",
+        "path.x",
+    ),
+    (CURVE, "x = \"cos(w)\"\ny = \"sin(w)\"", "path.w_range"),
+    (
+        CURVE,
+        "x = \"1/w\"\ny = \"w\"\nw_range = [-1.0, 1.0]",
+        "path.x",
+    ),
+    (
+        CURVE,
+        "x = \"w\"\ny = \"sqrt(w)\"\nw_range = [-1.0, 1.0]",
+        "path.y",
+    ),
+    (
+        CURVE,
+        "x = \"a*w\"\ny = \"w\"\nparams = { w = 1.0 }\nw_range = [0.0, 1.0]",
+        "path.params.w",
+    ),
+    (
+        "speed = 12.0\n",
+        "speed = 12.0\nmodel = \"fixed-wing\"\n",
+        "vehicles[0].model",
+    ),
+    (
+        "speed = 12.0\n",
+        "speed = 12.0\nlaw = \"l1\"\n",
+        "vehicles[0].law",
+    ),
+    (
+        "speed = 12.0\n",
+        "speed = 12.0\nguidance_rate = 10.0\n",
+        "vehicles[0].guidance_rate",
+    ),
+    (
+        "speed = 12.0\n",
+        "speed = 12.0\nw0 = inf\n",
+        "vehicles[0].w0",
+    ),
+    (
+        "[gains]",
+        "[[obstacles]]\ncenter = [0.0, 0.0]\nreactive_radius = 8.0\nrepulsive_radius = 3.0\n\n[gains]",
+        "obstacles",
+    ),
+];
+
 #[test]
 fn every_bad_key_is_named() {
     let b = base();
-    let cases: &[(&str, &str, &str)] = &[
-        (CURVE, "", "path.curve"),
-        ("radii = [160.0, 80.0]", "radii = [80.0, 160.0]", "path.radii"),
-        ("radii = [160.0, 80.0]", "radii = [160.0, 80.0, 1.0]", "path.radii"),
-        ("frequencies = [0.005, 0.0075]", "frequencies = [0.0, 0.0075]", "path.frequencies"),
-        (
-            "frequencies = [0.005, 0.0075]",
-            "frequencies = [0.005, 0.00707106781]",
-            "path.w_range",
-        ),
-        ("k = [0.008, 0.008]", "", "path.k"),
-        ("k = [0.008, 0.008]", "k = [0.0, 0.008]", "path.k"),
-        ("k = [0.008, 0.008]", "k = [2.0, 2.0]", "path.k"),
-        ("k = [0.008, 0.008]", "k = [0.008, 0.008]\ndelta = 1.5", "path.delta"),
-        ("k = [0.008, 0.008]", "k = [0.008, 0.008]\nbeta = -1.0", "path.beta"),
-        ("k = [0.008, 0.008]", "k = [0.008, 0.008]\nl = 0.1", "path.l"),
-        ("k = [0.008, 0.008]", "k = [0.008, 0.008]\nradius = 3.0", "path.radius"),
-        ("k = [0.008, 0.008]", "k = [0.008, 0.008]\nw_range = [1.0, 0.0]", "path.w_range"),
-        ("k = [0.008, 0.008]", "k = [0.008, 0.008]\nlaw = \"other\"", "path.law"),
-        ("k = [0.008, 0.008]", "k = [0.008, 0.008]\nsemi_axes = [1.0, 2.0]", "path.semi_axes"),
-        (CURVE, "curve = \"ellipse\"\nradii = [1.0, 2.0]", "path.radii"),
-        (CURVE, "curve = \"spline\"\nwaypoints = [[0.0, 0.0], [1.0, 0.0]]", "path.waypoints"),
-        (
-            CURVE,
-            "curve = \"spline\"\nwaypoints = [[0.0, 0.0], [1.0, 0.0], [1.0, 0.0]]",
-            "path.waypoints",
-        ),
-        (
-            CURVE,
-            "curve = \"lissajous\"\namplitudes = [1.0, 1.0]\nfrequencies = [1.0, 1.0]\nphases = [0.0, 0.0]",
-            "path.phases",
-        ),
-        (CURVE, "x = \"cos(w)\"", "path.y"),
-        (CURVE, "x = \"cos(w\"\ny = \"sin(w)\"\nw_range = [0.0, 6.0]", "path.x"),
-        (CURVE, "x = \"cos(w)\"\ny = \"sin(w)\"", "path.w_range"),
-        (CURVE, "x = \"1/w\"\ny = \"w\"\nw_range = [-1.0, 1.0]", "path.x"),
-        (CURVE, "x = \"w\"\ny = \"sqrt(w)\"\nw_range = [-1.0, 1.0]", "path.y"),
-        (CURVE, "x = \"a*w\"\ny = \"w\"\nparams = { w = 1.0 }\nw_range = [0.0, 1.0]", "path.params.w"),
-        ("speed = 12.0\n", "speed = 12.0\nmodel = \"fixed-wing\"\n", "vehicles[0].model"),
-        ("speed = 12.0\n", "speed = 12.0\nlaw = \"l1\"\n", "vehicles[0].law"),
-        ("speed = 12.0\n", "speed = 12.0\nguidance_rate = 10.0\n", "vehicles[0].guidance_rate"),
-        ("speed = 12.0\n", "speed = 12.0\nw0 = inf\n", "vehicles[0].w0"),
-        (
-            "[gains]",
-            "[[obstacles]]\ncenter = [0.0, 0.0]\nreactive_radius = 8.0\nrepulsive_radius = 3.0\n\n[gains]",
-            "obstacles",
-        ),
-    ];
-    for &(from, to, key) in cases {
+    for &(from, to, key) in BAD {
         starts(&refused_in(&b, from, to), key);
     }
     // A level-set path has no virtual coordinate.
@@ -86,7 +168,11 @@ fn every_bad_key_is_named() {
 }
 
 fn distances(r: &RunResult, i: usize) -> Vec<f64> {
-    r.vehicles[i].parametric.iter().map(|p| p.distance).collect()
+    r.vehicles[i]
+        .parametric
+        .iter()
+        .map(|p| p.distance)
+        .collect()
 }
 
 /// The shipped trefoil: both vehicles converge to within 5 cm of `f(w)`, none of their steps
@@ -98,7 +184,12 @@ fn trefoil_converges_with_w_in_every_sample() {
     for (i, v) in r.report.vehicles.iter().enumerate() {
         let p = v.parametric.as_ref().expect("a parametric part");
         assert!(v.objectives.o1, "{}", v.name);
-        assert!(p.final_distance_m < 0.05, "{}: {}", v.name, p.final_distance_m);
+        assert!(
+            p.final_distance_m < 0.05,
+            "{}: {}",
+            v.name,
+            p.final_distance_m
+        );
         assert_eq!((p.singular_steps, v.metrics.singular_steps), (0, 0));
         let run = &r.vehicles[i];
         assert_eq!(run.parametric.len(), run.samples.len());
@@ -150,7 +241,10 @@ fn formula_ellipse_flies_as_the_builtin() {
     let (a, b) = (go(&builtin), go(&formula));
     for (x, y) in a.vehicles.iter().zip(&b.vehicles) {
         let (p, q) = (x.samples.last().unwrap(), y.samples.last().unwrap());
-        assert!((p.x - q.x).abs() < 1e-6 && (p.y - q.y).abs() < 1e-6, "{p:?} {q:?}");
+        assert!(
+            (p.x - q.x).abs() < 1e-6 && (p.y - q.y).abs() < 1e-6,
+            "{p:?} {q:?}"
+        );
         let (u, v) = (x.parametric.last().unwrap(), y.parametric.last().unwrap());
         assert!((u.w - v.w).abs() < 1e-6, "{u:?} {v:?}");
     }
@@ -215,7 +309,12 @@ fn figure_eight_of_a_moving_turning_target_converges() {
     for v in &r.report.vehicles {
         let p = v.parametric.as_ref().unwrap();
         assert!(v.objectives.o1, "{}", v.name);
-        assert!(p.final_distance_m < 0.05, "{}: {}", v.name, p.final_distance_m);
+        assert!(
+            p.final_distance_m < 0.05,
+            "{}: {}",
+            v.name,
+            p.final_distance_m
+        );
         assert_eq!(p.singular_steps, 0);
     }
 }

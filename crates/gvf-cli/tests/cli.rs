@@ -319,6 +319,58 @@ fn bad_scenarios_exit_2_naming_the_key_and_write_nothing() {
     refused(&["run"], "[simulation\nduration = 1.0\n", "", "bad TOML");
 }
 
+/// A parametric path's bad keys: each `(what, edit of the trefoil, key)` is refused as a level
+/// set's are.
+const BAD_PARAMETRIC: [Edit; 4] = [
+    (
+        "a formula not finite on its range",
+        |d| {
+            let p = d["path"].as_table_mut().unwrap();
+            for k in ["curve", "radii", "frequencies"] {
+                p.remove(k);
+            }
+            p.insert("x", value("1/w"));
+            p.insert("y", value("w"));
+            p.insert("w_range", value(toml_edit::Array::from_iter([-1.0, 1.0])));
+        },
+        "path.x",
+    ),
+    (
+        "a stiff w for the step",
+        |d| d["path"]["k"] = value(toml_edit::Array::from_iter([2.0, 2.0])),
+        "path.k",
+    ),
+    (
+        "delta out of range",
+        |d| d["path"]["delta"] = value(1.0),
+        "path.delta",
+    ),
+    (
+        "an obstacle",
+        |d| {
+            let case2 = scenario(CASE2);
+            d["obstacles"] = case2["obstacles"].clone();
+        },
+        "obstacles",
+    ),
+];
+
+#[test]
+fn bad_parametric_scenarios_exit_2_naming_the_key_and_write_nothing() {
+    for (what, edit, key) in BAD_PARAMETRIC {
+        let mut doc = scenario("parametric-trefoil");
+        edit(&mut doc);
+        let text = doc.to_string();
+        refused(
+            &["run", "--output", "bad.mcap", "--report", "r.json"],
+            &text,
+            key,
+            what,
+        );
+        refused(&["check"], &text, key, what);
+    }
+}
+
 #[test]
 fn bad_input_leaves_an_existing_output_as_it_was() {
     let dir = TempDir::new().unwrap();

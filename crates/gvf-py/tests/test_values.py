@@ -86,6 +86,11 @@ def test_guidance_from_every_shipped_scenario_has_its_path():
 
     for f in sorted((REPO / "scenarios").glob("*.toml")):
         s = gvf.Scenario.from_toml(f)
+        if s.to_dict()["path"]["kind"] == "parametric":
+            # A parametric path is no level set: gvf.Guidance refuses it, naming the key.
+            with pytest.raises(ValueError, match="path.kind"):
+                s.guidance()
+            continue
         g = s.guidance()
         assert isinstance(g.path, gvf.Path), f
         # The path object rebuilds the same level set.

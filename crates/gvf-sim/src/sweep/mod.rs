@@ -69,6 +69,8 @@ pub struct Sweep {
     variants: u64,
     name: String,
     obstacles: Vec<String>,
+    /// Whether the path is parametric (the table then has its columns).
+    parametric: bool,
 }
 
 /// The `[sweep]` table alone.
@@ -124,6 +126,7 @@ impl Sweep {
             variants,
             name: scenario.name().to_string(),
             obstacles: scenario.obstacle_names().to_vec(),
+            parametric: scenario.parametric().is_some(),
         };
         sweep.check_keys()?;
         Ok(sweep)
@@ -313,7 +316,7 @@ impl Sweep {
             .iter()
             .map(|a| (a.name.as_str(), a.kind()))
             .collect();
-        table::columns(&axes, self.obstacles.len())
+        table::columns(&axes, self.obstacles.len(), self.parametric)
     }
 
     /// Validates every run (on the current rayon pool); the error is that of the first invalid
@@ -384,6 +387,7 @@ impl Sweep {
             levels: self.levels(i),
             outcome: Outcome::of(&report),
             avoidable: avoidable(&s, 0),
+            parametric: self.parametric,
             report,
         }))
     }

@@ -4,6 +4,7 @@ use serde::Serialize;
 
 use super::spec::Level;
 use crate::metrics::ObstacleMetrics;
+use crate::parametric::ParametricReport;
 use crate::record::VehicleReport;
 
 /// What became of a run, the first that applies in this order.
@@ -78,6 +79,8 @@ pub struct Row {
     pub report: VehicleReport,
     /// Per obstacle, whether the start was avoidable ([`avoidable`](super::avoidable())).
     pub avoidable: Vec<bool>,
+    /// Whether the table has a parametric path's columns.
+    pub parametric: bool,
 }
 
 /// The type of a column.
@@ -186,6 +189,13 @@ const VEHICLE: &[(&str, Get<VehicleReport>)] = &[
     }),
 ];
 
+/// A parametric path's columns (after the report's; `NaN` for a run without its part).
+const PARAMETRIC: &[(&str, fn(&ParametricReport) -> f64)] = &[
+    ("w0", |p| p.w0),
+    ("final_w", |p| p.final_w),
+    ("max_abs_w_dot", |p| p.max_abs_w_dot),
+];
+
 /// An obstacle's cell from its metrics and whether the start was avoidable for it.
 type ObstacleGet = fn(&ObstacleMetrics, bool) -> Cell;
 
@@ -212,8 +222,8 @@ pub struct Column {
 }
 
 /// The columns: `index`, one per axis (`axes`: its name and type), `outcome`, the report's,
-/// then each obstacle's.
-pub(crate) fn columns(axes: &[(&str, Kind)], n_obstacles: usize) -> Vec<Column> {
+/// a parametric path's (`parametric`), then each obstacle's.
+pub(crate) fn columns(axes: &[(&str, Kind)], n_obstacles: usize, parametric: bool) -> Vec<Column> {
     let col = |name: String, cell: Cell| Column {
         name,
         kind: cell.kind(),
@@ -230,6 +240,13 @@ pub(crate) fn columns(axes: &[(&str, Kind)], n_obstacles: usize) -> Vec<Column> 
             .iter()
             .map(|(k, g)| col((*k).to_string(), g(&report))),
     );
+    if parametric {
+        c.extend(
+            PARAMETRIC
+                .iter()
+                .map(|(k, _)| col((*k).to_string(), Cell::Float(None))),
+        );
+    }
     for j in 0..n_obstacles {
         c.extend(
             OBSTACLE
@@ -247,6 +264,10 @@ impl Row {
         c.extend(self.levels.iter().map(Cell::from));
         c.push(Cell::Str(self.outcome.as_str().to_string()));
         c.extend(VEHICLE.iter().map(|(_, g)| g(&self.report)));
+        if self.parametric {
+            let p = self.report.parametric.as_ref();
+            c.extend(PARAMETRIC.iter().map(|(_, g)| Cell::Float(p.map(g))));
+        }
         for (o, &a) in self.report.metrics.obstacles.iter().zip(&self.avoidable) {
             c.extend(OBSTACLE.iter().map(|(_, g)| g(o, a)));
         }

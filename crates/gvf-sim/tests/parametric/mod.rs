@@ -318,3 +318,45 @@ fn figure_eight_of_a_moving_turning_target_converges() {
         assert_eq!(p.singular_steps, 0);
     }
 }
+
+/// A sweep of a parametric path has the `w` columns, filled from each run's report; a level
+/// set's has none.
+#[test]
+fn a_parametric_sweep_has_w_columns() {
+    use gvf_sim::Sweep;
+    use gvf_sim::sweep::Cell;
+    let text = base()
+        .replace("duration = 600.0", "duration = 60.0")
+        .replacen(
+            "[[vehicles]]\nname = \"on-path\"",
+            "[[not_vehicles]]\nname = \"on-path\"",
+            1,
+        );
+    let text = text[..text.find("[[not_vehicles]]").unwrap()].to_string()
+        + "[sweep]\nmode = \"grid\"\n[sweep.start]\nheading = [0.0, 2.0]\n";
+    let sweep = Sweep::from_toml(&text).unwrap();
+    let names: Vec<String> = sweep.columns().into_iter().map(|c| c.name).collect();
+    let at = |k: &str| {
+        names
+            .iter()
+            .position(|n| n == k)
+            .unwrap_or_else(|| panic!("{k}"))
+    };
+    let mut rows = Vec::new();
+    assert!(sweep.run_range(0..sweep.len(), None, &|| {}, |r| rows.extend(r)));
+    assert_eq!(rows.len(), 2);
+    for row in &rows {
+        let cells = row.cells();
+        assert_eq!(cells.len(), names.len());
+        let p = row.report.parametric.as_ref().unwrap();
+        assert_eq!(cells[at("final_w")], Cell::Float(Some(p.final_w)));
+        assert_eq!(cells[at("w0")], Cell::Float(Some(p.w0)));
+    }
+    let level_set = Sweep::from_toml(&super::text("paper-case2-moving-circle").replacen(
+        "[[obstacles]]",
+        "[sweep]\nmode = \"grid\"\n[sweep.start]\nheading = [0.0, 2.0]\n\n[[obstacles]]",
+        1,
+    ));
+    let level_set = level_set.unwrap();
+    assert!(level_set.columns().iter().all(|c| c.name != "final_w"));
+}

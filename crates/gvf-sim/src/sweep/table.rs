@@ -189,8 +189,11 @@ const VEHICLE: &[(&str, Get<VehicleReport>)] = &[
     }),
 ];
 
+/// A parametric path's number from its part of the report.
+type ParametricGet = fn(&ParametricReport) -> f64;
+
 /// A parametric path's columns (after the report's; `NaN` for a run without its part).
-const PARAMETRIC: &[(&str, fn(&ParametricReport) -> f64)] = &[
+const PARAMETRIC: &[(&str, ParametricGet)] = &[
     ("w0", |p| p.w0),
     ("final_w", |p| p.final_w),
     ("max_abs_w_dot", |p| p.max_abs_w_dot),

@@ -343,7 +343,11 @@ fn a_parametric_sweep_has_w_columns() {
             .unwrap_or_else(|| panic!("{k}"))
     };
     let mut rows = Vec::new();
-    assert!(sweep.run_range(0..sweep.len(), None, &|| {}, |r| rows.extend(r)));
+    assert!(
+        sweep
+            .run_range(0..sweep.len(), None, &|| {}, |r| rows.extend(r))
+            .unwrap()
+    );
     assert_eq!(rows.len(), 2);
     for row in &rows {
         let cells = row.cells();

@@ -95,6 +95,8 @@ impl<T: Real> TargetMotion<T> {
     /// `ψ_T = ψ_T0 + ω t`, `v_T = R(ω t) v_T0`,
     /// `η_T = η_T0 + [[sin ωt, −(1 − cos ωt)], [1 − cos ωt, sin ωt]] v_T0 / ω`
     /// (`η_T0 + v_T0 t` as `ω → 0`).
+    // The translating frame inline (every evaluation takes it), the turning one out of line.
+    #[inline]
     pub fn state_at(&self, t: T) -> FrameState<T> {
         let w = self.turn_rate;
         if w == T::zero() {
@@ -106,6 +108,13 @@ impl<T: Real> TargetMotion<T> {
                 turn_rate: w,
             };
         }
+        self.turning_state_at(t)
+    }
+
+    /// [`state_at`](Self::state_at) for `ω_T ≠ 0`.
+    #[inline(never)]
+    fn turning_state_at(&self, t: T) -> FrameState<T> {
+        let w = self.turn_rate;
         let wt = w * t;
         let (s, c) = wt.sincos();
         // sin(ωt)/ω and (1 − cos ωt)/ω, by series where ωt is tiny to avoid cancellation.

@@ -281,7 +281,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         latches: &[ObstacleState],
         out: &mut [ObstacleEval<T>],
     ) -> Evaluation<T> {
-        self.evaluate_path(t, state, latches, out, self.path_terms(t, state))
+        let m = heading_vector(state.heading);
+        self.evaluate_path(t, state, latches, out, self.path_terms(t, state, m))
     }
 
     /// At a step boundary: [`update_latches`](Self::update_latches), then
@@ -294,17 +295,16 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         latches: &mut [ObstacleState],
         out: &mut [ObstacleEval<T>],
     ) -> (bool, Evaluation<T>) {
-        let path = self.path_terms(t, state);
+        let path = self.path_terms(t, state, heading_vector(state.heading));
         let switched = self.update_latches_from(t, state, latches, Some(path.m_pd));
         (switched, self.evaluate_path(t, state, latches, out, path))
     }
 
-    /// The path law (19) at `(t, state)`.
+    /// The path law (19) at `(t, state)`, `m` the heading `m(ψ)`.
     #[allow(clippy::inline_always)] // as for `evaluate`
     #[inline(always)]
-    fn path_terms(&self, t: T, state: &VehicleState<T>) -> PathPart<T> {
+    fn path_terms(&self, t: T, state: &VehicleState<T>, m: Vec2<T>) -> PathPart<T> {
         let frame = self.target.state_at(t);
-        let m = heading_vector(state.heading);
         let pt = path_law(
             &self.path,
             self.direction,
@@ -372,28 +372,80 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         }
     }
 
-    /// The rate alone, `evaluate(t, state, latches, &mut []).rate`, cheaper while a `hybrid`
-    /// obstacle circulates: the path law then has weight `W_p = 0` and is skipped (its field
-    /// is evaluated only if an unlatched obstacle needs it for its sign). The integrator's
-    /// stages call this.
+    /// The rate alone, `evaluate(t, state, latches, &mut []).rate` bit for bit, with only the
+    /// work the rate needs (the integrator's stages call this): one pass over the obstacles that
+    /// stops at `φ_o ≥ 0` for one that does not circulate (no sign, region or part for it), then
+    /// the path law (19) unless a `hybrid` obstacle circulates (its weight is then `W_p = 0`);
+    /// the path field `R(ψ_T) m_pd` is evaluated, once, only if an unlatched obstacle in its
+    /// reactive area needs it for its sign. No flags, dominant obstacle or parts.
     pub fn rate(&self, t: T, state: &VehicleState<T>, latches: &[ObstacleState]) -> T {
-        let circulating = self
-            .obstacles
-            .as_ref()
-            .iter()
-            .zip(latches)
-            .any(|(o, l)| hybrid_mode(o) && l.mode() == Mode::Circulate);
-        if !circulating {
-            return self.evaluate(t, state, latches, &mut []).rate;
-        }
-        let m = heading_vector(state.heading);
         let eta = state.position;
+        let m = heading_vector(state.heading);
+        let eps = self.eps;
+        let mut field: Option<Vec2<T>> = None;
         let mut flags = Flags::default();
-        let field = || self.path_field(t, &eta);
-        let b = self.blend_obstacles(t, &eta, &m, latches, &mut [], field, &mut flags);
-        // W_p = 0 and Σ S_o ≥ 1: r_d = Σ S_o r_od / Σ S_o.
-        let r_d = finite_rate(b.sum_so_r / b.sum_so, &mut flags);
-        self.limit_and_filter(t, &eta, &m, latches, r_d, b.any_hybrid, &mut flags)
+        let mut any_hybrid = false;
+        let mut circulating = false;
+        let mut w_p = T::one();
+        let mut sum_so = T::zero();
+        let mut sum_so_r = T::zero();
+        for (i, o) in self.obstacles.as_ref().iter().enumerate() {
+            let hybrid = hybrid_mode(o);
+            any_hybrid |= hybrid;
+            let latch = || latches.get(i).copied().unwrap_or_default();
+            let circulate = hybrid && latch().mode() == Mode::Circulate;
+            let q = eta - o.center_at(t);
+            let phi_o = q.norm_squared() - o.reactive_radius() * o.reactive_radius();
+            // `Region::Safe` exactly (a NaN `φ_o` is not safe, as in `Obstacle::region`).
+            if !circulate && phi_o >= T::zero() {
+                continue;
+            }
+            let latch = latch();
+            let sign = match (o.circulation(), latch.sign()) {
+                (Circulation::Ccw, _) => T::one(),
+                (Circulation::Cw, _) => -T::one(),
+                (Circulation::Auto | Circulation::Hybrid, Some(s)) => lit(f64::from(s)),
+                (Circulation::Auto | Circulation::Hybrid, None) => {
+                    Self::auto_sign(&q, field.get_or_insert_with(|| self.path_field(t, &eta)))
+                }
+            };
+            let m_or = m * self.speed + self.wind - o.velocity();
+            if circulate {
+                // As in `blend_obstacles`: the pure avoidance field (21) on the circulation
+                // circle, path weight 0.
+                let (_, k2) = self.obstacle_gains(o);
+                let (r1, r2) = (o.reactive_radius(), o.repulsive_radius());
+                let rc = circulation_radius(r1, r2);
+                let phi_c = q.norm_squared() - rc * rc;
+                let k_c = circulation_gain(rc, r2);
+                let av = avoidance_law(&q, phi_c, &m_or, &m, self.speed, sign, k_c, k2, eps);
+                circulating = true;
+                w_p = T::zero();
+                sum_so += T::one();
+                sum_so_r += av.r_od;
+            } else {
+                let (k1, k2) = self.obstacle_gains(o);
+                let av = avoidance_law(&q, phi_o, &m_or, &m, self.speed, sign, k1, k2, eps);
+                let s_p = self.blend.path_weight(phi_o, o.repulsive_level());
+                let s_o = T::one() - s_p;
+                w_p *= s_p;
+                sum_so += s_o;
+                sum_so_r += s_o * av.r_od;
+            }
+        }
+        let r_d = if circulating {
+            // W_p = 0 and Σ S_o ≥ 1: r_d = Σ S_o r_od / Σ S_o.
+            sum_so_r / sum_so
+        } else {
+            let r_pd = self.path_terms(t, state, m).pt.r_pd;
+            if sum_so > T::zero() {
+                w_p * r_pd + (T::one() - w_p) * (sum_so_r / sum_so)
+            } else {
+                r_pd
+            }
+        };
+        let r_d = finite_rate(r_d, &mut flags);
+        self.limit_and_filter(t, &eta, &m, latches, r_d, any_hybrid, &mut flags)
     }
 
     /// Every obstacle's part of (27): `W_p`, `Σ S_o`, `Σ S_o r_od`, the dominant obstacle;

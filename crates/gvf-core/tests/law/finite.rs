@@ -2,12 +2,14 @@
 //! rotating frames, three possibly overlapping moving obstacles, every circulation and latch
 //! state, with and without a turn-rate limit) evaluated at random states and at the special
 //! points: the path's critical point (`p` exactly 0), obstacle centres exactly, both circles.
+//! At each, the rate-only pass `Guidance::rate` gives the evaluation's rate bit for bit, for
+//! every discrete state an obstacle can hold (a `hybrid` one blending or circulating either way).
 
 use crate::common::{PlacedSpec, TargetSpec, config, f, placed_spec, target_spec, v2};
 use gvf_core::math::lit;
 use gvf_core::{
-    Blend, Circle, Circulation, Evaluation, Gains, Guidance, Obstacle, ObstacleEval, ObstacleState,
-    Placed, Real, Region, Shape, TargetMotion, Unicycle, Vec2, VehicleState,
+    Blend, Circle, Circulation, Evaluation, Gains, Guidance, Hybrid, Mode, Obstacle, ObstacleEval,
+    ObstacleState, Placed, Real, Region, Shape, TargetMotion, Unicycle, Vec2, VehicleState,
 };
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
@@ -138,6 +140,56 @@ fn latch(i: u8) -> ObstacleState {
     [ObstacleState::Free, ObstacleState::Ccw, ObstacleState::Cw][usize::from(i % 3)]
 }
 
+/// Every discrete state an obstacle can hold: free, a held sign, a `hybrid` encounter blending
+/// or circulating with either sign.
+fn every_latch() -> [ObstacleState; 7] {
+    let h = |mode, sign| ObstacleState::Hybrid(Hybrid::from_parts(mode, sign, 3, 1).unwrap());
+    [
+        ObstacleState::Free,
+        ObstacleState::Ccw,
+        ObstacleState::Cw,
+        h(Mode::Blend, 1),
+        h(Mode::Blend, -1),
+        h(Mode::Circulate, 1),
+        h(Mode::Circulate, -1),
+    ]
+}
+
+/// `rate` is `evaluate(..).rate` bit for bit at `(t, state)` with `latches`.
+fn same_rate<T: Real>(
+    law: &Law<T>,
+    t: T,
+    state: &VehicleState<T>,
+    latches: &[ObstacleState],
+) -> Result<(), TestCaseError> {
+    let full = law.evaluate(t, state, latches, &mut []).rate;
+    let rate = law.rate(t, state, latches);
+    prop_assert!(
+        f(rate).to_bits() == f(full).to_bits(),
+        "rate {rate:?} but evaluate gives {full:?} with latches {latches:?}"
+    );
+    Ok(())
+}
+
+/// [`same_rate`] for the latches `latches`, then with obstacle `i`'s state replaced by each of
+/// [`every_latch`] in turn, for each `i`.
+fn same_rate_every_latch<T: Real>(
+    law: &Law<T>,
+    t: T,
+    state: &VehicleState<T>,
+    latches: &[ObstacleState; 3],
+) -> Result<(), TestCaseError> {
+    same_rate(law, t, state, latches)?;
+    for i in 0..3 {
+        for l in every_latch() {
+            let mut varied = *latches;
+            varied[i] = l;
+            same_rate(law, t, state, &varied)?;
+        }
+    }
+    Ok(())
+}
+
 fn finite_eval<T: Real>(ev: &Evaluation<T>, out: &[ObstacleEval<T>]) -> Result<(), TestCaseError> {
     let scalars = [
         ev.rate,
@@ -182,6 +234,7 @@ fn check_state<T: Real>(
     let mut out = [ObstacleEval::default(); 3];
     let ev = law.evaluate(lit(t), &state, &latches, &mut out);
     finite_eval(&ev, &out)?;
+    same_rate_every_latch(law, lit(t), &state, &latches)?;
     // Only the obstacles' parts are written; fewer slots than obstacles is fine.
     let mut short = [ObstacleEval::default(); 1];
     prop_assert_eq!(law.evaluate(lit(t), &state, &latches, &mut short), ev);
@@ -201,6 +254,7 @@ fn check_state<T: Real>(
     // The discrete state the step left (a `hybrid` encounter held) evaluates finitely too.
     let after = law.evaluate(lit(t + 0.02), &next, &latches, &mut out);
     finite_eval(&after, &out)?;
+    same_rate_every_latch(law, lit(t + 0.02), &next, &latches)?;
     Ok(ev)
 }
 

@@ -379,8 +379,23 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// the path field `R(ψ_T) m_pd` is evaluated, once, only if an unlatched obstacle in its
     /// reactive area needs it for its sign. No flags, dominant obstacle or parts.
     pub fn rate(&self, t: T, state: &VehicleState<T>, latches: &[ObstacleState]) -> T {
+        self.rate_along(t, state, &heading_vector(state.heading), latches)
+    }
+
+    /// [`rate`](Self::rate) given the heading vector `m = m(ψ)` of `state` (the same bits as
+    /// `rate` for `m = (cos ψ, sin ψ)` from [`Real::sincos`]): the integrator's stage, which
+    /// needs `m(ψ)` for the model (3) too, computes it once ([`Unicycle::rk4_step_along`]).
+    ///
+    /// [`Unicycle::rk4_step_along`]: crate::Unicycle::rk4_step_along
+    pub fn rate_along(
+        &self,
+        t: T,
+        state: &VehicleState<T>,
+        m: &Vec2<T>,
+        latches: &[ObstacleState],
+    ) -> T {
         let eta = state.position;
-        let m = heading_vector(state.heading);
+        let m = *m;
         let eps = self.eps;
         let mut field: Option<Vec2<T>> = None;
         let mut flags = Flags::default();

@@ -37,7 +37,13 @@ impl<T: Real> Unicycle<T> {
     /// The model (3): `η̇ = u m(ψ) + w`, `ψ̇ = r`.
     #[inline]
     pub fn derivative(&self, state: &VehicleState<T>, rate: T) -> (Vec2<T>, T) {
-        (heading_vector(state.heading) * self.speed + self.wind, rate)
+        self.derivative_along(&heading_vector(state.heading), rate)
+    }
+
+    /// The model (3) given the heading vector `m = m(ψ)`.
+    #[inline]
+    fn derivative_along(&self, m: &Vec2<T>, rate: T) -> (Vec2<T>, T) {
+        (m * self.speed + self.wind, rate)
     }
 
     /// One classical RK4 step of length `dt` (s) from `(t, state)` with the control evaluated at
@@ -51,18 +57,36 @@ impl<T: Real> Unicycle<T> {
         state: &VehicleState<T>,
         mut control: F,
     ) -> VehicleState<T> {
+        self.rk4_step_along(t, dt, state, |tau, s, _| control(tau, s))
+    }
+
+    /// [`rk4_step`](Self::rk4_step) with the control given each stage's heading vector too,
+    /// `control(t, state, m(ψ)) -> r`: the stage computes `m(ψ)` once for the model (3) and a
+    /// law that takes it ([`Guidance::rate_along`]), not once in each. The same step bit for bit.
+    #[inline]
+    pub fn rk4_step_along<F: FnMut(T, &VehicleState<T>, &Vec2<T>) -> T>(
+        &self,
+        t: T,
+        dt: T,
+        state: &VehicleState<T>,
+        mut control: F,
+    ) -> VehicleState<T> {
         let half = dt * lit(0.5);
         let shift = |s: &VehicleState<T>, k: &(Vec2<T>, T), h: T| VehicleState {
             position: s.position + k.0 * h,
             heading: s.heading + k.1 * h,
         };
-        let k1 = self.derivative(state, control(t, state));
+        let mut stage = |tau: T, s: &VehicleState<T>| {
+            let m = heading_vector(s.heading);
+            self.derivative_along(&m, control(tau, s, &m))
+        };
+        let k1 = stage(t, state);
         let s2 = shift(state, &k1, half);
-        let k2 = self.derivative(&s2, control(t + half, &s2));
+        let k2 = stage(t + half, &s2);
         let s3 = shift(state, &k2, half);
-        let k3 = self.derivative(&s3, control(t + half, &s3));
+        let k3 = stage(t + half, &s3);
         let s4 = shift(state, &k3, dt);
-        let k4 = self.derivative(&s4, control(t + dt, &s4));
+        let k4 = stage(t + dt, &s4);
         let two = lit::<T>(2.0);
         let sixth = dt / lit(6.0);
         VehicleState {
@@ -87,9 +111,9 @@ impl<T: Real> Unicycle<T> {
         let (switched, mut start) = guidance.update_and_evaluate(t, state, latches, out);
         start.flags.switched = switched;
         let mut first = Some(start.rate);
-        let next = self.rk4_step(t, dt, state, |tau, s| match first.take() {
+        let next = self.rk4_step_along(t, dt, state, |tau, s, m| match first.take() {
             Some(r) => r,
-            None => guidance.rate(tau, s, latches),
+            None => guidance.rate_along(tau, s, m, latches),
         });
         (next, start)
     }

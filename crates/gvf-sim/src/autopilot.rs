@@ -56,6 +56,19 @@ pub trait TurnRateLaw: Sized {
     }
     /// The command alone (inside an RK4 step of the continuous loop).
     fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[ObstacleState]) -> f64;
+    /// [`rate`](Self::rate) given the heading vector `m(ψ)` of `state` (the RK4 stage of the
+    /// unicycle has it for the model): a law that uses `m(ψ)` takes it rather than recomputing
+    /// it (the default ignores it).
+    fn rate_along(
+        &self,
+        t: f64,
+        state: &VehicleState<f64>,
+        heading: &Vec2<f64>,
+        latches: &[ObstacleState],
+    ) -> f64 {
+        let _ = heading;
+        self.rate(t, state, latches)
+    }
     /// The wind the law assumes, m/s.
     fn assumed_wind(&self) -> Vec2<f64>;
     /// The same law assuming the wind `wind` (m/s): a noisy wind estimate.
@@ -159,6 +172,15 @@ impl TurnRateLaw for GvfLaw<'_> {
     }
     fn rate(&self, t: f64, state: &VehicleState<f64>, latches: &[ObstacleState]) -> f64 {
         self.guidance.rate(t, state, latches)
+    }
+    fn rate_along(
+        &self,
+        t: f64,
+        state: &VehicleState<f64>,
+        heading: &Vec2<f64>,
+        latches: &[ObstacleState],
+    ) -> f64 {
+        self.guidance.rate_along(t, state, heading, latches)
     }
     fn assumed_wind(&self) -> Vec2<f64> {
         self.guidance.wind()
@@ -417,10 +439,12 @@ impl Autopilot {
         }
         let latches = &*latches;
         let mut first = Some(evaluation.rate);
-        let control = |tau: f64, s: &VehicleState<f64>| {
-            let mut law_rate = || match first.take() {
-                Some(r) => r,
-                None => law.rate(tau, s, latches),
+        // The stage's heading vector when the integrator has it (the unicycle's), else none.
+        let mut control = |tau: f64, s: &VehicleState<f64>, m: Option<&Vec2<f64>>| {
+            let mut law_rate = || match (first.take(), m) {
+                (Some(r), _) => r,
+                (None, Some(m)) => law.rate_along(tau, s, m, latches),
+                (None, None) => law.rate(tau, s, latches),
             };
             match change {
                 Some(Override::Replace(r)) => r,
@@ -433,13 +457,16 @@ impl Autopilot {
                 speed: self.speed,
                 wind,
             }
-            .rk4_step(t, dt, &from.pose, control);
+            .rk4_step_along(t, dt, &from.pose, |tau, s, m| control(tau, s, Some(m)));
             PlantState {
                 pose,
                 internal: 0.0,
             }
         } else {
-            self.plant.rk4_step(self.speed, wind, t, dt, &from, control)
+            self.plant
+                .rk4_step(self.speed, wind, t, dt, &from, |tau, s| {
+                    control(tau, s, None)
+                })
         };
         (evaluation, recorded, to)
     }

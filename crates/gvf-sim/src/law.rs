@@ -131,6 +131,18 @@ impl TurnRateLaw for VehicleLaw<'_> {
             Self::Baseline(b) => b.rate(t, state),
         }
     }
+    fn rate_along(
+        &self,
+        t: f64,
+        state: &VehicleState<f64>,
+        heading: &Vec2<f64>,
+        latches: &[ObstacleState],
+    ) -> f64 {
+        match self {
+            Self::Gvf(g) => g.rate_along(t, state, heading, latches),
+            Self::Baseline(b) => b.rate(t, state),
+        }
+    }
     fn assumed_wind(&self) -> Vec2<f64> {
         match self {
             Self::Gvf(g) => g.assumed_wind(),

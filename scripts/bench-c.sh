@@ -26,7 +26,9 @@ printf '|%s|\n' "------------|--------------------|------------"
 for pass in plain_c:plain_case2_rate c_abi_f64:gvf_f64_evaluate rust_f64:core_rate rust_f32:core_rate; do
   name=${pass%%:*} function=${pass#*:}
   STATES=$n ROUNDS=1 ONLY=$name valgrind --tool=callgrind --callgrind-out-file="$tmp/$name" "$bin" >/dev/null 2>&1
-  total=$(callgrind_annotate --inclusive=yes --threshold=100 "$tmp/$name" | grep -m1 ":[^ ]*$function" |
-    awk '{gsub(",", "", $1); print $1}')
+  # Annotated into a file first: `grep -m1` on the pipe would end callgrind_annotate with SIGPIPE,
+  # which pipefail turns into this script's failure.
+  callgrind_annotate --inclusive=yes --threshold=100 "$tmp/$name" >"$tmp/$name.txt"
+  total=$(grep -m1 ":[^ ]*$function" "$tmp/$name.txt" | awk '{gsub(",", "", $1); print $1}')
   printf '| %-10s | %-18s | %10.1f |\n' "$name" "$function" "$(python3 -c "print($total / $n)")"
 done

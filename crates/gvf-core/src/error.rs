@@ -42,6 +42,8 @@ pub enum GvfError {
     NotRegular(&'static str),
     /// The parameter must be below 1 (the parametric law's singular threshold `δ`).
     NotBelowOne(&'static str),
+    /// A 3-D ellipse's lowest altitude above its highest.
+    AltitudeOrder,
     /// More entries than the fixed capacity of the type, or fewer than it needs.
     Capacity(&'static str),
 }
@@ -60,6 +62,7 @@ impl GvfError {
             | Self::Capacity(p)
             | Self::NotBelowOne(p) => p,
             Self::AmplitudeOrder => "amplitude",
+            Self::AltitudeOrder => "z_low",
             Self::RadiiOrder => "repulsive_radius",
             Self::SlowerThanTarget | Self::SlowerThanObstacle => "speed",
             Self::Direction => "direction",
@@ -86,6 +89,7 @@ impl GvfError {
                 "must not exceed the largest length this precision evaluates (1e6 m in f32, 1e51 m in f64)"
             }
             Self::AmplitudeOrder => "must be smaller than radius (R > r >= 0)",
+            Self::AltitudeOrder => "must not exceed z_high",
             Self::NotRegular(_) => {
                 "must give a finite, regular curve (no stall where f'(w) = 0, no repeated point)"
             }

@@ -72,7 +72,7 @@ pub use guidance::Guidance;
 pub use hybrid::{Hybrid, Mode};
 pub use lag::Lag;
 pub use level_set::{LevelSet, LevelSetEval, Placed};
-pub use math::{Mat2, Real, Vec2};
+pub use math::{Mat2, Real, Vec2, Vec3};
 pub use obstacle::{Circulation, Obstacle, ObstacleState, Region};
 #[cfg(any(
     feature = "line",

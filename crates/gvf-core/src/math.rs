@@ -55,6 +55,8 @@ impl Real for f32 {
 pub type Vec2<T> = nalgebra::Vector2<T>;
 /// A 2×2 matrix.
 pub type Mat2<T> = nalgebra::Matrix2<T>;
+/// A 3-D column vector (`[x, y, z]`, m; the parametric paths in 3-D).
+pub type Vec3<T> = nalgebra::Vector3<T>;
 
 /// Converts an `f64` literal into the scalar `T` (exact for the constants the laws use).
 #[inline]

@@ -3,8 +3,8 @@
 
 use crate::frame::FrameState;
 use crate::math::{Real, Vec2, cross};
-use crate::parametric::Curve;
 use crate::parametric::relative::Relative;
+use crate::parametric::{Curve, CurveEval};
 
 /// What the parametric law gives at one state. Vectors are in target-frame coordinates.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -112,50 +112,110 @@ pub fn parametric_law<T: Real, C: Curve<T> + ?Sized>(
     eps: T,
 ) -> ParametricTerms<T> {
     let rel = Relative::new(frame, eta, heading, speed, wind, eps);
-    let (p, m_pr) = (rel.p, rel.m_pr);
     let c = curve.eval(w);
     let k = Vec2::new(gains.k_x, gains.k_y);
-    let error = p - c.point;
+    let error = rel.p - c.point;
     let k_phi = k.component_mul(&error);
-    let chi_xy = c.tangent * s - k_phi;
     let chi_w = s + k_phi.dot(&c.tangent);
-    // Two square roots per evaluation: ‖χ_xy‖ and ‖m_pr‖ serve ẇ, the floor and the error.
-    let norm = chi_xy.norm();
-    let tangent2 = c.tangent.norm_squared();
-    let singular = norm * norm < gains.delta * gains.delta * tangent2;
-    let h = if singular {
-        gains.delta * tangent2.sqrt()
-    } else {
-        norm
-    };
-    let speed_rel = m_pr.norm();
-    let (w_dot, psi_dot_d) = if h > T::zero() {
-        let w_dot = speed_rel * chi_w / h;
-        let chi_dot =
-            -k.component_mul(&m_pr) + (c.second * s + k.component_mul(&c.tangent)) * w_dot;
-        (w_dot, cross(&chi_xy, &chi_dot) / (h * h))
-    } else {
-        // `f′ = 0` and `χ_xy = 0`: a curve that is not regular; nothing to steer by.
-        (T::zero(), T::zero())
-    };
-    // `sin_between(χ_xy, m_pr, ε)` with the norms at hand.
-    let sin_error = if norm < eps || speed_rel < eps {
-        T::zero()
-    } else {
-        cross(&chi_xy, &m_pr) / (norm * speed_rel)
-    };
-    ParametricTerms {
-        point: c.point,
-        error,
-        p,
-        m_pr,
-        chi_xy,
-        chi_w,
-        w_dot,
-        psi_dot_d,
-        sin_error,
-        rate: rel.steer(psi_dot_d, sin_error, gains.k_p2, frame.turn_rate),
-        singular,
-        infeasible: rel.infeasible,
+    let hz = Horizontal::new(&c, s, &k, &k_phi, chi_w, gains.delta, &rel.m_pr, eps);
+    hz.terms(&rel, &c, error, chi_w, gains.k_p2, frame.turn_rate)
+}
+
+/// The horizontal part of the law, the same in the plane and in space: `χ_xy`, the floored
+/// denominator `h`, `ẇ` for the given `χ_w`, and `ψ̇_d` from the exact Jacobian of `χ_xy`
+/// (which does not depend on `z`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Horizontal<T> {
+    /// `χ_xy = s f′_xy − K φ_xy`.
+    pub(crate) chi_xy: Vec2<T>,
+    /// `h = max(‖χ_xy‖, δ ‖f′_xy‖)`, the denominator of `ẇ` and of the climb.
+    pub(crate) h: T,
+    /// `‖m_pr‖`, m/s.
+    pub(crate) speed_rel: T,
+    /// `ẇ = ‖m_pr‖ χ_w / h` (0 where `h = 0`).
+    pub(crate) w_dot: T,
+    psi_dot_d: T,
+    sin_error: T,
+    /// `‖χ_xy‖ < δ ‖f′_xy‖`.
+    pub(crate) singular: bool,
+}
+
+impl<T: Real> Horizontal<T> {
+    /// From the horizontal curve point `c`, `K = diag(k)`, `K φ_xy` and `χ_w`.
+    // The law's inputs, one each.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(crate) fn new(
+        c: &CurveEval<T>,
+        s: T,
+        k: &Vec2<T>,
+        k_phi: &Vec2<T>,
+        chi_w: T,
+        delta: T,
+        m_pr: &Vec2<T>,
+        eps: T,
+    ) -> Self {
+        let chi_xy = c.tangent * s - k_phi;
+        // Two square roots per evaluation: ‖χ_xy‖ and ‖m_pr‖ serve ẇ, the floor and the error.
+        let norm = chi_xy.norm();
+        let tangent2 = c.tangent.norm_squared();
+        let singular = norm * norm < delta * delta * tangent2;
+        let h = if singular {
+            delta * tangent2.sqrt()
+        } else {
+            norm
+        };
+        let speed_rel = m_pr.norm();
+        let (w_dot, psi_dot_d) = if h > T::zero() {
+            let w_dot = speed_rel * chi_w / h;
+            let chi_dot =
+                -k.component_mul(m_pr) + (c.second * s + k.component_mul(&c.tangent)) * w_dot;
+            (w_dot, cross(&chi_xy, &chi_dot) / (h * h))
+        } else {
+            // `f′ = 0` and `χ_xy = 0`: a curve that is not regular; nothing to steer by.
+            (T::zero(), T::zero())
+        };
+        // `sin_between(χ_xy, m_pr, ε)` with the norms at hand.
+        let sin_error = if norm < eps || speed_rel < eps {
+            T::zero()
+        } else {
+            cross(&chi_xy, m_pr) / (norm * speed_rel)
+        };
+        Self {
+            chi_xy,
+            h,
+            speed_rel,
+            w_dot,
+            psi_dot_d,
+            sin_error,
+            singular,
+        }
+    }
+
+    /// The terms, with the turn rate (19) of the relative motion `rel`.
+    #[inline]
+    pub(crate) fn terms(
+        &self,
+        rel: &Relative<T>,
+        c: &CurveEval<T>,
+        error: Vec2<T>,
+        chi_w: T,
+        k_p2: T,
+        turn_rate: T,
+    ) -> ParametricTerms<T> {
+        ParametricTerms {
+            point: c.point,
+            error,
+            p: rel.p,
+            m_pr: rel.m_pr,
+            chi_xy: self.chi_xy,
+            chi_w,
+            w_dot: self.w_dot,
+            psi_dot_d: self.psi_dot_d,
+            sin_error: self.sin_error,
+            rate: rel.steer(self.psi_dot_d, self.sin_error, k_p2, turn_rate),
+            singular: self.singular,
+            infeasible: rel.infeasible,
+        }
     }
 }

@@ -1,6 +1,7 @@
 //! The parametric field (feature `parametric`): the curves' derivatives against finite
 //! differences, the field's Jacobian, its bounded singular command, closed-loop convergence on a
-//! self-intersecting path from anywhere, and Paparazzi's law against a transcription of its code.
+//! self-intersecting path from anywhere, and Paparazzi's law against a transcription of its code;
+//! the same in `(x, y, z, w)` in `three_d`.
 #![allow(
     clippy::cast_precision_loss,
     clippy::unreadable_literal,
@@ -16,6 +17,9 @@ use gvf_core::parametric::{
 };
 use gvf_core::{GvfError, TargetMotion, Unicycle, Vec2};
 use gvf_testkit::Rng;
+
+#[path = "parametric/three_d.rs"]
+mod three_d;
 
 fn curves() -> Vec<(&'static str, Box<dyn Curve<f64>>)> {
     let pts = [

@@ -64,7 +64,7 @@ use std::collections::BTreeMap;
 
 use gvf_core::{LevelSet, LevelSetEval, Mat2, Vec2};
 
-pub use curve::ExprCurve;
+pub use curve::{ExprCurve, ExprCurve3};
 pub use error::ExprError;
 
 /// An implicit path `φ(x, y) = 0` given by a formula, with exact `φ`, `∇φ`, `∇²φ`

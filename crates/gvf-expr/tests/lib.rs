@@ -570,4 +570,70 @@ mod curves {
             Err(ExprError::NonFinite { .. })
         ));
     }
+
+    /// Formula curves in space `[x(w), y(w), z(w)]`: exact against the 3-D built-ins; a
+    /// formula that is not finite is reported with the quantity.
+    #[test]
+    fn formula_curves_in_space_match_the_builtins() {
+        use gvf_core::Vec3;
+        use gvf_core::parametric::{Curve3, Helix, Lissajous3, TiltedEllipse};
+        use gvf_expr::ExprCurve3;
+        let helix = ExprCurve3::new(
+            "r*cos(w)",
+            "r*sin(w)",
+            "z0 + c*w",
+            &[("r", 150.0), ("z0", 100.0), ("c", 5.0)],
+        )
+        .unwrap();
+        let tilted = ExprCurve3::new(
+            "80*cos(w)",
+            "80*sin(w)",
+            "0.5*(zh + zl + (zl - zh)*sin(a - w))",
+            &[("zl", 40.0), ("zh", 80.0), ("a", 0.7)],
+        )
+        .unwrap();
+        let eight = ExprCurve3::new(
+            "200*cos(w)",
+            "100*cos(2*w - pi/2)",
+            "120 + 20*cos(w + 0.3)",
+            &[] as &[(&str, f64)],
+        )
+        .unwrap();
+        let builtins: [Box<dyn Curve3<f64>>; 3] = [
+            Box::new(Helix::new(150.0, 100.0, 5.0).unwrap()),
+            Box::new(TiltedEllipse::new(80.0, 40.0, 80.0, 0.7).unwrap()),
+            Box::new(
+                Lissajous3::new(
+                    Vec3::new(200.0, 100.0, 20.0),
+                    Vec3::new(1.0, 2.0, 1.0),
+                    Vec3::new(0.0, -std::f64::consts::FRAC_PI_2, 0.3),
+                    120.0,
+                )
+                .unwrap(),
+            ),
+        ];
+        assert_eq!(helix.sources(), ["r*cos(w)", "r*sin(w)", "z0 + c*w"]);
+        for i in 0..500 {
+            let w = -90.0 + 0.37 * f64::from(i);
+            for (f, g) in [&helix, &tilted, &eight].into_iter().zip(&builtins) {
+                let (f, g) = (f.eval(w), g.eval(w));
+                assert!((f.point - g.point).norm() < 1e-9 * (1.0 + g.point.norm()));
+                assert!((f.tangent - g.tangent).norm() < 1e-9 * (1.0 + g.tangent.norm()));
+                assert!((f.second - g.second).norm() < 1e-9 * (1.0 + g.second.norm()));
+            }
+        }
+        let root = ExprCurve3::new("w", "1", "sqrt(w)", &[] as &[(&str, f64)]).unwrap();
+        assert!(root.check_finite_at(1.0).is_ok());
+        assert!(matches!(
+            root.check_finite_at(0.0),
+            Err(ExprError::NonFinite {
+                quantity: "first derivative",
+                ..
+            })
+        ));
+        assert!(matches!(
+            ExprCurve3::new("w", "w", "z", &[] as &[(&str, f64)]),
+            Err(ExprError::UnknownName { ref name, .. }) if name == "z"
+        ));
+    }
 }

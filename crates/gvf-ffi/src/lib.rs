@@ -42,12 +42,21 @@ compile_error!(
 pub mod api;
 pub mod convention;
 pub mod law;
+#[cfg(feature = "parametric")]
+pub mod parametric;
 pub mod status;
 pub mod types;
 
 pub use api::*;
 pub use convention::*;
 pub use law::{GVF_LAW_F32_WORDS, GVF_LAW_F64_WORDS, GvfLawF32, GvfLawF64};
+#[cfg(feature = "parametric")]
+pub use parametric::types::*;
+#[cfg(feature = "parametric")]
+pub use parametric::{
+    GVF_PARAMETRIC_LAW_F32_WORDS, GVF_PARAMETRIC_LAW_F64_WORDS, GvfParametricLawF32,
+    GvfParametricLawF64,
+};
 pub use status::{GVF_PARAMETER_LEN, GvfError, GvfStatus, gvf_status_message};
 pub use types::*;
 

@@ -44,6 +44,16 @@ pub enum GvfStatus {
     /// A length (path parameter, position, radius) beyond the magnitude the precision can
     /// evaluate finitely: `GVF_MAX_LENGTH_F32` / `GVF_MAX_LENGTH_F64` m.
     GvfStatusOutOfRange = 15,
+    /// A parameter out of order with another: a trefoil's lobe amplitude not below its radius,
+    /// a 3-D ellipse's lowest altitude above its highest.
+    GvfStatusOrder = 16,
+    /// A parametric curve that is not finite or stalls (`f'_xy = 0` somewhere, two consecutive
+    /// spline waypoints equal): the law divides by `|f'_xy|`.
+    GvfStatusNotRegular = 17,
+    /// A parameter must be smaller than 1 (the parametric law's `delta`).
+    GvfStatusNotBelowOne = 18,
+    /// A number of entries outside the supported range (a spline's `n_waypoints`).
+    GvfStatusCapacity = 19,
 }
 
 /// Length of `GvfError::parameter`, the terminating NUL included.
@@ -115,6 +125,10 @@ impl Fault {
             // A value of a feature this build was made without: unknown to it.
             CoreError::Unsupported(_) => GvfStatus::GvfStatusUnknownValue,
             CoreError::OutOfRange(_) => GvfStatus::GvfStatusOutOfRange,
+            CoreError::AmplitudeOrder | CoreError::AltitudeOrder => GvfStatus::GvfStatusOrder,
+            CoreError::NotRegular(_) => GvfStatus::GvfStatusNotRegular,
+            CoreError::NotBelowOne(_) => GvfStatus::GvfStatusNotBelowOne,
+            CoreError::Capacity(_) => GvfStatus::GvfStatusCapacity,
             _ => GvfStatus::GvfStatusOther,
         };
         Self::new(status, name)
@@ -234,6 +248,10 @@ pub extern "C" fn gvf_status_message(status: i32) -> *const c_char {
         13 => c"rejected by the core",
         14 => c"the law storage does not match its checksum (a partial copy or a changed word)",
         15 => c"beyond the largest magnitude this precision evaluates (GVF_MAX_LENGTH_F32/F64)",
+        16 => c"out of order with its pair (amplitude < radius, z_low <= z_high)",
+        17 => c"must give a finite, regular curve (no stall where f'(w) = 0, no repeated point)",
+        18 => c"must be smaller than 1",
+        19 => c"has a number of entries outside the supported range",
         _ => c"unknown status",
     };
     text.as_ptr()

@@ -535,12 +535,12 @@ fn storage_that_init_did_not_fill_is_refused() {
 
 #[test]
 fn every_status_has_a_message() {
-    for code in 0..=15 {
+    for code in 0..=19 {
         // SAFETY: the function returns a static NUL-terminated string.
         let m = unsafe { core::ffi::CStr::from_ptr(gvf_status_message(code)) };
         assert_ne!(m.to_str().unwrap(), "unknown status", "{code}");
     }
     // SAFETY: as above.
-    let m = unsafe { core::ffi::CStr::from_ptr(gvf_status_message(16)) };
+    let m = unsafe { core::ffi::CStr::from_ptr(gvf_status_message(20)) };
     assert_eq!(m.to_str().unwrap(), "unknown status");
 }

@@ -55,7 +55,10 @@ pub use parametric::types::*;
 #[cfg(feature = "parametric")]
 pub use parametric::{
     GVF_PARAMETRIC_LAW_F32_WORDS, GVF_PARAMETRIC_LAW_F64_WORDS, GvfParametricLawF32,
-    GvfParametricLawF64,
+    GvfParametricLawF64, gvf_f32_parametric_config_default, gvf_f32_parametric_evaluate,
+    gvf_f32_parametric_init, gvf_f32_parametric_nearest_w, gvf_f32_parametric_period,
+    gvf_f64_parametric_config_default, gvf_f64_parametric_evaluate, gvf_f64_parametric_init,
+    gvf_f64_parametric_nearest_w, gvf_f64_parametric_period,
 };
 pub use status::{GVF_PARAMETER_LEN, GvfError, GvfStatus, gvf_status_message};
 pub use types::*;

@@ -11,8 +11,8 @@ use core::mem::size_of;
 
 use gvf_core::parametric::{
     CubicSpline, Curve, Curve3, CurveEval, CurveEval3, Helix, Lissajous, Lissajous3, Paced,
-    ParametricEllipse, ParametricGuidance, ParametricGuidance3, ParametricState,
-    ParametricState3, TiltedEllipse, Trefoil,
+    ParametricEllipse, ParametricGuidance, ParametricGuidance3, ParametricState, ParametricState3,
+    TiltedEllipse, Trefoil,
 };
 use gvf_core::{Real, Vec3};
 
@@ -227,7 +227,11 @@ fn checked<T: Real>(s: &GvfParametricState<T>) -> Result<(Vec3<T>, T, T), Fault>
     if !s.w.is_finite() {
         return Err(bad("w"));
     }
-    Ok((Vec3::new(s.position[0], s.position[1], s.position[2]), s.heading, s.w))
+    Ok((
+        Vec3::new(s.position[0], s.position[1], s.position[2]),
+        s.heading,
+        s.w,
+    ))
 }
 
 /// Evaluates the law at `t` and `*state` into `*out`.
@@ -455,4 +459,3 @@ parametric_entry_points!(
     gvf_f64_parametric_period,
     gvf_f64_parametric_config_default
 );
-

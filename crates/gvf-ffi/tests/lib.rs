@@ -18,4 +18,5 @@ mod errors;
 mod header;
 mod magnitudes;
 mod paparazzi;
+mod parametric;
 mod storage;

@@ -74,8 +74,9 @@ fn plane<T: Real>(p: &GvfParametricPath<T>) -> Result<Option<Plane<T>>, Fault> {
         k if k == GvfParametricKind::GvfPathParametricSpline as u32 => {
             let n = usize::try_from(p.n_waypoints).unwrap_or(usize::MAX);
             let Some(points) = p.waypoints.get(..n).filter(|_| n >= 3) else {
-                return Err(Fault::named(CoreError::Capacity("n_waypoints"), "n_waypoints")
-                    .within("path"));
+                return Err(
+                    Fault::named(CoreError::Capacity("n_waypoints"), "n_waypoints").within("path"),
+                );
             };
             let mut pts = [Vec2::zeros(); GVF_MAX_WAYPOINTS];
             for (slot, w) in pts.iter_mut().zip(points) {
@@ -126,8 +127,9 @@ fn common<T: Real>(c: &GvfParametricConfig<T>) -> Result<Common<T>, Fault> {
         turn_rate,
     } = c.target;
     let v2 = |a: [T; 2]| Vec2::new(a[0], a[1]);
-    let target = TargetMotion::new(v2(position), v2(velocity), heading, turn_rate)
-        .map_err(within("target"))?;
+    // The core names the target's fields (`target.heading`).
+    let target =
+        TargetMotion::new(v2(position), v2(velocity), heading, turn_rate).map_err(within(""))?;
     let direction = i8::try_from(c.direction)
         .ok()
         .filter(|d| *d == 1 || *d == -1)

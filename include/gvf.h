@@ -17,6 +17,29 @@
 #define GVF_LAW_F64_WORDS 128
 
 /**
+ * Size of [`GvfParametricLawF32`] in 8-byte words.
+ */
+#define GVF_PARAMETRIC_LAW_F32_WORDS 64
+
+/**
+ * Size of [`GvfParametricLawF64`] in 8-byte words.
+ */
+#define GVF_PARAMETRIC_LAW_F64_WORDS 128
+
+/**
+ * The most waypoints of a `GVF_PATH_PARAMETRIC_SPLINE` (its storage is fixed: no heap).
+ */
+#define GVF_MAX_WAYPOINTS 16
+
+/**
+ * Bit of `GvfParametricEvaluation::flags`: `|climb_rate_unlimited| > max_climb_rate`; the
+ * commanded climb rate is the limit. (`GVF_FLAG_SINGULAR` there means the horizontal field
+ * `chi_xy` fell below `delta |f'_xy|`: the commands are the bounded ones of the floored
+ * denominator.)
+ */
+#define GVF_FLAG_CLIMB_SATURATED 32
+
+/**
  * Length of `GvfError::parameter`, the terminating NUL included.
  */
 #define GVF_PARAMETER_LEN 48
@@ -140,6 +163,24 @@ typedef enum GvfStatus {
      * evaluate finitely: `GVF_MAX_LENGTH_F32` / `GVF_MAX_LENGTH_F64` m.
      */
     GVF_STATUS_OUT_OF_RANGE = 15,
+    /**
+     * A parameter out of order with another: a trefoil's lobe amplitude not below its radius,
+     * a 3-D ellipse's lowest altitude above its highest.
+     */
+    GVF_STATUS_ORDER = 16,
+    /**
+     * A parametric curve that is not finite or stalls (`f'_xy = 0` somewhere, two consecutive
+     * spline waypoints equal): the law divides by `|f'_xy|`.
+     */
+    GVF_STATUS_NOT_REGULAR = 17,
+    /**
+     * A parameter must be smaller than 1 (the parametric law's `delta`).
+     */
+    GVF_STATUS_NOT_BELOW_ONE = 18,
+    /**
+     * A number of entries outside the supported range (a spline's `n_waypoints`).
+     */
+    GVF_STATUS_CAPACITY = 19,
 } GvfStatus;
 
 /**
@@ -309,6 +350,85 @@ enum GvfLatch
 typedef enum GvfLatch GvfLatch;
 #else
 typedef uint8_t GvfLatch;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * Which built-in parametric curve `p = f(w)` the law follows (the values of
+ * `GvfParametricPath::kind`); 0 is no kind. The first four are planar (`(x, y, w)`), the
+ * last three in space (`(x, y, z, w)`, with a climb-rate command).
+ */
+enum GvfParametricKind
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+    /**
+     * `f = (radius + amplitude[0] cos(frequency[1] w)) [cos(frequency[0] w),
+     * sin(frequency[0] w)]` (m): the trefoil (`frequency[1] / frequency[0] = 3/2`), with
+     * `0 <= amplitude[0] < radius`.
+     */
+    GVF_PATH_PARAMETRIC_TREFOIL = 1,
+    /**
+     * `f = [amplitude[0] cos(frequency[0] w + phase[0]), amplitude[1] cos(frequency[1] w +
+     * phase[1])]` (m), amplitudes and frequencies `> 0`.
+     */
+    GVF_PATH_PARAMETRIC_LISSAJOUS = 2,
+    /**
+     * `f = [semi_axes[0] cos w, semi_axes[1] sin w]` (m).
+     */
+    GVF_PATH_PARAMETRIC_ELLIPSE = 3,
+    /**
+     * The closed C^2 cubic spline through `waypoints[0 .. n_waypoints]` (m, `3 <= n_waypoints
+     * <= GVF_MAX_WAYPOINTS`, no two consecutive equal), segment `i` on `w` in `[i, i + 1)`.
+     */
+    GVF_PATH_PARAMETRIC_SPLINE = 4,
+    /**
+     * `f = [radius cos w, radius sin w, altitude + rise w]` (m; `rise` m per rad), in space.
+     */
+    GVF_PATH_PARAMETRIC_HELIX = 5,
+    /**
+     * Paparazzi's tilted ellipse, `f = [radius cos w, radius sin w, (z_range[1] + z_range[0]
+     * + (z_range[0] - z_range[1]) sin(alpha - w)) / 2]` (m), `z_range = {low, high}`, in space.
+     */
+    GVF_PATH_PARAMETRIC_ELLIPSE3D = 6,
+    /**
+     * `f = [amplitude[i] cos(frequency[i] w + phase[i])] + [0, 0, altitude]` (m), in space.
+     */
+    GVF_PATH_PARAMETRIC_LISSAJOUS3D = 7,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum GvfParametricKind GvfParametricKind;
+#else
+typedef uint32_t GvfParametricKind;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * Which course-rate law flies the field (the values of `GvfParametricConfig::law`).
+ */
+enum GvfParametricLaw
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+    /**
+     * The paper's law with the field's exact Jacobian (the zero value).
+     */
+    GVF_PARAMETRIC_LAW_EXACT = 0,
+    /**
+     * Paparazzi's `gvf_parametric` law as its code computes it: the curve evaluated at
+     * `paparazzi_beta * direction * w`, the gains taken as Paparazzi's numbers
+     * (docs/parametric.md).
+     */
+    GVF_PARAMETRIC_LAW_PAPARAZZI = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum GvfParametricLaw GvfParametricLaw;
+#else
+typedef uint32_t GvfParametricLaw;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
@@ -955,6 +1075,418 @@ typedef struct GvfEvaluationF64 {
     uint32_t flags;
 } GvfEvaluationF64;
 
+/**
+ * A validated `float` parametric law, in storage the caller owns: fill it with
+ * `gvf_f32_parametric_init`. It holds no pointer, so a byte copy of an initialised law is a law.
+ */
+typedef struct GvfParametricLawF32 {
+    /**
+     * Opaque; written only by `gvf_f32_parametric_init`.
+     */
+    uint64_t opaque[GVF_PARAMETRIC_LAW_F32_WORDS];
+} GvfParametricLawF32;
+
+/**
+ * The parametric curve, in the target frame (altitudes absolute). Only the fields of `kind`
+ * are read.
+ */
+typedef struct GvfParametricPathF32 {
+    /**
+     * A `GvfParametricKind` value.
+     */
+    uint32_t kind;
+    /**
+     * Number of `waypoints` used (spline).
+     */
+    uint32_t n_waypoints;
+    /**
+     * Trefoil: mean radius; helix, 3-D ellipse: the cylinder's radius; m, `> 0`.
+     */
+    float radius;
+    /**
+     * Trefoil: `{lobe amplitude, -, -}`; Lissajous: `{a_x, a_y, -}`; 3-D Lissajous: `{a_x,
+     * a_y, a_z}`; m.
+     */
+    float amplitude[3];
+    /**
+     * Trefoil: `{omega_1, omega_2, -}`; Lissajous (2-D, 3-D): per axis; rad per unit of `w`.
+     */
+    float frequency[3];
+    /**
+     * Lissajous (2-D, 3-D): per axis, rad.
+     */
+    float phase[3];
+    /**
+     * Ellipse: semi-axes `{a, b} > 0` along x and y, m.
+     */
+    float semi_axes[2];
+    /**
+     * 3-D ellipse: `{lowest, highest}` altitude, m (`low <= high`).
+     */
+    float z_range[2];
+    /**
+     * 3-D ellipse: the tilt, rad (the lowest point at `w = alpha - pi/2`).
+     */
+    float alpha;
+    /**
+     * Helix: altitude at `w = 0`; 3-D Lissajous: mean altitude; m.
+     */
+    float altitude;
+    /**
+     * Helix: climb per rad of `w`, m (0: a level circle).
+     */
+    float rise;
+    /**
+     * The curve flown is `f(pace w)` (nonzero; 1 for `f` itself; negative reverses it).
+     */
+    float pace;
+    /**
+     * Spline: the waypoints, m.
+     */
+    float waypoints[GVF_MAX_WAYPOINTS][2];
+} GvfParametricPathF32;
+
+/**
+ * The gains of the parametric field.
+ */
+typedef struct GvfParametricGainsF32 {
+    /**
+     * `{k_x, k_y, k_z} > 0`: convergence gains of `phi_i = x_i - f_i(w)`, units of `w` per m
+     * (`k_z` read by the kinds in space only).
+     */
+    float k[3];
+    /**
+     * `k_p2 > 0`: heading-error decay rate, 1/s.
+     */
+    float k_p2;
+    /**
+     * `0 < delta < 1`: below `|chi_xy| < delta |f'_xy|` the commands are floored (flag
+     * `GVF_FLAG_SINGULAR`).
+     */
+    float delta;
+    /**
+     * `k_climb > 0`: gain of the climb-rate command (kinds in space; 1 flies the field).
+     */
+    float k_climb;
+} GvfParametricGainsF32;
+
+/**
+ * Everything of the parametric law.
+ */
+typedef struct GvfParametricConfigF32 {
+    /**
+     * The curve.
+     */
+    struct GvfParametricPathF32 path;
+    /**
+     * Direction of travel `s`: `+1` (toward increasing `w`) or `-1`.
+     */
+    int32_t direction;
+    /**
+     * A `GvfParametricLaw` value.
+     */
+    uint32_t law;
+    /**
+     * The target frame's motion (the frame moves and turns in the plane).
+     */
+    struct GvfTargetF32 target;
+    /**
+     * The gains.
+     */
+    struct GvfParametricGainsF32 gains;
+    /**
+     * Horizontal airspeed `u > 0`, m/s.
+     */
+    float speed;
+    /**
+     * The horizontal wind the guidance assumes, m/s.
+     */
+    float wind[2];
+    /**
+     * Turn-rate limit, rad/s; `0` for none.
+     */
+    float max_turn_rate;
+    /**
+     * Climb-rate limit `|climb| <= max_climb_rate` (descent too), m/s; `0` for none.
+     */
+    float max_climb_rate;
+    /**
+     * Paparazzi's law: its `L > 0` (its default 0.1).
+     */
+    float paparazzi_l;
+    /**
+     * Paparazzi's law: its `beta > 0` (its default 0.01).
+     */
+    float paparazzi_beta;
+} GvfParametricConfigF32;
+
+/**
+ * The state of a vehicle on a parametric path.
+ */
+typedef struct GvfParametricStateF32 {
+    /**
+     * `{x, y, z}`, m (`z`, the altitude, read by the kinds in space only).
+     */
+    float position[3];
+    /**
+     * `psi`, rad, from +x toward +y.
+     */
+    float heading;
+    /**
+     * The virtual coordinate `w`, integrated by the caller: `w += w_dot dt` every tick.
+     */
+    float w;
+} GvfParametricStateF32;
+
+/**
+ * One evaluation of the parametric law.
+ */
+typedef struct GvfParametricEvaluationF32 {
+    /**
+     * The commanded turn rate, rad/s, counter-clockwise positive (after the limit).
+     */
+    float rate;
+    /**
+     * The rate before the limit, rad/s.
+     */
+    float rate_unlimited;
+    /**
+     * `dw/dt`, units of `w` per s: what the caller integrates into `w`.
+     */
+    float w_dot;
+    /**
+     * The commanded climb rate, m/s, up positive (after the limit; 0 for planar kinds).
+     */
+    float climb_rate;
+    /**
+     * The climb rate before the limit, m/s.
+     */
+    float climb_rate_unlimited;
+    /**
+     * `f(w)`: the curve point, m (`x, y` in the target frame; `z` 0 for planar kinds).
+     */
+    float point[3];
+    /**
+     * `phi = p - f(w)`, m (`p` in the target frame; `phi_z` 0 for planar kinds).
+     */
+    float error[3];
+    /**
+     * The field `{chi_x, chi_y, chi_z, chi_w}` (`chi_z` 0 for planar kinds).
+     */
+    float chi[4];
+    /**
+     * `GVF_FLAG_SINGULAR`, `GVF_FLAG_INFEASIBLE`, `GVF_FLAG_SATURATED`,
+     * `GVF_FLAG_CLIMB_SATURATED` bits.
+     */
+    uint32_t flags;
+} GvfParametricEvaluationF32;
+
+/**
+ * A validated `double` parametric law, in storage the caller owns: fill it with
+ * `gvf_f64_parametric_init`.
+ */
+typedef struct GvfParametricLawF64 {
+    /**
+     * Opaque; written only by `gvf_f64_parametric_init`.
+     */
+    uint64_t opaque[GVF_PARAMETRIC_LAW_F64_WORDS];
+} GvfParametricLawF64;
+
+/**
+ * The parametric curve, in the target frame (altitudes absolute). Only the fields of `kind`
+ * are read.
+ */
+typedef struct GvfParametricPathF64 {
+    /**
+     * A `GvfParametricKind` value.
+     */
+    uint32_t kind;
+    /**
+     * Number of `waypoints` used (spline).
+     */
+    uint32_t n_waypoints;
+    /**
+     * Trefoil: mean radius; helix, 3-D ellipse: the cylinder's radius; m, `> 0`.
+     */
+    double radius;
+    /**
+     * Trefoil: `{lobe amplitude, -, -}`; Lissajous: `{a_x, a_y, -}`; 3-D Lissajous: `{a_x,
+     * a_y, a_z}`; m.
+     */
+    double amplitude[3];
+    /**
+     * Trefoil: `{omega_1, omega_2, -}`; Lissajous (2-D, 3-D): per axis; rad per unit of `w`.
+     */
+    double frequency[3];
+    /**
+     * Lissajous (2-D, 3-D): per axis, rad.
+     */
+    double phase[3];
+    /**
+     * Ellipse: semi-axes `{a, b} > 0` along x and y, m.
+     */
+    double semi_axes[2];
+    /**
+     * 3-D ellipse: `{lowest, highest}` altitude, m (`low <= high`).
+     */
+    double z_range[2];
+    /**
+     * 3-D ellipse: the tilt, rad (the lowest point at `w = alpha - pi/2`).
+     */
+    double alpha;
+    /**
+     * Helix: altitude at `w = 0`; 3-D Lissajous: mean altitude; m.
+     */
+    double altitude;
+    /**
+     * Helix: climb per rad of `w`, m (0: a level circle).
+     */
+    double rise;
+    /**
+     * The curve flown is `f(pace w)` (nonzero; 1 for `f` itself; negative reverses it).
+     */
+    double pace;
+    /**
+     * Spline: the waypoints, m.
+     */
+    double waypoints[GVF_MAX_WAYPOINTS][2];
+} GvfParametricPathF64;
+
+/**
+ * The gains of the parametric field.
+ */
+typedef struct GvfParametricGainsF64 {
+    /**
+     * `{k_x, k_y, k_z} > 0`: convergence gains of `phi_i = x_i - f_i(w)`, units of `w` per m
+     * (`k_z` read by the kinds in space only).
+     */
+    double k[3];
+    /**
+     * `k_p2 > 0`: heading-error decay rate, 1/s.
+     */
+    double k_p2;
+    /**
+     * `0 < delta < 1`: below `|chi_xy| < delta |f'_xy|` the commands are floored (flag
+     * `GVF_FLAG_SINGULAR`).
+     */
+    double delta;
+    /**
+     * `k_climb > 0`: gain of the climb-rate command (kinds in space; 1 flies the field).
+     */
+    double k_climb;
+} GvfParametricGainsF64;
+
+/**
+ * Everything of the parametric law.
+ */
+typedef struct GvfParametricConfigF64 {
+    /**
+     * The curve.
+     */
+    struct GvfParametricPathF64 path;
+    /**
+     * Direction of travel `s`: `+1` (toward increasing `w`) or `-1`.
+     */
+    int32_t direction;
+    /**
+     * A `GvfParametricLaw` value.
+     */
+    uint32_t law;
+    /**
+     * The target frame's motion (the frame moves and turns in the plane).
+     */
+    struct GvfTargetF64 target;
+    /**
+     * The gains.
+     */
+    struct GvfParametricGainsF64 gains;
+    /**
+     * Horizontal airspeed `u > 0`, m/s.
+     */
+    double speed;
+    /**
+     * The horizontal wind the guidance assumes, m/s.
+     */
+    double wind[2];
+    /**
+     * Turn-rate limit, rad/s; `0` for none.
+     */
+    double max_turn_rate;
+    /**
+     * Climb-rate limit `|climb| <= max_climb_rate` (descent too), m/s; `0` for none.
+     */
+    double max_climb_rate;
+    /**
+     * Paparazzi's law: its `L > 0` (its default 0.1).
+     */
+    double paparazzi_l;
+    /**
+     * Paparazzi's law: its `beta > 0` (its default 0.01).
+     */
+    double paparazzi_beta;
+} GvfParametricConfigF64;
+
+/**
+ * The state of a vehicle on a parametric path.
+ */
+typedef struct GvfParametricStateF64 {
+    /**
+     * `{x, y, z}`, m (`z`, the altitude, read by the kinds in space only).
+     */
+    double position[3];
+    /**
+     * `psi`, rad, from +x toward +y.
+     */
+    double heading;
+    /**
+     * The virtual coordinate `w`, integrated by the caller: `w += w_dot dt` every tick.
+     */
+    double w;
+} GvfParametricStateF64;
+
+/**
+ * One evaluation of the parametric law.
+ */
+typedef struct GvfParametricEvaluationF64 {
+    /**
+     * The commanded turn rate, rad/s, counter-clockwise positive (after the limit).
+     */
+    double rate;
+    /**
+     * The rate before the limit, rad/s.
+     */
+    double rate_unlimited;
+    /**
+     * `dw/dt`, units of `w` per s: what the caller integrates into `w`.
+     */
+    double w_dot;
+    /**
+     * The commanded climb rate, m/s, up positive (after the limit; 0 for planar kinds).
+     */
+    double climb_rate;
+    /**
+     * The climb rate before the limit, m/s.
+     */
+    double climb_rate_unlimited;
+    /**
+     * `f(w)`: the curve point, m (`x, y` in the target frame; `z` 0 for planar kinds).
+     */
+    double point[3];
+    /**
+     * `phi = p - f(w)`, m (`p` in the target frame; `phi_z` 0 for planar kinds).
+     */
+    double error[3];
+    /**
+     * The field `{chi_x, chi_y, chi_z, chi_w}` (`chi_z` 0 for planar kinds).
+     */
+    double chi[4];
+    /**
+     * `GVF_FLAG_SINGULAR`, `GVF_FLAG_INFEASIBLE`, `GVF_FLAG_SATURATED`,
+     * `GVF_FLAG_CLIMB_SATURATED` bits.
+     */
+    uint32_t flags;
+} GvfParametricEvaluationF64;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1222,6 +1754,136 @@ enum GvfStatus gvf_f64_paparazzi(struct GvfConfigF64 *config,
                                  double kn,
                                  int32_t s,
                                  struct GvfError *error);
+
+/**
+ * Validates `config` and builds the parametric law in `*law`, once, before the control
+ * loop. On failure `*law` is marked not initialised (every other call refuses it with
+ * `GVF_STATUS_NOT_INITIALISED`) and `*error` names the field, e.g. `"path.radius"`,
+ * `"gains.k"`, `"path.phase"` (a Lissajous whose horizontal speed reaches 0).
+ *
+ * # Safety
+ * Each non-null pointer points to valid memory of its type: `law` writable, `config`
+ * readable, `error` writable.
+ */
+enum GvfStatus gvf_f32_parametric_init(struct GvfParametricLawF32 *law,
+                                       const struct GvfParametricConfigF32 *config,
+                                       struct GvfError *error);
+
+/**
+ * Evaluates the parametric law at time `t` (s) and `*state`, writing `*out`:
+ * `out->rate` (rad/s, counter-clockwise positive), `out->w_dot` (integrate it into
+ * `state->w` every tick) and, for the kinds in space, `out->climb_rate` (m/s, up).
+ *
+ * # Safety
+ * Each non-null pointer points to valid memory of its type: `law` initialised by
+ * `gvf_*_parametric_init` of the same precision (or a byte copy of one), `state`
+ * readable, `out` and `error` writable.
+ */
+enum GvfStatus gvf_f32_parametric_evaluate(const struct GvfParametricLawF32 *law,
+                                           float t,
+                                           const struct GvfParametricStateF32 *state,
+                                           struct GvfParametricEvaluationF32 *out,
+                                           struct GvfError *error);
+
+/**
+ * A start for `w`: the value among `samples + 1` evenly spaced in `[from, to]` whose
+ * curve point is nearest to the vehicle at time `t` (in space: by the 3-D distance),
+ * written into `*w`. Over one period (`gvf_*_parametric_period`) it starts `w` away
+ * from the points where the horizontal field vanishes (docs/parametric.md).
+ *
+ * # Safety
+ * As for `gvf_*_parametric_evaluate`, with `w` writable.
+ */
+enum GvfStatus gvf_f32_parametric_nearest_w(const struct GvfParametricLawF32 *law,
+                                            float t,
+                                            const struct GvfParametricStateF32 *state,
+                                            float from,
+                                            float to,
+                                            uint32_t samples,
+                                            float *w,
+                                            struct GvfError *error);
+
+/**
+ * The period of the curve flown, in units of `w` (a firmware wraps `w` by it to keep
+ * `float` resolution), or 0 for an open curve or a law that is not initialised.
+ *
+ * # Safety
+ * `law` is null or points to a `GvfParametricLaw*` of this precision.
+ */
+float gvf_f32_parametric_period(const struct GvfParametricLawF32 *law);
+
+/**
+ * A configuration of the exact law: pace 1, direction `+1`, `k_p2 = 1`, `delta = 0.1`,
+ * `k_climb = 1`, Paparazzi's `L = 0.1` and `beta = 0.01`, everything else zero. The
+ * caller sets the curve (its kind is 0, none), the gains `k`, the target and the
+ * speed.
+ */
+struct GvfParametricConfigF32 gvf_f32_parametric_config_default(void);
+
+/**
+ * Validates `config` and builds the parametric law in `*law`, once, before the control
+ * loop. On failure `*law` is marked not initialised (every other call refuses it with
+ * `GVF_STATUS_NOT_INITIALISED`) and `*error` names the field, e.g. `"path.radius"`,
+ * `"gains.k"`, `"path.phase"` (a Lissajous whose horizontal speed reaches 0).
+ *
+ * # Safety
+ * Each non-null pointer points to valid memory of its type: `law` writable, `config`
+ * readable, `error` writable.
+ */
+enum GvfStatus gvf_f64_parametric_init(struct GvfParametricLawF64 *law,
+                                       const struct GvfParametricConfigF64 *config,
+                                       struct GvfError *error);
+
+/**
+ * Evaluates the parametric law at time `t` (s) and `*state`, writing `*out`:
+ * `out->rate` (rad/s, counter-clockwise positive), `out->w_dot` (integrate it into
+ * `state->w` every tick) and, for the kinds in space, `out->climb_rate` (m/s, up).
+ *
+ * # Safety
+ * Each non-null pointer points to valid memory of its type: `law` initialised by
+ * `gvf_*_parametric_init` of the same precision (or a byte copy of one), `state`
+ * readable, `out` and `error` writable.
+ */
+enum GvfStatus gvf_f64_parametric_evaluate(const struct GvfParametricLawF64 *law,
+                                           double t,
+                                           const struct GvfParametricStateF64 *state,
+                                           struct GvfParametricEvaluationF64 *out,
+                                           struct GvfError *error);
+
+/**
+ * A start for `w`: the value among `samples + 1` evenly spaced in `[from, to]` whose
+ * curve point is nearest to the vehicle at time `t` (in space: by the 3-D distance),
+ * written into `*w`. Over one period (`gvf_*_parametric_period`) it starts `w` away
+ * from the points where the horizontal field vanishes (docs/parametric.md).
+ *
+ * # Safety
+ * As for `gvf_*_parametric_evaluate`, with `w` writable.
+ */
+enum GvfStatus gvf_f64_parametric_nearest_w(const struct GvfParametricLawF64 *law,
+                                            double t,
+                                            const struct GvfParametricStateF64 *state,
+                                            double from,
+                                            double to,
+                                            uint32_t samples,
+                                            double *w,
+                                            struct GvfError *error);
+
+/**
+ * The period of the curve flown, in units of `w` (a firmware wraps `w` by it to keep
+ * `float` resolution), or 0 for an open curve or a law that is not initialised.
+ *
+ * # Safety
+ * `law` is null or points to a `GvfParametricLaw*` of this precision.
+ */
+double gvf_f64_parametric_period(const struct GvfParametricLawF64 *law);
+
+/**
+ * A configuration of the exact law: pace 1, direction `+1`, `k_p2 = 1`, `delta = 0.1`,
+ * `k_climb = 1`, Paparazzi's `L = 0.1` and `beta = 0.01`, everything else zero. The
+ * caller sets the curve (its kind is 0, none), the gains `k`, the target and the
+ * speed.
+ */
+struct GvfParametricConfigF64 gvf_f64_parametric_config_default(void);
 
 /**
  * A one-line English description of a status code (a static NUL-terminated string; "unknown

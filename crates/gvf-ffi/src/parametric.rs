@@ -218,7 +218,7 @@ unsafe fn stored_law<'a, T: Tagged>(storage: *const u64) -> Result<&'a Flight<T>
 /// The caller's state, checked finite, with the field named.
 fn checked<T: Real>(s: &GvfParametricState<T>) -> Result<(Vec3<T>, T, T), Fault> {
     let bad = |name| Fault::new(GvfStatus::GvfStatusNonFinite, name).within("state");
-    if !s.position.iter().all(|v| v.is_finite()) {
+    if s.position.iter().any(|v| !v.is_finite()) {
         return Err(bad("position"));
     }
     if !s.heading.is_finite() {

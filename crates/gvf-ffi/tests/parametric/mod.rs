@@ -223,7 +223,8 @@ fn core_eval(c: &GvfParametricConfig<f64>, t: f64, s: &GvfParametricState<f64>) 
 }
 
 /// Every kind, both laws: the ABI's turn rate, `ẇ` and climb rate are the core's, bit for bit,
-/// on random states (the saturated and singular ones included), and its flags say so.
+/// on random states (saturated turns and climbs included), and its flags say so; a state where the
+/// horizontal field vanishes is flagged singular with bounded commands.
 #[test]
 fn parametric_abi_is_the_core_law() {
     let mut rng = Rng(404);
@@ -347,16 +348,18 @@ fn parametric_abi_in_f32() {
     );
 }
 
-/// Bad fields are refused with the documented status and the caller's field name.
-#[test]
-fn parametric_fields_are_named() {
-    let good = configs();
-    let cases: Vec<(
-        usize,
-        Box<dyn Fn(&mut GvfParametricConfig<f64>)>,
-        GvfStatus,
-        &str,
-    )> = vec![
+/// A change to one of `configs()` each, the status and the field it is refused with.
+type BadField = (
+    usize,
+    Box<dyn Fn(&mut GvfParametricConfig<f64>)>,
+    GvfStatus,
+    &'static str,
+);
+
+// A table, one case an entry.
+#[allow(clippy::too_many_lines)]
+fn bad_fields() -> Vec<BadField> {
+    vec![
         (
             0,
             Box::new(|c| c.path.kind = 0),
@@ -517,7 +520,14 @@ fn parametric_fields_are_named() {
             GvfStatus::GvfStatusNotPositive,
             "paparazzi_beta",
         ),
-    ];
+    ]
+}
+
+/// Bad fields are refused with the documented status and the caller's field name.
+#[test]
+fn parametric_fields_are_named() {
+    let good = configs();
+    let cases = bad_fields();
     for (i, change, status, name) in cases {
         let mut c = good[i];
         change(&mut c);
@@ -580,6 +590,7 @@ fn parametric_storage_and_pointers_are_checked() {
     assert_eq!(status, GvfStatus::GvfStatusBadPointer);
     let words = [0u64; gvf_ffi::GVF_PARAMETRIC_LAW_F64_WORDS + 1];
     // SAFETY: a misaligned pointer is refused before it is read.
+    #[allow(clippy::cast_ptr_alignment)]
     let misaligned = unsafe { words.as_ptr().cast::<u8>().add(4) }.cast::<GvfParametricLawF64>();
     // SAFETY: as above.
     let status = unsafe {

@@ -11,7 +11,11 @@
 #   * "core law": crates/gvf-nostd-check (the core law with one path kind, two obstacles,
 #     built and evaluated in one function, no ABI layer), from its root gvf_rate;
 #   * "parametric law": the same crate with its feature `parametric` (gvf-core's), the
-#     parametric law on a trefoil in a moving frame, from its root gvf_parametric_rate.
+#     parametric law on a trefoil in a moving frame, from its root gvf_parametric_rate;
+#   * "parametric ABI": libgvf_ffi.a with the features `libm,circle,line,parametric`, from the
+#     roots gvf_f32_parametric_init and gvf_f32_parametric_evaluate (every GVF_PATH_PARAMETRIC_*
+#     kind, in the plane and in space, both laws);
+#   * "2 kinds+param.": that library from the level-set roots and the parametric ones.
 # .text/.rodata come from llvm-size. The stack is the deepest call chain from the roots
 # (scripts/stack-depth.py: frames from -Z emit-stack-sizes, so it needs a nightly toolchain,
 # call graph from the disassembly; the law has no recursion); "n/a" without nightly.
@@ -67,7 +71,7 @@ printf '| %-14s | %-4s | %6s | %7s | %14s |\n' what opt .text .rodata "stack"
 printf '|%s|\n' "----------------|------|--------|---------|----------------"
 for opt in s 3; do
   dir=target/size/$opt
-  for features in libm,circle,line libm,circle,line,hybrid libm,paths,hybrid; do
+  for features in libm,circle,line libm,circle,line,hybrid libm,paths,hybrid libm,circle,line,parametric; do
     build "$opt" "$toolchain" crates/gvf-ffi/Cargo.toml "$dir/ffi" "--no-default-features --features $features"
     cp "$dir/ffi/$target/release/libgvf_ffi.a" "$dir/libgvf_ffi-$features.a"
   done
@@ -77,6 +81,10 @@ for opt in s 3; do
   lib=$dir/libgvf_ffi-libm,paths,hybrid.a
   measure "C ABI" "$lib" "$dir/abi.elf" "${roots[@]}"
   measure "evaluate only" "$lib" "$dir/evaluate.elf" gvf_f32_evaluate
+  plib=$dir/libgvf_ffi-libm,circle,line,parametric.a
+  proots=(gvf_f32_parametric_evaluate gvf_f32_parametric_init)
+  measure "parametric ABI" "$plib" "$dir/pabi.elf" "${proots[@]}"
+  measure "2 kinds+param." "$plib" "$dir/abi2p.elf" "${roots[@]}" "${proots[@]}"
   build "$opt" "$toolchain" crates/gvf-nostd-check/Cargo.toml "$dir/core" ""
   measure "core law" "$dir/core/$target/release/libgvf_nostd_check.a" "$dir/core.elf" gvf_rate
   build "$opt" "$toolchain" crates/gvf-nostd-check/Cargo.toml "$dir/parametric" "--features parametric"

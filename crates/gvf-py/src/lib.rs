@@ -25,6 +25,7 @@ mod errors;
 mod evaluation;
 mod figure;
 mod guidance;
+mod parametric;
 mod params;
 mod paths;
 mod scenario;
@@ -45,6 +46,7 @@ pub fn gvf_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<paths::PyEllipse>()?;
     m.add_class::<paths::PySinusoid>()?;
     m.add_class::<paths::PyExpr>()?;
+    m.add_class::<parametric::PyParametric>()?;
     m.add_class::<params::PyTarget>()?;
     m.add_class::<params::PyFrameState>()?;
     m.add_class::<params::PyObstacle>()?;

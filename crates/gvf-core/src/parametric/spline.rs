@@ -39,13 +39,17 @@ impl<T: Real, const N: usize> CubicSpline<T, N> {
         for (p, w) in points.iter_mut().zip(waypoints) {
             *p = finite_vec(*w, "waypoints")?;
         }
-        if (0..n).any(|i| points[i] == points[(i + 1) % n]) {
+        // Indices mod n without `%` and reads with `get`: no panic path in firmware (n >= 3).
+        let next = |i: usize| if i + 1 >= n { 0 } else { i + 1 };
+        let prev = |i: usize| if i == 0 { n - 1 } else { i - 1 };
+        let at = |a: &[Vec2<T>; N], i: usize| a.get(i).copied().unwrap_or_else(Vec2::zeros);
+        if (0..n).any(|i| at(&points, i) == at(&points, next(i))) {
             return Err(GvfError::NotRegular("waypoints"));
         }
         let mut rhs = [Vec2::zeros(); N];
-        for i in 0..n {
-            let (prev, next) = (points[(i + n - 1) % n], points[(i + 1) % n]);
-            rhs[i] = (next - points[i] * lit::<T>(2.0) + prev) * lit::<T>(6.0);
+        for (i, r) in rhs.iter_mut().enumerate().take(n) {
+            let (before, after) = (at(&points, prev(i)), at(&points, next(i)));
+            *r = (after - at(&points, i) * lit::<T>(2.0) + before) * lit::<T>(6.0);
         }
         let mut second = [Vec2::zeros(); N];
         let quarter = lit::<T>(0.25);
@@ -53,9 +57,11 @@ impl<T: Real, const N: usize> CubicSpline<T, N> {
         for _ in 0..128 {
             let mut changed = false;
             for i in 0..n {
-                let m = (rhs[i] - second[(i + n - 1) % n] - second[(i + 1) % n]) * quarter;
-                changed |= m != second[i];
-                second[i] = m;
+                let m = (at(&rhs, i) - at(&second, prev(i)) - at(&second, next(i))) * quarter;
+                if let Some(slot) = second.get_mut(i) {
+                    changed |= m != *slot;
+                    *slot = m;
+                }
             }
             if !changed {
                 break;
@@ -98,13 +104,15 @@ impl<T: Real, const N: usize> Curve<T> for CubicSpline<T, N> {
         // `k` is an integer in [0, n] (n only by rounding of `u`), held exactly by the float.
         let k64: f64 = nalgebra::try_convert(k).unwrap_or(0.0);
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-        let i = (k64 as usize).min(self.len - 1);
-        let i1 = (i + 1) % self.len;
+        let i = (k64 as usize).min(self.len.saturating_sub(1));
+        // `(i + 1) mod n` and reads with `get`: no panic path in firmware.
+        let i1 = if i + 1 >= self.len { 0 } else { i + 1 };
+        let at = |a: &[Vec2<T>; N], j: usize| a.get(j).copied().unwrap_or_else(Vec2::zeros);
         let (p0, p1, m0, m1) = (
-            self.points[i],
-            self.points[i1],
-            self.second[i],
-            self.second[i1],
+            at(&self.points, i),
+            at(&self.points, i1),
+            at(&self.second, i),
+            at(&self.second, i1),
         );
         let (one, three, sixth) = (T::one(), lit::<T>(3.0), lit::<T>(1.0 / 6.0));
         let s = one - t;

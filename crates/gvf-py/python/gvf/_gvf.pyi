@@ -145,6 +145,104 @@ class Expr(Path):
         """The parameters, by name."""
 
 @final
+class Parametric:
+    """A parametric path ``p = f(w)`` and the singularity-free field's law that flies it
+    (docs/parametric.md): in the plane (``(x, y, w)``: a turn rate and ``ẇ``) or in space
+    (``(x, y, z, w)``: also a climb rate). The virtual coordinate ``w`` is part of the state.
+
+    ``kind`` and its ``params``: ``"trefoil"`` (``radius``, ``amplitude``, ``w1``, ``w2``),
+    ``"lissajous"`` (``amplitude``, ``frequency``, ``phase``: pairs), ``"ellipse"`` (``a``,
+    ``b``), ``"spline"`` (``waypoints``: 3 to 64 ``(x, y)`` pairs, a closed C² spline), in
+    space ``"helix"`` (``radius``, ``altitude``, ``rise``), ``"ellipse3d"`` (Paparazzi's tilted
+    ellipse: ``radius``, ``z_low``, ``z_high``, ``alpha``), ``"lissajous3d"`` (``amplitude``,
+    ``frequency``, ``phase``: triples, ``altitude``); or ``"formula"`` with ``x``, ``y`` (and
+    ``z`` in space) formulas in ``w`` (gvf-expr, exact derivatives) and ``params`` their named
+    constants. The curve flown is ``f(pace w)``, in the frame of ``target``; ``k`` holds
+    ``(k_x, k_y)`` (``(k_x, k_y, k_z)`` in space; units of ``w`` per m, default 0.01 each),
+    ``k_p2`` (1/s), ``delta`` (the singular threshold, ``0 < delta < 1``), ``k_climb``.
+    ``law="paparazzi"`` computes Paparazzi's ``gvf_parametric`` law as its code does (the curve
+    at ``paparazzi_beta * direction * w``, the gains as its numbers). Bad values raise
+    ``ValueError`` naming the key (``"params.radius: must be greater than zero"``,
+    ``"params.phase: must give a regular curve ..."`` for a curve that stalls). Not picklable."""
+
+    def __new__(
+        cls,
+        kind: str,
+        params: Optional[Mapping[str, Any]] = None,
+        *,
+        x: Optional[str] = None,
+        y: Optional[str] = None,
+        z: Optional[str] = None,
+        pace: float = 1.0,
+        k: Optional[Sequence[float]] = None,
+        k_p2: float = 1.0,
+        delta: float = 0.1,
+        k_climb: float = 1.0,
+        direction: int = 1,
+        law: str = "exact",
+        paparazzi_l: float = 0.1,
+        paparazzi_beta: float = 0.01,
+        target: Optional[Target] = None,
+        speed: float = 1.0,
+        wind: _PairLike = (0.0, 0.0),
+        max_turn_rate: Optional[float] = None,
+        max_climb_rate: Optional[float] = None,
+    ) -> Self: ...
+    def course_rate(
+        self, t: float, x: float, y: float, psi: float, w: float, z: Optional[float] = None
+    ) -> Dict[str, Any]:
+        """The law at time ``t`` (s), position ``(x, y)`` (m; altitude ``z``, m, for a curve in
+        space, absent in the plane), heading ``psi`` (rad) and virtual coordinate ``w``: a dict
+        with ``rate``, ``rate_unlimited`` (rad/s), ``w_dot`` (units of ``w`` per s),
+        ``climb_rate``, ``climb_rate_unlimited`` (m/s, 0 in the plane), ``point`` (``f(w)``),
+        ``error`` (``p − f(w)``, target frame; 3 entries, ``z`` 0 in the plane), ``chi``
+        (``(χ_x, χ_y, χ_z, χ_w)``) and the flags ``singular`` (the horizontal field is below
+        ``delta |f′_xy|``: the commands are the bounded ones), ``infeasible``, ``saturated``,
+        ``climb_saturated``."""
+    def course_rates(
+        self,
+        t: _ArrayLike,
+        x: _ArrayLike,
+        y: _ArrayLike,
+        psi: _ArrayLike,
+        w: _ArrayLike,
+        z: Optional[_ArrayLike] = None,
+    ) -> Dict[str, npt.NDArray[Any]]:
+        """The law on many states: ``t``, ``x``, ``y``, ``psi``, ``w`` (and ``z`` in space)
+        broadcast together to a shape ``S`` (a grid with ``w``); a dict of arrays of shape
+        ``S``: ``rate``, ``rate_unlimited``, ``w_dot``, ``climb_rate``,
+        ``climb_rate_unlimited``, ``point_x``, ``point_y``, ``point_z``, ``error_x``,
+        ``error_y``, ``error_z``, ``chi_x``, ``chi_y``, ``chi_z``, ``chi_w`` (float64) and
+        ``singular``, ``infeasible``, ``saturated``, ``climb_saturated`` (bool), each state as
+        ``course_rate`` gives it. The GIL is released; non-finite inputs raise ``ValueError``."""
+    def points(self, w: _ArrayLike) -> npt.NDArray[np.float64]:
+        """The curve flown at ``w`` (shape ``S``): points of shape ``S + (2,)``, or
+        ``S + (3,)`` in space (target frame, m): to draw the path."""
+    def nearest_w(
+        self,
+        x: float,
+        y: float,
+        z: Optional[float] = None,
+        *,
+        t: float = 0.0,
+        start: Optional[float] = None,
+        stop: Optional[float] = None,
+        samples: int = 4096,
+    ) -> float:
+        """A start for ``w``: the value among ``samples + 1`` evenly spaced in ``[start, stop]``
+        (default: one period from 0, or ``2π / |pace|`` for an open curve) whose curve point is
+        nearest to the vehicle at time ``t`` (in space by the 3-D distance)."""
+    @property
+    def kind(self) -> str:
+        """The curve's kind, as given."""
+    @property
+    def dimension(self) -> int:
+        """2 for a planar curve, 3 for a curve in space."""
+    @property
+    def period(self) -> Optional[float]:
+        """The period of the curve flown in units of ``w``, or ``None`` (open or not known)."""
+
+@final
 class FrameState:
     """The target frame at one instant (from ``Target.state_at``)."""
 

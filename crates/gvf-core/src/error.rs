@@ -42,7 +42,9 @@ pub enum GvfError {
     NotRegular(&'static str),
     /// The parameter must be below 1 (the parametric law's singular threshold `δ`).
     NotBelowOne(&'static str),
-    /// A 3-D ellipse's lowest altitude above its highest.
+    /// A 3-D ellipse's lowest altitude above its highest (feature `parametric`: a build
+    /// without it has no such variant, and its error text is not linked).
+    #[cfg(feature = "parametric")]
     AltitudeOrder,
     /// More entries than the fixed capacity of the type, or fewer than it needs.
     Capacity(&'static str),
@@ -62,6 +64,7 @@ impl GvfError {
             | Self::Capacity(p)
             | Self::NotBelowOne(p) => p,
             Self::AmplitudeOrder => "amplitude",
+            #[cfg(feature = "parametric")]
             Self::AltitudeOrder => "z_low",
             Self::RadiiOrder => "repulsive_radius",
             Self::SlowerThanTarget | Self::SlowerThanObstacle => "speed",
@@ -89,6 +92,7 @@ impl GvfError {
                 "must not exceed the largest length this precision evaluates (1e6 m in f32, 1e51 m in f64)"
             }
             Self::AmplitudeOrder => "must be smaller than radius (R > r >= 0)",
+            #[cfg(feature = "parametric")]
             Self::AltitudeOrder => "must not exceed z_high",
             Self::NotRegular(_) => {
                 "must give a finite, regular curve (no stall where f'(w) = 0, no repeated point)"

@@ -125,10 +125,6 @@ impl Fault {
             // A value of a feature this build was made without: unknown to it.
             CoreError::Unsupported(_) => GvfStatus::GvfStatusUnknownValue,
             CoreError::OutOfRange(_) => GvfStatus::GvfStatusOutOfRange,
-            CoreError::AmplitudeOrder | CoreError::AltitudeOrder => GvfStatus::GvfStatusOrder,
-            CoreError::NotRegular(_) => GvfStatus::GvfStatusNotRegular,
-            CoreError::NotBelowOne(_) => GvfStatus::GvfStatusNotBelowOne,
-            CoreError::Capacity(_) => GvfStatus::GvfStatusCapacity,
             _ => GvfStatus::GvfStatusOther,
         };
         Self::new(status, name)
@@ -248,9 +244,14 @@ pub extern "C" fn gvf_status_message(status: i32) -> *const c_char {
         13 => c"rejected by the core",
         14 => c"the law storage does not match its checksum (a partial copy or a changed word)",
         15 => c"beyond the largest magnitude this precision evaluates (GVF_MAX_LENGTH_F32/F64)",
+        // The parametric law's refusals: a firmware without it links none of their text.
+        #[cfg(feature = "parametric")]
         16 => c"out of order with its pair (amplitude < radius, z_low <= z_high)",
+        #[cfg(feature = "parametric")]
         17 => c"must give a finite, regular curve (no stall where f'(w) = 0, no repeated point)",
+        #[cfg(feature = "parametric")]
         18 => c"must be smaller than 1",
+        #[cfg(feature = "parametric")]
         19 => c"has a number of entries outside the supported range",
         _ => c"unknown status",
     };

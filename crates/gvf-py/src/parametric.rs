@@ -407,7 +407,6 @@ impl PyParametric {
         let renames = [("k_x", "k"), ("k_y", "k"), ("k_z", "k")];
         let g2 = ParametricGains::new(gains[0], gains[1], k_p2, delta)
             .map_err(|e| core_error(e, &renames))?;
-        let pace_error = |e| curve_error(e, &[]);
         let err = |e| core_error(e, &renames);
         let max_turn_rate = real_opt(max_turn_rate, "max_turn_rate")?;
         let max_climb_rate = real_opt(max_climb_rate, "max_climb_rate")?;
@@ -456,7 +455,6 @@ impl PyParametric {
                 Law::Space(g)
             }
         };
-        let _ = pace_error;
         Ok(Self { law, kind })
     }
 

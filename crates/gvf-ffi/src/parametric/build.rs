@@ -30,9 +30,22 @@ fn field(core: &'static str) -> &'static str {
     }
 }
 
+/// The core's refusal `e` against the caller's field `name`, with the statuses of the
+/// parametric curves' own refusals (kept out of `Fault::named`, which the level-set law links).
+fn fault(e: CoreError, name: &'static str) -> Fault {
+    let status = match e {
+        CoreError::AmplitudeOrder | CoreError::AltitudeOrder => GvfStatus::GvfStatusOrder,
+        CoreError::NotRegular(_) => GvfStatus::GvfStatusNotRegular,
+        CoreError::NotBelowOne(_) => GvfStatus::GvfStatusNotBelowOne,
+        CoreError::Capacity(_) => GvfStatus::GvfStatusCapacity,
+        _ => return Fault::named(e, name),
+    };
+    Fault::new(status, name)
+}
+
 /// The core's refusal, against the caller's field within `scope`.
 fn within(scope: &'static str) -> impl Fn(CoreError) -> Fault {
-    move |e| Fault::named(e, field(e.parameter())).within(scope)
+    move |e| fault(e, field(e.parameter())).within(scope)
 }
 
 /// Samples of `‖f′‖` over a period when checking that a curve does not stall.
@@ -47,7 +60,7 @@ fn v3<T: Real>(a: [T; 3]) -> Vec3<T> {
 fn regular<T: Real>(least: Option<T>) -> Result<(), Fault> {
     match least {
         Some(v) if v > T::zero() => Ok(()),
-        _ => Err(Fault::named(CoreError::NotRegular("phase"), "phase").within("path")),
+        _ => Err(fault(CoreError::NotRegular("phase"), "phase").within("path")),
     }
 }
 
@@ -75,7 +88,7 @@ fn plane<T: Real>(p: &GvfParametricPath<T>) -> Result<Option<Plane<T>>, Fault> {
             let n = usize::try_from(p.n_waypoints).unwrap_or(usize::MAX);
             let Some(points) = p.waypoints.get(..n).filter(|_| n >= 3) else {
                 return Err(
-                    Fault::named(CoreError::Capacity("n_waypoints"), "n_waypoints").within("path"),
+                    fault(CoreError::Capacity("n_waypoints"), "n_waypoints").within("path"),
                 );
             };
             let mut pts = [Vec2::zeros(); GVF_MAX_WAYPOINTS];

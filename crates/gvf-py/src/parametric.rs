@@ -6,9 +6,9 @@ use std::f64::consts::TAU;
 use gvf_core::parametric::paparazzi::Paparazzi;
 use gvf_core::parametric::{
     CubicSpline, Curve, Curve3, CurveEval, CurveEval3, Helix, Lissajous, Lissajous3, Paced,
-    ParametricEllipse, ParametricGains, ParametricGains3, ParametricGuidance,
-    ParametricGuidance3, ParametricLaw, ParametricState, ParametricState3, TiltedEllipse,
-    Trefoil, min_horizontal_speed, min_speed,
+    ParametricEllipse, ParametricGains, ParametricGains3, ParametricGuidance, ParametricGuidance3,
+    ParametricLaw, ParametricState, ParametricState3, TiltedEllipse, Trefoil, min_horizontal_speed,
+    min_speed,
 };
 use gvf_core::{TargetMotion, Vec2, Vec3};
 use gvf_expr::{ExprCurve, ExprCurve3};
@@ -147,7 +147,10 @@ fn numbers<const N: usize>(params: &Bound<'_, PyDict>, key: &str) -> PyResult<[f
     let what = format!("a sequence of {N} real numbers");
     let items = sequence(&v, &name, &what)?;
     if items.len() != N {
-        return Err(value_error(&name, format!("expected {N} numbers, got {}", items.len())));
+        return Err(value_error(
+            &name,
+            format!("expected {N} numbers, got {}", items.len()),
+        ));
     }
     let mut out = [0.0; N];
     for (slot, item) in out.iter_mut().zip(&items) {
@@ -175,7 +178,10 @@ fn regular(least: Option<f64>, what: &str) -> PyResult<()> {
             what,
             "must give a regular curve: its (horizontal) speed |f'(w)| reaches 0",
         )),
-        None => Err(value_error(what, "must give a finite curve: f, f' or f'' is not finite")),
+        None => Err(value_error(
+            what,
+            "must give a finite curve: f, f' or f'' is not finite",
+        )),
     }
 }
 
@@ -227,7 +233,10 @@ fn curve(
                 CubicSpline::<f64, MAX_WAYPOINTS>::new(&pts).map_err(|e| match e {
                     gvf_core::GvfError::Capacity(_) => value_error(
                         name,
-                        format!("must have 3 to {MAX_WAYPOINTS} waypoints, got {}", pts.len()),
+                        format!(
+                            "must have 3 to {MAX_WAYPOINTS} waypoints, got {}",
+                            pts.len()
+                        ),
                     ),
                     e => curve_error(e, &[]),
                 })?,
@@ -272,7 +281,10 @@ fn curve(
             let expr = |e: gvf_expr::ExprError| value_error("formula", e);
             let [x, y, z] = formulas;
             let (Some(x), Some(y)) = (x, y) else {
-                return Err(value_error("x, y", "a formula curve needs x and y (and z in space)"));
+                return Err(value_error(
+                    "x, y",
+                    "a formula curve needs x and y (and z in space)",
+                ));
             };
             match z {
                 None => {
@@ -348,7 +360,10 @@ impl PyParametric {
         };
         let formulas = [formula(x, "x")?, formula(y, "y")?, formula(z, "z")?];
         if kind != "formula" && formulas.iter().any(Option::is_some) {
-            return Err(value_error("x, y, z", "are the formulas of kind \"formula\" only"));
+            return Err(value_error(
+                "x, y, z",
+                "are the formulas of kind \"formula\" only",
+            ));
         }
         let curve = curve(&kind, &params, formulas)?;
         let pace = real_or(pace, "pace", 1.0)?;
@@ -362,9 +377,11 @@ impl PyParametric {
         let (wx, wy) = pair_or(wind, "wind", (0.0, 0.0))?;
         let wind = Vec2::new(wx, wy);
         let target = match target {
-            Some(t) => instance::<PyTarget>(t, "target", "a gvf.Target or None")?
-                .get()
-                .inner,
+            Some(t) => {
+                instance::<PyTarget>(t, "target", "a gvf.Target or None")?
+                    .get()
+                    .inner
+            }
             None => TargetMotion::fixed(),
         };
         let law_name = law.map_or(Ok("exact".to_owned()), |l| string(l, "law"))?;
@@ -399,7 +416,11 @@ impl PyParametric {
                 "k",
                 format!(
                     "expected {dims} gains ({}), got {}",
-                    if dims == 2 { "k_x, k_y" } else { "k_x, k_y, k_z" },
+                    if dims == 2 {
+                        "k_x, k_y"
+                    } else {
+                        "k_x, k_y, k_z"
+                    },
                     gains.len()
                 ),
             ));
@@ -413,7 +434,10 @@ impl PyParametric {
         let law = match curve {
             Ok(plane) => {
                 if max_climb_rate.is_some() {
-                    return Err(value_error("max_climb_rate", "applies to curves in space only"));
+                    return Err(value_error(
+                        "max_climb_rate",
+                        "applies to curves in space only",
+                    ));
                 }
                 let mut g = ParametricGuidance::new(
                     Paced::new(plane, pace).map_err(|e| value_error("pace", e.problem()))?,
@@ -681,7 +705,11 @@ impl PyParametric {
     }
 
     fn __repr__(&self) -> String {
-        format!("gvf.Parametric({:?}, dimension={})", self.kind, self.dimension())
+        format!(
+            "gvf.Parametric({:?}, dimension={})",
+            self.kind,
+            self.dimension()
+        )
     }
 }
 

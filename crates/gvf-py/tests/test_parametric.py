@@ -54,8 +54,8 @@ def test_flies_to_the_3d_path():
     assert law.dimension == 3 and law.period is None
     x, y, z, psi = 400.0, -300.0, 20.0, 2.0
     w = law.nearest_w(x, y, z, start=-3000.0, stop=3000.0)
-    dt = 0.05
-    for k in range(16_000):
+    dt = 0.02  # the caller's Euler step, as firmware integrates
+    for k in range(40_000):
         out = law.course_rate(k * dt, x, y, psi, w, z=z)
         assert not out["singular"]
         x += 12.0 * math.cos(psi) * dt
@@ -64,7 +64,7 @@ def test_flies_to_the_3d_path():
         psi += out["rate"] * dt
         w += out["w_dot"] * dt
     err = law.course_rate(800.0, x, y, psi, w, z=z)["error"]
-    assert math.hypot(*err) < 0.2
+    assert math.hypot(*err) < 0.15
 
 
 def test_paparazzi_law_and_points():
@@ -89,7 +89,7 @@ def test_paparazzi_law_and_points():
         ("lissajous3d", {"amplitude": (80, 80, 80), "frequency": (1, 1, 1), "phase": (0, 0, 0), "altitude": 10.0}, {"k": (0.01, 0.01, 0.01)}, "params.phase: must give a regular curve"),
         ("lissajous", {"amplitude": (80, 80), "frequency": (1, 1)}, {}, "params.phase: missing"),
         ("spline", {"waypoints": [(0, 0), (1, 1)]}, {}, "params.waypoints: must have 3 to 64 waypoints"),
-        ("ellipse3d", ELLIPSE3D, {}, "k: expected 3 gains"),
+        ("ellipse3d", ELLIPSE3D, {"k": (0.01, 0.01)}, "k: expected 3 gains"),
         ("ellipse", {"a": 100.0, "b": 50.0}, {"delta": 1.5}, "delta: must be smaller than 1"),
         ("ellipse", {"a": 100.0, "b": 50.0}, {"law": "pprz"}, "law: unknown law"),
         ("ellipse", {"a": 100.0, "b": 50.0}, {"max_climb_rate": 2.0}, "max_climb_rate: applies to curves in space only"),

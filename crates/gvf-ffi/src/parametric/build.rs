@@ -87,9 +87,7 @@ fn plane<T: Real>(p: &GvfParametricPath<T>) -> Result<Option<Plane<T>>, Fault> {
         k if k == GvfParametricKind::GvfPathParametricSpline as u32 => {
             let n = usize::try_from(p.n_waypoints).unwrap_or(usize::MAX);
             let Some(points) = p.waypoints.get(..n).filter(|_| n >= 3) else {
-                return Err(
-                    fault(CoreError::Capacity("n_waypoints"), "n_waypoints").within("path"),
-                );
+                return Err(fault(CoreError::Capacity("n_waypoints"), "n_waypoints").within("path"));
             };
             let mut pts = [Vec2::zeros(); GVF_MAX_WAYPOINTS];
             for (slot, w) in pts.iter_mut().zip(points) {

@@ -65,10 +65,8 @@ struct Out {
     point: [f64; 3],
     error: [f64; 3],
     chi: [f64; 4],
-    singular: bool,
-    infeasible: bool,
-    saturated: bool,
-    climb_saturated: bool,
+    /// `singular`, `infeasible`, `saturated`, `climb_saturated` (`FLAG_COLUMNS`).
+    flags: [bool; 4],
 }
 
 impl Law {
@@ -93,10 +91,7 @@ impl Law {
                     point: [h.point.x, h.point.y, 0.0],
                     error: [h.error.x, h.error.y, 0.0],
                     chi: [h.chi_xy.x, h.chi_xy.y, 0.0, h.chi_w],
-                    singular: h.singular,
-                    infeasible: h.infeasible,
-                    saturated: e.saturated,
-                    climb_saturated: false,
+                    flags: [h.singular, h.infeasible, e.saturated, false],
                 }
             }
             Self::Space(g) => {
@@ -119,10 +114,7 @@ impl Law {
                     point: [h.point.x, h.point.y, e.terms.z_point],
                     error: [h.error.x, h.error.y, e.terms.z_error],
                     chi: [h.chi_xy.x, h.chi_xy.y, e.terms.chi_z, h.chi_w],
-                    singular: h.singular,
-                    infeasible: h.infeasible,
-                    saturated: e.saturated,
-                    climb_saturated: e.climb_saturated,
+                    flags: [h.singular, h.infeasible, e.saturated, e.climb_saturated],
                 }
             }
         }
@@ -185,6 +177,81 @@ fn regular(least: Option<f64>, what: &str) -> PyResult<()> {
     }
 }
 
+/// The built-in curve in space of `kind`.
+fn space(kind: &str, params: &Bound<'_, PyDict>) -> PyResult<Space> {
+    let v3 = |a: [f64; 3]| Vec3::new(a[0], a[1], a[2]);
+    Ok(match kind {
+        "helix" => Space(Box::new(
+            Helix::new(
+                number(params, "radius")?,
+                number(params, "altitude")?,
+                number(params, "rise")?,
+            )
+            .map_err(|e| curve_error(e, &[]))?,
+        )),
+        "ellipse3d" => Space(Box::new(
+            TiltedEllipse::new(
+                number(params, "radius")?,
+                number(params, "z_low")?,
+                number(params, "z_high")?,
+                number(params, "alpha")?,
+            )
+            .map_err(|e| curve_error(e, &[]))?,
+        )),
+        "lissajous3d" => {
+            let c = Lissajous3::new(
+                v3(numbers(params, "amplitude")?),
+                v3(numbers(params, "frequency")?),
+                v3(numbers(params, "phase")?),
+                number(params, "altitude")?,
+            )
+            .map_err(|e| curve_error(e, &[]))?;
+            let span = c.period().unwrap_or(TAU);
+            regular(min_horizontal_speed(&c, 0.0, span, 4096), "params.phase")?;
+            Space(Box::new(c))
+        }
+        _ => {
+            return Err(value_error(
+                "kind",
+                format!("{kind:?} is no curve in space"),
+            ));
+        }
+    })
+}
+
+/// A formula curve: `x`, `y` (and `z` in space) in `w`, with the named constants `params`.
+fn formula(
+    params: &Bound<'_, PyDict>,
+    formulas: [Option<String>; 3],
+) -> PyResult<Result<Plane, Space>> {
+    let mut constants = std::collections::BTreeMap::new();
+    for (k, v) in params.iter() {
+        let k = string(&k, "params (a key)")?;
+        let v = real(&v, &format!("params[{k:?}]"))?;
+        constants.insert(k, v);
+    }
+    let expr = |e: gvf_expr::ExprError| value_error("formula", e);
+    let [x, y, z] = formulas;
+    let (Some(x), Some(y)) = (x, y) else {
+        return Err(value_error(
+            "x, y",
+            "a formula curve needs x and y (and z in space)",
+        ));
+    };
+    match z {
+        None => {
+            let c = ExprCurve::with_parameters(&x, &y, constants).map_err(expr)?;
+            regular(min_speed(&c, 0.0, TAU, 4096), "x, y")?;
+            Ok(Ok(Plane(Box::new(c))))
+        }
+        Some(z) => {
+            let c = ExprCurve3::with_parameters(&x, &y, &z, constants).map_err(expr)?;
+            regular(min_horizontal_speed(&c, 0.0, TAU, 4096), "x, y, z")?;
+            Ok(Err(Space(Box::new(c))))
+        }
+    }
+}
+
 /// The curve of `kind`: planar or in space.
 fn curve(
     kind: &str,
@@ -192,7 +259,6 @@ fn curve(
     formulas: [Option<String>; 3],
 ) -> PyResult<Result<Plane, Space>> {
     let v2 = |a: [f64; 2]| Vec2::new(a[0], a[1]);
-    let v3 = |a: [f64; 3]| Vec3::new(a[0], a[1], a[2]);
     Ok(match kind {
         "trefoil" => Ok(Plane(Box::new(
             Trefoil::new(
@@ -242,63 +308,8 @@ fn curve(
                 })?,
             )))
         }
-        "helix" => Err(Space(Box::new(
-            Helix::new(
-                number(params, "radius")?,
-                number(params, "altitude")?,
-                number(params, "rise")?,
-            )
-            .map_err(|e| curve_error(e, &[]))?,
-        ))),
-        "ellipse3d" => Err(Space(Box::new(
-            TiltedEllipse::new(
-                number(params, "radius")?,
-                number(params, "z_low")?,
-                number(params, "z_high")?,
-                number(params, "alpha")?,
-            )
-            .map_err(|e| curve_error(e, &[]))?,
-        ))),
-        "lissajous3d" => {
-            let c = Lissajous3::new(
-                v3(numbers(params, "amplitude")?),
-                v3(numbers(params, "frequency")?),
-                v3(numbers(params, "phase")?),
-                number(params, "altitude")?,
-            )
-            .map_err(|e| curve_error(e, &[]))?;
-            let span = c.period().unwrap_or(TAU);
-            regular(min_horizontal_speed(&c, 0.0, span, 4096), "params.phase")?;
-            Err(Space(Box::new(c)))
-        }
-        "formula" => {
-            let mut constants = std::collections::BTreeMap::new();
-            for (k, v) in params.iter() {
-                let k = string(&k, "params (a key)")?;
-                let v = real(&v, &format!("params[{k:?}]"))?;
-                constants.insert(k, v);
-            }
-            let expr = |e: gvf_expr::ExprError| value_error("formula", e);
-            let [x, y, z] = formulas;
-            let (Some(x), Some(y)) = (x, y) else {
-                return Err(value_error(
-                    "x, y",
-                    "a formula curve needs x and y (and z in space)",
-                ));
-            };
-            match z {
-                None => {
-                    let c = ExprCurve::with_parameters(&x, &y, constants).map_err(expr)?;
-                    regular(min_speed(&c, 0.0, TAU, 4096), "x, y")?;
-                    Ok(Plane(Box::new(c)))
-                }
-                Some(z) => {
-                    let c = ExprCurve3::with_parameters(&x, &y, &z, constants).map_err(expr)?;
-                    regular(min_horizontal_speed(&c, 0.0, TAU, 4096), "x, y, z")?;
-                    Err(Space(Box::new(c)))
-                }
-            }
-        }
+        "helix" | "ellipse3d" | "lissajous3d" => Err(space(kind, params)?),
+        "formula" => formula(params, formulas)?,
         other => {
             return Err(value_error(
                 "kind",
@@ -309,6 +320,60 @@ fn curve(
             ));
         }
     })
+}
+
+/// The law of `law` (`"exact"` or `"paparazzi"` with its `L` and `β`).
+fn law_of(
+    law: Option<&Bound<'_, PyAny>>,
+    paparazzi_l: Option<&Bound<'_, PyAny>>,
+    paparazzi_beta: Option<&Bound<'_, PyAny>>,
+    direction: i8,
+) -> PyResult<ParametricLaw<f64>> {
+    let law_name = law.map_or(Ok("exact".to_owned()), |l| string(l, "law"))?;
+    let s = f64::from(direction);
+    Ok(match law_name.as_str() {
+        "exact" => ParametricLaw::Exact,
+        "paparazzi" => ParametricLaw::Paparazzi(
+            Paparazzi::new(
+                real_or(paparazzi_l, "paparazzi_l", 0.1)?,
+                real_or(paparazzi_beta, "paparazzi_beta", 0.01)?,
+                if s < 0.0 { -1.0 } else { 1.0 },
+            )
+            .map_err(|e| core_error(e, &[("l", "paparazzi_l"), ("beta", "paparazzi_beta")]))?,
+        ),
+        other => {
+            return Err(value_error(
+                "law",
+                format!("unknown law {other:?}: expected \"exact\" or \"paparazzi\""),
+            ));
+        }
+    })
+}
+
+/// The gains `k`: `dims` of them (default 0.01 each).
+fn gains_of(k: Option<&Bound<'_, PyAny>>, dims: usize) -> PyResult<Vec<f64>> {
+    let gains: Vec<f64> = match k {
+        Some(k) => sequence(k, "k", "a sequence of gains")?
+            .iter()
+            .map(|v| real(v, "k"))
+            .collect::<PyResult<_>>()?,
+        None => vec![0.01; dims],
+    };
+    if gains.len() != dims {
+        return Err(value_error(
+            "k",
+            format!(
+                "expected {dims} gains ({}), got {}",
+                if dims == 2 {
+                    "k_x, k_y"
+                } else {
+                    "k_x, k_y, k_z"
+                },
+                gains.len()
+            ),
+        ));
+    }
+    Ok(gains)
 }
 
 /// A parametric path `p = f(w)` and the singularity-free field's law that flies it
@@ -384,47 +449,9 @@ impl PyParametric {
             }
             None => TargetMotion::fixed(),
         };
-        let law_name = law.map_or(Ok("exact".to_owned()), |l| string(l, "law"))?;
-        let s = f64::from(direction);
-        let law_kind = match law_name.as_str() {
-            "exact" => ParametricLaw::Exact,
-            "paparazzi" => ParametricLaw::Paparazzi(
-                Paparazzi::new(
-                    real_or(paparazzi_l, "paparazzi_l", 0.1)?,
-                    real_or(paparazzi_beta, "paparazzi_beta", 0.01)?,
-                    if s < 0.0 { -1.0 } else { 1.0 },
-                )
-                .map_err(|e| core_error(e, &[("l", "paparazzi_l"), ("beta", "paparazzi_beta")]))?,
-            ),
-            other => {
-                return Err(value_error(
-                    "law",
-                    format!("unknown law {other:?}: expected \"exact\" or \"paparazzi\""),
-                ));
-            }
-        };
+        let law_kind = law_of(law, paparazzi_l, paparazzi_beta, direction)?;
         let dims = if curve.is_ok() { 2 } else { 3 };
-        let gains: Vec<f64> = match k {
-            Some(k) => sequence(k, "k", "a sequence of gains")?
-                .iter()
-                .map(|v| real(v, "k"))
-                .collect::<PyResult<_>>()?,
-            None => vec![0.01; dims],
-        };
-        if gains.len() != dims {
-            return Err(value_error(
-                "k",
-                format!(
-                    "expected {dims} gains ({}), got {}",
-                    if dims == 2 {
-                        "k_x, k_y"
-                    } else {
-                        "k_x, k_y, k_z"
-                    },
-                    gains.len()
-                ),
-            ));
-        }
+        let gains = gains_of(k, dims)?;
         let renames = [("k_x", "k"), ("k_y", "k"), ("k_z", "k")];
         let g2 = ParametricGains::new(gains[0], gains[1], k_p2, delta)
             .map_err(|e| core_error(e, &renames))?;
@@ -517,12 +544,7 @@ impl PyParametric {
         d.set_item("point", PyTuple::new(py, out.point)?)?;
         d.set_item("error", PyTuple::new(py, out.error)?)?;
         d.set_item("chi", PyTuple::new(py, out.chi)?)?;
-        for (name, v) in [
-            ("singular", out.singular),
-            ("infeasible", out.infeasible),
-            ("saturated", out.saturated),
-            ("climb_saturated", out.climb_saturated),
-        ] {
+        for (name, v) in FLAG_COLUMNS.iter().zip(out.flags) {
             d.set_item(name, v)?;
         }
         Ok(d)
@@ -600,8 +622,7 @@ impl PyParametric {
                 for (col, v) in reals.iter_mut().zip(r) {
                     col[i] = v;
                 }
-                let f = [o.singular, o.infeasible, o.saturated, o.climb_saturated];
-                for (col, v) in flags.iter_mut().zip(f) {
+                for (col, v) in flags.iter_mut().zip(o.flags) {
                     col[i] = v;
                 }
             }

@@ -7,12 +7,12 @@
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GvfParametricKind {
-    /// `f = (radius + amplitude[0] cos(frequency[1] w)) [cos(frequency[0] w),
-    /// sin(frequency[0] w)]` (m): the trefoil (`frequency[1] / frequency[0] = 3/2`), with
-    /// `0 <= amplitude[0] < radius`.
+    /// The trefoil `f = (R + r cos(w2 w)) [cos(w1 w), sin(w1 w)]` (m) with `R = radius`,
+    /// `r = amplitude[0]` (`0 <= r < R`), `w1 = frequency[0]`, `w2 = frequency[1]`
+    /// (`w2 / w1 = 3/2` draws the three lobes).
     GvfPathParametricTrefoil = 1,
-    /// `f = [amplitude[0] cos(frequency[0] w + phase[0]), amplitude[1] cos(frequency[1] w +
-    /// phase[1])]` (m), amplitudes and frequencies `> 0`.
+    /// `f = [a_x cos(w_x w + d_x), a_y cos(w_y w + d_y)]` (m) with `{a_x, a_y} = amplitude`,
+    /// `{w_x, w_y} = frequency` (both `> 0`) and `{d_x, d_y} = phase` (first two entries).
     GvfPathParametricLissajous = 2,
     /// `f = [semi_axes[0] cos w, semi_axes[1] sin w]` (m).
     GvfPathParametricEllipse = 3,
@@ -21,10 +21,12 @@ pub enum GvfParametricKind {
     GvfPathParametricSpline = 4,
     /// `f = [radius cos w, radius sin w, altitude + rise w]` (m; `rise` m per rad), in space.
     GvfPathParametricHelix = 5,
-    /// Paparazzi's tilted ellipse, `f = [radius cos w, radius sin w, (z_range[1] + z_range[0]
-    /// + (z_range[0] - z_range[1]) sin(alpha - w)) / 2]` (m), `z_range = {low, high}`, in space.
+    /// Paparazzi's tilted ellipse in space, `f = [r cos w, r sin w, z(w)]` (m) with
+    /// `z(w) = (high + low + (low - high) sin(alpha - w)) / 2`, `r = radius`,
+    /// `{low, high} = z_range`.
     GvfPathParametricEllipse3d = 6,
-    /// `f = [amplitude[i] cos(frequency[i] w + phase[i])] + [0, 0, altitude]` (m), in space.
+    /// In space: `f_i = a_i cos(w_i w + d_i)` for `i = x, y, z` (`amplitude`, `frequency`,
+    /// `phase`), plus `altitude` on `z` (m).
     GvfPathParametricLissajous3d = 7,
 }
 

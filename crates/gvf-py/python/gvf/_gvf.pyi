@@ -161,7 +161,8 @@ class Parametric:
     ``(k_x, k_y)`` (``(k_x, k_y, k_z)`` in space; units of ``w`` per m, default 0.01 each),
     ``k_p2`` (1/s), ``delta`` (the singular threshold, ``0 < delta < 1``), ``k_climb``.
     ``law="paparazzi"`` computes Paparazzi's ``gvf_parametric`` law as its code does (the curve
-    at ``paparazzi_beta * direction * w``, the gains as its numbers). Bad values raise
+    at ``paparazzi_beta * direction * w``, times ``pace``, then left at 1; the gains as its
+    numbers). Bad values raise
     ``ValueError`` naming the key (``"params.radius: must be greater than zero"``,
     ``"params.phase: must give a regular curve ..."`` for a curve that stalls). Not picklable."""
 

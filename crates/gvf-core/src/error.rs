@@ -44,6 +44,10 @@ pub enum GvfError {
     NotBelowOne(&'static str),
     /// More entries than the fixed capacity of the type, or fewer than it needs.
     Capacity(&'static str),
+    /// A coordination's correction of a closed path's size must be smaller than its mean
+    /// radius, `|u| < r̄`, so that the resized path keeps a positive size
+    /// ([`Resized`](crate::coordination::Resized)).
+    CorrectionOrder,
 }
 
 impl GvfError {
@@ -60,6 +64,7 @@ impl GvfError {
             | Self::Capacity(p)
             | Self::NotBelowOne(p) => p,
             Self::AmplitudeOrder => "amplitude",
+            Self::CorrectionOrder => "correction",
             Self::RadiiOrder => "repulsive_radius",
             Self::SlowerThanTarget | Self::SlowerThanObstacle => "speed",
             Self::Direction => "direction",
@@ -91,6 +96,7 @@ impl GvfError {
             }
             Self::NotBelowOne(_) => "must be smaller than 1",
             Self::Capacity(_) => "has a number of entries outside the supported range",
+            Self::CorrectionOrder => "must be smaller than the path's mean radius (|u| < r)",
         }
     }
 }

@@ -184,6 +184,23 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         })
     }
 
+    /// The same law following `path` instead (a coordinated vehicle's resized copy of its
+    /// path, [`Resized`](crate::coordination::Resized)).
+    pub fn with_path<M: LevelSet<T>>(self, path: M) -> Guidance<T, M, O> {
+        Guidance {
+            path,
+            direction: self.direction,
+            target: self.target,
+            obstacles: self.obstacles,
+            gains: self.gains,
+            blend: self.blend,
+            speed: self.speed,
+            wind: self.wind,
+            max_turn_rate: self.max_turn_rate,
+            eps: self.eps,
+        }
+    }
+
     /// The same law travelling the path in direction `s` (`+1`, the paper's, or `−1`).
     pub fn with_direction(mut self, s: i8) -> Result<Self, GvfError> {
         self.direction = match s {

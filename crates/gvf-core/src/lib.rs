@@ -43,6 +43,7 @@ extern crate std;
 
 pub mod baseline;
 pub mod blend;
+pub mod coordination;
 mod error;
 pub mod evaluation;
 mod float64;
@@ -64,6 +65,7 @@ mod trig;
 pub mod vehicle;
 
 pub use blend::Blend;
+pub use coordination::{Coordination, Resized};
 pub use error::GvfError;
 pub use evaluation::{Evaluation, Flags, ObstacleEval};
 pub use frame::{FrameState, TargetMotion};

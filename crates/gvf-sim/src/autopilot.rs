@@ -8,7 +8,8 @@ use std::borrow::Cow;
 use std::collections::VecDeque;
 
 use gvf_core::{
-    Evaluation, Guidance, Lag, Obstacle, ObstacleEval, ObstacleState, Unicycle, Vec2, VehicleState,
+    Evaluation, Guidance, Lag, Obstacle, ObstacleEval, ObstacleState, Resized, Unicycle, Vec2,
+    VehicleState,
 };
 use rand_chacha::ChaCha8Rng;
 
@@ -62,14 +63,18 @@ pub trait TurnRateLaw: Sized {
     fn with_wind(&self, wind: Vec2<f64>) -> Self;
 }
 
+/// The path gvf's law follows: the scenario's, resized by a coordination.
+pub type Path<'a> = Resized<&'a SimPath, f64>;
+
 /// gvf's law as the scenario configures it for one vehicle ([`Scenario::law`]).
 #[derive(Clone, Debug)]
 pub struct GvfLaw<'a> {
     scenario: &'a Scenario,
     vehicle: usize,
-    /// Its obstacles: the scenario's, borrowed, or those and the other vehicles a team member
-    /// sees ([`with_neighbours`](Self::with_neighbours)).
-    guidance: Guidance<f64, &'a SimPath, Cow<'a, [Obstacle<f64>]>>,
+    /// Its path, the scenario's or its resized copy a coordinated vehicle flies
+    /// ([`with_path`](Self::with_path)), and its obstacles: the scenario's, borrowed, or those and
+    /// the other vehicles a team member sees ([`with_neighbours`](Self::with_neighbours)).
+    guidance: Guidance<f64, Path<'a>, Cow<'a, [Obstacle<f64>]>>,
     /// The lag the law compensates ([`Lag::none`] when it does not).
     lag: Lag<f64>,
 }
@@ -90,15 +95,29 @@ impl<'a> GvfLaw<'a> {
         }
     }
     /// The core's law.
-    pub fn guidance(&self) -> &Guidance<f64, &'a SimPath, Cow<'a, [Obstacle<f64>]>> {
+    pub fn guidance(&self) -> &Guidance<f64, Path<'a>, Cow<'a, [Obstacle<f64>]>> {
         &self.guidance
     }
 
     fn borrowing(
         scenario: &'a Scenario,
         g: Guidance<f64, &'a SimPath, &'a [Obstacle<f64>]>,
-    ) -> Guidance<f64, &'a SimPath, Cow<'a, [Obstacle<f64>]>> {
-        (g.with_obstacles(Cow::Borrowed(scenario.obstacles()))).expect("validated at load")
+    ) -> Guidance<f64, Path<'a>, Cow<'a, [Obstacle<f64>]>> {
+        let path = Resized::unchanged(*g.path());
+        (g.with_obstacles(Cow::Borrowed(scenario.obstacles())))
+            .expect("validated at load")
+            .with_path(path)
+    }
+
+    /// The same law following `path` (the scenario's path resized).
+    #[must_use]
+    pub fn with_path(&self, path: Path<'a>) -> Self {
+        Self {
+            scenario: self.scenario,
+            vehicle: self.vehicle,
+            guidance: Guidance::clone(&self.guidance).with_path(path),
+            lag: self.lag,
+        }
     }
 
     /// The same law avoiding the scenario's obstacles and then `neighbours` (the other vehicles
@@ -166,10 +185,11 @@ impl TurnRateLaw for GvfLaw<'_> {
     fn with_wind(&self, wind: Vec2<f64>) -> Self {
         let law = Self::new(self.scenario, self.vehicle, wind);
         let own = self.scenario.obstacles().len();
-        match self.guidance.obstacles().get(own..) {
+        let law = match self.guidance.obstacles().get(own..) {
             Some(neighbours) if !neighbours.is_empty() => law.with_neighbours(neighbours),
             _ => law,
-        }
+        };
+        law.with_path(*self.guidance.path())
     }
 }
 

@@ -212,6 +212,18 @@ impl Report {
                     ))
                 );
             }
+            if let Some(sp) = &team.spacing {
+                let _ = writeln!(
+                    s,
+                    "  spacing: error {:.3} deg at the end, {:.3} deg at most over the last 10 %, {}",
+                    sp.final_error_deg,
+                    sp.tail_error_deg,
+                    sp.converged_at_s.map_or_else(
+                        || "not within 1 deg at the end".to_string(),
+                        |t| format!("within 1 deg from {t:.2} s")
+                    )
+                );
+            }
         }
         s
     }

@@ -8,15 +8,19 @@
 
 use std::sync::atomic::Ordering;
 
+use gvf_core::coordination::phase_error;
 use gvf_core::math::heading_vector;
-use gvf_core::{Obstacle, ObstacleEval, ObstacleState, Vec2};
+use gvf_core::{Obstacle, ObstacleEval, ObstacleState, Resized, Vec2};
 use serde::Serialize;
 
 use crate::autopilot::Autopilot;
 use crate::law::VehicleLaw;
 use crate::record::Recorder;
 use crate::run::{CANCEL_EVERY, RunOptions, RunResult};
-use crate::scenario::{Scenario, Vehicle};
+use crate::scenario::{Coordination, Scenario, Vehicle};
+
+/// The spacing error below which a coordinated team counts as spaced, rad (1°).
+pub const SPACED: f64 = std::f64::consts::PI / 180.0;
 
 /// One pair of vehicles over a team run.
 #[derive(Clone, Debug, Serialize, PartialEq)]
@@ -44,6 +48,61 @@ pub struct TeamReport {
     pub min_distance_m: f64,
     /// Entries into a pair's repulsive radius, all pairs together.
     pub separations_lost: usize,
+    /// How well the vehicles kept their places (with `[coordination]`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub spacing: Option<SpacingReport>,
+}
+
+/// A coordinated team's spacing over a run. The spacing error at an instant is the largest
+/// `|e_ij| = |wrap(σ_i − σ_j + ψ_j − ψ_i)|` over every pair of vehicles (not only the
+/// neighbours), the phases `σ` of their true positions on the path.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct SpacingReport {
+    /// The spacing error at the end, degrees.
+    pub final_error_deg: f64,
+    /// The largest spacing error over the last 10 % of the run, degrees.
+    pub tail_error_deg: f64,
+    /// The first time from which the spacing error stays below 1° to the end (none if it does
+    /// not end below), s.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub converged_at_s: Option<f64>,
+}
+
+/// The running record of the spacing error.
+struct Spacing {
+    /// Time of the last error at or above 1°, s (none yet: below since the start).
+    last_apart: Option<f64>,
+    last: f64,
+    tail: f64,
+    tail_from: f64,
+}
+
+impl Spacing {
+    fn see(&mut self, t: f64, error: f64) {
+        if error >= SPACED || !error.is_finite() {
+            self.last_apart = Some(t);
+        }
+        if t >= self.tail_from {
+            self.tail = self.tail.max(error);
+        }
+        self.last = error;
+    }
+    fn report(&self, dt: f64) -> SpacingReport {
+        SpacingReport {
+            final_error_deg: self.last.to_degrees(),
+            tail_error_deg: self.tail.to_degrees(),
+            converged_at_s: (self.last < SPACED).then(|| self.last_apart.map_or(0.0, |t| t + dt)),
+        }
+    }
+}
+
+/// The spacing error of `phases` (rad, every vehicle's): the largest `|e_ij|` over all pairs.
+fn spacing_error(c: &Coordination, phases: &[f64]) -> f64 {
+    let n = phases.len();
+    (0..n)
+        .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+        .map(|(i, j)| phase_error(phases[i], phases[j], c.lead(i, j)).abs())
+        .fold(0.0, f64::max)
 }
 
 /// A pair's running record.
@@ -104,16 +163,32 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
     let mut by_name: Vec<usize> = (0..n).collect();
     by_name.sort_by(|&a, &b| vehicles[a].name.cmp(&vehicles[b].name));
     let mut states = vec![(Vec2::zeros(), Vec2::zeros()); n];
+    let mut phases = vec![0.0; n];
+    let coordination = scenario.coordination();
+    let mut spacing = Spacing {
+        last_apart: None,
+        last: f64::INFINITY,
+        tail: 0.0,
+        tail_from: 0.9 * scenario.steps() as f64 * scenario.dt(),
+    };
     let mut neighbours: Vec<Obstacle<f64>> = Vec::with_capacity(n);
-    let observe = |members: &[Member<'_>],
-                   states: &mut [(Vec2<f64>, Vec2<f64>)],
-                   pairs: &mut [Pair],
-                   t: f64| {
+    let mut observe = |members: &[Member<'_>],
+                       states: &mut [(Vec2<f64>, Vec2<f64>)],
+                       phases: &mut [f64],
+                       pairs: &mut [Pair],
+                       t: f64| {
         for (s, (m, v)) in states.iter_mut().zip(members.iter().zip(vehicles)) {
             *s = seen(&m.pilot, v.speed);
         }
         for p in pairs.iter_mut() {
             p.see(t, (states[p.a].0 - states[p.b].0).norm());
+        }
+        if let Some(c) = coordination {
+            let frame = scenario.target().state_at(t);
+            for (sigma, s) in phases.iter_mut().zip(states.iter()) {
+                *sigma = c.phase(&frame.to_frame(&s.0));
+            }
+            spacing.see(t, spacing_error(c, phases));
         }
     };
     for k in 0..scenario.steps() {
@@ -121,22 +196,34 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
             return None;
         }
         let t = k as f64 * scenario.dt();
-        observe(&members, &mut states, &mut pairs, t);
+        observe(&members, &mut states, &mut phases, &mut pairs, t);
         for (i, m) in members.iter_mut().enumerate() {
             if m.rec.stopped().is_some() {
                 m.rec.hold();
                 continue;
             }
-            if let (Some(sep), VehicleLaw::Gvf(g)) = (vehicles[i].separation, &m.law)
+            if let VehicleLaw::Gvf(g) = &m.law
                 && k.is_multiple_of(m.every)
+                && (coordination.is_some() || vehicles[i].separation.is_some())
             {
-                neighbours.clear();
-                neighbours.extend(
-                    (by_name.iter())
-                        .filter(|&&j| j != i)
-                        .filter_map(|&j| sep.obstacle(t, states[j].0, states[j].1)),
-                );
-                m.seeing = VehicleLaw::Gvf(g.with_neighbours(&neighbours));
+                let mut law = g.clone();
+                if let Some(sep) = vehicles[i].separation {
+                    neighbours.clear();
+                    neighbours.extend(
+                        (by_name.iter())
+                            .filter(|&&j| j != i)
+                            .filter_map(|&j| sep.obstacle(t, states[j].0, states[j].1)),
+                    );
+                    law = law.with_neighbours(&neighbours);
+                }
+                if let Some(c) = coordination {
+                    let heard = c.neighbours[i].iter().map(|&j| (phases[j], c.lead(i, j)));
+                    let u = c.law.correction(phases[i], heard);
+                    let path = Resized::new(scenario.path(), c.mean_radius, u)
+                        .expect("|u| <= max_correction < mean radius, validated at load");
+                    law = law.with_path(path);
+                }
+                m.seeing = VehicleLaw::Gvf(law);
             }
             let step = m.pilot.step(
                 &m.seeing,
@@ -160,7 +247,7 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
         }
     }
     let t_end = scenario.steps() as f64 * scenario.dt();
-    observe(&members, &mut states, &mut pairs, t_end);
+    observe(&members, &mut states, &mut phases, &mut pairs, t_end);
     let runs = members
         .into_iter()
         .map(|mut m| {
@@ -173,7 +260,9 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
         })
         .collect();
     let mut result = RunResult::new(scenario, runs);
-    result.report.team = Some(team_report(pairs, vehicles));
+    let mut team = team_report(pairs, vehicles);
+    team.spacing = coordination.map(|_| spacing.report(scenario.dt()));
+    result.report.team = Some(team);
     Some(result)
 }
 
@@ -240,5 +329,6 @@ fn team_report(pairs: Vec<Pair>, vehicles: &[Vehicle]) -> TeamReport {
             .fold(f64::INFINITY, f64::min),
         separations_lost: pairs.iter().map(|p| p.repulsive_entries).sum(),
         pairs,
+        spacing: None,
     }
 }

@@ -38,6 +38,7 @@ pub const MAX_NAME_CHARS: usize = 128;
 pub const MAX_DURATION: f64 = 1e9;
 
 mod check;
+mod coordination;
 mod model;
 mod separation;
 mod spec;
@@ -52,6 +53,7 @@ pub use spec::{
     VehicleSpec, ViewSpec, WindSpec,
 };
 
+pub use coordination::{Coordination, CoordinationSpec, SpacingKind, Topology};
 pub use separation::{Separation, SeparationSpec};
 
 use check::{check_budget, check_names, check_numbers};
@@ -98,6 +100,7 @@ pub struct Scenario {
     obstacles: Vec<Obstacle<f64>>,
     obstacle_names: Vec<String>,
     vehicles: Vec<Vehicle>,
+    coordination: Option<Coordination>,
     warnings: Vec<String>,
     /// Turbulence `(σ, L)`, if any.
     turbulence: Option<(f64, f64)>,
@@ -188,6 +191,11 @@ impl Scenario {
             vehicles.push(vehicle);
             loop_warnings.extend(warning);
         }
+        let coordination = (file.coordination.as_ref())
+            .map(|c| {
+                Coordination::from_spec(c, &path, file.path.direction, &vehicles, &target, wind)
+            })
+            .transpose()?;
         if let Some(b) = file.view.bounds {
             ensure(
                 b[0] < b[1] && b[2] < b[3],
@@ -214,6 +222,7 @@ impl Scenario {
             obstacles,
             obstacle_names: names,
             vehicles,
+            coordination,
             warnings,
             file,
         })
@@ -224,6 +233,7 @@ impl Scenario {
     pub fn single_vehicle(&self, i: usize) -> Self {
         let mut file = self.file.clone();
         file.vehicles = vec![file.vehicles[i].clone()];
+        file.coordination = None;
         if let Some(g) = &mut file.guidance {
             // Only its own law's table (another's would name a law no vehicle flies).
             let law = file.vehicles[0].law.unwrap_or(g.law);
@@ -317,10 +327,15 @@ impl Scenario {
         self.guidance_assuming(i, self.assumed_wind())
     }
 
-    /// Whether a vehicle sees the others (has a `separation`): the vehicles are then stepped
-    /// together ([`crate::team`]).
+    /// Whether a vehicle sees the others (has a `separation`) or the vehicles are coordinated:
+    /// they are then stepped together ([`crate::team`]).
     pub fn is_team(&self) -> bool {
-        self.vehicles.iter().any(|v| v.separation.is_some())
+        self.coordination.is_some() || self.vehicles.iter().any(|v| v.separation.is_some())
+    }
+
+    /// `[coordination]`, validated.
+    pub fn coordination(&self) -> Option<&Coordination> {
+        self.coordination.as_ref()
     }
 
     /// The law of vehicle `i` as the runner evaluates it: gvf's or a baseline.

@@ -50,6 +50,9 @@ pub struct ScenarioFile {
     /// report also compares the laws).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub guidance: Option<GuidanceSpec>,
+    /// The vehicles' spacing on a closed path (none: each keeps the phase it arrives at).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coordination: Option<super::CoordinationSpec>,
 }
 
 /// `[guidance]`: the law and each baseline's parameters in its own table.

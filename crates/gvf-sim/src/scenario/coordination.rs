@@ -107,8 +107,8 @@ pub struct Coordination {
 impl Coordination {
     /// The phase `σ` (rad) of a point `q` of the target frame (m) on the path: `s atan2` of it
     /// in the path's own axes about its centre.
-    /// With `spacing = "time"` this is `s 2π G(θ) / G(2π)` (`G` interpolated linearly in the
-    /// table), which grows at the same constant rate for every vehicle that flies the path.
+    /// With `spacing = "time"` this is `s 2π G(θ) / G(2π)` wrapped into `[−π, π)` (`G`
+    /// interpolated linearly in the table), which grows at the same constant rate for every vehicle that flies the path.
     pub fn phase(&self, q: &Vec2<f64>) -> f64 {
         let angle = phase(
             &Rot2::new(self.rotation).apply_inv(&(q - self.centre)),
@@ -126,7 +126,7 @@ impl Coordination {
         let k = (x.floor() as usize).min(TABLE - 1);
         let f = x - k as f64;
         let time = g[k] + f * (g[k + 1] - g[k]);
-        self.direction * TAU * time / g[TABLE]
+        gvf_core::math::wrap_angle(self.direction * TAU * time / g[TABLE])
     }
 
     /// How far vehicle `j` should lead vehicle `i`, `Δ_ij = ψ_j − ψ_i`, rad.

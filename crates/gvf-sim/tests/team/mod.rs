@@ -4,6 +4,8 @@
 //! same vehicles blind to each other do, the result does not depend on the vehicles' order (no
 //! vehicle sees another's future), and bad keys are named.
 
+mod coordination;
+
 use gvf_sim::{RunResult, Sample, Scenario, run};
 
 use super::text;

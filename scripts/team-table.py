@@ -3,6 +3,7 @@
 
     scripts/team-table.py [RUNS]
     scripts/team-table.py --rates
+    scripts/team-table.py --spaced [RUNS]
 
 Each run puts four vehicles (unicycles at 1 m/s, turn-rate limit 0.6 rad/s) at random starts
 15 to 30 m from paper case 2's moving target (uniform bearing and heading, Python's `random`
@@ -21,6 +22,17 @@ over all runs. RUNS defaults to 40.
 With `--rates`, runs `scenarios/team-crossing.toml` with every vehicle's loop at each
 `guidance_rate` (none, 50, 20, 10, 5 Hz; the line added after each `max_turn_rate`) and prints
 one row per rate: the steps between ticks, the least distance, the separations lost.
+
+With `--spaced`, runs the coordinated teams of `scenarios/team-case2-spaced.toml` (no obstacles;
+the random starts above, 15 to 30 m from the target) at each gain `k` (0.5, 2, 5 m/rad; and at
+2 m/rad with `spacing = "angle"`) and of
+`scenarios/team-case2-spaced-obstacles.toml` (case 2's two obstacles; four starts drawn in the box
+x in [0, 80], y in [-20, 80] m around them, outside both reactive circles, 2 m or more apart; the
+scenario's gain) and prints one row per case: runs, runs whose spacing error is below 1 deg over
+the last 10 % of the run, runs in which every vehicle converged (O1), the median and the largest
+time from which the spacing error stays below 1 deg, the largest spacing error over the last
+10 %, entries into an obstacle's repulsive circle (all runs and vehicles), the least distance
+between two vehicles. RUNS defaults to 100.
 Standard library only.
 """
 
@@ -98,9 +110,82 @@ def rates():
             )
 
 
+def spaced_scenario(index, gain, obstacles, spacing="time"):
+    name = "team-case2-spaced-obstacles.toml" if obstacles else "team-case2-spaced.toml"
+    with open(os.path.join(ROOT, "scenarios", name), encoding="utf-8") as f:
+        text = f.read()
+    head = text[: text.index("[[vehicles]]")]
+    tail = text[text.index("[[obstacles]]") :] if obstacles else ""
+    if gain is not None:
+        head = head.replace("gain = 2.0", f"gain = {gain}")
+    head = head.replace('topology = "all"', f'topology = "all"\nspacing = "{spacing}"')
+    rng = random.Random(index)
+    starts = []
+    while len(starts) < 4:
+        if obstacles:
+            x, y = rng.uniform(0, 80), rng.uniform(-20, 80)
+            if math.hypot(x - 30, y - 20) <= 8 or math.hypot(x - 40, y - 50) <= 6:
+                continue
+            if any(math.hypot(x - a, y - b) < 2 for a, b, _ in starts):
+                continue
+        else:
+            bearing, distance = rng.uniform(0, 2 * math.pi), rng.uniform(15, 30)
+            x, y = distance * math.cos(bearing), distance * math.sin(bearing)
+        starts.append((x, y, rng.uniform(-math.pi, math.pi)))
+    for i, (x, y, h) in enumerate(starts):
+        head += (
+            f'[[vehicles]]\nname = "uav{i + 1}"\nposition = [{x:.2f}, {y:.2f}]\n'
+            f"heading = {h:.3f}\nspeed = 1.0\nmax_turn_rate = 0.6\n\n"
+        )
+    return head + tail
+
+
+def spaced(runs):
+    cases = [
+        ("no obstacles, k = 0.5 m/rad", 0.5, False, "time"),
+        ("no obstacles, k = 2 m/rad", 2.0, False, "time"),
+        ("no obstacles, k = 5 m/rad", 5.0, False, "time"),
+        ('no obstacles, k = 2 m/rad, spacing = "angle"', 2.0, False, "angle"),
+        ("case 2's obstacles, k = 2 m/rad", None, True, "time"),
+    ]
+    print(
+        "| case | runs | spaced (< 1 deg) | all converged (O1) | time to 1 deg, median (s) "
+        "| time to 1 deg, largest (s) | largest error, last 10 % (deg) "
+        "| obstacle repulsive entries | least distance between vehicles (m) |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, gain, obstacles, spacing in cases:
+            ok = converged = entries = 0
+            times, worst, least = [], 0.0, math.inf
+            for i in range(runs):
+                r = report(spaced_scenario(i, gain, obstacles, spacing), tmp)
+                sp = r["team"]["spacing"]
+                ok += sp["tail_error_deg"] < 1.0
+                worst = max(worst, sp["tail_error_deg"])
+                if sp.get("converged_at_s") is not None:
+                    times.append(sp["converged_at_s"])
+                converged += all(v["objectives"]["O1"] for v in r["vehicles"])
+                entries += sum(
+                    o["repulsive_entries"] for v in r["vehicles"] for o in v["metrics"]["obstacles"]
+                )
+                least = min(least, r["team"]["min_distance_m"])
+            times.sort()
+            median = f"{times[len(times) // 2]:.1f}" if times else "-"
+            largest = f"{times[-1]:.1f}" if times else "-"
+            shown = str(entries) if obstacles else "-"
+            print(
+                f"| {name} | {runs} | {ok} | {converged} | {median} | {largest} "
+                f"| {worst:.3f} | {shown} | {least:.2f} |"
+            )
+
+
 def main():
     if sys.argv[1:] == ["--rates"]:
         rates()
+        return
+    if sys.argv[1:2] == ["--spaced"]:
+        spaced(int(sys.argv[2]) if len(sys.argv) > 2 else 100)
         return
     runs = int(sys.argv[1]) if len(sys.argv) > 1 else 40
     cases = {"blind": (0.002, 0.001), "seeing (2.5 m / 1 m)": (2.5, 1.0)}

@@ -3,8 +3,13 @@
 //! three others, stepped together) and as four separate one-vehicle runs one after the other
 //! (the same vehicles without `separation`), no signals kept, as a sweep runs.
 //!
+//! Group `coordination`: the four vehicles of `scenarios/team-case2-spaced.toml` over 60 s as one
+//! coordinated team (`[coordination]`, no separation) and as four one-vehicle runs (the
+//! scenario's [`Scenario::single_vehicle`], which drops the coordination).
+//!
 //! `cargo bench -p gvf-sim --bench team -- --warm-up-time 1 --measurement-time 5`, then
-//! `scripts/criterion-table.py team/independent,team` prints the ratio.
+//! `scripts/criterion-table.py team/independent,team coordination/independent,coordinated`
+//! prints the ratios.
 
 // `criterion_group!` generates an undocumented function.
 #![allow(missing_docs)]
@@ -50,5 +55,32 @@ fn team(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, team);
+fn coordination(c: &mut Criterion) {
+    let text = include_str!("../../../scenarios/team-case2-spaced.toml")
+        .replace("duration = 300.0", "duration = 60.0");
+    let team = Scenario::from_toml(&text).unwrap();
+    assert!(team.coordination().is_some());
+    let alone: Vec<Scenario> = (0..team.vehicles().len())
+        .map(|i| team.single_vehicle(i))
+        .collect();
+    assert!(alone.iter().all(|s| !s.is_team()));
+    let options = RunOptions {
+        signals: false,
+        cancel: None,
+    };
+    let mut group = c.benchmark_group("coordination");
+    group.bench_function("independent", |b| {
+        b.iter(|| {
+            for s in &alone {
+                black_box(run_with(black_box(s), options));
+            }
+        });
+    });
+    group.bench_function("coordinated", |b| {
+        b.iter(|| run_with(black_box(&team), options));
+    });
+    group.finish();
+}
+
+criterion_group!(benches, team, coordination);
 criterion_main!(benches);

@@ -29,6 +29,6 @@ pub mod team;
 pub use error::ScenarioError;
 pub use path::SimPath;
 pub use run::{Report, RunOptions, RunResult, run, run_with};
-pub use sample::{ObstacleSample, PlantSample, Sample};
+pub use sample::{MemberSample, ObstacleSample, PlantSample, Sample, TeamSample};
 pub use scenario::{Scenario, ScenarioFile, Vehicle};
 pub use sweep::Sweep;

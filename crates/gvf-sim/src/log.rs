@@ -11,6 +11,8 @@
 //! | `/trails` | `foxglove.SceneUpdate` | each vehicle's trail so far, in `world` |
 //! | `/vehicle/NAME/state` | `sample.Sample` | the [`Sample`] row (its protobuf schema derived from it), every sample |
 //! | `/vehicle/NAME/plant` | `sample.PlantSample` | a fixed-wing's or a boat's model state (bank, bank command, yaw rate, rudder, gust), every sample; no such channel for a unicycle |
+//! | `/team` | `sample.TeamSample` | with `[coordination]`: the spacing error and each vehicle's phase, place error and radius correction, every sample |
+//! | `/team/links` | `foxglove.SceneUpdate` | with `[coordination]`: a line from each vehicle to each neighbour it hears, in `world`, every sample |
 //!
 //! **Scenes that survive seeking.** The 3D panel keeps a scene entity "until it is replaced or
 //! deleted" when its `lifetime` is zero, and an entity "replaces any prior entity on the same
@@ -37,7 +39,7 @@ use foxglove::{Channel, Context, FoxgloveError, McapCompression, McapWriteOption
 
 use crate::plant::Plant;
 use crate::run::RunResult;
-use crate::sample::{PlantSample, Sample};
+use crate::sample::{PlantSample, Sample, TeamSample};
 use crate::scenario::{Scenario, TARGET, WORLD};
 /// Seconds between re-sends of the static scene.
 pub const SCENE_PERIOD_S: f64 = 10.0;
@@ -65,6 +67,8 @@ const fn rgb(r: f32, g: f32, b: f32) -> Color {
 
 const PATH_COLOR: Color = rgb(0.1, 0.6, 0.2);
 const REACTIVE_COLOR: Color = rgb(1.0, 0.6, 0.0);
+/// The links between coordinated neighbours.
+const LINK_COLOR: Color = rgb(0.5, 0.5, 0.5);
 const REPULSIVE_COLOR: Color = rgb(0.9, 0.1, 0.1);
 fn vehicle_color(i: usize) -> Color {
     let [r, g, b] = crate::figure::vehicle_colour(i);
@@ -143,6 +147,8 @@ pub struct Channels {
     trails: Channel<SceneUpdate>,
     states: Vec<Channel<Sample>>,
     plants: Vec<Option<Channel<PlantSample>>>,
+    /// With `[coordination]`: `/team` and `/team/links`.
+    team: Option<(Channel<TeamSample>, Channel<SceneUpdate>)>,
 }
 
 impl Channels {
@@ -170,7 +176,45 @@ impl Channels {
                     })
                 })
                 .collect(),
+            team: scenario.coordination().map(|_| {
+                (
+                    ctx.channel_builder("/team").build(),
+                    ctx.channel_builder("/team/links").build(),
+                )
+            }),
         }
+    }
+
+    /// Logs the `k`-th team sample (`team`) and the links between the vehicles at their `k`-th
+    /// samples (`vehicles[i]`, vehicle `i`'s) at log time `ns`, for a coordinated team.
+    pub fn log_team(
+        &self,
+        scenario: &Scenario,
+        team: &[TeamSample],
+        vehicles: &[&[Sample]],
+        k: usize,
+        ns: u64,
+    ) {
+        let (Some((channel, links)), Some(c), Some(sample)) =
+            (&self.team, scenario.coordination(), team.get(k))
+        else {
+            return;
+        };
+        let at = foxglove::PartialMetadata::with_log_time;
+        channel.log_with_meta(sample, at(ns));
+        let mut e = entity(ns, WORLD, "links".to_string(), false);
+        for (i, heard) in c.neighbours.iter().enumerate() {
+            for &j in heard {
+                let (a, b) = (&vehicles[i][k], &vehicles[j][k]);
+                e.lines
+                    .push(line([[a.x, a.y], [b.x, b.y]], false, LINK_COLOR, 0.05));
+            }
+        }
+        let update = SceneUpdate {
+            entities: vec![e],
+            ..SceneUpdate::default()
+        };
+        links.log_with_meta(&update, at(ns));
     }
 
     /// Logs the `k`-th model state of every vehicle that has one (`plants[i]`, vehicle `i`'s
@@ -364,6 +408,13 @@ pub fn record(
         pace(nanos(vehicles[0][k].t));
         channels.log_sample(scenario, &vehicles, k, k + 1 == n, &mut state);
         channels.log_plant(&plants, k, nanos(vehicles[0][k].t));
+        channels.log_team(
+            scenario,
+            &result.team,
+            &vehicles,
+            k,
+            nanos(vehicles[0][k].t),
+        );
     }
     Ok(mcap.close()?.into_inner())
 }

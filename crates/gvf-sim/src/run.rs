@@ -55,6 +55,8 @@ pub struct RunResult {
     pub vehicles: Vec<VehicleRun>,
     /// The target frame at the sample times.
     pub target: TargetSeries,
+    /// A coordinated team's spacing at the sample times (empty without `[coordination]`).
+    pub team: Vec<crate::sample::TeamSample>,
     /// The report.
     pub report: Report,
 }
@@ -123,6 +125,7 @@ impl RunResult {
         Self {
             vehicles,
             target,
+            team: Vec::new(),
             report: Report {
                 scenario: scenario.name().to_string(),
                 vehicles: reports,

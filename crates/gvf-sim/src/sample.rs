@@ -268,3 +268,28 @@ impl Sample {
             .unwrap_or_default()
     }
 }
+
+/// One vehicle's part of a [`TeamSample`].
+#[derive(Clone, Debug, Default, PartialEq, Serialize, JsonSchema, foxglove::Encode)]
+pub struct MemberSample {
+    /// The vehicle's name.
+    pub name: String,
+    /// Its phase `σ_i` on the path at its true position, rad.
+    pub phase: f64,
+    /// Its place error against the others, `max_j |e_ij|` over every other vehicle, degrees.
+    pub place_error_deg: f64,
+    /// The correction `u_i` of its path's mean radius in force, m.
+    pub correction: f64,
+}
+
+/// A coordinated team at one instant (`docs/cooperative.md`, "Coordination"): the log's
+/// `/team` channel.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, JsonSchema, foxglove::Encode)]
+pub struct TeamSample {
+    /// Time, s.
+    pub t: f64,
+    /// The spacing error, the largest `|e_ij|` over every pair, degrees.
+    pub spacing_error_deg: f64,
+    /// Every vehicle, in scenario order.
+    pub members: Vec<MemberSample>,
+}

@@ -17,6 +17,7 @@ use crate::autopilot::Autopilot;
 use crate::law::VehicleLaw;
 use crate::record::Recorder;
 use crate::run::{CANCEL_EVERY, RunOptions, RunResult};
+use crate::sample::{MemberSample, TeamSample};
 use crate::scenario::{Coordination, Scenario, Vehicle};
 
 /// The spacing error below which a coordinated team counts as spaced, rad (1°).
@@ -96,13 +97,45 @@ impl Spacing {
     }
 }
 
+/// Vehicle `i`'s place error: the largest `|e_ij|` over every other vehicle `j`, rad.
+fn place_error(c: &Coordination, phases: &[f64], i: usize) -> f64 {
+    (0..phases.len())
+        .filter(|&j| j != i)
+        .map(|j| phase_error(phases[i], phases[j], c.lead(i, j)).abs())
+        .fold(0.0, f64::max)
+}
+
 /// The spacing error of `phases` (rad, every vehicle's): the largest `|e_ij|` over all pairs.
 fn spacing_error(c: &Coordination, phases: &[f64]) -> f64 {
-    let n = phases.len();
-    (0..n)
-        .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
-        .map(|(i, j)| phase_error(phases[i], phases[j], c.lead(i, j)).abs())
+    (0..phases.len())
+        .map(|i| place_error(c, phases, i))
         .fold(0.0, f64::max)
+}
+
+/// The team's sample at time `t`: the phases, place errors and corrections in force.
+fn team_sample(
+    c: &Coordination,
+    vehicles: &[Vehicle],
+    t: f64,
+    phases: &[f64],
+    corrections: &[f64],
+) -> TeamSample {
+    let members: Vec<MemberSample> = (vehicles.iter().enumerate())
+        .map(|(i, v)| MemberSample {
+            name: v.name.clone(),
+            phase: phases[i],
+            place_error_deg: place_error(c, phases, i).to_degrees(),
+            correction: corrections[i],
+        })
+        .collect();
+    TeamSample {
+        t,
+        spacing_error_deg: members
+            .iter()
+            .map(|m| m.place_error_deg)
+            .fold(0.0, f64::max),
+        members,
+    }
 }
 
 /// A pair's running record.
@@ -172,6 +205,9 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
         tail_from: 0.9 * scenario.steps() as f64 * scenario.dt(),
     };
     let mut neighbours: Vec<Obstacle<f64>> = Vec::with_capacity(n);
+    let mut corrections = vec![0.0; n];
+    let mut samples: Vec<TeamSample> = Vec::new();
+    let log_every = scenario.log_every();
     let mut observe = |members: &[Member<'_>],
                        states: &mut [(Vec2<f64>, Vec2<f64>)],
                        phases: &mut [f64],
@@ -197,6 +233,12 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
         }
         let t = k as f64 * scenario.dt();
         observe(&members, &mut states, &mut phases, &mut pairs, t);
+        if let Some(c) = coordination
+            && options.signals
+            && k.is_multiple_of(log_every)
+        {
+            samples.push(team_sample(c, vehicles, t, &phases, &corrections));
+        }
         for (i, m) in members.iter_mut().enumerate() {
             if m.rec.stopped().is_some() {
                 m.rec.hold();
@@ -219,6 +261,7 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
                 if let Some(c) = coordination {
                     let heard = c.neighbours[i].iter().map(|&j| (phases[j], c.lead(i, j)));
                     let u = c.law.correction(phases[i], heard);
+                    corrections[i] = u;
                     let path = Resized::new(scenario.path(), c.mean_radius, u)
                         .expect("|u| <= max_correction < mean radius, validated at load");
                     law = law.with_path(path);
@@ -248,6 +291,12 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
     }
     let t_end = scenario.steps() as f64 * scenario.dt();
     observe(&members, &mut states, &mut phases, &mut pairs, t_end);
+    if let Some(c) = coordination
+        && options.signals
+        && scenario.steps().is_multiple_of(log_every)
+    {
+        samples.push(team_sample(c, vehicles, t_end, &phases, &corrections));
+    }
     let runs = members
         .into_iter()
         .map(|mut m| {
@@ -260,6 +309,7 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
         })
         .collect();
     let mut result = RunResult::new(scenario, runs);
+    result.team = samples;
     let mut team = team_report(pairs, vehicles);
     team.spacing = coordination.map(|_| spacing.report(scenario.dt()));
     result.report.team = Some(team);

@@ -435,33 +435,41 @@ fn neighbours(
     })
 }
 
-/// Refuses a team whose links (either way) leave a vehicle out: no consensus spaces two groups
-/// that never hear each other.
+/// Refuses links through which the consensus cannot reach agreement: a directed consensus on
+/// the phase errors converges when some vehicle (a root) is heard, directly or through others,
+/// by every other (a spanning tree of "hears" links, `docs/cooperative.md`, "Coordination");
+/// two vehicles that hear nobody, or two groups that never hear each other, have none.
 fn check_connected(neighbours: &[Vec<usize>], vehicles: &[Vehicle]) -> Result<(), ScenarioError> {
     let n = neighbours.len();
-    let mut reached = vec![false; n];
-    let mut stack = vec![0];
-    reached[0] = true;
-    while let Some(i) = stack.pop() {
-        for j in 0..n {
-            let linked = neighbours[i].contains(&j) || neighbours[j].contains(&i);
-            if linked && !reached[j] {
-                reached[j] = true;
-                stack.push(j);
+    // The vehicles that hear `root`, directly or through others (those its phase reaches).
+    let following = |root: usize| {
+        let mut reached = vec![false; n];
+        reached[root] = true;
+        let mut stack = vec![root];
+        while let Some(j) = stack.pop() {
+            for i in 0..n {
+                if !reached[i] && neighbours[i].contains(&j) {
+                    reached[i] = true;
+                    stack.push(i);
+                }
             }
         }
+        reached
+    };
+    if (0..n).any(|r| following(r).iter().all(|&x| x)) {
+        return Ok(());
     }
-    let apart: Vec<&str> = (reached.iter().zip(vehicles))
+    // Say which vehicles the first one's phase never reaches.
+    let apart: Vec<&str> = (following(0).iter().zip(vehicles))
         .filter(|(r, _)| !**r)
         .map(|(_, v)| v.name.as_str())
         .collect();
-    ensure(
-        apart.is_empty(),
+    Err(ScenarioError::new(
         "coordination.neighbours",
         format!(
-            "the team is not connected: no link, either way, joins {} to {:?}",
+            "not connected: no vehicle is heard, directly or through others, by every other (none of {} hears {:?})",
             apart.join(", "),
             vehicles[0].name
         ),
-    )
+    ))
 }

@@ -108,7 +108,7 @@ fn coordination_errors_name_the_key() {
     let t = text("team-case2-spaced");
     let block = "[coordination]\ntopology = \"all\"\ngain = 2.0\n";
     assert!(t.contains(block));
-    let cases: [(&str, &str, &str); 12] = [
+    let cases: [(&str, &str, &str); 13] = [
         (
             "[coordination]\ngain = 0.0\n",
             "coordination.gain",
@@ -143,6 +143,11 @@ fn coordination_errors_name_the_key() {
             "[coordination]\ngain = 1.0\ntopology = \"list\"\nneighbours = { uav1 = [\"uav2\"], uav3 = [\"uav4\"] }\n",
             "coordination.neighbours",
             "not connected",
+        ),
+        (
+            "[coordination]\ngain = 1.0\ntopology = \"list\"\nneighbours = { uav3 = [\"uav1\", \"uav2\"], uav4 = [\"uav3\"] }\n",
+            "coordination.neighbours",
+            "none of uav2 hears \"uav1\"",
         ),
         (
             "[coordination]\ngain = 1.0\nphases = { uav1 = 0.0, uav2 = 1.0, uav3 = 2.0 }\n",
@@ -220,4 +225,36 @@ fn coordination_errors_name_the_key() {
     let one = &t[..t.find("[[vehicles]]\nname = \"uav2\"").unwrap()];
     let e = Scenario::from_toml(one).unwrap_err().to_string();
     assert!(e.starts_with("coordination:") && e.contains("two"), "{e}");
+}
+
+#[test]
+fn the_log_carries_the_team_and_its_links_only_when_coordinated() {
+    let s = Scenario::from_toml(&text("team-case2-spaced")).unwrap();
+    let r = run(&s);
+    let v = &r.vehicles[0];
+    assert_eq!(r.team.len(), v.samples.len());
+    assert!(r.team.iter().zip(&v.samples).all(|(a, b)| a.t == b.t));
+    let last = r.team.last().unwrap();
+    let spacing = r.report.team.as_ref().unwrap().spacing.as_ref().unwrap();
+    assert_eq!(last.spacing_error_deg, spacing.final_error_deg);
+    assert_eq!(last.members.len(), 4);
+    // At the end each vehicle is at its place, on its nominal circle (u back near 0).
+    assert!(last.members.iter().all(|m| m.place_error_deg < 1.0));
+    assert!(
+        last.members.iter().all(|m| m.correction.abs() < 0.05),
+        "{last:?}"
+    );
+    // Early on the corrections act, saturated at r / 4.
+    let most = (r.team.iter())
+        .flat_map(|t| t.members.iter().map(|m| m.correction.abs()))
+        .fold(0.0, f64::max);
+    assert!((most - 1.5).abs() < 1e-12, "{most}");
+    let log = gvf_sim::log::mcap_bytes(&s, &r).unwrap();
+    let has = |log: &[u8], needle: &[u8]| log.windows(needle.len()).any(|w| w == needle);
+    assert!(has(&log, b"/team/links") && has(&log, b"sample.TeamSample"));
+    let plain = Scenario::from_toml(&text("team-case2-separation")).unwrap();
+    let rp = run(&plain);
+    assert!(rp.team.is_empty());
+    let plain_log = gvf_sim::log::mcap_bytes(&plain, &rp).unwrap();
+    assert!(!has(&plain_log, b"/team/links") && !has(&plain_log, b"sample.TeamSample"));
 }

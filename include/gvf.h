@@ -1224,6 +1224,72 @@ enum GvfStatus gvf_f64_paparazzi(struct GvfConfigF64 *config,
                                  struct GvfError *error);
 
 /**
+ * The phase `sigma = s atan2(y, x)` (rad, in `(-pi, pi]` times `s`) of a vehicle at
+ * `(x, y)` (m) in the path's own axes about its centre (for a circle, the position
+ * minus the centre), travelled in direction `direction` (`+1` counter-clockwise, `-1`
+ * clockwise; `dcf`'s polar angle `theta` is `s sigma`). NaN for a non-finite input.
+ */
+float gvf_f32_coordination_phase(float x,
+                                 float y,
+                                 int32_t direction);
+
+/**
+ * The correction `u = sat_U(k sum_j wrap(sigma_i - sigma_j + lead_j))` (m) of the
+ * path's mean radius for a vehicle of phase `own` (rad) and its `n` neighbours: their
+ * phases `phases[j]` (rad) and how far each should lead it along the direction of
+ * travel, `leads[j]` (rad; `psi_j - psi_i` for places `psi`). `gain` is `k` (m/rad,
+ * `> 0`), `max_correction` is `U` (m, `> 0`; keep it below the path's mean radius).
+ * Writes `*correction` (0 without neighbours, and 0 when a phase is not finite).
+ * Paparazzi's `dcf` with `s_p = -s`, saturated (`docs/cooperative.md`).
+ *
+ * # Safety
+ * Each non-null pointer points to valid memory of its type: `phases` and `leads` `n`
+ * readable scalars each (either may be null when `n` is 0), `correction` writable,
+ * `error` writable.
+ */
+enum GvfStatus gvf_f32_coordination_correction(float gain,
+                                               float max_correction,
+                                               float own,
+                                               const float *phases,
+                                               const float *leads,
+                                               size_t n,
+                                               float *correction,
+                                               struct GvfError *error);
+
+/**
+ * The phase `sigma = s atan2(y, x)` (rad, in `(-pi, pi]` times `s`) of a vehicle at
+ * `(x, y)` (m) in the path's own axes about its centre (for a circle, the position
+ * minus the centre), travelled in direction `direction` (`+1` counter-clockwise, `-1`
+ * clockwise; `dcf`'s polar angle `theta` is `s sigma`). NaN for a non-finite input.
+ */
+double gvf_f64_coordination_phase(double x,
+                                  double y,
+                                  int32_t direction);
+
+/**
+ * The correction `u = sat_U(k sum_j wrap(sigma_i - sigma_j + lead_j))` (m) of the
+ * path's mean radius for a vehicle of phase `own` (rad) and its `n` neighbours: their
+ * phases `phases[j]` (rad) and how far each should lead it along the direction of
+ * travel, `leads[j]` (rad; `psi_j - psi_i` for places `psi`). `gain` is `k` (m/rad,
+ * `> 0`), `max_correction` is `U` (m, `> 0`; keep it below the path's mean radius).
+ * Writes `*correction` (0 without neighbours, and 0 when a phase is not finite).
+ * Paparazzi's `dcf` with `s_p = -s`, saturated (`docs/cooperative.md`).
+ *
+ * # Safety
+ * Each non-null pointer points to valid memory of its type: `phases` and `leads` `n`
+ * readable scalars each (either may be null when `n` is 0), `correction` writable,
+ * `error` writable.
+ */
+enum GvfStatus gvf_f64_coordination_correction(double gain,
+                                               double max_correction,
+                                               double own,
+                                               const double *phases,
+                                               const double *leads,
+                                               size_t n,
+                                               double *correction,
+                                               struct GvfError *error);
+
+/**
  * A one-line English description of a status code (a static NUL-terminated string; "unknown
  * status" for a value that is no `GvfStatus`).
  */

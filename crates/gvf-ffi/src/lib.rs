@@ -41,12 +41,14 @@ compile_error!(
 
 pub mod api;
 pub mod convention;
+pub mod coordination;
 pub mod law;
 pub mod status;
 pub mod types;
 
 pub use api::*;
 pub use convention::*;
+pub use coordination::*;
 pub use law::{GVF_LAW_F32_WORDS, GVF_LAW_F64_WORDS, GvfLawF32, GvfLawF64};
 pub use status::{GVF_PARAMETER_LEN, GvfError, GvfStatus, gvf_status_message};
 pub use types::*;

@@ -14,6 +14,7 @@
 
 mod agreement;
 mod common;
+mod coordination;
 mod errors;
 mod header;
 mod magnitudes;

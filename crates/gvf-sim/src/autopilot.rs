@@ -111,12 +111,10 @@ impl<'a> GvfLaw<'a> {
 
     /// The same law following `path` (the scenario's path resized).
     #[must_use]
-    pub fn with_path(&self, path: Path<'a>) -> Self {
+    pub fn with_path(self, path: Path<'a>) -> Self {
         Self {
-            scenario: self.scenario,
-            vehicle: self.vehicle,
-            guidance: Guidance::clone(&self.guidance).with_path(path),
-            lag: self.lag,
+            guidance: self.guidance.with_path(path),
+            ..self
         }
     }
 

@@ -105,10 +105,13 @@ fn place_error(c: &Coordination, phases: &[f64], i: usize) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The spacing error of `phases` (rad, every vehicle's): the largest `|e_ij|` over all pairs.
+/// The spacing error of `phases` (rad, every vehicle's): the largest `|e_ij|` over all pairs
+/// (`|e_ji| = |e_ij|` but where the wrap lands on `−π`, which both count as half a turn).
 fn spacing_error(c: &Coordination, phases: &[f64]) -> f64 {
-    (0..phases.len())
-        .map(|i| place_error(c, phases, i))
+    let n = phases.len();
+    (0..n)
+        .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+        .map(|(i, j)| phase_error(phases[i], phases[j], c.lead(i, j)).abs())
         .fold(0.0, f64::max)
 }
 
@@ -248,16 +251,17 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
                 && k.is_multiple_of(m.every)
                 && (coordination.is_some() || vehicles[i].separation.is_some())
             {
-                let mut law = g.clone();
-                if let Some(sep) = vehicles[i].separation {
+                let mut law = if let Some(sep) = vehicles[i].separation {
                     neighbours.clear();
                     neighbours.extend(
                         (by_name.iter())
                             .filter(|&&j| j != i)
                             .filter_map(|&j| sep.obstacle(t, states[j].0, states[j].1)),
                     );
-                    law = law.with_neighbours(&neighbours);
-                }
+                    g.with_neighbours(&neighbours)
+                } else {
+                    g.clone()
+                };
                 if let Some(c) = coordination {
                     let heard = c.neighbours[i].iter().map(|&j| (phases[j], c.lead(i, j)));
                     let u = c.law.correction(phases[i], heard);

@@ -94,7 +94,7 @@ impl PySimulator {
         if whole.is_team() {
             return Err(value_error(
                 "scenario",
-                "its vehicles see each other (a vehicle has a separation) and step together: run it with Scenario.run(); gvf.Simulator steps one vehicle alone",
+                "its vehicles see each other (a vehicle has a separation) or are coordinated ([coordination]) and step together: run it with Scenario.run(); gvf.Simulator steps one vehicle alone",
             ));
         }
         let port = |p| {

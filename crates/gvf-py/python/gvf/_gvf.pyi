@@ -521,7 +521,8 @@ class RunResult:
 
     @property
     def report(self) -> Dict[str, Any]:
-        """The report as a dict: the same as the JSON of ``gvf-cli run --report``."""
+        """The report as a dict: the same as the JSON of ``gvf-cli run --report`` (a team's
+        ``team`` part with its pairs and, coordinated, its ``spacing``)."""
     @property
     def report_json(self) -> str:
         """The report as JSON text, exactly as ``gvf-cli run --report`` writes it."""
@@ -586,8 +587,8 @@ class Simulator:
     one of a sampled loop). ``live=port`` also serves
     the run as it goes over the Foxglove WebSocket protocol on 127.0.0.1 (the log's channels,
     each sample as it is recorded; port 0: any free port, see ``live_port``). A scenario whose
-    vehicles see each other (a ``separation``) is refused (``ValueError``): its vehicles step
-    together, and ``Scenario.run()`` runs it."""
+    vehicles see each other (a ``separation``) or are coordinated (``[coordination]``) is
+    refused (``ValueError``): its vehicles step together, and ``Scenario.run()`` runs it."""
 
     def __new__(
         cls,

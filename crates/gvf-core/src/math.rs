@@ -169,7 +169,13 @@ pub fn angle_between<T: Real>(a: &Vec2<T>, b: &Vec2<T>) -> T {
 #[inline]
 pub fn wrap_angle<T: Real>(a: T) -> T {
     let two_pi = T::two_pi();
-    let mut x = (a + T::pi()) % two_pi;
+    let shifted = a + T::pi();
+    // Already in [0, 2π): the remainder below is `shifted` itself (an exact operation), so this
+    // skips a software `fmod` with the same result bit for bit.
+    if shifted >= T::zero() && shifted < two_pi {
+        return shifted - T::pi();
+    }
+    let mut x = shifted % two_pi;
     if x < T::zero() {
         x += two_pi;
     }

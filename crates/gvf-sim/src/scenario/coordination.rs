@@ -92,9 +92,9 @@ pub struct Coordination {
     /// Each vehicle's neighbours (indices in scenario order), in name order: its sum of phase
     /// errors does not depend on the order of the scenario's vehicles.
     pub neighbours: Vec<Vec<usize>>,
-    /// The path's centre in the target frame, m, and its rotation, rad.
+    /// The path's centre in the target frame, m, and its rotation.
     centre: Vec2<f64>,
-    rotation: f64,
+    rotation: Rot2<f64>,
     /// The path's mean radius `r̄` (`r`, or `√(a b)`), m.
     pub mean_radius: f64,
     /// The direction of travel `s`.
@@ -110,18 +110,17 @@ impl Coordination {
     /// With `spacing = "time"` this is `s 2π G(θ) / G(2π)` wrapped into `[−π, π)` (`G`
     /// interpolated linearly in the table), which grows at the same constant rate for every vehicle that flies the path.
     pub fn phase(&self, q: &Vec2<f64>) -> f64 {
-        let angle = phase(
-            &Rot2::new(self.rotation).apply_inv(&(q - self.centre)),
-            self.direction,
-        );
+        let angle = phase(&self.rotation.apply_inv(&(q - self.centre)), self.direction);
         let Some(g) = &self.times else {
             return angle;
         };
         if !angle.is_finite() {
             return angle;
         }
-        // The polar angle θ in [0, 2π) and its place in the table.
-        let theta = (self.direction * angle).rem_euclid(TAU);
+        // The polar angle θ in [0, 2π) (from atan2's (−π, π]; as `rem_euclid` gives it) and
+        // its place in the table.
+        let theta = self.direction * angle;
+        let theta = if theta < 0.0 { theta + TAU } else { theta };
         let x = theta / TAU * TABLE as f64;
         let k = (x.floor() as usize).min(TABLE - 1);
         let f = x - k as f64;
@@ -209,7 +208,7 @@ impl Coordination {
             places,
             neighbours,
             centre,
-            rotation,
+            rotation: Rot2::new(rotation),
             mean_radius,
             direction: f64::from(direction),
             times,

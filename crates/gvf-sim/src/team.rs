@@ -79,6 +79,15 @@ struct Spacing {
 }
 
 impl Spacing {
+    /// Before the first step of a run of `scenario`.
+    fn new(scenario: &Scenario) -> Self {
+        Self {
+            last_apart: None,
+            last: f64::INFINITY,
+            tail: 0.0,
+            tail_from: 0.9 * scenario.steps() as f64 * scenario.dt(),
+        }
+    }
     fn see(&mut self, t: f64, error: f64) {
         if error >= SPACED || !error.is_finite() {
             self.last_apart = Some(t);
@@ -187,6 +196,49 @@ struct Member<'a> {
     every: usize,
 }
 
+impl Member<'_> {
+    /// Steps from `t` with the law as last built, and records the step (`n_obs`: the
+    /// scenario's obstacles, which the recording reports).
+    fn step(&mut self, scenario: &Scenario, t: f64, n_obs: usize) {
+        let step = self.pilot.step(
+            &self.seeing,
+            t,
+            scenario.dt(),
+            &mut self.latches,
+            &mut self.out,
+            None,
+        );
+        self.pilot
+            .record(&mut self.rec, t, &step.from, step.recorded.rate, step.wind);
+        if !self.rec.step(
+            scenario,
+            &step.from.pose,
+            &step.recorded,
+            &self.out[..n_obs],
+            &step.to.pose,
+        ) {
+            self.pilot.set_state(step.from);
+        }
+    }
+
+    /// The vehicle's run and report, ended at `t_end`.
+    fn finish(
+        mut self,
+        scenario: &Scenario,
+        t_end: f64,
+        n_obs: usize,
+    ) -> (crate::record::VehicleRun, crate::record::VehicleReport) {
+        let state = self.pilot.state.pose;
+        let ev = self
+            .seeing
+            .last(t_end, &state, &mut self.latches, &mut self.out);
+        let wind = self.pilot.true_wind();
+        let (pilot, rec) = (&self.pilot, &mut self.rec);
+        pilot.record(rec, t_end, &pilot.state, pilot.command(), wind);
+        self.rec.finish(scenario, &state, &ev, &self.out[..n_obs])
+    }
+}
+
 /// Runs the team of `scenario` (every vehicle sequentially, stepped together).
 pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<RunResult> {
     let vehicles = scenario.vehicles();
@@ -201,12 +253,7 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
     let mut states = vec![(Vec2::zeros(), Vec2::zeros()); n];
     let mut phases = vec![0.0; n];
     let coordination = scenario.coordination();
-    let mut spacing = Spacing {
-        last_apart: None,
-        last: f64::INFINITY,
-        tail: 0.0,
-        tail_from: 0.9 * scenario.steps() as f64 * scenario.dt(),
-    };
+    let mut spacing = Spacing::new(scenario);
     let mut neighbours: Vec<Obstacle<f64>> = Vec::with_capacity(n);
     let mut corrections = vec![0.0; n];
     let mut samples: Vec<TeamSample> = Vec::new();
@@ -272,25 +319,7 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
                 }
                 m.seeing = VehicleLaw::Gvf(law);
             }
-            let step = m.pilot.step(
-                &m.seeing,
-                t,
-                scenario.dt(),
-                &mut m.latches,
-                &mut m.out,
-                None,
-            );
-            m.pilot
-                .record(&mut m.rec, t, &step.from, step.recorded.rate, step.wind);
-            if !m.rec.step(
-                scenario,
-                &step.from.pose,
-                &step.recorded,
-                &m.out[..n_obs],
-                &step.to.pose,
-            ) {
-                m.pilot.set_state(step.from);
-            }
+            m.step(scenario, t, n_obs);
         }
     }
     let t_end = scenario.steps() as f64 * scenario.dt();
@@ -301,16 +330,8 @@ pub(crate) fn run_team(scenario: &Scenario, options: RunOptions<'_>) -> Option<R
     {
         samples.push(team_sample(c, vehicles, t_end, &phases, &corrections));
     }
-    let runs = members
-        .into_iter()
-        .map(|mut m| {
-            let state = m.pilot.state.pose;
-            let ev = m.seeing.last(t_end, &state, &mut m.latches, &mut m.out);
-            let wind = m.pilot.true_wind();
-            let (pilot, rec) = (&m.pilot, &mut m.rec);
-            pilot.record(rec, t_end, &pilot.state, pilot.command(), wind);
-            m.rec.finish(scenario, &state, &ev, &m.out[..n_obs])
-        })
+    let runs = (members.into_iter())
+        .map(|m| m.finish(scenario, t_end, n_obs))
         .collect();
     let mut result = RunResult::new(scenario, runs);
     result.team = samples;

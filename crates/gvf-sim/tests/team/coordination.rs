@@ -183,6 +183,11 @@ fn coordination_errors_name_the_key() {
         assert!(e.contains(words), "{e}");
         assert!(!e.contains('\n'), "{e}");
     }
+}
+
+#[test]
+fn coordination_needs_a_closed_path_gvf_s_law_room_and_two_vehicles() {
+    let t = text("team-case2-spaced");
     // The path: only a circle or an ellipse has an angle.
     let line = t.replace(
         "kind = \"circle\"\nradius = 6.0",

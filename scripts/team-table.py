@@ -4,6 +4,7 @@
     scripts/team-table.py [RUNS]
     scripts/team-table.py --rates
     scripts/team-table.py --spaced [RUNS]
+    scripts/team-table.py --convergence
 
 Each run puts four vehicles (unicycles at 1 m/s, turn-rate limit 0.6 rad/s) at random starts
 15 to 30 m from paper case 2's moving target (uniform bearing and heading, Python's `random`
@@ -33,6 +34,13 @@ the last 10 % of the run, runs in which every vehicle converged (O1), the median
 time from which the spacing error stays below 1 deg, the largest spacing error over the last
 10 %, entries into an obstacle's repulsive circle (all runs and vehicles), the least distance
 between two vehicles. RUNS defaults to 100.
+
+With `--convergence`, prints the constants of docs/cooperative.md, "Convergence", for case 2's
+circle (r = 6 m, u = 1 m/s, the target at 0.3 m/s, k = 2 m/rad, U = 1.5 m, four vehicles all
+to all, lambda_2 = lambda_max = 4, a 50 Hz loop): the period P of the time phase (the integral
+of r / c over the turn, 10^5 midpoints), Omega = 2 pi / P, the linear rate lambda_2 Omega k / r
+and its time constant, the saturated rate 2 Omega U / r and the half turn it takes, and the
+largest k of a stable sampled consensus, 2 r / (lambda_max Omega T).
 Standard library only.
 """
 
@@ -180,7 +188,30 @@ def spaced(runs):
             )
 
 
+def convergence():
+    r, u, v, k, cap, lam, period = 6.0, 1.0, (0.3, 0.0), 2.0, 1.5, 4.0, 0.02
+    n = 100000
+    p = 0.0
+    for i in range(n):
+        th = 2 * math.pi * (i + 0.5) / n
+        normal, tangent = (math.cos(th), math.sin(th)), (-math.sin(th), math.cos(th))
+        along = v[0] * tangent[0] + v[1] * tangent[1]
+        across = v[0] * normal[0] + v[1] * normal[1]
+        c = -along + math.sqrt(u * u - across * across)
+        p += r / c * 2 * math.pi / n
+    omega = 2 * math.pi / p
+    rate = lam * omega * k / r
+    saturated = 2 * omega * cap / r
+    print(f"P = {p:.1f} s, Omega = {omega:.3f} rad/s")
+    print(f"linear rate {rate:.2f} /s (time constant {1 / rate:.1f} s)")
+    print(f"saturated rate {saturated:.3f} rad/s (a half turn in {math.pi / saturated:.0f} s)")
+    print(f"stable sampled consensus for k < {2 * r / (lam * omega * period):.0f} m/rad")
+
+
 def main():
+    if sys.argv[1:] == ["--convergence"]:
+        convergence()
+        return
     if sys.argv[1:] == ["--rates"]:
         rates()
         return

@@ -19,4 +19,5 @@ mod errors;
 mod header;
 mod magnitudes;
 mod paparazzi;
+mod parametric;
 mod storage;

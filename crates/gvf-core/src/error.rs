@@ -48,6 +48,10 @@ pub enum GvfError {
     AltitudeOrder,
     /// More entries than the fixed capacity of the type, or fewer than it needs.
     Capacity(&'static str),
+    /// A coordination's correction of a closed path's size must be smaller than its mean
+    /// radius, `|u| < r̄`, so that the resized path keeps a positive size
+    /// ([`Resized`](crate::coordination::Resized)).
+    CorrectionOrder,
 }
 
 impl GvfError {
@@ -64,6 +68,7 @@ impl GvfError {
             | Self::Capacity(p)
             | Self::NotBelowOne(p) => p,
             Self::AmplitudeOrder => "amplitude",
+            Self::CorrectionOrder => "correction",
             #[cfg(feature = "parametric")]
             Self::AltitudeOrder => "z_low",
             Self::RadiiOrder => "repulsive_radius",
@@ -99,6 +104,7 @@ impl GvfError {
             }
             Self::NotBelowOne(_) => "must be smaller than 1",
             Self::Capacity(_) => "has a number of entries outside the supported range",
+            Self::CorrectionOrder => "must be smaller than the path's mean radius (|u| < r)",
         }
     }
 }

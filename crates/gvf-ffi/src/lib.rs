@@ -41,6 +41,7 @@ compile_error!(
 
 pub mod api;
 pub mod convention;
+pub mod coordination;
 pub mod law;
 #[cfg(feature = "parametric")]
 pub mod parametric;
@@ -49,6 +50,7 @@ pub mod types;
 
 pub use api::*;
 pub use convention::*;
+pub use coordination::*;
 pub use law::{GVF_LAW_F32_WORDS, GVF_LAW_F64_WORDS, GvfLawF32, GvfLawF64};
 #[cfg(feature = "parametric")]
 pub use parametric::types::*;

@@ -55,6 +55,8 @@ pub struct RunResult {
     pub vehicles: Vec<VehicleRun>,
     /// The target frame at the sample times.
     pub target: TargetSeries,
+    /// A coordinated team's spacing at the sample times (empty without `[coordination]`).
+    pub team: Vec<crate::sample::TeamSample>,
     /// The report.
     pub report: Report,
 }
@@ -126,6 +128,7 @@ impl RunResult {
         Self {
             vehicles,
             target,
+            team: Vec::new(),
             report: Report {
                 scenario: scenario.name().to_string(),
                 vehicles: reports,
@@ -213,6 +216,18 @@ impl Report {
                         ", within {r:.2} m: {} entries",
                         p.repulsive_entries
                     ))
+                );
+            }
+            if let Some(sp) = &team.spacing {
+                let _ = writeln!(
+                    s,
+                    "  spacing: error {:.3} deg at the end, {:.3} deg at most over the last 10 %, {}",
+                    sp.final_error_deg,
+                    sp.tail_error_deg,
+                    sp.converged_at_s.map_or_else(
+                        || "not within 1 deg at the end".to_string(),
+                        |t| format!("within 1 deg from {t:.2} s")
+                    )
                 );
             }
         }

@@ -978,6 +978,22 @@ enum GvfStatus gvf_f32_init(struct GvfLawF32 *law,
                             struct GvfError *error);
 
 /**
+ * Checks every word of `*law` against the checksum its init wrote: `GVF_STATUS_OK`
+ * when it is, word for word, a law init of this precision wrote (or a byte copy of
+ * one), `GVF_STATUS_BAD_STORAGE` when any word differs, `GVF_STATUS_NOT_INITIALISED`
+ * when it has no init's tag. Each `gvf_*_evaluate` and `gvf_*_update_states` checks
+ * only the words that say what the others are (the header, the kinds, the counts and
+ * options, the last word): call this after copying a law into place (from a link,
+ * flash, another task) and at boot, to catch a changed number too.
+ *
+ * # Safety
+ * Each non-null pointer points to valid memory of its type: `law` readable, `error`
+ * writable.
+ */
+enum GvfStatus gvf_f32_verify(const struct GvfLawF32 *law,
+                              struct GvfError *error);
+
+/**
  * At a step boundary, before `gvf_*_evaluate`: for each `auto` obstacle, latches the
  * circulation sign on entering its reactive area and releases it once outside; for
  * each `hybrid` obstacle, also switches its mode (docs/hybrid-avoidance.md); other
@@ -1055,6 +1071,22 @@ enum GvfStatus gvf_f64_init(struct GvfLawF64 *law,
                             const struct GvfObstacleF64 *obstacles,
                             size_t n_obstacles,
                             struct GvfError *error);
+
+/**
+ * Checks every word of `*law` against the checksum its init wrote: `GVF_STATUS_OK`
+ * when it is, word for word, a law init of this precision wrote (or a byte copy of
+ * one), `GVF_STATUS_BAD_STORAGE` when any word differs, `GVF_STATUS_NOT_INITIALISED`
+ * when it has no init's tag. Each `gvf_*_evaluate` and `gvf_*_update_states` checks
+ * only the words that say what the others are (the header, the kinds, the counts and
+ * options, the last word): call this after copying a law into place (from a link,
+ * flash, another task) and at boot, to catch a changed number too.
+ *
+ * # Safety
+ * Each non-null pointer points to valid memory of its type: `law` readable, `error`
+ * writable.
+ */
+enum GvfStatus gvf_f64_verify(const struct GvfLawF64 *law,
+                              struct GvfError *error);
 
 /**
  * At a step boundary, before `gvf_*_evaluate`: for each `auto` obstacle, latches the

@@ -84,6 +84,17 @@ pub struct Guidance<T, L, O> {
     pub(crate) eps: T,
 }
 
+/// Where the law keeps its fields that are not plain numbers, for code that holds a law in raw
+/// storage and checks those bytes before it reads the law (the C ABI's storage check).
+impl<T, L, O> Guidance<T, L, O> {
+    /// Byte offset of the path `L` in the law.
+    pub const PATH_OFFSET: usize = core::mem::offset_of!(Self, path);
+    /// Byte offset of the obstacle list `O` in the law.
+    pub const OBSTACLES_OFFSET: usize = core::mem::offset_of!(Self, obstacles);
+    /// Byte offset of the turn-rate limit, an `Option<T>`, in the law.
+    pub const MAX_TURN_RATE_OFFSET: usize = core::mem::offset_of!(Self, max_turn_rate);
+}
+
 impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// The law for `path` in the frame of `target`, avoiding `obstacles`, for a vehicle of
     /// airspeed `speed` (m/s) in wind `wind` (m/s; pass zero when the wind is unknown to the

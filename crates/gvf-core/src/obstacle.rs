@@ -134,6 +134,15 @@ pub struct Obstacle<T> {
     gains: Option<(T, T)>,
 }
 
+/// Where an obstacle keeps its fields that are not plain numbers, as for
+/// [`Guidance::PATH_OFFSET`](crate::Guidance::PATH_OFFSET).
+impl<T> Obstacle<T> {
+    /// Byte offset of the circulation, a one-byte enum, in the obstacle.
+    pub const CIRCULATION_OFFSET: usize = core::mem::offset_of!(Self, circulation);
+    /// Byte offset of the own gains, an `Option<(T, T)>`, in the obstacle.
+    pub const GAINS_OFFSET: usize = core::mem::offset_of!(Self, gains);
+}
+
 impl<T: Real> Obstacle<T> {
     /// A static obstacle at `center` (m) with reactive radius `R1` and repulsive radius `R2`
     /// (m, `R1 > R2 > 0`), circulating counter-clockwise, using the guidance's `k_o1, k_o2`.

@@ -13,7 +13,15 @@ use crate::types::{
 
 /// The entry points of one precision: scalar `$t`, law storage `$law`, then the names.
 macro_rules! entry_points {
-    ($t:ty, $law:ty, $init:ident, $update_states:ident, $evaluate:ident, $config_default:ident) => {
+    (
+        $t:ty,
+        $law:ty,
+        $init:ident,
+        $verify:ident,
+        $update_states:ident,
+        $evaluate:ident,
+        $config_default:ident
+    ) => {
         /// Validates `config` and the `n_obstacles` obstacles at `obstacles` (which may be
         /// `NULL` when `n_obstacles` is 0) and builds the law in `*law`, once, before the
         /// control loop. The law copies them: the arrays may be reused afterwards.
@@ -39,6 +47,23 @@ macro_rules! entry_points {
                     error,
                 )
             }
+        }
+
+        /// Checks every word of `*law` against the checksum its init wrote: `GVF_STATUS_OK`
+        /// when it is, word for word, a law init of this precision wrote (or a byte copy of
+        /// one), `GVF_STATUS_BAD_STORAGE` when any word differs, `GVF_STATUS_NOT_INITIALISED`
+        /// when it has no init's tag. Each `gvf_*_evaluate` and `gvf_*_update_states` checks
+        /// only the words that say what the others are (the header, the kinds, the counts and
+        /// options, the last word): call this after copying a law into place (from a link,
+        /// flash, another task) and at boot, to catch a changed number too.
+        ///
+        /// # Safety
+        /// Each non-null pointer points to valid memory of its type: `law` readable, `error`
+        /// writable.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $verify(law: *const $law, error: *mut GvfError) -> GvfStatus {
+            // SAFETY: the caller's contract above is the one `verify` and `finish` need.
+            unsafe { finish(law::verify::<$t>(law.cast()), error) }
         }
 
         /// At a step boundary, before `gvf_*_evaluate`: for each `auto` obstacle, latches the
@@ -136,6 +161,7 @@ entry_points!(
     f32,
     GvfLawF32,
     gvf_f32_init,
+    gvf_f32_verify,
     gvf_f32_update_states,
     gvf_f32_evaluate,
     gvf_f32_config_default
@@ -144,6 +170,7 @@ entry_points!(
     f64,
     GvfLawF64,
     gvf_f64_init,
+    gvf_f64_verify,
     gvf_f64_update_states,
     gvf_f64_evaluate,
     gvf_f64_config_default

@@ -4,8 +4,8 @@
 pub(crate) mod build;
 mod storage;
 
-pub(crate) use storage::seal;
-use storage::{initialised, law};
+use storage::{checked_words, initialised, law, law_words};
+pub(crate) use storage::{seal, verify};
 
 use core::mem::{align_of, offset_of, size_of};
 
@@ -49,8 +49,10 @@ const TAG_F32: u32 = 0x6776_6633;
 const TAG_F64: u32 = 0x6776_6636;
 
 /// The fixed-capacity obstacle list the law keeps: the `len` obstacles in the last slots of
-/// `items`, so that the unused slots, which the checksum skips, are where the law begins (the
-/// core's `Guidance` puts its list first), and the words it sums are one run.
+/// `items` (the unused slots first). `repr(C)` and 8-byte aligned, so that every slot starts
+/// at the same word offset in each of its words and the storage check finds the words of each
+/// slot at constant positions (`storage::SLOT`).
+#[repr(C, align(8))]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Obstacles<T> {
     items: [Obstacle<T>; GVF_MAX_OBSTACLES],
@@ -71,40 +73,43 @@ impl<T> AsRef<[Obstacle<T>]> for Obstacles<T> {
 /// The path of a law: a built-in kind, placed in the target frame.
 pub(crate) type LawPath<T> = Placed<Shape<T>, T>;
 
-/// What the opaque storage holds: a header of two words, then the law. `repr(C)` so that the
-/// header is at offset 0 whatever the rest.
+/// What the opaque storage holds: a header of three words, the law, and a last word. `repr(C)`
+/// so that the header is at offset 0 and the last word last, whatever the law.
 ///
 /// `built` is what the core's constructors returned, written by them in place (a `Result`, not
 /// the law taken out of it, so that no law-sized temporary is on the stack); the tag and the
-/// checksum are set only when it is `Ok`.
+/// two sums are set only when it is `Ok`.
 ///
-/// The checksum is what catches storage that `init` did not fill whole: a partial copy, a
-/// changed word. It is `SEED + Σ w` (wrapping) over the header's first word and the law's
-/// words from `skip` on: any one changed word changes the sum (adding a word is a bijection),
-/// and the sum is a vectorised add, about one instruction per word (`benches/instructions.sh`).
-/// The words skipped are the unused obstacle slots, which nothing reads (`Obstacles::as_ref`
-/// slices the used ones), so that a law with two obstacles does not sum six unused ones. The checksum covers
-/// every byte the law reads, so each enum discriminant, count and flag of the core's types is
-/// checked before any is read; the caller's obstacle states, the only state `update` changes,
-/// are outside the storage and checked value by value (`known`).
+/// Two sums, wrapping (adding a word is a bijection, so one changed word always changes the
+/// sum): `seal`, which every call checks, over the few words that say what the other words
+/// are (the header, the path's kind, the turn-rate limit's option, the obstacle count, each
+/// used obstacle's circulation and gains option, the last word); `checksum`, which
+/// `gvf_*_verify` checks, over every word. What each catches is in `storage`.
 #[repr(C)]
 pub(crate) struct Law<T> {
     /// `T::TAG` once `init` succeeded, 0 from its start on.
     tag: u32,
-    /// The first word the checksum sums after the header: the words before it are unused
-    /// obstacle slots.
-    skip: u16,
+    /// The words of this struct, `size_of::<Law<T>>() / 8`.
+    words: u16,
     /// Zero.
     reserved: u16,
-    /// `SEED + Σ w` over word 0 and the words from `skip` on.
-    sum: u64,
+    /// `SEED + Σ w` over the checked words (`storage::checked`).
+    seal: u64,
+    /// `SEED_ALL + Σ w` over every word but `seal` and this one.
+    checksum: u64,
     built: Built<T>,
+    /// `END`: what a copy cut short or a zeroed tail lacks.
+    end: u64,
 }
 
-/// The words of `Law`'s header (tag and `skip`; checksum), before the law.
-const HEADER_WORDS: usize = 2;
-/// The checksum's start, so that zeroed storage (and a zeroed copy of a header) never matches.
+/// The words of `Law`'s header (tag and size; seal; checksum), before the law.
+const HEADER_WORDS: usize = 3;
+/// The seal's start, so that zeroed storage (and a zeroed copy of a header) never matches.
 const SEED: u64 = 0x9e37_79b9_7f4a_7c15;
+/// The checksum's start.
+const SEED_ALL: u64 = 0xc2b2_ae3d_27d4_eb4f;
+/// The last word of a law.
+const END: u64 = 0x6776_665f_656e_6421;
 
 /// The core law the storage holds.
 pub(crate) type LawGuidance<T> = Guidance<T, LawPath<T>, Obstacles<T>>;
@@ -113,7 +118,7 @@ pub(crate) type LawGuidance<T> = Guidance<T, LawPath<T>, Obstacles<T>>;
 type Built<T> = Result<LawGuidance<T>, gvf_core::GvfError>;
 
 // The storage must hold the law, on every target this is built for, in whole words (the
-// checksum's unit) whose indices fit the `skip`'s `u16`.
+// sums' unit) whose count fits the header's `u16`.
 const _: () =
     assert!(size_of::<Law<f32>>().is_multiple_of(8) && size_of::<Law<f64>>().is_multiple_of(8));
 const _: () = assert!(GVF_LAW_F64_WORDS <= u16::MAX as usize);
@@ -121,17 +126,79 @@ const _: () = assert!(size_of::<Law<f32>>() <= size_of::<GvfLawF32>());
 const _: () = assert!(align_of::<Law<f32>>() <= align_of::<GvfLawF32>());
 const _: () = assert!(size_of::<Law<f64>>() <= size_of::<GvfLawF64>());
 const _: () = assert!(align_of::<Law<f64>>() <= align_of::<GvfLawF64>());
+const _: () = assert!(offset_of!(Law<f64>, built) == 8 * HEADER_WORDS);
+const _: () = assert!(offset_of!(Law<f32>, built) == 8 * HEADER_WORDS);
 
-/// The scalars of the ABI and their storage tags.
+/// The scalars of the ABI, their storage tags and where the tags of their options lie.
 pub(crate) trait Scalar: Real {
     /// The tag an initialised law of this precision carries.
     const TAG: u32;
+    /// The bytes of an `Option<Self>` before its value: where its discriminant lies.
+    const OPTION_TAG: usize;
+    /// The bytes of an `Option<(Self, Self)>` before its value.
+    const PAIR_OPTION_TAG: usize;
 }
+
+/// Where the value of `Some` lies in an `Option<P>`, checked to be its end: the bytes before it
+/// are the discriminant (and padding), whatever the compiler chose.
+const fn value_offset<P>(o: &Option<P>) -> usize {
+    let Some(value) = o else {
+        panic!("a `Some` is needed")
+    };
+    // SAFETY: both pointers are into the one `Option` `o` refers to.
+    let offset = unsafe {
+        core::ptr::from_ref(value)
+            .cast::<u8>()
+            .offset_from(core::ptr::from_ref(o).cast::<u8>())
+    };
+    assert!(
+        offset > 0,
+        "an option without a discriminant before its value"
+    );
+    #[allow(clippy::cast_sign_loss)] // positive, asserted just above
+    let offset = offset as usize;
+    assert!(
+        offset + size_of::<P>() == size_of::<Option<P>>(),
+        "an option with bytes after its value"
+    );
+    offset
+}
+
 impl Scalar for f32 {
     const TAG: u32 = TAG_F32;
+    const OPTION_TAG: usize = value_offset(&Some(0f32));
+    const PAIR_OPTION_TAG: usize = value_offset(&Some((0f32, 0f32)));
 }
 impl Scalar for f64 {
     const TAG: u32 = TAG_F64;
+    const OPTION_TAG: usize = value_offset(&Some(0f64));
+    const PAIR_OPTION_TAG: usize = value_offset(&Some((0f64, 0f64)));
+}
+
+/// The words every call of a `float` law with `n_obstacles` obstacles checks (its seal), as
+/// word indices into `GvfLawF32::opaque`; every other word of the law holds numbers. For tests
+/// of the storage check; not part of the C ABI.
+#[doc(hidden)]
+pub fn checked_words_f32(n_obstacles: usize) -> impl Iterator<Item = usize> {
+    checked_words::<f32>(n_obstacles)
+}
+
+/// As [`checked_words_f32`], for a `double` law.
+#[doc(hidden)]
+pub fn checked_words_f64(n_obstacles: usize) -> impl Iterator<Item = usize> {
+    checked_words::<f64>(n_obstacles)
+}
+
+/// The words a `float` law occupies (from word 0; the rest of `GvfLawF32` is unused).
+#[doc(hidden)]
+pub fn law_words_f32() -> usize {
+    law_words::<f32>()
+}
+
+/// The words a `double` law occupies.
+#[doc(hidden)]
+pub fn law_words_f64() -> usize {
+    law_words::<f64>()
 }
 
 fn v2<T: Real>(a: [T; 2]) -> Vec2<T> {
@@ -484,6 +551,16 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
         unsafe { core::slice::from_raw_parts_mut(parts, m) }
     };
     let ev = g.evaluate(t, &s, l, parts);
+    // Out of range (a number overflowed, or the position lies beyond the type's lengths) is
+    // where a changed number of the law shows, which the seal does not cover; so is an
+    // obstacle's `φ_o` beyond the type (an inactive obstacle's does not reach the rate): then
+    // the checksum of every word decides (out of line, and on such evaluations only).
+    let suspect =
+        ev.flags.out_of_range | !ev.rate.is_finite() | parts.iter().any(|p| !p.phi_o.is_finite());
+    if suspect {
+        // SAFETY: forwarded contract; the seal matched, so the storage holds a law's words.
+        unsafe { verify::<T>(storage) }?;
+    }
     let bit = |on: bool, flag: u32| if on { flag } else { 0 };
     let flags = bit(ev.flags.singular, GVF_FLAG_SINGULAR)
         | bit(ev.flags.infeasible, GVF_FLAG_INFEASIBLE)

@@ -232,7 +232,7 @@ pub extern "C" fn gvf_status_message(status: i32) -> *const c_char {
         11 => c"more obstacles than GVF_MAX_OBSTACLES",
         12 => c"fewer entries than the law has obstacles",
         13 => c"rejected by the core",
-        14 => c"the law storage does not match its checksum (a partial copy or a changed word)",
+        14 => c"the law storage does not match its seal or checksum (a partial copy or a changed word)",
         15 => c"beyond the largest magnitude this precision evaluates (GVF_MAX_LENGTH_F32/F64)",
         _ => c"unknown status",
     };

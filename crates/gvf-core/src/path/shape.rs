@@ -21,6 +21,18 @@ use crate::{LevelSet, LevelSetEval};
 )]
 // One variant per cargo feature (`line`, `circle`, `ellipse`, `sinusoid`): a kind left out is not
 // linked.
+// A `u32` tag at offset 0 (the layout of a primitive representation), so that code holding a
+// law in raw storage can check the kind before reading it (the C ABI's storage check). Not on
+// the empty enum of a build with no path kind, which has no representation.
+#[cfg_attr(
+    any(
+        feature = "line",
+        feature = "circle",
+        feature = "ellipse",
+        feature = "sinusoid"
+    ),
+    repr(u32)
+)]
 pub enum Shape<T> {
     /// A [`Line`].
     #[cfg(feature = "line")]

@@ -29,6 +29,9 @@ pub type UpdateStates<T, L> = unsafe extern "C" fn(
     *mut GvfError,
 ) -> GvfStatus;
 
+/// `gvf_*_verify`.
+pub type Verify<L> = unsafe extern "C" fn(*const L, *mut GvfError) -> GvfStatus;
+
 /// `gvf_*_evaluate`.
 pub type Evaluate<T, L> = unsafe extern "C" fn(
     *const L,
@@ -48,6 +51,8 @@ pub trait Abi: Real {
     type Law: Copy;
     /// `gvf_*_init`.
     const INIT: Init<Self, Self::Law>;
+    /// `gvf_*_verify`.
+    const VERIFY: Verify<Self::Law>;
     /// `gvf_*_update_states`.
     const UPDATE_STATES: UpdateStates<Self, Self::Law>;
     /// `gvf_*_evaluate`.
@@ -58,6 +63,19 @@ pub trait Abi: Real {
     fn zeroed() -> Self::Law;
     /// The words of law storage, to copy or change them as a C caller may.
     fn words(law: &mut Self::Law) -> &mut [u64];
+    /// The words a law occupies, from word 0.
+    fn law_words() -> usize;
+    /// The words every call checks in a law of `n` obstacles (the seal's).
+    fn checked_words(n: usize) -> Vec<usize>;
+
+    /// `gvf_*_verify`: its status (the reported one).
+    fn verify(law: &Self::Law) -> GvfStatus {
+        let mut e = no_error();
+        // SAFETY: pointers from live references.
+        let status = unsafe { Self::VERIFY(law, &raw mut e) };
+        assert_eq!(status, e.status, "the returned status is the reported one");
+        status
+    }
 
     /// `gvf_*_init` on fresh storage: the law, or the report (whose status is the returned one).
     fn init(
@@ -167,10 +185,12 @@ pub trait Abi: Real {
 
 /// `Abi` for one precision: scalar, law storage, its size in words, then the entry points.
 macro_rules! abi {
-    ($t:ty, $law:ident, $words:ident, $init:ident, $update:ident, $evaluate:ident, $default:ident) => {
+    ($t:ty, $law:ident, $words:ident, $init:ident, $verify:ident, $update:ident, $evaluate:ident,
+     $default:ident, $law_words:ident, $checked:ident) => {
         impl Abi for $t {
             type Law = $law;
             const INIT: Init<Self, Self::Law> = gvf_ffi::$init;
+            const VERIFY: Verify<Self::Law> = gvf_ffi::$verify;
             const UPDATE_STATES: UpdateStates<Self, Self::Law> = gvf_ffi::$update;
             const EVALUATE: Evaluate<Self, Self::Law> = gvf_ffi::$evaluate;
             fn config_default() -> GvfConfig<Self> {
@@ -184,6 +204,12 @@ macro_rules! abi {
             fn words(law: &mut Self::Law) -> &mut [u64] {
                 &mut law.opaque
             }
+            fn law_words() -> usize {
+                gvf_ffi::law::$law_words()
+            }
+            fn checked_words(n: usize) -> Vec<usize> {
+                gvf_ffi::law::$checked(n).collect()
+            }
         }
     };
 }
@@ -193,18 +219,24 @@ abi!(
     GvfLawF32,
     GVF_LAW_F32_WORDS,
     gvf_f32_init,
+    gvf_f32_verify,
     gvf_f32_update_states,
     gvf_f32_evaluate,
-    gvf_f32_config_default
+    gvf_f32_config_default,
+    law_words_f32,
+    checked_words_f32
 );
 abi!(
     f64,
     GvfLawF64,
     GVF_LAW_F64_WORDS,
     gvf_f64_init,
+    gvf_f64_verify,
     gvf_f64_update_states,
     gvf_f64_evaluate,
-    gvf_f64_config_default
+    gvf_f64_config_default,
+    law_words_f64,
+    checked_words_f64
 );
 
 /// A report with values no call writes, to see what a call wrote.

@@ -129,13 +129,11 @@ const _: () = assert!(align_of::<Law<f64>>() <= align_of::<GvfLawF64>());
 const _: () = assert!(offset_of!(Law<f64>, built) == 8 * HEADER_WORDS);
 const _: () = assert!(offset_of!(Law<f32>, built) == 8 * HEADER_WORDS);
 
-/// The scalars of the ABI, their storage tags and where the tags of their options lie.
+/// The scalars of the ABI, their storage tags and where the tag of their gains' option lies.
 pub(crate) trait Scalar: Real {
     /// The tag an initialised law of this precision carries.
     const TAG: u32;
-    /// The bytes of an `Option<Self>` before its value: where its discriminant lies.
-    const OPTION_TAG: usize;
-    /// The bytes of an `Option<(Self, Self)>` before its value.
+    /// The bytes of an `Option<(Self, Self)>` before its value: where its discriminant lies.
     const PAIR_OPTION_TAG: usize;
 }
 
@@ -166,18 +164,16 @@ const fn value_offset<P>(o: &Option<P>) -> usize {
 
 impl Scalar for f32 {
     const TAG: u32 = TAG_F32;
-    const OPTION_TAG: usize = value_offset(&Some(0f32));
     const PAIR_OPTION_TAG: usize = value_offset(&Some((0f32, 0f32)));
 }
 impl Scalar for f64 {
     const TAG: u32 = TAG_F64;
-    const OPTION_TAG: usize = value_offset(&Some(0f64));
     const PAIR_OPTION_TAG: usize = value_offset(&Some((0f64, 0f64)));
 }
 
 /// The words every call of a `float` law with `n_obstacles` obstacles checks (its seal), as
-/// word indices into `GvfLawF32::opaque`; every other word of the law holds numbers. For tests
-/// of the storage check; not part of the C ABI.
+/// word indices into `GvfLawF32::opaque`; every other word of the law holds numbers (or an
+/// unused obstacle slot, never read). For tests of the storage check; not part of the C ABI.
 #[doc(hidden)]
 pub fn checked_words_f32(n_obstacles: usize) -> impl Iterator<Item = usize> {
     checked_words::<f32>(n_obstacles)
@@ -551,16 +547,6 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
         unsafe { core::slice::from_raw_parts_mut(parts, m) }
     };
     let ev = g.evaluate(t, &s, l, parts);
-    // Out of range (a number overflowed, or the position lies beyond the type's lengths) is
-    // where a changed number of the law shows, which the seal does not cover; so is an
-    // obstacle's `φ_o` beyond the type (an inactive obstacle's does not reach the rate): then
-    // the checksum of every word decides (out of line, and on such evaluations only).
-    let suspect =
-        ev.flags.out_of_range | !ev.rate.is_finite() | parts.iter().any(|p| !p.phi_o.is_finite());
-    if suspect {
-        // SAFETY: forwarded contract; the seal matched, so the storage holds a law's words.
-        unsafe { verify::<T>(storage) }?;
-    }
     let bit = |on: bool, flag: u32| if on { flag } else { 0 };
     let flags = bit(ev.flags.singular, GVF_FLAG_SINGULAR)
         | bit(ev.flags.infeasible, GVF_FLAG_INFEASIBLE)
@@ -584,5 +570,16 @@ pub(crate) unsafe fn evaluate<T: Scalar>(
     // SAFETY: usable (checked above), and by contract valid for one write; `write` does not
     // read.
     unsafe { out.write(value) };
+    // Out of range (a number overflowed, the position or an obstacle lies beyond the type's
+    // lengths) is where a changed number of the law shows as a non-finite one, which the seal
+    // does not cover: then the checksum of every word decides (out of line, and on such
+    // evaluations only). After the write, so that the hot path builds the evaluation where
+    // the caller keeps it. (The rate itself is finite: the core's guards, and the limit is
+    // sealed.)
+    let suspect = ev.flags.out_of_range;
+    if suspect {
+        // SAFETY: forwarded contract; the seal matched, so the storage holds a law's words.
+        return unsafe { verify::<T>(storage) };
+    }
     Ok(())
 }

@@ -33,7 +33,7 @@ pub(super) struct Checked {
     /// The checked words outside the obstacle slots, each once (`fixed[..n_fixed]`).
     fixed: [usize; MAX_FIXED],
     n_fixed: usize,
-    /// The byte offset of the obstacle count, a `usize`.
+    /// The byte offset of the obstacle count.
     len: usize,
     /// The first word of obstacle slot 0, and the words of a slot.
     slot_base: usize,
@@ -87,7 +87,9 @@ impl Checked {
         let (list, n) = add_words(list, n, 8 * (words - 1), 8);
         // The path's `u32` tag (`Shape` is `repr(u32)`: the tag at its offset 0).
         let (list, n) = add_words(list, n, shape, 4);
-        let (list, n) = add_words(list, n, limit, T::OPTION_TAG);
+        // The turn-rate limit whole, its value too: a changed limit of `-∞` would make the rate
+        // `±∞`, which no other guard sees.
+        let (list, n) = add_words(list, n, limit, size_of::<Option<T>>());
         let (fixed, n_fixed) = add_words(list, n, len, size_of::<usize>());
         let slot = size_of::<Obstacle<T>>();
         assert!(items.is_multiple_of(8) && slot.is_multiple_of(8));
@@ -123,8 +125,9 @@ impl<T: Scalar> Layout for T {
 }
 
 /// The seal of the words at `storage`: `SEED + Σ w` over the checked words. The obstacle
-/// count says which slots are used; it is read as a number (any bits are a `usize`), bounded,
-/// and is itself a checked word, so a wrong one fails the seal.
+/// count says which slots are used (the last ones); it is read as a number (any bits are a
+/// `usize`), bounded, and is itself a checked word, so a wrong one fails the seal. An unused
+/// slot is never read (`Obstacles::as_ref`), so its words are not summed.
 ///
 /// # Safety
 /// `storage` is non-null, aligned and valid for reading `size_of::<Law<T>>()` bytes.
@@ -138,13 +141,13 @@ unsafe fn seal_of<T: Scalar>(storage: *const u64) -> u64 {
     for &i in &c.fixed[..c.n_fixed] {
         sum = sum.wrapping_add(word(i));
     }
-    // SAFETY: as above; the count is a `usize` at an aligned offset (`Obstacles` is 8-byte
-    // aligned, its `len` a `usize` field).
+    // SAFETY: as above; the count is a `usize` at an aligned offset.
     let len = unsafe { storage.cast::<u8>().add(c.len).cast::<usize>().read() };
-    for slot in GVF_MAX_OBSTACLES - len.min(GVF_MAX_OBSTACLES)..GVF_MAX_OBSTACLES {
-        let base = c.slot_base + slot * c.slot_words;
+    let mut slot = c.slot_base + GVF_MAX_OBSTACLES * c.slot_words;
+    for _ in 0..len.min(GVF_MAX_OBSTACLES) {
+        slot -= c.slot_words;
         for &j in &c.in_slot[..c.n_in_slot] {
-            sum = sum.wrapping_add(word(base + j));
+            sum = sum.wrapping_add(word(slot + j));
         }
     }
     sum

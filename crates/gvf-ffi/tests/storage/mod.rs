@@ -134,7 +134,7 @@ fn laws<T: Abi + From<f32>>() -> Vec<(String, T::Law, usize)> {
     out
 }
 
-/// Each law's checked words, and the other words it occupies.
+/// The checked words of a law of `n` obstacles, and the other words it occupies.
 fn sorts<T: Abi>(n: usize) -> (BTreeSet<usize>, Vec<usize>) {
     let checked: BTreeSet<usize> = T::checked_words(n).into_iter().collect();
     assert_eq!(

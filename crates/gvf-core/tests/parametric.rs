@@ -529,3 +529,86 @@ macro_rules! finite_everywhere {
 }
 finite_everywhere!(finite_f64, f64);
 finite_everywhere!(finite_f32, f32);
+
+/// Every length beyond `Real::MAX_LENGTH` and every non-finite parameter of a curve is refused
+/// at construction, naming it (as the level-set kinds are), in both precisions; the largest
+/// length is accepted.
+#[test]
+fn curves_refuse_lengths_beyond_the_limit_and_non_finite_parameters() {
+    use gvf_core::Real;
+    macro_rules! each {
+        ($t:ty) => {{
+            let max = <$t as Real>::MAX_LENGTH;
+            let far = max * 4.0;
+            let v = |x: $t, y: $t| Vec2::new(x, y);
+            for (bad, name) in [
+                (far, GvfError::OutOfRange("semi_major")),
+                (<$t>::INFINITY, GvfError::NonFinite("semi_major")),
+            ] {
+                assert_eq!(ParametricEllipse::<$t>::new(bad, 1.0).unwrap_err(), name);
+            }
+            assert_eq!(
+                ParametricEllipse::<$t>::new(1.0, far).unwrap_err(),
+                GvfError::OutOfRange("semi_minor")
+            );
+            assert!(ParametricEllipse::<$t>::new(max, max).is_ok());
+            assert_eq!(
+                Trefoil::<$t>::new(far, 1.0, 1.0, 1.5).unwrap_err(),
+                GvfError::OutOfRange("radius")
+            );
+            assert!(Trefoil::<$t>::new(max, 1.0, 1.0, 1.5).is_ok());
+            for (w1, w2, name) in [(<$t>::NAN, 1.5, "w1"), (1.0, <$t>::INFINITY, "w2")] {
+                assert_eq!(
+                    Trefoil::<$t>::new(160.0, 80.0, w1, w2).unwrap_err(),
+                    GvfError::NonFinite(name)
+                );
+            }
+            for amplitude in [v(far, 1.0), v(1.0, -far)] {
+                assert_eq!(
+                    Lissajous::<$t>::new(amplitude, v(1.0, 2.0), v(0.0, 0.0)).unwrap_err(),
+                    if amplitude.y < 0.0 {
+                        GvfError::NotPositive("amplitude")
+                    } else {
+                        GvfError::OutOfRange("amplitude")
+                    }
+                );
+            }
+            assert_eq!(
+                Lissajous::<$t>::new(v(1.0, far), v(1.0, 2.0), v(0.0, 0.0)).unwrap_err(),
+                GvfError::OutOfRange("amplitude")
+            );
+            for (frequency, phase, name) in [
+                (v(<$t>::NAN, 2.0), v(0.0, 0.0), "frequency"),
+                (v(1.0, 2.0), v(0.0, <$t>::NEG_INFINITY), "phase"),
+            ] {
+                assert_eq!(
+                    Lissajous::<$t>::new(v(1.0, 1.0), frequency, phase).unwrap_err(),
+                    GvfError::NonFinite(name)
+                );
+            }
+            assert!(Lissajous::<$t>::new(v(max, max), v(1.0, 2.0), v(0.0, 0.5)).is_ok());
+            for corner in [v(far, 0.0), v(0.0, -far)] {
+                let points = [v(0.0, 0.0), corner, v(10.0, 10.0)];
+                assert_eq!(
+                    CubicSpline::<$t, 8>::new(&points).unwrap_err(),
+                    GvfError::OutOfRange("waypoints")
+                );
+            }
+            let points = [v(0.0, 0.0), v(<$t>::NAN, 0.0), v(10.0, 10.0)];
+            assert_eq!(
+                CubicSpline::<$t, 8>::new(&points).unwrap_err(),
+                GvfError::NonFinite("waypoints")
+            );
+            let ellipse = ParametricEllipse::<$t>::new(10.0, 5.0).unwrap();
+            for (pace, e) in [
+                (<$t>::NAN, GvfError::NonFinite("pace")),
+                (<$t>::INFINITY, GvfError::NonFinite("pace")),
+                (0.0, GvfError::NotPositive("pace")),
+            ] {
+                assert_eq!(Paced::new(ellipse, pace).unwrap_err(), e);
+            }
+        }};
+    }
+    each!(f32);
+    each!(f64);
+}

@@ -42,6 +42,12 @@ macro_rules! py_evaluation {
         #[allow(clippy::struct_excessive_bools)] // the core's flags, one attribute each for Python
         pub(crate) struct PyEvaluation {
             $($acc)*
+            /// The law evaluated beyond the magnitudes `f64` honours (the position, or an
+            /// obstacle, beyond `Real::MAX_LENGTH` (10⁵¹ m) from the target frame's origin, or an
+            /// intermediate that overflowed): the numbers are the law's beyond its stated
+            /// precision, the rate 0 where an intermediate overflowed. Not a column of the
+            /// log, whose rows are the fields above.
+            out_of_range: bool,
             /// Per obstacle, in order.
             obstacles: Vec<PyObstacleEvaluation>,
         }
@@ -89,6 +95,7 @@ macro_rules! py_evaluation_new {
         pub(crate) fn evaluation(ev: &Evaluation<f64>, out: &[ObstacleEval<f64>]) -> PyEvaluation {
             PyEvaluation {
                 $($name: py_evaluation_new!(@$kind (|$e: &Evaluation<f64>| $get)(ev)),)*
+                out_of_range: ev.flags.out_of_range,
                 obstacles: out.iter().map(obstacle_evaluation).collect(),
             }
         }

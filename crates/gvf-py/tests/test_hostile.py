@@ -159,6 +159,19 @@ def test_a_scenario_past_the_magnitude_limit_names_the_key(edit, key):
         gvf.Scenario.from_dict(d)
 
 
+@pytest.mark.parametrize("x, beyond", [(0.0, False), (1e50, False), (1e52, True), (1e100, True)])
+def test_evaluation_says_out_of_range_as_the_c_flag_does(x, beyond):
+    """``out_of_range`` is the core's flag (C's GVF_FLAG_OUT_OF_RANGE): set beyond the largest
+    length, clear within it; an obstacle that moved beyond range raises it too."""
+    ev = gvf.Guidance(gvf.Circle(60.0)).course_rate(0.0, x, 0.0, 1.0)
+    assert ev.out_of_range is beyond, ev
+    far = gvf.Obstacle(center=(0.0, 0.0), reactive_radius=8.0, repulsive_radius=3.0, velocity=(0.5, 0.0))
+    g = gvf.Guidance(gvf.Circle(60.0), obstacles=[far])
+    assert g.course_rate(0.0, 100.0, 0.0, 1.0).out_of_range is False
+    moved = g.course_rate(1e300, 100.0, 0.0, 1.0)
+    assert moved.out_of_range is True and np.isfinite(moved.rate), moved
+
+
 @pytest.mark.parametrize("x", [1e52, 1e100, 1e200, 1e300])
 def test_a_state_past_the_magnitude_limit_never_gives_a_nan_rate(x):
     """A finite rate (0 where the law overflowed), or, where even the path's value overflows,

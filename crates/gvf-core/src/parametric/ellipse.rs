@@ -1,5 +1,5 @@
 use crate::GvfError;
-use crate::error::positive;
+use crate::error::{length, positive};
 use crate::math::{Real, Vec2};
 use crate::parametric::{Curve, CurveEval};
 
@@ -14,11 +14,12 @@ pub struct ParametricEllipse<T> {
 }
 
 impl<T: Real> ParametricEllipse<T> {
-    /// The ellipse of semi-axes `a` along `x` and `b` along `y` (m, both `> 0`).
+    /// The ellipse of semi-axes `a` along `x` and `b` along `y` (m, both `> 0` and at most
+    /// [`Real::MAX_LENGTH`], else [`GvfError::OutOfRange`]).
     pub fn new(a: T, b: T) -> Result<Self, GvfError> {
         Ok(Self {
-            a: positive(a, "semi_major")?,
-            b: positive(b, "semi_minor")?,
+            a: length(positive(a, "semi_major")?, "semi_major")?,
+            b: length(positive(b, "semi_minor")?, "semi_minor")?,
         })
     }
 }

@@ -1,5 +1,5 @@
 use crate::GvfError;
-use crate::error::{finite, positive};
+use crate::error::{finite, length, positive};
 use crate::math::{Real, Vec2};
 use crate::parametric::{Curve, CurveEval};
 
@@ -28,10 +28,11 @@ pub struct Lissajous<T> {
 
 impl<T: Real> Lissajous<T> {
     /// The curve of amplitudes `[a_x, a_y]` (m, `> 0`), frequencies `[ω_x, ω_y]` (rad per unit
-    /// of `w`, `> 0`) and phases `[δ_x, δ_y]` (rad, finite).
+    /// of `w`, `> 0`) and phases `[δ_x, δ_y]` (rad, finite); the amplitudes at most
+    /// [`Real::MAX_LENGTH`] (else [`GvfError::OutOfRange`]).
     pub fn new(amplitude: Vec2<T>, frequency: Vec2<T>, phase: Vec2<T>) -> Result<Self, GvfError> {
-        positive(amplitude.x, "amplitude")?;
-        positive(amplitude.y, "amplitude")?;
+        length(positive(amplitude.x, "amplitude")?, "amplitude")?;
+        length(positive(amplitude.y, "amplitude")?, "amplitude")?;
         positive(frequency.x, "frequency")?;
         positive(frequency.y, "frequency")?;
         finite(phase.x, "phase")?;

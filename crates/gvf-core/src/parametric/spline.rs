@@ -1,5 +1,5 @@
 use crate::GvfError;
-use crate::error::finite_vec;
+use crate::error::length_vec;
 use crate::math::{Real, Vec2, lit};
 use crate::parametric::{Curve, CurveEval};
 
@@ -28,8 +28,9 @@ pub struct CubicSpline<T, const N: usize> {
 }
 
 impl<T: Real, const N: usize> CubicSpline<T, N> {
-    /// The closed spline through `waypoints` (m, finite, `3 ≤ len ≤ N`, no two consecutive
-    /// ones equal, the last and the first included).
+    /// The closed spline through `waypoints` (m, finite and within [`Real::MAX_LENGTH`] of the
+    /// origin, else [`GvfError::OutOfRange`]; `3 ≤ len ≤ N`, no two consecutive ones equal, the
+    /// last and the first included).
     pub fn new(waypoints: &[Vec2<T>]) -> Result<Self, GvfError> {
         let n = waypoints.len();
         if n < 3 || n > N {
@@ -37,7 +38,7 @@ impl<T: Real, const N: usize> CubicSpline<T, N> {
         }
         let mut points = [Vec2::zeros(); N];
         for (p, w) in points.iter_mut().zip(waypoints) {
-            *p = finite_vec(*w, "waypoints")?;
+            *p = length_vec(*w, "waypoints")?;
         }
         if (0..n).any(|i| points[i] == points[(i + 1) % n]) {
             return Err(GvfError::NotRegular("waypoints"));

@@ -1,5 +1,5 @@
 use crate::GvfError;
-use crate::error::{finite, non_negative, positive};
+use crate::error::{finite, length, non_negative, positive};
 use crate::math::{Real, Vec2};
 use crate::parametric::{Curve, CurveEval};
 
@@ -26,9 +26,10 @@ pub struct Trefoil<T> {
 
 impl<T: Real> Trefoil<T> {
     /// The trefoil of mean radius `radius` (m, `> 0`), lobe amplitude `amplitude` (m,
-    /// `0 ≤ amplitude < radius`) and frequencies `w1 > 0`, `w2` (rad per unit of `w`).
+    /// `0 ≤ amplitude < radius`) and frequencies `w1 > 0`, `w2` (rad per unit of `w`); the radius
+    /// at most [`Real::MAX_LENGTH`] (else [`GvfError::OutOfRange`]), and so the amplitude.
     pub fn new(radius: T, amplitude: T, w1: T, w2: T) -> Result<Self, GvfError> {
-        let radius = positive(radius, "radius")?;
+        let radius = length(positive(radius, "radius")?, "radius")?;
         let amplitude = non_negative(amplitude, "amplitude")?;
         if amplitude >= radius {
             return Err(GvfError::AmplitudeOrder);

@@ -350,6 +350,12 @@ class Evaluation:
         """A ``hybrid`` obstacle switched mode (or sign) at the step boundary before this
         evaluation."""
     @property
+    def out_of_range(self) -> bool:
+        """The law evaluated beyond the magnitudes ``f64`` honours (the position or an obstacle
+        beyond 10⁵¹ m from the target frame's origin, or an intermediate that
+        overflowed): the numbers are the law's beyond its stated precision, the rate 0 where an
+        intermediate overflowed. Not a column of the log."""
+    @property
     def obstacles(self) -> List[ObstacleEvaluation]:
         """Per obstacle, in order."""
 

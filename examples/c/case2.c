@@ -83,6 +83,11 @@ int main(void) {
     if (gvf_f64_init(&law, &config, obstacles, N_OBSTACLES, &e) != GVF_STATUS_OK) {
         fail("init", &e);
     }
+    /* Every call checks the law's seal; verify checks every word (call it after copying a law
+     * into place, e.g. from flash or a link, and at boot). */
+    if (gvf_f64_verify(&law, &e) != GVF_STATUS_OK) {
+        fail("verify", &e);
+    }
 
     GvfObstacleState states[N_OBSTACLES] = {{0}}; /* zero: nothing latched */
     GvfStateF64 s = {{45.0, 65.0}, -1.5708};

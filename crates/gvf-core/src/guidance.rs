@@ -430,7 +430,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         let mut sum_so = T::zero();
         let mut sum_so_r = T::zero();
         let mut dominant: Option<(usize, T, T)> = None;
-        // `Σ (φ_o − φ_o)`: 0 while every `φ_o` is finite, NaN once one is not. An obstacle
+        // `Σ 0 φ_o`: 0 while every `φ_o` is finite, NaN once one is not. An obstacle
         // beyond the magnitudes the type honours (its centre moved out of range) is flagged as
         // the path is (guidance-math.md, "Magnitude limits"), even where it does not reach the
         // rate.
@@ -438,7 +438,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         for (i, o) in self.obstacles.as_ref().iter().enumerate() {
             let q = eta - o.center_at(t);
             let phi_o = q.norm_squared() - o.reactive_radius() * o.reactive_radius();
-            beyond = beyond + (phi_o - phi_o);
+            beyond += phi_o * T::zero();
             let region = o.region(phi_o);
             let latch = latches.get(i).copied().unwrap_or_default();
             let sign = match (o.circulation(), latch) {

@@ -139,6 +139,8 @@ pub(crate) trait Scalar: Real {
 
 /// Where the value of `Some` lies in an `Option<P>`, checked to be its end: the bytes before it
 /// are the discriminant (and padding), whatever the compiler chose.
+// The option itself, not `Option<&P>`: its address is what the offset is measured from.
+#[allow(clippy::ref_option)]
 const fn value_offset<P>(o: &Option<P>) -> usize {
     let Some(value) = o else {
         panic!("a `Some` is needed")

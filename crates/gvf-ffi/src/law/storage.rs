@@ -142,6 +142,7 @@ unsafe fn seal_of<T: Scalar>(storage: *const u64) -> u64 {
         sum = sum.wrapping_add(word(i));
     }
     // SAFETY: as above; the count is a `usize` at an aligned offset.
+    #[allow(clippy::cast_ptr_alignment)] // a `usize` field's offset in an 8-aligned law
     let len = unsafe { storage.cast::<u8>().add(c.len).cast::<usize>().read() };
     let mut slot = c.slot_base + GVF_MAX_OBSTACLES * c.slot_words;
     for _ in 0..len.min(GVF_MAX_OBSTACLES) {

@@ -47,7 +47,8 @@
 /**
  * Bit of `GvfEvaluation::flags`: the law was evaluated beyond the magnitudes its precision
  * honours: the position in the target frame beyond `GVF_MAX_LENGTH_F32` / `GVF_MAX_LENGTH_F64`
- * m, or an intermediate overflowed (then the rate is 0, the course held). No rate is ever NaN.
+ * m, an obstacle's `phi_o` overflowed (a moving obstacle gone beyond range), or an
+ * intermediate overflowed (then the rate is 0, the course held). No rate is ever NaN.
  */
 #define GVF_FLAG_OUT_OF_RANGE 16
 

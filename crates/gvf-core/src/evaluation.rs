@@ -23,7 +23,8 @@ pub struct Flags {
     pub filtered: bool,
     /// The law was evaluated beyond the magnitudes its scalar type honours (guidance-math.md,
     /// "Magnitude limits"): the position in the target frame beyond
-    /// [`Real::MAX_LENGTH`], or an intermediate that overflowed. A
+    /// [`Real::MAX_LENGTH`], an obstacle's `φ_o` that overflowed (a moving obstacle gone beyond
+    /// range), or an intermediate that overflowed. A
     /// rate whose intermediates overflowed is 0 (the course held, as at a degenerate point); the
     /// rates (`rate`, `rate_unlimited`, `r_pd`) are never NaN.
     pub out_of_range: bool,

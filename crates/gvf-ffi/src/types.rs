@@ -101,7 +101,8 @@ pub const GVF_FLAG_FILTERED: u32 = 8;
 
 /// Bit of `GvfEvaluation::flags`: the law was evaluated beyond the magnitudes its precision
 /// honours: the position in the target frame beyond `GVF_MAX_LENGTH_F32` / `GVF_MAX_LENGTH_F64`
-/// m, or an intermediate overflowed (then the rate is 0, the course held). No rate is ever NaN.
+/// m, an obstacle's `phi_o` overflowed (a moving obstacle gone beyond range), or an
+/// intermediate overflowed (then the rate is 0, the course held). No rate is ever NaN.
 pub const GVF_FLAG_OUT_OF_RANGE: u32 = 16;
 
 /// The largest length (m) a `float` law evaluates: every length of the configuration (path,

@@ -162,3 +162,39 @@ proptest! {
         }
     }
 }
+
+/// An obstacle that moved beyond the type's lengths (a valid law at a late time) is flagged out
+/// of range, its `φ_o` infinite and the rate finite, and the evaluation is `OK`: the checksum an
+/// out-of-range evaluation runs finds the storage intact.
+fn a_far_moving_obstacle_is_flagged<T: Abi + From<f32>>(t: T) {
+    let mut c = case2_config::<T>();
+    c.target.velocity = [T::zero(); 2];
+    let mut o = case2_obstacles::<T>([0, 0]);
+    o[0].velocity = [T::from(0.5), T::zero()];
+    let law = T::init(&c, &o).unwrap();
+    let s = GvfState {
+        position: [T::from(20.0), T::from(60.0)],
+        heading: T::from(-1.5),
+    };
+    let states = [GvfObstacleState::default(); 2];
+    let mut parts = [crate::common::part::<T>(); 2];
+    let near = T::evaluate(&law, T::zero(), &s, &states, &mut parts).unwrap();
+    assert_eq!(near.flags & GVF_FLAG_OUT_OF_RANGE, 0);
+    let far = T::evaluate(&law, t, &s, &states, &mut parts).unwrap();
+    assert_ne!(far.flags & GVF_FLAG_OUT_OF_RANGE, 0);
+    assert!(
+        !parts[0].phi_o.is_finite() && far.rate.is_finite(),
+        "{far:?} {parts:?}"
+    );
+    assert_eq!(T::verify(&law), GvfStatus::GvfStatusOk);
+}
+
+#[test]
+fn a_far_moving_obstacle_is_flagged_f64() {
+    a_far_moving_obstacle_is_flagged::<f64>(1e300);
+}
+
+#[test]
+fn a_far_moving_obstacle_is_flagged_f32() {
+    a_far_moving_obstacle_is_flagged::<f32>(1e38);
+}

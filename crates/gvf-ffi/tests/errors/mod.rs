@@ -544,3 +544,213 @@ fn every_status_has_a_message() {
     let m = unsafe { core::ffi::CStr::from_ptr(gvf_status_message(16)) };
     assert_eq!(m.to_str().unwrap(), "unknown status");
 }
+
+/// A misaligned pointer's expected refusal: `BAD_POINTER` naming the argument.
+fn bad_pointer(status: GvfStatus, e: &gvf_ffi::GvfError, name: &str, offset: usize) {
+    assert_eq!(status, GvfStatus::GvfStatusBadPointer, "{name} +{offset}");
+    assert_eq!(parameter(e), name, "{name} +{offset}");
+}
+
+/// Every pointer argument of every entry point of both precisions, misaligned by every offset
+/// below its type's alignment (a byte buffer of whole words, shifted): `GVF_STATUS_BAD_POINTER`
+/// naming that argument, and nothing written through it. First the law, of every call.
+fn every_misaligned_law<T: Abi + From<f32>>() {
+    let c = case2_config::<T>();
+    let o = case2_obstacles::<T>([CCW, AUTO]);
+    let s = GvfState {
+        position: [T::from(20.0), T::from(60.0)],
+        heading: T::from(-1.5),
+    };
+    let states = [GvfObstacleState::default(); 2];
+    // Words, so that the buffer is aligned for every argument; each argument then at +offset.
+    let mut buf = vec![0u64; 2 * size_of::<T::Law>() / 8 + 64];
+    let base = buf.as_mut_ptr().cast::<u8>();
+    // SAFETY (every call below): each pointer is into a live buffer or value large enough for
+    // its type at its offset; misaligned ones are what the entry points must refuse unread.
+    unsafe {
+        for offset in 1..align_of::<T::Law>() {
+            let at = base.add(offset);
+            // A misaligned law: init must not write it, the others must not read it.
+            let before = buf.clone();
+            let mut e = no_error();
+            let status = T::INIT(at.cast(), &c, o.as_ptr(), 2, &raw mut e);
+            bad_pointer(status, &e, "law", offset);
+            assert_eq!(buf, before, "init wrote through a misaligned law");
+            let mut e = no_error();
+            bad_pointer(T::VERIFY(at.cast(), &raw mut e), &e, "law", offset);
+            let mut st = states;
+            let mut e = no_error();
+            let status = T::UPDATE_STATES(
+                at.cast(),
+                T::zero(),
+                &s,
+                st.as_mut_ptr(),
+                2,
+                ptr::null_mut(),
+                &raw mut e,
+            );
+            bad_pointer(status, &e, "law", offset);
+            let mut out = core::mem::MaybeUninit::uninit();
+            let mut e = no_error();
+            let status = T::EVALUATE(
+                at.cast(),
+                T::zero(),
+                &s,
+                states.as_ptr(),
+                2,
+                ptr::null_mut(),
+                0,
+                out.as_mut_ptr(),
+                &raw mut e,
+            );
+            bad_pointer(status, &e, "law", offset);
+        }
+    }
+}
+
+/// The other pointer arguments: config, obstacles, state.
+fn every_misaligned_argument<T: Abi + From<f32>>() {
+    let c = case2_config::<T>();
+    let o = case2_obstacles::<T>([CCW, AUTO]);
+    let law = T::init(&c, &o).unwrap();
+    let s = GvfState {
+        position: [T::from(20.0), T::from(60.0)],
+        heading: T::from(-1.5),
+    };
+    let states = [GvfObstacleState::default(); 2];
+    // Words, so that the buffer is aligned for every argument; each argument then at +offset.
+    let mut buf = vec![0u64; 2 * size_of::<T::Law>() / 8 + 64];
+    let base = buf.as_mut_ptr().cast::<u8>();
+    // SAFETY (every call below): as in `every_misaligned_law`.
+    unsafe {
+        for offset in 1..align_of::<gvf_ffi::GvfConfig<T>>() {
+            let at = base.add(offset).cast::<gvf_ffi::GvfConfig<T>>();
+            at.write_unaligned(c);
+            let mut fresh = T::zeroed();
+            let mut e = no_error();
+            bad_pointer(
+                T::INIT(&raw mut fresh, at, o.as_ptr(), 2, &raw mut e),
+                &e,
+                "config",
+                offset,
+            );
+        }
+        for offset in 1..align_of::<gvf_ffi::GvfObstacle<T>>() {
+            let at = base.add(offset).cast::<gvf_ffi::GvfObstacle<T>>();
+            at.write_unaligned(o[0]);
+            at.add(1).write_unaligned(o[1]);
+            let mut fresh = T::zeroed();
+            let mut e = no_error();
+            bad_pointer(
+                T::INIT(&raw mut fresh, &c, at, 2, &raw mut e),
+                &e,
+                "obstacles",
+                offset,
+            );
+        }
+        for offset in 1..align_of::<GvfState<T>>() {
+            let at = base.add(offset).cast::<GvfState<T>>();
+            at.write_unaligned(s);
+            let mut st = states;
+            let mut e = no_error();
+            let status = T::UPDATE_STATES(
+                &law,
+                T::zero(),
+                at,
+                st.as_mut_ptr(),
+                2,
+                ptr::null_mut(),
+                &raw mut e,
+            );
+            bad_pointer(status, &e, "state", offset);
+            let mut out = core::mem::MaybeUninit::uninit();
+            let mut e = no_error();
+            let status = T::EVALUATE(
+                &law,
+                T::zero(),
+                at,
+                states.as_ptr(),
+                2,
+                ptr::null_mut(),
+                0,
+                out.as_mut_ptr(),
+                &raw mut e,
+            );
+            bad_pointer(status, &e, "state", offset);
+        }
+    }
+    // `GvfObstacleState` is bytes (alignment 1): no misalignment exists to refuse.
+    assert_eq!(align_of::<GvfObstacleState>(), 1);
+}
+
+/// The outputs: out, obstacle_out.
+fn every_misaligned_output<T: Abi + From<f32>>() {
+    let c = case2_config::<T>();
+    let o = case2_obstacles::<T>([CCW, AUTO]);
+    let law = T::init(&c, &o).unwrap();
+    let s = GvfState {
+        position: [T::from(20.0), T::from(60.0)],
+        heading: T::from(-1.5),
+    };
+    let states = [GvfObstacleState::default(); 2];
+    // Words, so that the buffer is aligned for every argument; each argument then at +offset.
+    let mut buf = vec![0u64; 2 * size_of::<T::Law>() / 8 + 64];
+    let base = buf.as_mut_ptr().cast::<u8>();
+    // SAFETY (every call below): as in `every_misaligned_law`.
+    unsafe {
+        for offset in 1..align_of::<gvf_ffi::GvfEvaluation<T>>() {
+            let at = base.add(offset).cast::<gvf_ffi::GvfEvaluation<T>>();
+            let before = buf.clone();
+            let mut e = no_error();
+            let status = T::EVALUATE(
+                &law,
+                T::zero(),
+                &s,
+                states.as_ptr(),
+                2,
+                ptr::null_mut(),
+                0,
+                at,
+                &raw mut e,
+            );
+            bad_pointer(status, &e, "out", offset);
+            assert_eq!(buf, before, "evaluate wrote through a misaligned out");
+        }
+        for offset in 1..align_of::<gvf_ffi::GvfObstacleEval<T>>() {
+            let at = base.add(offset).cast::<gvf_ffi::GvfObstacleEval<T>>();
+            let before = buf.clone();
+            let mut out = core::mem::MaybeUninit::uninit();
+            let mut e = no_error();
+            let status = T::EVALUATE(
+                &law,
+                T::zero(),
+                &s,
+                states.as_ptr(),
+                2,
+                at,
+                2,
+                out.as_mut_ptr(),
+                &raw mut e,
+            );
+            bad_pointer(status, &e, "obstacle_out", offset);
+            assert_eq!(
+                buf, before,
+                "evaluate wrote through a misaligned obstacle_out"
+            );
+        }
+    }
+}
+
+#[test]
+fn every_misaligned_pointer_of_every_entry_point_is_refused_f64() {
+    every_misaligned_law::<f64>();
+    every_misaligned_argument::<f64>();
+    every_misaligned_output::<f64>();
+}
+
+#[test]
+fn every_misaligned_pointer_of_every_entry_point_is_refused_f32() {
+    every_misaligned_law::<f32>();
+    every_misaligned_argument::<f32>();
+    every_misaligned_output::<f32>();
+}

@@ -184,3 +184,69 @@ def test_a_state_past_the_magnitude_limit_never_gives_a_nan_rate(x):
             assert x > 1e150 and "not finite" in str(e), str(e)
         else:
             assert np.isfinite(ev.rate) and np.isfinite(ev.r_pd), ev
+
+
+def _real_arguments():
+    """Every numeric argument of the public constructors and calls, by keyword, with a valid
+    value of each: ``(name, call(**kwargs), kwargs)``, so that each can be replaced in turn."""
+    law = gvf.Guidance(gvf.Circle(6.0))
+    sim = gvf.Simulator(gvf.Scenario.from_toml(CASE2))
+    return [
+        ("Line", gvf.Line, dict(point=(1.0, 2.0), angle=0.3, offset=(0.0, 1.0), rotation=0.2)),
+        ("Circle", gvf.Circle, dict(radius=6.0, offset=(0.0, 1.0), rotation=0.2)),
+        ("Ellipse", gvf.Ellipse, dict(a=6.0, b=4.0, offset=(0.0, 1.0), rotation=0.2)),
+        ("Sinusoid", gvf.Sinusoid, dict(amplitude=3.0, wavenumber=0.1, phase=0.5, offset=(0.0, 1.0), rotation=0.2)),
+        ("Target", gvf.Target, dict(position=(1.0, 2.0), velocity=(0.3, 0.0), heading=0.1, turn_rate=0.01)),
+        ("Obstacle", gvf.Obstacle, dict(center=(30.0, 20.0), reactive_radius=8.0, repulsive_radius=3.0, velocity=(0.1, 0.0), k_o1=0.1, k_o2=1.0)),
+        ("Gains", gvf.Gains, dict(k_p1=0.1, k_p2=1.0, k_o1=0.1, k_o2=1.0)),
+        ("Blend", gvf.Blend, dict(l_p=100.0, l_o=1.0)),
+        ("Guidance", lambda **k: gvf.Guidance(gvf.Circle(6.0), **k), dict(speed=1.0, wind=(0.1, 0.0), max_turn_rate=0.5)),
+        ("course_rate", law.course_rate, dict(t=0.0, x=1.0, y=2.0, psi=0.3)),
+        ("set_state", sim.set_state, dict(x=1.0, y=2.0, psi=0.3)),
+        ("step", sim.step, dict(add=0.01)),
+    ]
+
+
+def _variants(value, z):
+    """``z`` in place of the number ``value``, or of each component of a pair."""
+    if isinstance(value, tuple):
+        return [(z, value[1]), (value[0], z), np.array([value[0], z])]
+    return [z]
+
+
+@pytest.mark.parametrize("z", [np.complex64(5j), np.complex128(7 + 2j), np.complex128(3 + 0j), 2j])
+def test_a_complex_number_in_any_numeric_argument_is_a_type_error(z):
+    """Generated from the table above: each numeric argument (and each component of each pair)
+    of each call in turn a complex number, the others valid: a `TypeError`, never a silently
+    dropped imaginary part; with the valid values the call succeeds."""
+    for name, call, kwargs in _real_arguments():
+        call(**kwargs)
+        for key, value in kwargs.items():
+            for bad in _variants(value, z):
+                with pytest.raises(TypeError):
+                    call(**{**kwargs, key: bad})
+                    pytest.fail(f"{name}({key}={bad!r}) accepted a complex number")
+
+
+def test_every_parameter_object_a_dask_task_takes_pickles_to_an_equal_one():
+    """The values a task ships (paths of every kind, target, obstacle, gains, blend, guidance,
+    scenario): each pickles to an equal object that evaluates the same."""
+    objects = [
+        gvf.Line((1.0, 2.0), 0.3, offset=(0.5, 0.0), rotation=0.1),
+        gvf.Circle(6.0),
+        gvf.Ellipse(6.0, 4.0),
+        gvf.Sinusoid(3.0, 0.1, phase=0.2),
+        gvf.Expr("x*x + y*y - r*r", {"r": 5.0}),
+        gvf.Target(velocity=(0.3, 0.0), turn_rate=0.01),
+        gvf.Obstacle((30.0, 20.0), 8.0, 3.0, k_o1=0.2, k_o2=0.5),
+        gvf.Gains(k_p1=0.5),
+        gvf.Blend(l_p=50.0),
+        gvf.Guidance(gvf.Ellipse(6.0, 4.0), max_turn_rate=0.5, direction=-1),
+        gvf.Scenario.from_toml(CASE2),
+    ]
+    for o in objects:
+        back = pickle.loads(pickle.dumps(o))
+        assert back == o and repr(back) == repr(o), repr(o)
+    law = objects[9]
+    back = pickle.loads(pickle.dumps(law))
+    assert back.course_rate(1.0, 3.0, 4.0, 0.2).rate == law.course_rate(1.0, 3.0, 4.0, 0.2).rate

@@ -12,6 +12,7 @@
 //! GvfLawF64 law;                                   // caller-owned storage, no heap
 //! GvfObstacleState states[2] = {0};                // caller-owned per-obstacle state
 //! gvf_f64_init(&law, &config, obstacles, 2, &err); // validate once
+//! gvf_f64_verify(&law, &err);                      // every word: after a copy, at boot
 //! every tick:
 //!   gvf_f64_update_states(&law, t, &state, states, 2, NULL, &err);
 //!   gvf_f64_evaluate(&law, t, &state, states, 2, NULL, 0, &out, &err);   // out.rate, rad/s

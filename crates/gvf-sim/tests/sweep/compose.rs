@@ -309,3 +309,43 @@ fn range_ends_are_lo_and_hi() {
     // A step as long as the run is allowed; one longer is not.
     s.scenario(last).unwrap();
 }
+
+proptest::proptest! {
+    #![proptest_config(gvf_testkit::proptest_config(256))]
+
+    /// Generated ranges and grids with decimal ends of one to three places (the kind a user
+    /// writes, most not exact in binary), `n` from 2 to 40: the first value is exactly `lo`, the
+    /// last exactly `hi`, and the values in between are in order, within `[lo, hi]`.
+    #[test]
+    fn generated_range_and_grid_ends_are_exactly_lo_and_hi(
+        lo_milli in -20_000i64..20_000,
+        span_milli in 1i64..40_000,
+        places in 1u32..=3,
+        n in 2u32..=40,
+        grid in proptest::bool::ANY,
+    ) {
+        let scale = 10i64.pow(3 - places);
+        let (lo, hi) = (lo_milli / scale * scale, (lo_milli + span_milli) / scale * scale);
+        proptest::prop_assume!(hi > lo);
+        let p = places as usize;
+        let text_of = |m: i64| format!("{:.p$}", m as f64 / 1000.0);
+        let (lo_s, hi_s) = (text_of(lo), text_of(hi));
+        let (lo_v, hi_v): (f64, f64) = (lo_s.parse().unwrap(), hi_s.parse().unwrap());
+        let sweep = if grid {
+            format!("[sweep]\n[sweep.start]\ny = [{lo_s}, {hi_s}, {n}]\n")
+        } else {
+            format!("[sweep]\n[[sweep.vary]]\nkey = \"path.phase\"\nrange = [{lo_s}, {hi_s}, {n}]\n")
+        };
+        let s = Sweep::from_toml(&case1(&sweep)).unwrap();
+        let values: Vec<f64> = (0..s.len())
+            .map(|i| match s.levels(i)[0] {
+                Level::Float(x) => x,
+                ref other => panic!("{other:?}"),
+            })
+            .collect();
+        proptest::prop_assert_eq!(values.len(), n as usize);
+        proptest::prop_assert_eq!(values[0].to_bits(), lo_v.to_bits(), "{}", sweep);
+        proptest::prop_assert_eq!(values[values.len() - 1].to_bits(), hi_v.to_bits(), "{}", sweep);
+        proptest::prop_assert!(values.windows(2).all(|w| w[0] < w[1]), "{:?}", values);
+    }
+}

@@ -522,3 +522,38 @@ fn sweep_options_are_checked_before_any_work() {
         assert_eq!(names(dir.path()), ["s.toml"], "{threads}");
     }
 }
+
+/// The thread count is the command line's (or the cores'), never an environment variable's:
+/// a sweep under `RAYON_NUM_THREADS` of 0, 100,000 or text writes the table it writes without.
+#[test]
+fn a_thread_count_in_the_environment_changes_nothing() {
+    let dir = TempDir::new().unwrap();
+    let file = write(dir.path(), "s.toml", &case1_sweep(SMALL));
+    gvf()
+        .args(["sweep", "--out", "plain.csv"])
+        .arg(&file)
+        .current_dir(dir.path())
+        .assert()
+        .success();
+    let plain = std::fs::read(dir.path().join("plain.csv")).unwrap();
+    for value in ["0", "100000", "x"] {
+        gvf()
+            .args(["sweep", "--out", "env.csv", "--threads=2"])
+            .arg(&file)
+            .env("RAYON_NUM_THREADS", value)
+            .current_dir(dir.path())
+            .assert()
+            .success();
+        let with_env = std::fs::read(dir.path().join("env.csv")).unwrap();
+        assert_eq!(with_env, plain, "RAYON_NUM_THREADS={value}");
+        gvf()
+            .args(["sweep", "--out", "env.csv"])
+            .arg(&file)
+            .env("RAYON_NUM_THREADS", value)
+            .current_dir(dir.path())
+            .assert()
+            .success();
+        let with_env = std::fs::read(dir.path().join("env.csv")).unwrap();
+        assert_eq!(with_env, plain, "RAYON_NUM_THREADS={value}, no --threads");
+    }
+}

@@ -84,6 +84,17 @@ pub struct Guidance<T, L, O> {
     pub(crate) eps: T,
 }
 
+/// Where the law keeps its fields that are not plain numbers, for code that holds a law in raw
+/// storage and checks those bytes before it reads the law (the C ABI's storage check).
+impl<T, L, O> Guidance<T, L, O> {
+    /// Byte offset of the path `L` in the law.
+    pub const PATH_OFFSET: usize = core::mem::offset_of!(Self, path);
+    /// Byte offset of the obstacle list `O` in the law.
+    pub const OBSTACLES_OFFSET: usize = core::mem::offset_of!(Self, obstacles);
+    /// Byte offset of the turn-rate limit, an `Option<T>`, in the law.
+    pub const MAX_TURN_RATE_OFFSET: usize = core::mem::offset_of!(Self, max_turn_rate);
+}
+
 impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
     /// The law for `path` in the frame of `target`, avoiding `obstacles`, for a vehicle of
     /// airspeed `speed` (m/s) in wind `wind` (m/s; pass zero when the wind is unknown to the
@@ -503,9 +514,15 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
         let mut sum_so = T::zero();
         let mut sum_so_r = T::zero();
         let mut dominant: Option<(usize, T, T)> = None;
+        // `Σ 0 x` over each obstacle's `φ_o` and, where active, its `S_p` and `r_od`: 0 while
+        // they are finite, NaN once one is not. An obstacle beyond the magnitudes the type
+        // honours (its centre moved out of range, a term that overflowed) is flagged as the path
+        // is (guidance-math.md, "Magnitude limits"), even where it does not reach the rate.
+        let mut beyond = T::zero();
         for (i, o) in self.obstacles.as_ref().iter().enumerate() {
             let q = eta - o.center_at(t);
             let phi_o = q.norm_squared() - o.reactive_radius() * o.reactive_radius();
+            beyond += phi_o * T::zero();
             let region = o.region(phi_o);
             let latch = latches.get(i).copied().unwrap_or_default();
             let sign = match (o.circulation(), latch) {
@@ -544,6 +561,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                 w_p = T::zero();
                 sum_so += T::one();
                 sum_so_r += av.r_od;
+                beyond += av.r_od * T::zero();
                 if dominant.is_none_or(|(_, best, _)| T::one() > best) {
                     dominant = Some((i, T::one(), av.r_od));
                 }
@@ -557,6 +575,8 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                 flags.singular |= av.singular;
                 let s_p = self.blend.path_weight(phi_o, o.repulsive_level());
                 let s_o = T::one() - s_p;
+                // A part that overflowed may not reach the rate (`S_o = 0`, or `Σ S_o` NaN).
+                beyond += (s_p + av.r_od) * T::zero();
                 w_p *= s_p;
                 sum_so += s_o;
                 sum_so_r += s_o * av.r_od;
@@ -571,6 +591,7 @@ impl<T: Real, L: LevelSet<T>, O: AsRef<[Obstacle<T>]>> Guidance<T, L, O> {
                 *slot = ev;
             }
         }
+        flags.out_of_range |= beyond != T::zero();
         Blended {
             w_p,
             sum_so,

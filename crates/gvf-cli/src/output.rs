@@ -3,9 +3,10 @@
 //!
 //! - An output that is the scenario or another output is refused (bad usage, exit 2): `run s.toml
 //!   -o s.toml` would replace the scenario with the log.
-//! - An existing output that is not a regular file (a FIFO, a device, a directory) is refused and
-//!   left untouched (exit 1): replacing it by a regular file would destroy it (as root, `-o
-//!   /dev/full` would replace the device node).
+//! - An existing output that is not a regular file (a FIFO, a device, a directory, a symbolic
+//!   link, dangling or not) is refused and left untouched (exit 1): replacing it by a regular file
+//!   would destroy it (as root, `-o /dev/full` would replace the device node; the rename would
+//!   replace a link, not write where it points).
 //! - Every output is written to a `tempfile::NamedTempFile` in its destination's directory
 //!   (`.gvf` and six random characters: it fits wherever the output's name fits), and renamed
 //!   over the destinations only when every one was written.
@@ -134,10 +135,16 @@ pub(crate) fn check<'a>(
 }
 
 fn check_regular(o: &Output<'_>) -> Result<(), OutputError> {
-    match fs::metadata(o.path) {
-        Ok(m) if !m.is_file() => Err(OutputError::NotRegular(label(o))),
-        _ => Ok(()),
+    if is_other_than_regular(o.path) {
+        return Err(OutputError::NotRegular(label(o)));
     }
+    Ok(())
+}
+
+/// Whether an entry exists at `path` that is not a regular file (the last component not followed:
+/// a symbolic link is such an entry).
+fn is_other_than_regular(path: &Path) -> bool {
+    fs::symlink_metadata(path).is_ok_and(|m| !m.is_file())
 }
 
 /// Checks, before any work, that `dir` (given by `option`) can take files named by `name(i)`,
@@ -188,7 +195,7 @@ pub(crate) fn check_log_dir(
         if text.len() != width || index.is_none_or(|i| name(i) != text) {
             continue;
         }
-        if !fs::metadata(entry.path()).is_ok_and(|m| m.is_file()) {
+        if is_other_than_regular(&entry.path()) {
             return Err(bad(format!(
                 "{text} exists and is not a regular file (left untouched)"
             )));
@@ -333,6 +340,19 @@ mod tests {
         {
             let e = check(&s, &[("--output", Some(Path::new("/dev/null")))]).unwrap_err();
             assert!(matches!(e, OutputError::NotRegular(_)), "{e}");
+            let file = dir.path().join("file.csv");
+            fs::write(&file, "kept").unwrap();
+            for (name, to) in [
+                ("link.csv", file.as_path()),
+                ("dangling.csv", Path::new("no/x")),
+            ] {
+                let link = dir.path().join(name);
+                std::os::unix::fs::symlink(to, &link).unwrap();
+                let e = check(&s, &[("--output", Some(link.as_path()))]).unwrap_err();
+                assert!(matches!(e, OutputError::NotRegular(_)), "{e}");
+                assert!(fs::symlink_metadata(&link).unwrap().is_symlink());
+            }
+            assert_eq!(fs::read_to_string(&file).unwrap(), "kept");
         }
     }
 }

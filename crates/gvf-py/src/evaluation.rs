@@ -141,7 +141,8 @@ mod tests {
     }
 
     /// `gvf.Evaluation` in `_gvf.pyi`: the table's fields in its order, each with its kind's
-    /// Python type and its doc (the stub's ``code`` for the table's `code`), then `obstacles`.
+    /// Python type and its doc (the stub's ``code`` for the table's `code`), then `out_of_range`
+    /// and `obstacles`.
     #[test]
     fn the_stub_declares_the_evaluation_fields() {
         let stub = include_str!("../python/gvf/_gvf.pyi");
@@ -159,7 +160,18 @@ mod tests {
                 (f.name.to_string(), ty.to_string(), f.doc.replace('`', "``"))
             })
             .collect();
-        assert_eq!(props[..props.len() - 1], expected);
-        assert_eq!(props.last().map(|p| p.0.as_str()), Some("obstacles"));
+        let names: Vec<(&str, &str)> = props[expected.len()..]
+            .iter()
+            .map(|p| (p.0.as_str(), p.1.as_str()))
+            .collect();
+        assert_eq!(props[..expected.len()], expected);
+        // Then the attributes that are not columns of the log.
+        assert_eq!(
+            names,
+            [
+                ("out_of_range", "bool"),
+                ("obstacles", "List[ObstacleEvaluation]")
+            ]
+        );
     }
 }

@@ -86,11 +86,7 @@ pub fn min_speed<T: Real, C: Curve<T> + ?Sized>(
     to: T,
     samples: u32,
 ) -> Option<T> {
-    let n = samples.max(1);
-    let step = (to - from) / crate::math::lit(f64::from(n));
-    let mut least: Option<T> = None;
-    for i in 0..=n {
-        let w = from + step * crate::math::lit(f64::from(i));
+    least_over(from, to, samples, |w| {
         let e = curve.eval(w);
         let finite = e
             .point
@@ -98,10 +94,23 @@ pub fn min_speed<T: Real, C: Curve<T> + ?Sized>(
             .chain(e.tangent.iter())
             .chain(e.second.iter())
             .all(nalgebra::ComplexField::is_finite);
-        if !finite {
-            return None;
-        }
-        let v = e.tangent.norm();
+        finite.then(|| e.tangent.norm())
+    })
+}
+
+/// The least of `speed(w)` over `samples + 1` evenly spaced values of `w` in `[from, to]`, or
+/// `None` as soon as `speed` is `None` at one of them (the curve is not finite there).
+pub(crate) fn least_over<T: Real>(
+    from: T,
+    to: T,
+    samples: u32,
+    speed: impl Fn(T) -> Option<T>,
+) -> Option<T> {
+    let n = samples.max(1);
+    let step = (to - from) / crate::math::lit(f64::from(n));
+    let mut least: Option<T> = None;
+    for i in 0..=n {
+        let v = speed(from + step * crate::math::lit(f64::from(i)))?;
         least = Some(least.map_or(v, |l| if v < l { v } else { l }));
     }
     least

@@ -78,11 +78,7 @@ pub fn min_horizontal_speed<T: Real, C: Curve3<T> + ?Sized>(
     to: T,
     samples: u32,
 ) -> Option<T> {
-    let n = samples.max(1);
-    let step = (to - from) / crate::math::lit(f64::from(n));
-    let mut least: Option<T> = None;
-    for i in 0..=n {
-        let w = from + step * crate::math::lit(f64::from(i));
+    crate::parametric::curve::least_over(from, to, samples, |w| {
         let e = curve.eval(w);
         let finite = e
             .point
@@ -90,11 +86,6 @@ pub fn min_horizontal_speed<T: Real, C: Curve3<T> + ?Sized>(
             .chain(e.tangent.iter())
             .chain(e.second.iter())
             .all(nalgebra::ComplexField::is_finite);
-        if !finite {
-            return None;
-        }
-        let v = e.tangent.xy().norm();
-        least = Some(least.map_or(v, |l| if v < l { v } else { l }));
-    }
-    least
+        finite.then(|| e.tangent.xy().norm())
+    })
 }
